@@ -1,0 +1,240 @@
+"""What the debugger adapters call: bytes in, strings and numbers out.
+
+The GDB printers and LLDB formatters find a value's type and bytes; all
+else -- unpacking, deciding whether a plain array is a transform, the
+summary, the children, the ``matrix`` command's arguments and report, the
+user registrations, the error markers -- is here, once.  Nothing here
+raises into a debugger: the ``*_or_marker`` functions return a one-line
+``<matrix: ...>`` marker instead.
+"""
+
+import os
+import re
+import shlex
+import struct
+
+from .catalog import array_layout, register_user_type
+from .decomposition import decompose
+from .formatting import number, report, summary
+from .layout import normalize_layout
+from .projection import normalize_depth
+from .settings import SETTING_DOCS, SETTINGS
+
+REGISTRATIONS_FILE = ".matrix-types"
+REGISTRATIONS_ENV = "MATRIX_TYPES_FILE"
+
+
+def marker(message):
+    """The one-line marker shown in place of a summary."""
+    return "<matrix: %s>" % message
+
+
+def unreadable(byte_count, address):
+    return marker("cannot read %d bytes at %s" % (byte_count, _hex(address)))
+
+
+def _hex(address):
+    try:
+        return "0x%x" % int(address)
+    except (TypeError, ValueError):
+        return str(address)
+
+
+def unpack(matrix_type, data):
+    """The numbers of ``matrix_type`` in ``data`` (bytes from the start of the value)."""
+    end = matrix_type.offset + matrix_type.byte_size
+    if len(data) < end:
+        raise ValueError("%d bytes where %d are needed" % (len(data), end))
+    return struct.unpack_from(matrix_type.struct_format, data, matrix_type.offset)
+
+
+def decompose_data(matrix_type, data, settings=SETTINGS, order=None, layout=None, depth=None):
+    """The Decomposition of the matrix in ``data``, or None for an array that is no transform."""
+    values = unpack(matrix_type, data)
+    if layout is None:
+        layout = matrix_type.layout
+        if layout is None:
+            layout = array_layout(values, settings.arrays, 1e-5)
+            if layout is None:
+                return None
+    return decompose(values, layout=layout, order=order or settings.order,
+                     dtype=matrix_type.dtype, depth=depth or settings.depth)
+
+
+def summary_or_marker(matrix_type, data, settings=SETTINGS):
+    """The summary line for ``data``; None for an array that is no transform; never raises."""
+    try:
+        result = decompose_data(matrix_type, data, settings)
+        if result is None:
+            return None
+        return summary(result, settings.precision, settings.ascii)
+    except Exception as error:  # the debugger must never see a traceback
+        return marker(str(error) or type(error).__name__)
+
+
+CHILD_NAMES = ("translation", "rotation", "scale", "quaternion", "row0", "row1", "row2", "row3")
+
+
+def children(result):
+    """[(name, numbers)] shown when a matrix is expanded: its parts, then the rows of M.
+
+    ``rotation`` is in degrees in the result's order, ``quaternion`` is
+    (w, x, y, z); rows are the canonical matrix's rows (column vectors).
+    Projective and non-finite matrices have only their rows.
+    """
+    found = []
+    if result.is_affine:
+        if result.shape != (3, 3):
+            found.append(("translation", result.translation))
+        found += [("rotation", result.rotation), ("scale", result.scale),
+                  ("quaternion", result.quaternion)]
+    found += [("row%d" % index, row) for index, row in enumerate(result.matrix)]
+    return found
+
+
+def child_text(name, numbers, settings=SETTINGS):
+    """A child's value as text, for views that show text only: "(1, 2, 3)"."""
+    unit = ("deg" if settings.ascii else "\N{DEGREE SIGN}") if name == "rotation" else ""
+    return "(" + ", ".join(number(v, settings.precision) + unit for v in numbers) + ")"
+
+
+class UsageError(ValueError):
+    """Bad arguments to a ``matrix`` command; the message is the one line to show."""
+
+
+_OPTION = re.compile(r"(?:^|\s)--(order|layout|depth)(?:\s+|=)(\S+)")
+
+
+def parse_matrix_command(text):
+    """Split ``matrix EXPR [--order O] [--layout L] [--depth gl|d3d]`` arguments.
+
+    Returns (expression, {"order", "layout", "depth"}) with values checked.
+    """
+    options = {"order": None, "layout": None, "depth": None}
+    try:
+        for match in _OPTION.finditer(text):
+            name, value = match.groups()
+            if name == "order":
+                from .euler import convention
+                convention(value)
+                options[name] = value
+            elif name == "layout":
+                options[name] = normalize_layout(value)
+            else:
+                options[name] = normalize_depth(value)
+    except ValueError as error:
+        raise UsageError(str(error)) from None
+    expression = _OPTION.sub(" ", text).strip()
+    if not expression:
+        raise UsageError("usage: matrix EXPR [--order O] [--layout L] [--depth gl|d3d]")
+    if expression.startswith("--"):
+        raise UsageError("unknown option %s" % expression.split()[0])
+    return expression, options
+
+
+def report_or_marker(matrix_type, data, settings=SETTINGS, order=None, layout=None, depth=None):
+    """The ``matrix`` command's full report; a marker line when it cannot be made."""
+    try:
+        if matrix_type.layout is None and layout is None:
+            layout = array_layout(unpack(matrix_type, data), settings.arrays, 1e-5) or \
+                "column-major"
+        result = decompose_data(matrix_type, data, settings, order, layout, depth)
+        return report(result, settings.precision, settings.ascii)
+    except Exception as error:
+        return marker(str(error) or type(error).__name__)
+
+
+REGISTER_USAGE = "usage: matrix register REGEX [--layout L] [--scalar float|double] [--offset N]"
+
+
+def parse_register_command(text):
+    """Parse ``REGEX [--layout L] [--scalar float|double] [--offset N]``; register it.
+
+    Returns the MatrixType registered; raises UsageError with the reason.
+    """
+    try:
+        words = shlex.split(text)
+    except ValueError as error:
+        raise UsageError("%s (%s)" % (REGISTER_USAGE, error)) from None
+    if words and words[0] == "matrix":
+        words = words[1:]
+    if words and words[0] == "register":
+        words = words[1:]
+    if not words:
+        raise UsageError(REGISTER_USAGE)
+    pattern, options = words[0], {"layout": "column-major", "scalar": "float", "offset": "0"}
+    rest = words[1:]
+    while rest:
+        word = rest.pop(0)
+        name, _, value = word[2:].partition("=") if word.startswith("--") else ("", "", "")
+        if name not in options:
+            raise UsageError("unknown option %r; %s" % (word, REGISTER_USAGE))
+        if not value:
+            if not rest:
+                raise UsageError("option --%s needs a value; %s" % (name, REGISTER_USAGE))
+            value = rest.pop(0)
+        options[name] = value
+    try:
+        return register_user_type(pattern, options["layout"], options["scalar"],
+                                  int(options["offset"], 0))
+    except (ValueError, re.error) as error:
+        raise UsageError(str(error)) from None
+
+
+def registrations_path(directory=None):
+    """The registrations file to read: $MATRIX_TYPES_FILE, else .matrix-types in ``directory``."""
+    explicit = os.environ.get(REGISTRATIONS_ENV)
+    if explicit:
+        return explicit
+    return os.path.join(directory or os.getcwd(), REGISTRATIONS_FILE)
+
+
+def load_registrations(path=None):
+    """Register every line of the registrations file, if there is one.
+
+    Lines are ``[matrix] register REGEX [options]``; ``#`` starts a comment.
+    Returns (registered count, [error lines]); never raises.
+    """
+    path = path or registrations_path()
+    try:
+        with open(path, encoding="utf-8") as handle:
+            lines = handle.read().splitlines()
+    except OSError:
+        return 0, []
+    count, errors = 0, []
+    for number_, line in enumerate(lines, 1):
+        text = line.strip()
+        if not text or text.startswith("#"):
+            continue
+        try:
+            parse_register_command(text)
+            count += 1
+        except UsageError as error:
+            errors.append("%s:%d: %s" % (path, number_, error))
+    return count, errors
+
+
+def help_text(set_form, show_form):
+    """The ``help matrix`` text, with each debugger's way of writing set and show.
+
+    ``set_form`` and ``show_form`` are e.g. "set matrix %s VALUE" and "show matrix %s".
+    """
+    lines = [_HELP_COMMANDS, "Settings (%s; %s):" % (set_form % "NAME", show_form % "NAME")]
+    for name, (default, doc) in SETTING_DOCS.items():
+        shown = ("on" if default else "off") if isinstance(default, bool) else default
+        lines.append("  %-10s %s Default: %s." % (name, doc, shown))
+    return "\n".join(lines)
+
+
+_HELP_COMMANDS = """\
+Show 4x4 transforms as translation, rotation in degrees and scale.
+
+matrix EXPR [--order O] [--layout L] [--depth gl|d3d]
+    Full report of the matrix EXPR: the numbers as stored, the canonical
+    4x4, translation, rotation, scale, quaternion, axis-angle, shear,
+    determinant, residual, flags and perspective parameters.
+matrix register REGEX [--layout column-major|row-major] [--scalar float|double] [--offset N]
+    Show every type whose name REGEX matches (search semantics: anchor it
+    with ^...$) as a matrix of 16 scalars starting N bytes into the value.
+    A file .matrix-types in the current directory (or the file named by
+    $MATRIX_TYPES_FILE) holding such lines is read when the printers load."""

@@ -1,0 +1,86 @@
+"""``python -m matrix_decompose``: decompose 16 numbers pasted from anywhere.
+
+Numbers come from the arguments or, when there are none, from standard
+input, in any punctuation: ``{1, 0, 0, 0, ...}`` and ``{{1,0,0,0}, ...}``
+as a debugger prints them work as they are.  Prints the summary, the full
+report with ``--report``, or ``as_dict()`` as JSON with ``--json``.
+Malformed input gets a one-line message and exit status 2.
+"""
+
+import argparse
+import json
+import re
+import sys
+
+from .decomposition import decompose
+from .formatting import report
+from .settings import SETTING_DOCS
+
+_NUMBER = re.compile(r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?|[-+]?(?:nan|inf(?:inity)?)\b",
+                     re.IGNORECASE)
+_SEPARATORS = re.compile(r"[\s,;{}\[\]()|]+")
+
+
+def parse_numbers(text):
+    """The numbers in ``text``; raise ValueError naming the first thing that is not one."""
+    numbers = []
+    for token in _SEPARATORS.split(text):
+        if not token:
+            continue
+        # "x = 1.5" as GDB prints glm's unions: keep the number, drop the name
+        token = token.split("=")[-1] if "=" in token else token
+        if not token:
+            continue
+        if not _NUMBER.fullmatch(token):
+            if re.fullmatch(r"[A-Za-z_]\w*", token):
+                continue  # a member name such as x, r, s
+            raise ValueError("not a number: %r" % token)
+        numbers.append(float(token))
+    if len(numbers) == 48 and all(numbers[i] == numbers[i + 1] == numbers[i + 2]
+                                  for i in range(0, 48, 3)):
+        # GDB's raw glm: every number three times, as the union members x, r, s
+        numbers = numbers[::3]
+    return numbers
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(
+        prog="python -m matrix_decompose",
+        description="Show a 4x4 transform as translation, rotation (degrees) and scale.")
+    parser.add_argument("numbers", nargs="*", help="16 numbers in memory order (else stdin)")
+    parser.add_argument("--layout", default="column-major",
+                        help="column-major (default: glm, OpenGL, Eigen, Direct3D memory) "
+                             "or row-major")
+    parser.add_argument("--order", default="xyz", help=SETTING_DOCS["order"][1])
+    parser.add_argument("--dtype", default="float64", choices=("float32", "float64"),
+                        help="float32 when the numbers came from float32 memory")
+    parser.add_argument("--depth", default="gl", help=SETTING_DOCS["depth"][1])
+    parser.add_argument("--precision", type=int, default=6, help=SETTING_DOCS["precision"][1])
+    parser.add_argument("--ascii", action="store_true", help=SETTING_DOCS["ascii"][1])
+    output = parser.add_mutually_exclusive_group()
+    output.add_argument("--json", action="store_true", help="print as_dict() as JSON")
+    output.add_argument("--report", action="store_true", help="print the full report")
+    # negative numbers such as -0.5 must stay numbers, not options
+    argv = list(sys.argv[1:] if argv is None else argv)
+    args, extra = parser.parse_known_args([a for a in argv if not _NUMBER.fullmatch(a)])
+    args.numbers = [a for a in argv if _NUMBER.fullmatch(a)] + args.numbers
+    if extra:
+        print("matrix_decompose: unknown option %s" % extra[0], file=sys.stderr)
+        return 2
+    text = " ".join(args.numbers) if args.numbers else sys.stdin.read()
+    try:
+        numbers = parse_numbers(text)
+        if len(numbers) not in (16, 12, 9):
+            raise ValueError("expected 16 numbers (or 12 or 9), got %d" % len(numbers))
+        result = decompose(numbers, layout=args.layout, order=args.order, dtype=args.dtype,
+                           depth=args.depth)
+    except ValueError as error:
+        print("matrix_decompose: %s" % error, file=sys.stderr)
+        return 2
+    if args.json:
+        print(json.dumps(result.as_dict(), ensure_ascii=args.ascii))
+    elif args.report:
+        print(report(result, args.precision, args.ascii))
+    else:
+        print(result.summary(args.precision, args.ascii))
+    return 0

@@ -1,0 +1,221 @@
+"""Euler angle conventions: all 24 of them, in scipy's notation.
+
+A convention is three axis letters.  Lowercase means extrinsic (rotations
+about the fixed axes), uppercase intrinsic (about the rotating axes).  With
+angles (a, b, c):
+
+* extrinsic ``"xyz"`` is R = Rz(c) . Ry(b) . Rx(a): about X first, then Y,
+  then Z, all fixed -- the seed article's "XYZ order" (its row-vector product
+  Rx.Ry.Rz, transposed to our column vectors);
+* intrinsic ``"XYZ"`` is R = Rx(a) . Ry(b) . Rz(c), the same as extrinsic
+  ``"zyx"`` with the angles reversed.
+
+Twelve are Tait--Bryan (three different axes, middle angle in [-90, 90]
+degrees) and twelve proper Euler (first axis repeated, middle angle in
+[0, 180]).  First and third angles lie in (-180, 180].
+
+Every convention reduces to one of two canonical extrinsic ones, ``xyz`` or
+``xyx``, by relabelling the axes (Shoemake's encoding: first axis, parity,
+repetition, frame).  An odd relabelling is a reflection, which flips the sign
+of every angle.
+
+Gimbal lock (Tait--Bryan middle angle at +-90 degrees, proper Euler middle
+angle at 0 or 180) leaves only the sum or difference of the outer angles
+defined.  The user's first angle is then pinned to 0 and the whole turn is
+carried by the third, as the seed article pins X.  The third angle is always
+computed from the matrix with the first angle already removed, so the three
+angles recompose the matrix to rounding error at, near and far from the
+poles; the lock test only decides when to pin, and its tolerance is a few
+units of the data's own precision, not a loose margin such as 0.999.
+"""
+
+import math
+
+AXIS_INDEX = {"x": 0, "y": 1, "z": 2}
+_EVEN_PERMUTATIONS = {(0, 1, 2), (1, 2, 0), (2, 0, 1)}
+
+
+class Convention(tuple):
+    """A parsed Euler convention: (name, axes, extrinsic, proper, relabel, odd)."""
+
+    __slots__ = ()
+
+    name = property(lambda self: self[0])
+    axes = property(lambda self: self[1])
+    is_extrinsic = property(lambda self: self[2])
+    is_proper_euler = property(lambda self: self[3])
+    # axis permutation taking the canonical convention's axes to this one's,
+    # for the extrinsic sequence this convention reduces to
+    relabel = property(lambda self: self[4])
+    is_odd = property(lambda self: self[5])
+
+
+def _parse(name):
+    if not isinstance(name, str) or len(name) != 3 or not (name.islower() or name.isupper()):
+        raise ValueError("unknown Euler convention %r: use three of x, y, z, "
+                         "lowercase for extrinsic, uppercase for intrinsic" % (name,))
+    extrinsic = name.islower()
+    try:
+        axes = tuple(AXIS_INDEX[letter] for letter in name.lower())
+    except KeyError:
+        raise ValueError("unknown Euler convention %r: axes must be x, y, z" % (name,)) from None
+    if axes[0] == axes[1] or axes[1] == axes[2]:
+        raise ValueError("unknown Euler convention %r: consecutive axes must differ" % (name,))
+    proper = axes[0] == axes[2]
+    # the extrinsic sequence, in the order the rotations are applied
+    sequence = axes if extrinsic else axes[::-1]
+    first, middle = sequence[0], sequence[1]
+    third = 3 - first - middle
+    relabel = (first, middle, third)
+    odd = relabel not in _EVEN_PERMUTATIONS
+    return Convention((name, axes, extrinsic, proper, relabel, odd))
+
+
+CONVENTIONS = {}
+for _a in "xyz":
+    for _b in "xyz":
+        for _c in "xyz":
+            if _a != _b and _b != _c:
+                for _name in (_a + _b + _c, (_a + _b + _c).upper()):
+                    CONVENTIONS[_name] = _parse(_name)
+del _a, _b, _c, _name
+
+TAIT_BRYAN = tuple(n for n, c in CONVENTIONS.items() if not c.is_proper_euler)
+PROPER_EULER = tuple(n for n, c in CONVENTIONS.items() if c.is_proper_euler)
+
+
+def convention(name):
+    """Return the Convention for ``name``; raise ValueError if there is none."""
+    try:
+        return CONVENTIONS[name]
+    except (KeyError, TypeError):
+        return _parse(name)
+
+
+def _wrap(angle):
+    """Map an angle in radians into (-pi, pi]."""
+    if angle <= -math.pi:
+        angle += 2.0 * math.pi
+    elif angle > math.pi:
+        angle -= 2.0 * math.pi
+    return angle
+
+
+def angles_from_matrix(rotation, order, lock_tolerance):
+    """Return ((a, b, c) in radians, gimbal_lock) for the proper rotation ``rotation``.
+
+    ``rotation`` is 3x3, rows of the canonical (column-vector) matrix.
+    """
+    _, _, is_extrinsic, is_proper, (i, j, k), is_odd = CONVENTIONS.get(order) or convention(order)
+    ri, rj, rk = rotation[i], rotation[j], rotation[k]
+    r00, r01, r02 = ri[i], ri[j], ri[k]
+    r10, r11, r12 = rj[i], rj[j], rj[k]
+    r20, r21, r22 = rk[i], rk[j], rk[k]
+    # Extrinsic conventions pin their first angle; intrinsic ones are solved
+    # as the reversed extrinsic sequence, whose *third* angle is the user's first.
+    pin_first = is_extrinsic
+    atan2, hypot = math.atan2, math.hypot
+    if not is_proper:
+        # canonical extrinsic xyz: R = Rz(c) Ry(b) Rx(a)
+        if pin_first:
+            cos_b = hypot(r21, r22)
+            locked = cos_b <= lock_tolerance
+            a = 0.0 if locked else atan2(r21, r22)
+            sa, ca = math.sin(a), math.cos(a)
+            b = atan2(-r20, hypot(r00, r10))
+            c = atan2(sa * r02 - ca * r01, ca * r11 - sa * r12)
+        else:
+            cos_b = hypot(r00, r10)
+            locked = cos_b <= lock_tolerance
+            c = 0.0 if locked else atan2(r10, r00)
+            sc, cc = math.sin(c), math.cos(c)
+            b = atan2(-r20, hypot(r21, r22))
+            a = atan2(sc * r02 - cc * r12, cc * r11 - sc * r01)
+    else:
+        # canonical extrinsic xyx: R = Rx(c) Ry(b) Rx(a)
+        if pin_first:
+            sin_b = hypot(r01, r02)
+            locked = sin_b <= lock_tolerance
+            a = 0.0 if locked else atan2(r01, r02)
+            sa, ca = math.sin(a), math.cos(a)
+            b = atan2(sin_b, r00)
+            c = atan2(ca * r21 - sa * r22, ca * r11 - sa * r12)
+        else:
+            sin_b = hypot(r10, r20)
+            locked = sin_b <= lock_tolerance
+            c = 0.0 if locked else atan2(r10, -r20)
+            sc, cc = math.sin(c), math.cos(c)
+            b = atan2(sin_b, r00)
+            a = atan2(-(cc * r12 + sc * r22), cc * r11 + sc * r21)
+    if is_odd:
+        a, b, c = -a, -b, -c
+        if is_proper and b < 0.0:
+            b = -b
+            if not locked:
+                # R_i(c) R_j(-b) R_i(a) == R_i(c + pi) R_j(b) R_i(a + pi)
+                a += math.pi
+                c += math.pi
+    if a <= -math.pi or a > math.pi:
+        a = _wrap(a)
+    if c <= -math.pi or c > math.pi:
+        c = _wrap(c)
+    if is_extrinsic:
+        return (a, b, c), locked
+    return (c, b, a), locked
+
+
+def _axis_rotation(axis, angle):
+    cos, sin = math.cos(angle), math.sin(angle)
+    if axis == 0:
+        return ((1.0, 0.0, 0.0), (0.0, cos, -sin), (0.0, sin, cos))
+    if axis == 1:
+        return ((cos, 0.0, sin), (0.0, 1.0, 0.0), (-sin, 0.0, cos))
+    return ((cos, -sin, 0.0), (sin, cos, 0.0), (0.0, 0.0, 1.0))
+
+
+def matmul3(left, right):
+    """Product of two 3x3 matrices given as rows."""
+    return tuple(
+        tuple(left[r][0] * right[0][c] + left[r][1] * right[1][c] + left[r][2] * right[2][c]
+              for c in range(3))
+        for r in range(3))
+
+
+def matrix_from_angles(angles, order):
+    """Return the 3x3 rotation (rows, column-vector convention) for ``angles`` in radians."""
+    conv = CONVENTIONS.get(order) or convention(order)
+    first, second, third = (_axis_rotation(axis, angle) for axis, angle in zip(conv.axes, angles))
+    if conv.is_extrinsic:
+        return matmul3(third, matmul3(second, first))
+    return matmul3(first, matmul3(second, third))
+
+
+def quaternion_from_matrix(rotation):
+    """Return the unit quaternion (w, x, y, z), w >= 0, of a proper rotation (Shepperd's method)."""
+    (r00, r01, r02), (r10, r11, r12), (r20, r21, r22) = rotation
+    trace = r00 + r11 + r22
+    if trace >= r00 and trace >= r11 and trace >= r22:
+        s = 2.0 * math.sqrt(max(1.0 + trace, 0.0))
+        w, x, y, z = 0.25 * s, (r21 - r12) / s, (r02 - r20) / s, (r10 - r01) / s
+    elif r00 >= r11 and r00 >= r22:
+        s = 2.0 * math.sqrt(max(1.0 + r00 - r11 - r22, 0.0))
+        w, x, y, z = (r21 - r12) / s, 0.25 * s, (r01 + r10) / s, (r02 + r20) / s
+    elif r11 >= r22:
+        s = 2.0 * math.sqrt(max(1.0 + r11 - r00 - r22, 0.0))
+        w, x, y, z = (r02 - r20) / s, (r01 + r10) / s, 0.25 * s, (r12 + r21) / s
+    else:
+        s = 2.0 * math.sqrt(max(1.0 + r22 - r00 - r11, 0.0))
+        w, x, y, z = (r10 - r01) / s, (r02 + r20) / s, (r12 + r21) / s, 0.25 * s
+    if w < 0.0:
+        w, x, y, z = -w, -x, -y, -z
+    norm = math.sqrt(w * w + x * x + y * y + z * z)
+    return (w / norm, x / norm, y / norm, z / norm)
+
+
+def axis_angle_from_quaternion(quaternion):
+    """Return ((x, y, z) unit axis, angle in radians in [0, pi]); the X axis for no rotation."""
+    w, x, y, z = quaternion
+    sine = math.sqrt(x * x + y * y + z * z)
+    if sine == 0.0:
+        return (1.0, 0.0, 0.0), 0.0
+    return (x / sine, y / sine, z / sine), 2.0 * math.atan2(sine, w)

@@ -1,0 +1,192 @@
+"""The one summary format, shared by GDB, LLDB, IDE views and the CLI.
+
+    T=(1, 2, 3) R[xyz]=(10°, 20°, 30°) S=(2, 3, 4)
+
+In that order; up to ``precision`` significant digits (6 by default, and
+never more than the data's own precision allows: float32 data prints at
+most 6); -0 and values within the data's tolerance of 0 print as 0.  Flags
+follow only when they apply: ``mirrored``, ``shear=(xy, xz, yz)``,
+``gimbal-lock``, ``degenerate``.  A 3x3 matrix has no T.  Perspective
+matrices read ``perspective fovy=60° aspect=1.5 near=0.1 far=100`` with the
+conventions found and the one assumed; other projective matrices and
+non-finite ones get a short message.  With ``ascii`` the degree sign is
+written ``deg``.
+"""
+
+import math
+
+from . import decomposition as _decomposition
+from .projection import DEPTH_RANGES
+
+
+def number(value, digits=6, zero_below=0.0):
+    """``value`` with up to ``digits`` significant digits; 0 for -0 and |value| <= zero_below."""
+    if -zero_below <= value <= zero_below:
+        return "0"
+    if value != value or value in (math.inf, -math.inf):
+        return str(value)
+    text = "%.*g" % (digits, value)
+    return "0" if text == "-0" else text
+
+
+def triple(values, digits=6, zero_below=0.0, unit=""):
+    """``(a, b, c)`` with every number formatted by ``number`` and followed by ``unit``."""
+    return "(" + ", ".join(number(v, digits, zero_below) + unit for v in values) + ")"
+
+
+def _degree_sign(ascii):
+    return "deg" if ascii else "\N{DEGREE SIGN}"
+
+
+def display_tolerances(result):
+    """(translation, scale, angle in degrees) thresholds below which a part prints as 0."""
+    tolerance = result.precision.tolerance
+    scale_reference = max(abs(s) for s in result.scale) if result.scale else 0.0
+    translation_reference = max([scale_reference] + [abs(t) for t in result.translation])
+    return (tolerance * translation_reference, tolerance * scale_reference,
+            math.degrees(tolerance))
+
+
+def summary(result, precision=6, ascii=False):
+    """The one-line summary of a Decomposition."""
+    digits = min(int(precision), result.precision.digits)
+    degree = _degree_sign(ascii)
+    if result.kind == _decomposition.NON_FINITE:
+        index, row, column, value = _decomposition.first_bad_element(result)
+        return "non-finite: %s at [%d] (row %d, column %d)" % (value, index, row, column)
+    if result.kind == _decomposition.PROJECTIVE:
+        return _projective_summary(result, digits, degree)
+    zero_translation, zero_scale, zero_angle = display_tolerances(result)
+    parts = []
+    if result.shape != (3, 3):
+        parts.append("T=" + triple(result.translation, digits, zero_translation))
+    parts.append("R[%s]=%s" % (result.order, triple(result.rotation, digits, zero_angle, degree)))
+    parts.append("S=" + triple(result.scale, digits, zero_scale))
+    parts.extend(flags(result, digits))
+    return " ".join(parts)
+
+
+def flags(result, digits=6):
+    """The short flags that apply, in summary order."""
+    found = []
+    if result.mirrored:
+        found.append("mirrored")
+    if result.shear is not None and any(result.shear):
+        found.append("shear=" + triple(result.shear, digits))
+    if result.gimbal_lock:
+        found.append("gimbal-lock")
+    if result.kind == _decomposition.DEGENERATE:
+        found.append("degenerate")
+    return found
+
+
+def _projective_summary(result, digits, degree):
+    params = result.projection
+    if params is None:
+        bottom = result.matrix[3]
+        return "projective: bottom row " + triple(bottom, digits) + ", not (0, 0, 0, 1)"
+    conventions = [params["handedness"] + "-handed"]
+    if params["reversed_z"]:
+        conventions.append("reversed-z")
+    conventions.append(DEPTH_RANGES[params["depth"]] + " assumed")
+    return "perspective fovy=%s%s aspect=%s near=%s far=%s (%s)" % (
+        number(params["fovy"], digits), degree, number(params["aspect"], digits),
+        number(params["near"], digits), number(params["far"], digits), ", ".join(conventions))
+
+
+def _json_number(value):
+    if value is None:
+        return None
+    if value != value:
+        return "nan"
+    if value in (math.inf, -math.inf):
+        return "inf" if value > 0 else "-inf"
+    return value
+
+
+def as_dict(result):
+    """A JSON-ready dict of a Decomposition (non-finite numbers as strings)."""
+    def numbers(values):
+        return None if values is None else [_json_number(v) for v in values]
+
+    axis_angle = result.axis_angle
+    projection = None
+    if result.projection is not None:
+        projection = dict(result.projection)
+        projection["far"] = _json_number(projection["far"])
+    bad = _decomposition.first_bad_element(result)
+    return {
+        "kind": result.kind,
+        "summary": summary(result),
+        "layout": result.layout,
+        "dtype": result.dtype,
+        "order": result.order,
+        "matrix": [numbers(row) for row in result.matrix],
+        "translation": numbers(result.translation),
+        "rotation": numbers(result.rotation),
+        "scale": numbers(result.scale),
+        "quaternion": numbers(result.quaternion),
+        "axis_angle": None if axis_angle is None else
+        {"axis": list(axis_angle[0]), "angle": axis_angle[1]},
+        "shear": numbers(result.shear),
+        "mirrored": result.mirrored,
+        "gimbal_lock": result.gimbal_lock,
+        "determinant": _json_number(result.determinant),
+        "residual": result.residual,
+        "projection": projection,
+        "bad_element": None if bad is None else
+        {"index": bad[0], "row": bad[1], "column": bad[2], "value": _json_number(bad[3])},
+        "warnings": list(result.warnings),
+    }
+
+
+def report(result, precision=6, ascii=False):
+    """The full multi-line report of the ``matrix`` command in either debugger."""
+    digits = min(int(precision), result.precision.digits)
+    degree = _degree_sign(ascii)
+    lines = ["matrix (%s, %s, stored %s)" % (
+        "x".join(str(n) for n in result.shape), result.dtype, result.layout)]
+    lines.append("  stored:")
+    per_line = 3 if result.shape != (4, 4) and result.layout == "column-major" else \
+        (3 if result.shape == (3, 3) else 4)
+    values = result.values
+    for start in range(0, len(values), per_line):
+        lines.append("    " + "  ".join("%12s" % number(v, digits) for v in values[start:start + per_line]))
+    lines.append("  M (rows, acting on column vectors):")
+    for row in result.matrix:
+        lines.append("    " + "  ".join("%12s" % number(v, digits) for v in row))
+    lines.append("  summary:     " + summary(result, precision, ascii))
+    if result.is_affine:
+        zero_translation, zero_scale, zero_angle = display_tolerances(result)
+        quaternion = result.quaternion
+        axis, angle = result.axis_angle
+        lines += [
+            "  translation: " + triple(result.translation, digits, zero_translation),
+            "  rotation:    " + result.order + " " + triple(result.rotation, digits, zero_angle,
+                                                           degree),
+            "  scale:       " + triple(result.scale, digits, zero_scale),
+            "  quaternion:  w=%s x=%s y=%s z=%s" % tuple(number(q, digits, result.precision.tolerance)
+                                                     for q in quaternion),
+            "  axis-angle:  %s%s about %s" % (number(angle, digits, zero_angle), degree,
+                                             triple(axis, digits, result.precision.tolerance)),
+            "  shear:       " + triple(result.shear, digits) + " (xy, xz, yz)",
+        ]
+    if result.determinant is not None:
+        lines.append("  determinant: " + number(result.determinant, digits))
+    residual = result.residual
+    if residual is not None:
+        lines.append("  residual:    %.3g" % residual)
+    found = flags(result, digits)
+    lines.append("  flags:       " + (", ".join(found) if found else "none"))
+    if result.projection is not None:
+        params = result.projection
+        lines.append("  perspective: fovy=%s%s aspect=%s near=%s far=%s" % (
+            number(params["fovy"], digits), degree, number(params["aspect"], digits),
+            number(params["near"], digits), number(params["far"], digits)))
+        lines.append("               %s-handed, %s%s, %s assumed" % (
+            params["handedness"], "reversed-z, " if params["reversed_z"] else "",
+            "infinite far plane" if params["infinite_far"] else "finite far plane",
+            DEPTH_RANGES[params["depth"]]))
+    for warning in result.warnings:
+        lines.append("  note:        " + warning)
+    return "\n".join(lines)

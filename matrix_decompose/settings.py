@@ -1,0 +1,92 @@
+"""User settings shared by both debuggers, and their documentation.
+
+GDB exposes them as ``set matrix NAME VALUE`` / ``show matrix NAME``
+(gdb.Parameter); LLDB as ``matrix set NAME VALUE`` / ``matrix show``.  Both
+write into the one ``SETTINGS`` object here, validated by the same code.
+"""
+
+from . import euler, projection
+from .catalog import ARRAY_MODES
+from .layout import normalize_layout
+
+# name -> (default, one-line documentation)
+SETTING_DOCS = {
+    "order": ("xyz", "Euler convention of the rotation: xyz (default, extrinsic) ... ZYX; "
+                     "lowercase extrinsic, uppercase intrinsic, all 24."),
+    "precision": (6, "Significant digits in summaries, 1 to 17 (float32 data prints at most 6)."),
+    "ascii": (False, "Write 'deg' instead of the degree sign."),
+    "arrays": ("auto", "Plain float[16]/double[16]/float[4][4]/double[4][4] arrays: auto (only "
+                       "when the numbers form a transform), on, off, column-major or row-major "
+                       "(always, in that layout)."),
+    "depth": ("gl", "Clip-space depth range assumed for perspective matrices: gl ([-1, 1]) or "
+                    "d3d ([0, 1], also Vulkan)."),
+}
+
+
+def _boolean(value):
+    if isinstance(value, bool):
+        return value
+    text = str(value).strip().lower()
+    if text in ("on", "true", "1", "yes", "enable"):
+        return True
+    if text in ("off", "false", "0", "no", "disable"):
+        return False
+    raise ValueError("expected on or off, got %r" % (value,))
+
+
+def _order(value):
+    value = str(value).strip()
+    euler.convention(value)
+    return value
+
+
+def _precision(value):
+    digits = int(value)
+    if not 1 <= digits <= 17:
+        raise ValueError("precision must be 1 to 17, got %d" % digits)
+    return digits
+
+
+def _arrays(value):
+    text = str(value).strip().lower()
+    if text in ("auto", "on", "off"):
+        return text
+    try:
+        layout = normalize_layout(text)
+    except ValueError:
+        raise ValueError("arrays must be one of %s, got %r" % (", ".join(ARRAY_MODES), value)) \
+            from None
+    return layout
+
+
+_PARSERS = {"order": _order, "precision": _precision, "ascii": _boolean, "arrays": _arrays,
+            "depth": projection.normalize_depth}
+
+
+class Settings:
+    """The current values; ``set(name, text)`` validates and raises ValueError with the reason."""
+
+    def __init__(self):
+        for name, (default, _) in SETTING_DOCS.items():
+            setattr(self, name, default)
+
+    def set(self, name, value):
+        try:
+            parse = _PARSERS[name]
+        except KeyError:
+            raise ValueError("unknown setting %r (one of %s)" % (name, ", ".join(SETTING_DOCS))) \
+                from None
+        setattr(self, name, parse(value))
+        return getattr(self, name)
+
+    def show(self, name):
+        value = getattr(self, name)
+        if isinstance(value, bool):
+            return "on" if value else "off"
+        return str(value)
+
+    def reset(self):
+        self.__init__()
+
+
+SETTINGS = Settings()

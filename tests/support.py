@@ -1,0 +1,47 @@
+"""Shared by every debugger test: building the C++ fixtures and reading their expectations.
+
+A fixture states its expectations next to the values, as libstdc++'s and
+Rust's debugger tests do: ``// expect: NAME => TEXT`` means every debugger,
+stopped in ``stop_here()``, shows TEXT as the summary of NAME.
+"""
+
+import hashlib
+import os
+import re
+import shutil
+import subprocess
+import tempfile
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+FIXTURES = os.path.join(ROOT, "tests", "fixtures")
+BUILD = os.path.join(tempfile.gettempdir(), "matrix-printers-fixtures")
+_EXPECT = re.compile(r"//\s*expect:\s*(\w+)\s*=>\s*(.*?)\s*$")
+
+
+def expectations(source="matrices.cpp"):
+    """[(name, summary)] in the order the fixture states them."""
+    with open(os.path.join(FIXTURES, source), encoding="utf-8") as handle:
+        return [match.groups() for match in map(_EXPECT.search, handle) if match]
+
+
+def build(source="matrices.cpp", compiler="g++", flags=("-g", "-O0"), output=None):
+    """Compile tests/fixtures/SOURCE with COMPILER and FLAGS; return the program's path.
+
+    Builds are cached by source contents, compiler and flags.
+    """
+    path = os.path.join(FIXTURES, source)
+    with open(path, "rb") as handle:
+        digest = hashlib.sha1(handle.read() + repr((compiler, flags)).encode()).hexdigest()[:12]
+    os.makedirs(BUILD, exist_ok=True)
+    program = output or os.path.join(BUILD, "%s-%s-%s" % (os.path.splitext(source)[0],
+                                                          os.path.basename(compiler), digest))
+    if not os.path.exists(program):
+        command = [compiler, *flags, "-std=c++17", "-I/usr/include/eigen3", "-o",
+                   program + ".tmp", path]
+        subprocess.run(command, check=True, capture_output=True, text=True)
+        os.replace(program + ".tmp", program)
+    return program
+
+
+def have(program):
+    return shutil.which(program) is not None
