@@ -32,6 +32,7 @@ from .layout import COLUMN_MAJOR, canonical_rows, flatten, memory_index, memory_
     normalize_layout
 
 _new = tuple.__new__
+_DEGREES = 180.0 / math.pi
 
 AFFINE, DEGENERATE, PROJECTIVE, NON_FINITE = "affine", "degenerate", "projective", "non-finite"
 
@@ -50,6 +51,7 @@ PRECISIONS = {
     "float32": Precision("float32", 1e-5, 4e-6, 6),
 }
 _FLOAT64 = PRECISIONS["float64"]
+_PLAIN_SEQUENCES = (list, tuple)
 
 
 def precision_for(dtype, values=None):
@@ -165,7 +167,7 @@ def decompose(values, layout=COLUMN_MAJOR, order="xyz", dtype=None, depth="gl"):
     """
     if layout != COLUMN_MAJOR:
         layout = normalize_layout(layout)
-    if dtype is None and not hasattr(values, "dtype"):
+    if dtype is None and (type(values) in _PLAIN_SEQUENCES or not hasattr(values, "dtype")):
         precision = _FLOAT64
     else:
         precision = PRECISIONS[dtype] if dtype in PRECISIONS else precision_for(dtype, values)
@@ -210,12 +212,12 @@ def decompose(values, layout=COLUMN_MAJOR, order="xyz", dtype=None, depth="gl"):
                                     _determinant4(rows), params, warnings, precision.name,
                                     layout, shape, flat, None, None))
 
-    sqrt = math.sqrt
+    hypot = math.hypot
     determinant = (m00 * (m11 * m22 - m12 * m21) - m01 * (m10 * m22 - m12 * m20)
                    + m02 * (m10 * m21 - m11 * m20))
-    norm_x = sqrt(m00 * m00 + m10 * m10 + m20 * m20)
-    norm_y = sqrt(m01 * m01 + m11 * m11 + m21 * m21)
-    norm_z = sqrt(m02 * m02 + m12 * m12 + m22 * m22)
+    norm_x = hypot(m00, m10, m20)
+    norm_y = hypot(m01, m11, m21)
+    norm_z = hypot(m02, m12, m22)
     largest = max(norm_x, norm_y, norm_z)
     zero_limit = tolerance * largest
     warnings = ()
@@ -232,7 +234,7 @@ def decompose(values, layout=COLUMN_MAJOR, order="xyz", dtype=None, depth="gl"):
         scale_x = u_xy = u_xz = 0.0
         x0 = x1 = x2 = 0.0
         y0, y1, y2, z0, z1, z2 = m01, m11, m21, m02, m12, m22
-    scale_y = sqrt(y0 * y0 + y1 * y1 + y2 * y2)
+    scale_y = hypot(y0, y1, y2)
     has_y = scale_y > zero_limit
     if has_y:
         y0, y1, y2 = y0 / scale_y, y1 / scale_y, y2 / scale_y
@@ -240,7 +242,7 @@ def decompose(values, layout=COLUMN_MAJOR, order="xyz", dtype=None, depth="gl"):
         z0, z1, z2 = z0 - u_yz * y0, z1 - u_yz * y1, z2 - u_yz * y2
     else:
         scale_y = u_xy = u_yz = 0.0
-    scale_z = sqrt(z0 * z0 + z1 * z1 + z2 * z2)
+    scale_z = hypot(z0, z1, z2)
     has_z = scale_z > zero_limit
     if has_z:
         z0, z1, z2 = z0 / scale_z, z1 / scale_z, z2 / scale_z
@@ -294,9 +296,8 @@ def decompose(values, layout=COLUMN_MAJOR, order="xyz", dtype=None, depth="gl"):
             warnings = ("zero scale on axes %s: the turn about the remaining axis is arbitrary"
                         % " and ".join(missing),)
     rotation_matrix = ((x0, y0, z0), (x1, y1, z1), (x2, y2, z2))
-    angles, locked = euler.angles_from_matrix(rotation_matrix, order, precision.lock_tolerance)
-    degrees = 180.0 / math.pi
-    rotation = (angles[0] * degrees, angles[1] * degrees, angles[2] * degrees)
+    (a, b, c), locked = euler.angles_from_matrix(rotation_matrix, order, precision.lock_tolerance)
+    rotation = (a * _DEGREES, b * _DEGREES, c * _DEGREES)
     return _new(Decomposition, (kind, (m03, m13, m23), scale, rotation, order,
                                 (shear_xy, shear_xz, shear_yz), mirrored, locked, determinant,
                                 None, warnings, precision.name, layout, shape, flat,

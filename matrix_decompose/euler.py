@@ -120,15 +120,19 @@ def angles_from_matrix(rotation, order, lock_tolerance):
         if pin_first:
             cos_b = hypot(r21, r22)
             locked = cos_b <= lock_tolerance
-            a = 0.0 if locked else atan2(r21, r22)
-            sa, ca = math.sin(a), math.cos(a)
+            if locked:
+                a, sa, ca = 0.0, 0.0, 1.0
+            else:
+                a, sa, ca = atan2(r21, r22), r21 / cos_b, r22 / cos_b
             b = atan2(-r20, hypot(r00, r10))
             c = atan2(sa * r02 - ca * r01, ca * r11 - sa * r12)
         else:
             cos_b = hypot(r00, r10)
             locked = cos_b <= lock_tolerance
-            c = 0.0 if locked else atan2(r10, r00)
-            sc, cc = math.sin(c), math.cos(c)
+            if locked:
+                c, sc, cc = 0.0, 0.0, 1.0
+            else:
+                c, sc, cc = atan2(r10, r00), r10 / cos_b, r00 / cos_b
             b = atan2(-r20, hypot(r21, r22))
             a = atan2(sc * r02 - cc * r12, cc * r11 - sc * r01)
     else:
@@ -136,15 +140,19 @@ def angles_from_matrix(rotation, order, lock_tolerance):
         if pin_first:
             sin_b = hypot(r01, r02)
             locked = sin_b <= lock_tolerance
-            a = 0.0 if locked else atan2(r01, r02)
-            sa, ca = math.sin(a), math.cos(a)
+            if locked:
+                a, sa, ca = 0.0, 0.0, 1.0
+            else:
+                a, sa, ca = atan2(r01, r02), r01 / sin_b, r02 / sin_b
             b = atan2(sin_b, r00)
             c = atan2(ca * r21 - sa * r22, ca * r11 - sa * r12)
         else:
             sin_b = hypot(r10, r20)
             locked = sin_b <= lock_tolerance
-            c = 0.0 if locked else atan2(r10, -r20)
-            sc, cc = math.sin(c), math.cos(c)
+            if locked:
+                c, sc, cc = 0.0, 0.0, 1.0
+            else:
+                c, sc, cc = atan2(r10, -r20), r10 / sin_b, -r20 / sin_b
             b = atan2(sin_b, r00)
             a = atan2(-(cc * r12 + sc * r22), cc * r11 + sc * r21)
     if is_odd:
