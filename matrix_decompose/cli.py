@@ -18,11 +18,16 @@ from .settings import SETTING_DOCS
 
 _NUMBER = re.compile(r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?|[-+]?(?:nan|inf(?:inity)?)\b",
                      re.IGNORECASE)
+_LLDB_TYPE = re.compile(r"^\s*\([^()=]*\)", re.MULTILINE)
+_LLDB_INDEX = re.compile(r"\[\d+\]\s*=")
+_NAME = re.compile(r"[A-Za-z_$][\w$:<>.*&]*")
 _SEPARATORS = re.compile(r"[\s,;{}\[\]()|]+")
 
 
 def parse_numbers(text):
     """The numbers in ``text``; raise ValueError naming the first thing that is not one."""
+    # LLDB's "(float[16]) m = ([0] = 1, ...)": drop the type and the element indices
+    text = _LLDB_INDEX.sub(" ", _LLDB_TYPE.sub(" ", text))
     numbers = []
     for token in _SEPARATORS.split(text):
         if not token:
@@ -32,8 +37,8 @@ def parse_numbers(text):
         if not token:
             continue
         if not _NUMBER.fullmatch(token):
-            if re.fullmatch(r"[A-Za-z_]\w*", token):
-                continue  # a member name such as x, r, s
+            if _NAME.fullmatch(token):
+                continue  # "$1", a member name such as x, r, s, a type such as glm::mat4
             raise ValueError("not a number: %r" % token)
         numbers.append(float(token))
     if len(numbers) == 48 and all(numbers[i] == numbers[i + 1] == numbers[i + 2]
