@@ -1,0 +1,233 @@
+"""``matrix-printers``: install the printers into ~/.gdbinit and ~/.lldbinit, and check them.
+
+    matrix-printers install [--gdb] [--lldb]   add the one loading line per debugger
+    matrix-printers uninstall                  remove exactly those lines
+    matrix-printers status                     what is installed, which debuggers, does it load
+    matrix-printers vscode                     launch.json configurations for this machine
+
+Without ``--gdb``/``--lldb``, install covers the debuggers found on PATH.
+The lines point at this installation's own files by absolute path, so
+they work whichever Python the package was installed into.  An existing
+init file is backed up once (``FILE.matrix-printers.bak``) before the first
+change.  Only ``$HOME/.gdbinit`` and ``$HOME/.lldbinit`` are touched.
+Runs from a checkout too: ``python3 -m matrix_decompose.install``.
+"""
+
+import argparse
+import json
+import os
+import shutil
+import subprocess
+import sys
+
+PACKAGE_ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+MARK = "# matrix-printers: added by `matrix-printers install`, removed by `matrix-printers uninstall`"
+LLDB_NAMES = ("lldb", "lldb-16", "lldb-17", "lldb-18", "lldb-19", "lldb-20", "lldb-21")
+LLDB_DAP_NAMES = ("lldb-dap", "lldb-dap-18", "lldb-dap-19", "lldb-dap-20", "lldb-vscode-16",
+                  "lldb-vscode-17", "lldb-vscode", "lldb-vscode-14")
+
+
+def gdb_line():
+    return "source " + os.path.join(PACKAGE_ROOT, "gdb_printers", "load.py")
+
+
+def lldb_line():
+    path = os.path.join(PACKAGE_ROOT, "lldb_formatters")
+    return "command script import " + ('"%s"' % path if " " in path else path)
+
+
+def init_files():
+    home = os.path.expanduser("~")
+    return {"gdb": (os.path.join(home, ".gdbinit"), gdb_line()),
+            "lldb": (os.path.join(home, ".lldbinit"), lldb_line())}
+
+
+def find_gdb():
+    return shutil.which("gdb")
+
+
+def find_lldb():
+    for name in LLDB_NAMES:
+        path = shutil.which(name)
+        if path:
+            return path
+    return None
+
+
+def _read_lines(path):
+    try:
+        with open(path, encoding="utf-8") as handle:
+            return handle.read().splitlines()
+    except FileNotFoundError:
+        return None
+
+
+def _write_lines(path, lines):
+    with open(path, "w", encoding="utf-8") as handle:
+        handle.write("\n".join(lines) + ("\n" if lines else ""))
+
+
+def _without_ours(lines):
+    """``lines`` with our marked blocks (the mark and the line after it) removed."""
+    kept, skip = [], False
+    for line in lines:
+        if skip:
+            skip = False
+            continue
+        if line == MARK:
+            skip = True
+            continue
+        kept.append(line)
+    return kept
+
+
+def install(debugger):
+    """Add the loading line for ``debugger``; return a one-line account."""
+    path, line = init_files()[debugger]
+    lines = _read_lines(path)
+    if lines is not None and line in lines:
+        return "%s: already installed in %s" % (debugger, path)
+    if lines is not None:
+        backup = path + ".matrix-printers.bak"
+        if not os.path.exists(backup):
+            shutil.copy2(path, backup)
+    new = _without_ours(lines or []) + [MARK, line]
+    _write_lines(path, new)
+    return "%s: added to %s: %s" % (debugger, path, line)
+
+
+def uninstall(debugger):
+    path, _ = init_files()[debugger]
+    lines = _read_lines(path)
+    if lines is None or MARK not in lines:
+        return "%s: nothing to remove in %s" % (debugger, path)
+    kept = _without_ours(lines)
+    if not any(line.strip() for line in kept) and not os.path.exists(path + ".matrix-printers.bak"):
+        os.remove(path)  # install created it
+    else:
+        _write_lines(path, kept)
+    return "%s: removed from %s" % (debugger, path)
+
+
+def _run(command, timeout=60):
+    try:
+        done = subprocess.run(command, capture_output=True, text=True, timeout=timeout,
+                              stdin=subprocess.DEVNULL)
+        return done.stdout + done.stderr
+    except (OSError, subprocess.TimeoutExpired) as error:
+        return "error: %s" % error
+
+
+def _first_line(text):
+    return text.strip().splitlines()[0] if text.strip() else "?"
+
+
+def probe_gdb(gdb):
+    """(version, python version, loads) — loading checked through ~/.gdbinit as a user's GDB does."""
+    version = _first_line(_run([gdb, "--version"]))
+    python = _first_line(_run([gdb, "-nx", "-batch", "-ex",
+                               "python import sys; print(sys.version.split()[0])"]))
+    listing = _run([gdb, "-batch", "-ex", "info pretty-printer"])
+    return version, python, "matrix" in listing.split()
+
+
+def probe_lldb(lldb):
+    version = _first_line(_run([lldb, "--version"]))
+    python = _first_line(_run([lldb, "--no-lldbinit", "-b", "-o",
+                               "script import sys; print(sys.version.split()[0])"]).replace(
+        "(lldb) script import sys; print(sys.version.split()[0])", ""))
+    listing = _run([lldb, "-b", "-o", "type category list"])
+    return version, python, "matrix" in listing
+
+
+def status():
+    lines = ["package: %s" % PACKAGE_ROOT]
+    for debugger, (path, line) in init_files().items():
+        current = _read_lines(path) or []
+        lines.append("%s init file %s: %s" % (debugger, path,
+                                              "installed" if line in current else "not installed"))
+    gdb, lldb = find_gdb(), find_lldb()
+    if gdb:
+        version, python, loads = probe_gdb(gdb)
+        lines.append("gdb %s: %s; Python %s; printers load: %s" % (gdb, version, python,
+                                                                   "yes" if loads else "no"))
+    else:
+        lines.append("gdb: not found")
+    if lldb:
+        version, python, loads = probe_lldb(lldb)
+        lines.append("lldb %s: %s; Python %s; formatters load: %s" % (lldb, version, python,
+                                                                      "yes" if loads else "no"))
+    else:
+        lines.append("lldb: not found")
+    return "\n".join(lines)
+
+
+def vscode_configurations(program="${workspaceFolder}/build/app"):
+    """launch.json configurations for the C/C++ extension (GDB), lldb-dap and CodeLLDB."""
+    gdb = find_gdb() or "gdb"
+    dap = next((shutil.which(name) for name in LLDB_DAP_NAMES if shutil.which(name)), "lldb-dap")
+    return {
+        "version": "0.2.0",
+        "configurations": [
+            {
+                "name": "GDB (C/C++ extension) with matrix-printers",
+                "type": "cppdbg", "request": "launch", "program": program,
+                "cwd": "${workspaceFolder}", "MIMode": "gdb", "miDebuggerPath": gdb,
+                "setupCommands": [
+                    {"description": "Enable pretty-printing", "text": "-enable-pretty-printing",
+                     "ignoreFailures": True},
+                    {"description": "matrix-printers", "text": gdb_line(), "ignoreFailures": False},
+                ],
+            },
+            {
+                "name": "lldb-dap with matrix-printers",
+                "type": "lldb-dap", "request": "launch", "program": program,
+                "cwd": "${workspaceFolder}", "debugAdapterExecutable": dap,
+                "initCommands": [lldb_line()],
+            },
+            {
+                "name": "CodeLLDB with matrix-printers",
+                "type": "lldb", "request": "launch", "program": program,
+                "cwd": "${workspaceFolder}",
+                "initCommands": [lldb_line()],
+            },
+        ],
+    }
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(prog="matrix-printers", description=__doc__.splitlines()[0])
+    commands = parser.add_subparsers(dest="command", required=True)
+    for name in ("install", "uninstall"):
+        sub = commands.add_parser(name, help="%s the loading lines" % name)
+        sub.add_argument("--gdb", action="store_true", help="only GDB (~/.gdbinit)")
+        sub.add_argument("--lldb", action="store_true", help="only LLDB (~/.lldbinit)")
+    commands.add_parser("status", help="what is installed where, and does it load")
+    vscode = commands.add_parser("vscode", help="print launch.json configurations")
+    vscode.add_argument("--program", default="${workspaceFolder}/build/app",
+                        help="the program to debug (default: %(default)s)")
+    args = parser.parse_args(argv)
+    if args.command == "status":
+        print(status())
+        return 0
+    if args.command == "vscode":
+        print(json.dumps(vscode_configurations(args.program), indent=2))
+        return 0
+    chosen = [name for name in ("gdb", "lldb") if getattr(args, name)]
+    if not chosen:
+        if args.command == "uninstall":
+            chosen = ["gdb", "lldb"]
+        else:
+            chosen = [name for name, found in (("gdb", find_gdb()), ("lldb", find_lldb())) if found]
+            if not chosen:
+                print("matrix-printers: neither gdb nor lldb found on PATH; use --gdb or --lldb",
+                      file=sys.stderr)
+                return 2
+    action = install if args.command == "install" else uninstall
+    for debugger in chosen:
+        print(action(debugger))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
