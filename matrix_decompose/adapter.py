@@ -92,6 +92,54 @@ def children(result):
     return found
 
 
+def summary_and_children(matrix_type, data, settings=SETTINGS):
+    """(summary, children(result)) from one decomposition, for views that expand a value.
+
+    (None, []) for an array that is no transform; (marker, []) when the
+    data cannot be taken apart.  Never raises.
+    """
+    try:
+        result = decompose_data(matrix_type, data, settings)
+        if result is None:
+            return None, []
+        return summary(result, settings.precision, settings.ascii), children(result)
+    except Exception as error:  # the debugger must never see a traceback
+        return marker(str(error) or type(error).__name__), []
+
+
+QUANTITIES = ("finite", "translation", "rotation", "scale", "determinant")
+
+
+def quantity(matrix_type, data, name, index=0, settings=SETTINGS):
+    """One number of the matrix in ``data``, for breakpoint conditions and watches.
+
+    ``finite``: 1.0 when every number is finite, else 0.0 (also for data
+    that cannot be unpacked); ``translation``/``rotation`` (degrees, in
+    ``settings.order``)/``scale``: component ``index`` (0, 1, 2);
+    ``determinant``.  NaN where the matrix has no such part (projective,
+    non-finite, a plain array that is no transform).  Raises ValueError
+    only for a bad ``name`` or ``index``.
+    """
+    if name not in QUANTITIES:
+        raise ValueError("unknown quantity %r (one of %s)" % (name, ", ".join(QUANTITIES)))
+    if name in ("translation", "rotation", "scale") and index not in (0, 1, 2):
+        raise ValueError("index must be 0, 1 or 2, got %r" % (index,))
+    try:
+        values = unpack(matrix_type, data)
+    except ValueError:
+        return 0.0 if name == "finite" else float("nan")
+    if name == "finite":
+        return 1.0 if all(value - value == 0.0 for value in values) else 0.0
+    try:
+        result = decompose_data(matrix_type, data, settings)
+    except Exception:
+        return float("nan")
+    part = None if result is None else getattr(result, name)
+    if part is None:
+        return float("nan")
+    return float(part if name == "determinant" else part[index])
+
+
 def child_text(name, numbers, settings=SETTINGS):
     """A child's value as text, for views that show text only: "(1, 2, 3)"."""
     unit = ("deg" if settings.ascii else "\N{DEGREE SIGN}") if name == "rotation" else ""

@@ -1,0 +1,250 @@
+"""GDB's faces of the core: ``set/show matrix NAME``, ``matrix EXPR``, ``matrix register``
+and the ``$matrix_*`` convenience functions.
+
+Each validates through the core (Settings.set, parse_matrix_command,
+parse_register_command) and reports a bad argument as a gdb.GdbError -- a
+one-line message, never a traceback.
+"""
+
+import gdb
+
+from matrix_decompose import adapter
+from matrix_decompose.catalog import ARRAY_MODES
+from matrix_decompose.projection import DEPTH_RANGES
+from matrix_decompose.settings import SETTING_DOCS, SETTINGS
+
+from . import printers
+
+# setting -> (gdb.Parameter class, enum values or None)
+_PARAMETER_KINDS = {
+    "order": (gdb.PARAM_STRING, None),
+    "precision": (gdb.PARAM_ZUINTEGER, None),
+    "ascii": (gdb.PARAM_BOOLEAN, None),
+    "arrays": (gdb.PARAM_ENUM, list(ARRAY_MODES)),
+    "depth": (gdb.PARAM_ENUM, list(DEPTH_RANGES)),
+}
+
+CHILDREN_DOC = ("Whether matrices expand into translation, rotation, scale, quaternion and "
+                "rows: auto (in IDE views where GDB shows the summary too: GDB 16+ under "
+                "GDB/MI, and GDB's DAP), on, off.")
+
+
+def help_text():
+    """``help matrix``: the core's text plus what only GDB has."""
+    return "\n".join([
+        adapter.help_text("set matrix %s VALUE", "show matrix %s"),
+        "  %-10s %s Default: auto. (GDB only.)" % ("children", CHILDREN_DOC),
+        "",
+        "Convenience functions (numbers, for breakpoint conditions and watches):",
+        "  $matrix_finite(M)          1 when every number of M is finite, else 0.",
+        "  $matrix_translation(M, I)  component I (0, 1, 2) of the translation.",
+        "  $matrix_rotation(M, I)     Euler angle I in degrees, in the order set.",
+        "  $matrix_scale(M, I)        component I of the scale.",
+        "  $matrix_determinant(M)     the determinant.",
+        "  e.g. break update if $matrix_finite(world) == 0",
+        "",
+        "print/r M shows GDB's raw output; disable pretty-printer global matrix;glm",
+        "turns one family (glm eigen directx unreal qt arrays user) off.",
+    ])
+
+
+def _error(message):
+    return gdb.GdbError(message)
+
+
+class _Prefix(gdb.Command):
+    """Matrix printer settings."""
+
+    def __init__(self, name):
+        super().__init__(name, gdb.COMMAND_DATA, gdb.COMPLETE_NONE, True)
+
+
+class _ShowAll(_Prefix):
+    """Show every matrix printer setting."""
+
+    def invoke(self, argument, from_tty):
+        for name in list(SETTING_DOCS) + ["children"]:
+            gdb.write("matrix %s: %s\n" % (name, _current(name)))
+
+
+def _current(name):
+    return printers.children_mode[0] if name == "children" else SETTINGS.show(name)
+
+
+class _Setting(gdb.Parameter):
+    """A core setting as a GDB parameter, validated by Settings.set."""
+
+    def __init__(self, name, doc, parameter_class, values):
+        self.setting = name
+        self.set_doc = "Set matrix %s." % name
+        self.show_doc = "Show matrix %s." % name
+        self.__doc__ = doc
+        if values is None:
+            super().__init__("matrix " + name, gdb.COMMAND_DATA, parameter_class)
+        else:
+            super().__init__("matrix " + name, gdb.COMMAND_DATA, parameter_class, values)
+        self.value = self._native(SETTINGS.show(name))
+        self._last = self.value
+
+    def _native(self, text):
+        if self.setting == "ascii":
+            return text == "on"
+        if self.setting == "precision":
+            return int(text)
+        return text
+
+    def get_set_string(self):
+        try:
+            SETTINGS.set(self.setting, self.value)
+        except (ValueError, TypeError) as error:
+            self.value = self._last
+            raise _error("matrix %s: %s" % (self.setting, error)) from None
+        self._last = self.value
+        return ""
+
+    def get_show_string(self, shown):
+        return "matrix %s is %s." % (self.setting, SETTINGS.show(self.setting))
+
+
+class _ChildrenSetting(gdb.Parameter):
+    """Whether matrices expand (GDB only): auto, on, off."""
+
+    set_doc = "Set matrix children."
+    show_doc = "Show matrix children."
+
+    def __init__(self):
+        self.__doc__ = CHILDREN_DOC
+        super().__init__("matrix children", gdb.COMMAND_DATA, gdb.PARAM_ENUM,
+                         list(printers.CHILDREN_MODES))
+        self.value = printers.children_mode[0]
+
+    def get_set_string(self):
+        printers.children_mode[0] = self.value
+        return ""
+
+    def get_show_string(self, shown):
+        return "matrix children is %s." % self.value
+
+
+def _matrix_of(expression_value, command):
+    """(value, MatrixType) of a value the user named; GdbError when it is no matrix."""
+    value, matrix_type = printers.lookup_matrix(expression_value)
+    if matrix_type is None:
+        raise _error("%s: %s is no matrix type (see `help matrix`, `matrix register`)"
+                     % (command, expression_value.type))
+    return value, matrix_type
+
+
+class MatrixCommand(gdb.Command):
+    """(documentation set from help_text() at registration)"""
+
+    def __init__(self):
+        super().__init__("matrix", gdb.COMMAND_DATA, gdb.COMPLETE_EXPRESSION, True)
+
+    def invoke(self, argument, from_tty):
+        try:
+            expression, options = adapter.parse_matrix_command(argument)
+        except adapter.UsageError as error:
+            raise _error(str(error)) from None
+        try:
+            value, matrix_type = _matrix_of(gdb.parse_and_eval(expression), "matrix")
+            data = printers.matrix_bytes(value, matrix_type)
+        except printers.Unreadable as error:
+            gdb.write("%s\n" % error)
+            return
+        except gdb.GdbError:
+            raise
+        except gdb.error as error:
+            raise _error(str(error)) from None
+        gdb.write(adapter.report_or_marker(matrix_type, data, SETTINGS, **options) + "\n")
+
+
+class RegisterCommand(gdb.Command):
+    """Show a type of your own as a matrix.
+
+Usage: matrix register REGEX [--layout column-major|row-major] [--scalar float|double] [--offset N]
+Every type whose name (unqualified, typedefs stripped) REGEX matches -- search
+semantics, so anchor it with ^...$ -- is shown as 16 scalars starting N bytes
+into the value.  Lines like this in .matrix-types (current directory) or in
+the file $MATRIX_TYPES_FILE names are read when the printers load."""
+
+    def __init__(self):
+        super().__init__("matrix register", gdb.COMMAND_DATA, gdb.COMPLETE_NONE)
+
+    def invoke(self, argument, from_tty):
+        register_type(argument)
+
+
+def register_type(text):
+    """``matrix register`` from Python: the same arguments, as one string."""
+    try:
+        matrix_type = adapter.parse_register_command(text)
+    except adapter.UsageError as error:
+        raise _error(str(error)) from None
+    printers.collection().forget_types()
+    return matrix_type
+
+
+def load_registrations(path=None):
+    """Read the team's registrations file; report its bad lines, never raise."""
+    count, errors = adapter.load_registrations(path)
+    for line in errors:
+        gdb.write("matrix: %s\n" % line, gdb.STDERR)
+    if count:
+        printers.collection().forget_types()
+    return count
+
+
+class _Quantity(gdb.Function):
+    """$matrix_NAME(M[, I]): one number of the matrix M."""
+
+    def __init__(self, quantity, indexed):
+        self.quantity = quantity
+        self.indexed = indexed
+        super().__init__("matrix_" + quantity)
+
+    def invoke(self, value, index=None):
+        if self.indexed and index is None:
+            raise _error("$matrix_%s needs an index: $matrix_%s(M, 0|1|2)"
+                         % (self.quantity, self.quantity))
+        try:
+            value, matrix_type = _matrix_of(value, "$matrix_" + self.quantity)
+            data = printers.matrix_bytes(value, matrix_type)
+        except printers.Unreadable:
+            data = b""  # the core answers 0 (finite) or NaN for what it cannot unpack
+        except gdb.error as error:
+            raise _error(str(error)) from None
+        try:
+            number = adapter.quantity(matrix_type, data, self.quantity,
+                                      int(index) if self.indexed else 0, SETTINGS)
+        except (ValueError, gdb.error) as error:
+            raise _error("$matrix_%s: %s" % (self.quantity, error)) from None
+        return int(number) if self.quantity == "finite" else number
+
+
+_QUANTITY_DOCS = {
+    "finite": "1 when every number of the matrix M is finite, else 0.",
+    "translation": "Component I (0, 1, 2) of the translation of the matrix M.",
+    "rotation": "Euler angle I (0, 1, 2) of M in degrees, in the order `set matrix order` gives.",
+    "scale": "Component I (0, 1, 2) of the scale of the matrix M.",
+    "determinant": "The determinant of the matrix M.",
+}
+
+_installed = []
+
+
+def install():
+    """Create the commands, parameters and functions once per GDB."""
+    if _installed:
+        return
+    MatrixCommand.__doc__ = help_text()
+    made = [MatrixCommand(), RegisterCommand(), _Prefix("set matrix"), _ShowAll("show matrix")]
+    for name, (default, doc) in SETTING_DOCS.items():
+        parameter_class, values = _PARAMETER_KINDS[name]
+        made.append(_Setting(name, doc, parameter_class, values))
+    made.append(_ChildrenSetting())
+    for quantity in adapter.QUANTITIES:
+        function_class = type("MatrixFunction_" + quantity, (_Quantity,),
+                              {"__doc__": _QUANTITY_DOCS[quantity]})
+        made.append(function_class(quantity, quantity not in ("finite", "determinant")))
+    _installed.extend(made)

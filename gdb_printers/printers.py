@@ -1,0 +1,353 @@
+"""The pretty-printer collection ``matrix``: find a value's bytes, let the core speak.
+
+GDB calls the lookup for every value it prints, matrix or not, so the
+common case -- a struct that is no matrix -- is two attribute reads and a
+dictionary hit, and nothing here ever raises (a raising lookup makes GDB/MI
+fail the whole parent's ``-var-list-children``).  Which type is a matrix is
+the core's catalog; this module only asks it, by the unqualified,
+typedef-stripped type name after dereferencing references (libstdc++'s
+practice).
+
+GDB versions differ in what an IDE sees (measured, see docs/gdb.md):
+GDB/MI before 16 shows a printer that has ``children`` as ``{...}`` and
+never calls ``to_string``, so there the printer has no ``children`` at
+all; GDB 16+ under MI and GDB's DAP show the summary and the children.
+"""
+
+import sys
+
+import gdb
+import gdb.printing
+
+from matrix_decompose import adapter, catalog
+from matrix_decompose.settings import SETTINGS
+
+COLLECTION = "matrix"
+
+# GDB-only: whether a matrix can be expanded (auto: where GDB shows both the
+# summary and the children, i.e. GDB 16+ under MI, and DAP; never on the CLI,
+# where `print m` must stay one line)
+CHILDREN_MODES = ("auto", "on", "off")
+children_mode = ["auto"]
+
+_STRUCT_CODES = (gdb.TYPE_CODE_STRUCT, gdb.TYPE_CODE_UNION)
+_REFERENCE_CODES = tuple(getattr(gdb, name) for name in ("TYPE_CODE_REF", "TYPE_CODE_RVALUE_REF")
+                         if hasattr(gdb, name))
+_SCALARS = {4: "float", 8: "double"}
+
+
+def _gdb_major():
+    try:
+        return int(gdb.VERSION.split(".")[0])
+    except (ValueError, AttributeError):
+        return 0
+
+
+def _top_interpreter():
+    """The interpreter GDB was started with (mi, dap or console), from its command line.
+
+    GDB's Python API does not say; /proc does, on Linux.
+    """
+    try:
+        with open("/proc/self/cmdline", "rb") as handle:
+            words = handle.read().decode("utf-8", "replace").split("\0")
+    except OSError:
+        return "console"
+    for position, word in enumerate(words):
+        name = None
+        if word.startswith(("--interpreter=", "-interpreter=", "-i=")):
+            name = word.split("=", 1)[1]
+        elif word in ("--interpreter", "-interpreter", "-i") and position + 1 < len(words):
+            name = words[position + 1]
+        if name:
+            return "mi" if name.startswith("mi") else name
+    return "console"
+
+
+_INTERPRETER = _top_interpreter()
+# GDB/MI shows to_string beside children from GDB 16 (measured on 16.3 and
+# 18.1; 13.1 shows "{...}"); a behaviour, not a feature, so a version test
+_MI_SHOWS_SUMMARY_WITH_CHILDREN = _gdb_major() >= 16
+
+
+def in_ide_view():
+    """True when values are shown in an IDE's variables view (MI or DAP) rather than typed."""
+    return _INTERPRETER in ("mi", "dap") or "gdb.dap" in sys.modules
+
+
+def expandable():
+    mode = children_mode[0]
+    if mode != "auto":
+        return mode == "on"
+    if _INTERPRETER == "dap" or "gdb.dap" in sys.modules:
+        return True
+    return _INTERPRETER == "mi" and _MI_SHOWS_SUMMARY_WITH_CHILDREN
+
+
+class Unreadable(Exception):
+    """The value's bytes are not there; the message is the marker to show."""
+
+
+_unsigned_char = []
+
+
+def value_bytes(value, count):
+    """The first ``count`` bytes of ``value``: one memory read, or the value's own contents."""
+    if value.is_optimized_out:
+        raise Unreadable(adapter.marker("optimized out"))
+    address = value.address
+    if address is not None:
+        address = int(address)
+        try:
+            return bytes(gdb.selected_inferior().read_memory(address, count))
+        except (gdb.MemoryError, gdb.error, ValueError, OverflowError):
+            raise Unreadable(adapter.unreadable(count, address)) from None
+    # not in memory (a value returned in registers, a history value)
+    try:
+        if hasattr(value, "bytes"):  # GDB 15+
+            return bytes(value.bytes[:count])
+        if not _unsigned_char:
+            _unsigned_char.append(gdb.lookup_type("unsigned char"))
+        size = value.type.sizeof
+        as_array = value.cast(_unsigned_char[0].array(size - 1))
+        # latin-1 turns each byte into one code point and back, unchanged
+        return as_array.string("latin-1", length=size).encode("latin-1")[:count]
+    except gdb.error as error:
+        raise Unreadable(adapter.marker(str(error) or "value not readable")) from None
+
+
+def matrix_bytes(value, matrix_type):
+    """The bytes the core unpacks: from the value's start to its last scalar."""
+    needed = matrix_type.offset + matrix_type.byte_size
+    return value_bytes(value, min(needed, max(value.type.sizeof, 0)))
+
+
+class MatrixPrinter:
+    """A matrix's summary line, and nothing to expand (what GDB/MI before 16 can show)."""
+
+    def __init__(self, value, matrix_type, prefix="", data=None):
+        self._value = value
+        self._matrix_type = matrix_type
+        self._prefix = prefix
+        self._data = data
+        self._parts = None
+
+    def _summary_and_children(self):
+        if self._parts is None:
+            try:
+                data = self._data
+                if data is None:
+                    data = matrix_bytes(self._value, self._matrix_type)
+                summary, parts = adapter.summary_and_children(self._matrix_type, data, SETTINGS)
+                if summary is None:  # an array that stopped being a transform
+                    summary = adapter.marker("not a transform")
+            except Unreadable as error:
+                summary, parts = str(error), []
+            except Exception as error:  # never a traceback into GDB
+                summary, parts = adapter.marker(str(error) or type(error).__name__), []
+            self._parts = (self._prefix + summary, parts)
+        return self._parts
+
+    def to_string(self):
+        return self._summary_and_children()[0]
+
+
+class ExpandableMatrixPrinter(MatrixPrinter):
+    """The summary, and translation, rotation, scale, quaternion and rows on expand."""
+
+    def children(self):
+        for name, numbers in self._summary_and_children()[1]:
+            yield name, text_value(adapter.child_text(name, numbers, SETTINGS))
+
+
+# Children are text.  A Python str child reaches GDB/MI as a blank "char [N]";
+# a char vector with a printer of its own shows as text (measured on 13.1).
+_texts = {}
+_TEXTS_KEPT = 4096
+_char_vectors = {}
+
+
+def text_value(text):
+    encoded = text.encode("utf-8")
+    if len(_texts) >= _TEXTS_KEPT:
+        _texts.clear()
+    _texts[encoded] = text
+    vector = _char_vectors.get(len(encoded))
+    if vector is None:
+        vector = _char_vectors[len(encoded)] = gdb.lookup_type("char").vector(len(encoded) - 1)
+    return gdb.Value(encoded, vector)
+
+
+class TextPrinter:
+    def __init__(self, text):
+        self._text = text
+
+    def to_string(self):
+        return self._text
+
+
+def _text_child(value, array_type):
+    """The TextPrinter for a child ``text_value`` made, or None."""
+    if value.address is not None or not _texts:
+        return None
+    element = array_type.target()
+    if element.sizeof != 1 or element.code != gdb.TYPE_CODE_INT:
+        return None
+    try:
+        text = _texts.get(value_bytes(value, array_type.sizeof))
+    except Unreadable:
+        return None
+    return TextPrinter(text) if text is not None else None
+
+
+class FamilyPrinter(gdb.printing.SubPrettyPrinter):
+    """One family (glm, eigen, ...): a name and an ``enabled`` flag for `disable pretty-printer`."""
+
+
+class MatrixCollection(gdb.printing.PrettyPrinter):
+    """The lookup: one collection, a sub-printer per family of the core's catalog."""
+
+    def __init__(self):
+        super().__init__(COLLECTION, [FamilyPrinter(family) for family in catalog.FAMILIES])
+        self._families = {printer.name: printer for printer in self.subprinters}
+        self._by_name = {}  # (type code, type name) -> MatrixType or None
+
+    def forget_types(self):
+        """Call after a registration: names may now mean a matrix."""
+        self._by_name.clear()
+
+    def __call__(self, value):
+        try:
+            return self._lookup(value)
+        except Exception:  # a raising lookup breaks GDB/MI's -var-list-children
+            return None
+
+    def _lookup(self, value):
+        value_type = value.type
+        code = value_type.code
+        if code in _REFERENCE_CODES:
+            value = value.referenced_value()
+            value_type = value.type
+            code = value_type.code
+        if code == gdb.TYPE_CODE_PTR:
+            return self._pointer(value, value_type) if in_ide_view() else None
+        if code == gdb.TYPE_CODE_ARRAY:
+            return self._array(value, value_type)
+        matrix_type = self._named(value_type, code)
+        if matrix_type is None:
+            return None
+        if code == gdb.TYPE_CODE_TYPEDEF and value_type.strip_typedefs().code == gdb.TYPE_CODE_ARRAY:
+            return self._array(value, value_type.strip_typedefs())
+        return self._printer(value, matrix_type)
+
+    def _named(self, value_type, code):
+        """The MatrixType of a struct or typedef type, or None; cached by name."""
+        key = (code, value_type.name)
+        try:
+            matrix_type = self._by_name[key]
+        except KeyError:
+            matrix_type = self._by_name[key] = _classify(value_type)
+        if matrix_type is None or not self._families[matrix_type.family].enabled:
+            return None
+        return matrix_type
+
+    def _printer(self, value, matrix_type, prefix="", data=None):
+        printer_class = ExpandableMatrixPrinter if expandable() else MatrixPrinter
+        return printer_class(value, matrix_type, prefix, data)
+
+    def _array(self, value, array_type):
+        if value_type_is_text_candidate(array_type):
+            return _text_child(value, array_type)
+        matrix_type = array_matrix_type(array_type)
+        if matrix_type is None or not self._families["arrays"].enabled or \
+                SETTINGS.arrays == "off":
+            return None
+        try:
+            data = matrix_bytes(value, matrix_type)
+        except Unreadable:
+            return None  # GDB's own output says what is wrong with a plain array
+        if adapter.summary_and_children(matrix_type, data, SETTINGS)[0] is None:
+            return None  # numbers that are no transform keep GDB's output
+        return self._printer(value, matrix_type, data=data)
+
+    def _pointer(self, value, pointer_type):
+        """In an IDE's view a pointer to a matrix shows the address and the summary."""
+        target = pointer_type.target()
+        code = target.code
+        if code not in _STRUCT_CODES and code != gdb.TYPE_CODE_TYPEDEF:
+            return None
+        matrix_type = self._named(target, code)
+        if matrix_type is None:
+            return None
+        address = int(value)
+        if address == 0:
+            return None
+        return self._printer(value.dereference(), matrix_type, prefix="0x%x " % address)
+
+
+def value_type_is_text_candidate(array_type):
+    return bool(_texts) and array_type.target().sizeof == 1
+
+
+def _classify(value_type):
+    """The core's verdict on a struct, union or typedef type."""
+    stripped = value_type.strip_typedefs().unqualified()
+    if stripped.code == gdb.TYPE_CODE_ARRAY:
+        return array_matrix_type(stripped)
+    if stripped.code not in _STRUCT_CODES:
+        return None
+    name = stripped.tag or stripped.name
+    if not name:
+        return None
+    return catalog.classify(name, stripped.sizeof)
+
+
+def array_matrix_type(array_type):
+    """float[16], double[16], float[4][4], double[4][4] -> the core's MatrixType, else None."""
+    dimensions = []
+    element = array_type
+    while element.code == gdb.TYPE_CODE_ARRAY and len(dimensions) < 3:
+        element_size = element.target().sizeof
+        if element_size <= 0:
+            return None
+        dimensions.append(element.sizeof // element_size)
+        element = element.target().strip_typedefs()
+    if element.code != gdb.TYPE_CODE_FLT or dimensions not in ([16], [4, 4]):
+        return None
+    return catalog.array_type(_SCALARS.get(element.sizeof), 16)
+
+
+_collection = []
+
+
+def collection():
+    """The one MatrixCollection of this GDB."""
+    if not _collection:
+        _collection.append(MatrixCollection())
+    return _collection[0]
+
+
+def install():
+    """Put the collection into gdb.pretty_printers once (loading twice changes nothing)."""
+    printer = collection()
+    if printer not in gdb.pretty_printers:
+        gdb.printing.register_pretty_printer(None, printer, replace=True)
+    return printer
+
+
+def lookup_matrix(value):
+    """(value, MatrixType) for a matrix, a reference or pointer to one, or a plain array.
+
+    For the ``matrix`` command and the convenience functions: plain arrays
+    are matrices here whatever their numbers, and disabled families count.
+    Returns (value, None) when it is no matrix.
+    """
+    value_type = value.type.strip_typedefs()
+    if value_type.code in _REFERENCE_CODES:
+        value = value.referenced_value()
+    elif value_type.code == gdb.TYPE_CODE_PTR:
+        value = value.dereference()
+    value_type = value.type.strip_typedefs().unqualified()
+    if value_type.code == gdb.TYPE_CODE_ARRAY:
+        return value, array_matrix_type(value_type)
+    return value, _classify(value_type)
