@@ -1,0 +1,146 @@
+"""Issue 2 item 4: ``python -m matrix_decompose``, run as a subprocess."""
+
+import json
+import os
+import subprocess
+import sys
+
+import pytest
+
+from builders import affine, column_major, euler_rotation, rotation_about, row_major
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+WORLD = affine((1.0, 2.0, 3.0), rotation_about("z", 30.0), (2.0, 3.0, 4.0))
+WORLD_SUMMARY = "T=(1, 2, 3) R[xyz]=(0°, 0°, 30°) S=(2, 3, 4)"
+MIRROR = [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, -1, 0, 0, 0, 0, 1]
+
+
+def run(*args, stdin=None):
+    completed = subprocess.run([sys.executable, "-m", "matrix_decompose", *map(str, args)],
+                               input=stdin, capture_output=True, text=True, cwd=ROOT,
+                               encoding="utf-8", env=dict(os.environ, PYTHONIOENCODING="utf-8"))
+    return completed.returncode, completed.stdout, completed.stderr
+
+
+def numbers(flat):
+    return ["%r" % v for v in flat]
+
+
+def test_arguments():
+    status, out, err = run(*numbers(column_major(WORLD)))
+    assert (status, out, err) == (0, WORLD_SUMMARY + "\n", "")
+
+
+def test_negative_numbers_as_arguments_are_numbers_not_options():
+    status, out, _ = run(*MIRROR)
+    assert status == 0 and out == "T=(0, 0, 0) R[xyz]=(0°, 0°, 0°) S=(1, 1, -1) mirrored\n"
+
+
+def test_stdin():
+    status, out, _ = run(stdin=" ".join(numbers(column_major(WORLD))) + "\n")
+    assert status == 0 and out == WORLD_SUMMARY + "\n"
+
+
+def test_pasted_flat_braces_on_stdin_and_as_arguments():
+    pasted = "{" + ", ".join(str(v) for v in MIRROR) + "}"
+    expected = "T=(0, 0, 0) R[xyz]=(0°, 0°, 0°) S=(1, 1, -1) mirrored\n"
+    assert run(stdin=pasted)[:2] == (0, expected)
+    # pasted unquoted into a shell: the words are "{1,", "0,", ..., "-1,", ..., "1}"
+    assert run(*pasted.split(" "))[:2] == (0, expected)
+    assert run(pasted)[:2] == (0, expected)
+
+
+def test_pasted_nested_braces():
+    flat = column_major(WORLD)
+    nested = "{" + ", ".join("{" + ",".join(repr(v) for v in flat[i:i + 4]) + "}"
+                             for i in range(0, 16, 4)) + "}"
+    assert nested.startswith("{{")
+    assert run(stdin=nested)[:2] == (0, WORLD_SUMMARY + "\n")
+    assert run(*nested.split(" "))[:2] == (0, WORLD_SUMMARY + "\n")
+
+
+def _gdb_glm(flat):
+    # GDB 13.1 `print m` of a glm::mat4 without printers (each value three times: x, r, s)
+    names = (("x", "r", "s"), ("y", "g", "t"), ("z", "b", "p"), ("w", "a", "q"))
+
+    def text(value):
+        if value != value:
+            return "nan(0x400000)"
+        return "%g" % value
+
+    columns = []
+    for c in range(4):
+        members = []
+        for r in range(4):
+            value = text(flat[c * 4 + r])
+            members.append("{" + ", ".join("%s = %s" % (n, value) for n in names[r]) + "}")
+        columns.append("{" + ", ".join(members) + "}")
+    return "{value = {" + ", ".join(columns) + "}}"
+
+
+def test_gdb_raw_glm_union_form():
+    # the shape is copied from GDB 13.1 printing glm::mat4 (libglm-dev 0.9.9.8) on Debian 12
+    flat = [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 1, -2.5, 3, 1]
+    pasted = _gdb_glm(flat)
+    assert pasted.startswith("{value = {{{x = 1, r = 1, s = 1}, {y = 0, g = 0, t = 0}")
+    assert run(stdin=pasted)[:2] == (0, "T=(1, -2.5, 3) R[xyz]=(0°, 0°, 0°) S=(1, 1, 1)\n")
+
+
+def test_gdb_raw_glm_with_nan_reads_non_finite():
+    # GDB prints a float NaN as nan(0x400000): that is a number, not malformed input
+    flat = [1, 0, 0, 0, 0, 1, float("nan"), 0, 0, 0, 1, 0, 1, -2.5, 3, 1]
+    status, out, err = run(stdin=_gdb_glm(flat))
+    assert (status, out, err) == (0, "non-finite: nan at [6] (row 2, column 1)\n", "")
+    status, out, _ = run(stdin="{1, 0, 0, 0, 0, 1, -nan(0x400000), 0, 0, 0, 1, 0, 0, 0, 0, 1}")
+    assert status == 0 and out.startswith("non-finite: nan at [6]")
+
+
+def test_json():
+    status, out, _ = run("--json", *numbers(column_major(WORLD)))
+    assert status == 0
+    data = json.loads(out)
+    assert data["kind"] == "affine" and data["summary"] == WORLD_SUMMARY
+    assert data["translation"] == [1.0, 2.0, 3.0]
+    assert abs(data["rotation"][2] - 30.0) < 1e-12
+
+
+def test_layout_option():
+    flat = numbers(row_major(WORLD))
+    assert run("--layout", "row-major", *flat)[:2] == (0, WORLD_SUMMARY + "\n")
+    assert run("--layout=row-major", *flat)[:2] == (0, WORLD_SUMMARY + "\n")
+    assert run(*flat)[1].startswith("projective")  # read as column-major it is not affine
+
+
+def test_order_option():
+    flat = numbers(column_major(affine(rotation=euler_rotation("ZYX", (10.0, 20.0, 30.0)))))
+    assert run("--order", "ZYX", *flat)[1] == "T=(0, 0, 0) R[ZYX]=(10°, 20°, 30°) S=(1, 1, 1)\n"
+
+
+def test_dtype_float32_option():
+    import struct
+    flat = struct.unpack("16f", struct.pack("16f", *column_major(WORLD)))
+    assert run(*numbers(flat))[1] != WORLD_SUMMARY + "\n"
+    assert run("--dtype", "float32", *numbers(flat))[:2] == (0, WORLD_SUMMARY + "\n")
+
+
+def test_ascii_and_precision_options():
+    flat = numbers(column_major(affine((1.0 / 3.0, 0.0, 0.0), rotation_about("z", 30.0))))
+    status, out, _ = run("--ascii", "--precision", "3", *flat)
+    assert (status, out) == (0, "T=(0.333, 0, 0) R[xyz]=(0deg, 0deg, 30deg) S=(1, 1, 1)\n")
+
+
+@pytest.mark.parametrize("args, stdin", [
+    (["1", "0", "0"], None),                                  # too few
+    ([str(v) for v in range(17)], None),                      # too many
+    (["1", "0", "0", "0", "0", "1", "0", "0", "0", "0", "1", "0", "0", "0", "0", "1x"], None),
+    ([], "{1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, one}"),  # not a number
+    ([], ""),                                                  # nothing at all
+    (["--layout", "diagonal"] + [str(v) for v in MIRROR], None),
+    (["--order", "xxy"] + [str(v) for v in MIRROR], None),
+])
+def test_malformed_input_is_one_line_on_stderr_and_exit_2(args, stdin):
+    status, out, err = run(*args, stdin=stdin)
+    assert status == 2
+    assert out == ""
+    assert err.count("\n") == 1 and err.strip()
+    assert "Traceback" not in err
