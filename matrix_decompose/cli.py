@@ -22,12 +22,15 @@ _LLDB_TYPE = re.compile(r"^\s*\([^()=]*\)", re.MULTILINE)
 _LLDB_INDEX = re.compile(r"\[\d+\]\s*=")
 _NAME = re.compile(r"[A-Za-z_$][\w$:<>.*&]*")
 _SEPARATORS = re.compile(r"[\s,;{}\[\]()|]+")
+# GDB prints a float NaN with its payload: nan(0x400000), -nan(0x8000000000000)
+_GDB_NAN = re.compile(r"\b(nan)\(0x[0-9a-f]+\)", re.IGNORECASE)
+_VALUE_OPTIONS = ("--layout", "--order", "--dtype", "--depth", "--precision")
 
 
 def parse_numbers(text):
     """The numbers in ``text``; raise ValueError naming the first thing that is not one."""
     # LLDB's "(float[16]) m = ([0] = 1, ...)": drop the type and the element indices
-    text = _LLDB_INDEX.sub(" ", _LLDB_TYPE.sub(" ", text))
+    text = _LLDB_INDEX.sub(" ", _LLDB_TYPE.sub(" ", _GDB_NAN.sub(r"\1", text)))
     numbers = []
     for token in _SEPARATORS.split(text):
         if not token:
@@ -41,11 +44,18 @@ def parse_numbers(text):
                 continue  # "$1", a member name such as x, r, s, a type such as glm::mat4
             raise ValueError("not a number: %r" % token)
         numbers.append(float(token))
-    if len(numbers) == 48 and all(numbers[i] == numbers[i + 1] == numbers[i + 2]
-                                  for i in range(0, 48, 3)):
+    if len(numbers) == 48 and all(repr(numbers[i]) == repr(numbers[i + 1]) == repr(numbers[i + 2])
+                                  for i in range(0, 48, 3)):  # repr: a NaN is its own twin
         # GDB's raw glm: every number three times, as the union members x, r, s
         numbers = numbers[::3]
     return numbers
+
+
+def _is_numbers(word):
+    try:
+        return bool(parse_numbers(word))
+    except ValueError:
+        return False
 
 
 def main(argv=None):
@@ -65,10 +75,18 @@ def main(argv=None):
     output = parser.add_mutually_exclusive_group()
     output.add_argument("--json", action="store_true", help="print as_dict() as JSON")
     output.add_argument("--report", action="store_true", help="print the full report")
-    # negative numbers such as -0.5 must stay numbers, not options
-    argv = list(sys.argv[1:] if argv is None else argv)
-    args, extra = parser.parse_known_args([a for a in argv if not _NUMBER.fullmatch(a)])
-    args.numbers = [a for a in argv if _NUMBER.fullmatch(a)] + args.numbers
+    # Words of a pasted matrix such as "-0.5", "-1," or "-nan(0x400000)" stay numbers, in
+    # their order, not options; an option's own value ("--precision 3") stays the option's.
+    options, words = [], []
+    for word in (sys.argv[1:] if argv is None else argv):
+        if options and options[-1] in _VALUE_OPTIONS:
+            options.append(word)
+        elif word.startswith("-") and not _is_numbers(word):
+            options.append(word)
+        else:
+            words.append(word)
+    args, extra = parser.parse_known_args(options)
+    args.numbers = words + args.numbers
     if extra:
         print("matrix_decompose: unknown option %s" % extra[0], file=sys.stderr)
         return 2
