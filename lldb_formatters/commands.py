@@ -1,0 +1,106 @@
+"""The ``matrix`` command: the full report, the settings and user registrations.
+
+    matrix EXPR [--order O] [--layout L] [--depth gl|d3d]
+    matrix set NAME VALUE        matrix show [NAME]
+    matrix register REGEX [--layout L] [--scalar float|double] [--offset N]
+
+The arguments are parsed, and the report written, by the core: the same
+text as GDB's ``matrix`` command.
+"""
+
+import lldb
+
+from matrix_decompose import adapter, catalog
+from matrix_decompose.settings import SETTING_DOCS, SETTINGS
+
+from . import providers, registration
+
+SET_USAGE = "usage: matrix set NAME VALUE (NAME: %s)" % ", ".join(SETTING_DOCS)
+
+
+class MatrixCommand:
+    def __init__(self, debugger, internal_dict):
+        self.debugger = debugger
+
+    def get_short_help(self):
+        return "Show 4x4 transforms as translation, rotation in degrees and scale."
+
+    def get_long_help(self):
+        return adapter.help_text("matrix set %s VALUE", "matrix show [%s]")
+
+    def __call__(self, debugger, command, exe_ctx, result):
+        try:
+            words = command.split(None, 1)
+            verb, rest = (words + ["", ""])[:2] if words else ("", "")
+            if verb == "set":
+                self.set(rest, result)
+            elif verb == "show":
+                self.show(rest.strip(), result)
+            elif verb == "register":
+                matrix_type = adapter.parse_register_command(rest)
+                pattern = catalog.user_types()[0].pattern  # the one just registered
+                registration.add_matrix_pattern(debugger, pattern)
+                result.AppendMessage("registered %s: %d %s values, %s, at offset %d" % (
+                    pattern, matrix_type.count, matrix_type.scalar, matrix_type.layout,
+                    matrix_type.offset))
+            else:
+                self.report(command, exe_ctx, result)
+        except adapter.UsageError as error:
+            result.SetError(str(error))
+        except Exception as error:  # a command may fail; it never shows a traceback
+            result.SetError(adapter.marker(str(error) or type(error).__name__))
+
+    def set(self, text, result):
+        parts = text.split(None, 1)
+        if len(parts) != 2:
+            raise adapter.UsageError(SET_USAGE)
+        try:
+            SETTINGS.set(parts[0], parts[1].strip())
+        except ValueError as error:
+            raise adapter.UsageError(str(error)) from None
+        result.AppendMessage("%s = %s" % (parts[0], SETTINGS.show(parts[0])))
+
+    def show(self, name, result):
+        names = [name] if name else list(SETTING_DOCS)
+        for each in names:
+            if each not in SETTING_DOCS:
+                raise adapter.UsageError("unknown setting %r (one of %s)" % (
+                    each, ", ".join(SETTING_DOCS)))
+            result.AppendMessage("%s = %s" % (each, SETTINGS.show(each)))
+
+    def report(self, command, exe_ctx, result):
+        expression, options = adapter.parse_matrix_command(command)
+        value = _evaluate(exe_ctx, expression)
+        if not value.IsValid() or not value.GetType().IsValid():
+            raise adapter.UsageError("cannot evaluate %s: %s" % (
+                expression, _first_error(value.GetError().GetCString())))
+        value, matrix_type, followed = providers.matrix_value(value)
+        if matrix_type is None:
+            raise adapter.UsageError("%s is of type %s, which is not a matrix type "
+                                     "(see matrix register)" % (expression, value.GetTypeName()))
+        data = providers.read_matrix(value, matrix_type, followed)
+        if isinstance(data, str):
+            result.AppendMessage(data)
+            return
+        result.AppendMessage(adapter.report_or_marker(matrix_type, data, SETTINGS, **options))
+
+
+def _evaluate(exe_ctx, expression):
+    """A variable path when it is one (works in core files too), else an expression."""
+    frame = exe_ctx.GetFrame()
+    if frame.IsValid():
+        value = frame.GetValueForVariablePath(expression)
+        if value.IsValid():  # a variable, even one optimized out
+            return value
+        return frame.EvaluateExpression(expression)
+    target = exe_ctx.GetTarget()
+    if target.IsValid():
+        return target.EvaluateExpression(expression)
+    return lldb.SBValue()
+
+
+def _first_error(text):
+    """The reason in LLDB's multi-line expression error: "use of undeclared identifier 'x'"."""
+    reasons = [line.split(": ")[-1] for line in (text or "").splitlines()
+               if line.startswith("error:") and not line.endswith(":")]
+    return reasons[-1] if reasons else (text or "no value").strip()

@@ -1,0 +1,202 @@
+"""The summary function and synthetic children provider LLDB calls for each matrix value.
+
+Each finds the value's type and bytes -- the non-synthetic value, one
+``GetData()`` read, never an expression -- and asks the core for the text
+and the parts.  Like LLDB's own libcxx.py providers, they return None, 0 or a
+``<matrix: ...>`` marker on garbage instead of raising: a traceback would
+reach the user's terminal, or lldb-dap's stderr output.
+"""
+
+import struct
+
+import lldb
+
+from matrix_decompose import adapter, catalog
+from matrix_decompose.settings import SETTINGS
+
+_SCALAR_OF_BASIC_TYPE = {lldb.eBasicTypeFloat: "float", lldb.eBasicTypeDouble: "double"}
+_BASIC_TYPE_OF_SCALAR = {"float": lldb.eBasicTypeFloat, "double": lldb.eBasicTypeDouble}
+# the plain array shapes that may hold a matrix: float[16], double[4][4], ...
+_ARRAY_SHAPES = ((16,), (4, 4))
+_PARTS = frozenset(adapter.CHILD_NAMES)
+
+
+def array_matrix_type(sbtype):
+    """The MatrixType of a float[16]/double[16]/float[4][4]/double[4][4] type, or None."""
+    dimensions = []
+    while sbtype.IsArrayType():
+        element = sbtype.GetArrayElementType()
+        element_size = element.GetByteSize()
+        if not element_size:
+            return None
+        dimensions.append(sbtype.GetByteSize() // element_size)
+        sbtype = element.GetCanonicalType()
+    scalar = _SCALAR_OF_BASIC_TYPE.get(sbtype.GetBasicType())
+    if scalar is None or tuple(dimensions) not in _ARRAY_SHAPES:
+        return None
+    return catalog.array_type(scalar, 16)
+
+
+def matrix_type_of(sbtype):
+    """The MatrixType of an LLDB type (cv-qualifiers and typedefs see through), or None."""
+    unqualified = sbtype.GetUnqualifiedType()
+    canonical = unqualified.GetCanonicalType()
+    if canonical.IsArrayType():
+        return array_matrix_type(canonical)
+    size = canonical.GetByteSize()
+    found = catalog.classify(canonical.GetName(), size)
+    if found is None and unqualified.IsTypedefType():
+        # a user type registered by its typedef name
+        found = catalog.classify(unqualified.GetName(), size)
+    return found
+
+
+def matrix_value(valobj):
+    """(the non-synthetic matrix value, its MatrixType, the pointer or reference followed or None)."""
+    value = valobj.GetNonSyntheticValue()
+    sbtype = value.GetType()
+    followed = None
+    if sbtype.IsPointerType() or sbtype.IsReferenceType():
+        followed = value
+        value = value.Dereference()
+        sbtype = value.GetType()
+    return value, matrix_type_of(sbtype), followed
+
+
+def read_matrix(value, matrix_type, followed=None):
+    """The bytes the matrix needs from the start of ``value``, or a marker saying why not.
+
+    ``followed``: the pointer or reference ``value`` was reached through,
+    whose value is the address to name when the memory cannot be read.
+    """
+    needed = matrix_type.offset + matrix_type.byte_size
+    error = value.GetError()
+    raw = None
+    if error.Success():
+        data = value.GetData()
+        if data.GetByteSize() >= needed:
+            raw = data.ReadRawData(error, 0, needed)
+    if error.Success() and raw is not None and len(raw) >= needed:
+        return raw
+    address = followed.GetValueAsUnsigned() if followed is not None else value.GetLoadAddress()
+    if address == lldb.LLDB_INVALID_ADDRESS:  # optimized out, in registers, ...
+        return adapter.marker(error.GetCString() or "value not available")
+    return adapter.unreadable(needed, address)
+
+
+def matrix_summary(valobj, internal_dict=None, options=None):
+    """``type summary add -F``: the one-line summary, a marker, or "" (no summary).
+
+    LLDB prints a returned None as the text "None"; "" lets it show the
+    value's own children, as for a float[16] that is no transform.
+    """
+    try:
+        value, matrix_type, followed = matrix_value(valobj)
+        if matrix_type is None:
+            return ""
+        data = read_matrix(value, matrix_type, followed)
+        if isinstance(data, str):
+            return data
+        return adapter.summary_or_marker(matrix_type, data, SETTINGS) or ""
+    except Exception as error:  # never a traceback into the debugger
+        return adapter.marker(str(error) or type(error).__name__)
+
+
+def part_summary(valobj, internal_dict=None, options=None):
+    """The text of a part we created ("(1, 2, 3)"); "" for the user's own float[3]s.
+
+    Our parts are float[N]/double[N] values made from data: they are named
+    after a part and have no address in the inferior.
+    """
+    try:
+        name = valobj.GetName()
+        if name not in _PARTS or valobj.GetLoadAddress() != lldb.LLDB_INVALID_ADDRESS:
+            return ""
+        data = valobj.GetData()
+        element = valobj.GetType().GetArrayElementType()
+        numbers = data.doubles if element.GetBasicType() == lldb.eBasicTypeDouble else data.floats
+        return adapter.child_text(name, numbers, SETTINGS)
+    except Exception:
+        return ""
+
+
+class MatrixChildren:
+    """``type synthetic add -l``: translation, rotation, scale, quaternion, row0..row3.
+
+    A value that is no matrix after all (a regex matched a name the catalog
+    rejects) or cannot be read keeps its own children.
+    """
+
+    def __init__(self, valobj, internal_dict=None):
+        self.valobj = valobj
+        self.parts = None
+
+    def update(self):
+        self.parts = None
+        return False  # let LLDB ask again after every stop
+
+    def has_children(self):
+        return True
+
+    def _compute(self):
+        if self.parts is not None:
+            return self.parts
+        self.parts = []
+        try:
+            value, matrix_type, followed = matrix_value(self.valobj)
+            if matrix_type is None:
+                return self.parts
+            data = read_matrix(value, matrix_type, followed)
+            if isinstance(data, str):
+                return self.parts
+            result = adapter.decompose_data(matrix_type, data, SETTINGS)
+            if result is None:
+                return self.parts
+            self.parts = [(name, numbers, matrix_type.scalar)
+                          for name, numbers in adapter.children(result)]
+        except Exception:
+            self.parts = []
+        return self.parts
+
+    def _raw(self):
+        return self.valobj.GetNonSyntheticValue()
+
+    def num_children(self, max_count=None):
+        try:
+            return len(self._compute()) or self._raw().GetNumChildren()
+        except Exception:
+            return 0
+
+    def get_child_index(self, name):
+        try:
+            for index, part in enumerate(self._compute()):
+                if part[0] == name:
+                    return index
+            if not self.parts:
+                return self._raw().GetIndexOfChildWithName(name)
+        except Exception:
+            pass
+        return -1
+
+    def get_child_at_index(self, index):
+        try:
+            parts = self._compute()
+            if not parts:
+                return self._raw().GetChildAtIndex(index)
+            if not 0 <= index < len(parts):
+                return None
+            name, numbers, scalar = parts[index]
+            return self._make_part(name, numbers, scalar)
+        except Exception:
+            return None
+
+    def _make_part(self, name, numbers, scalar):
+        target = self.valobj.GetTarget()
+        sbtype = target.GetBasicType(_BASIC_TYPE_OF_SCALAR[scalar]).GetArrayType(len(numbers))
+        data = lldb.SBData()
+        error = lldb.SBError()
+        # "+ 0.0" turns -0.0 into 0.0, which LLDB would print as "-0"
+        packed = struct.pack("=%d%s" % (len(numbers), "f" if scalar == "float" else "d"),
+                             *[number + 0.0 for number in numbers])
+        data.SetData(error, packed, target.GetByteOrder(), target.GetAddressByteSize())
+        return self.valobj.CreateValueFromData(name, data, sbtype)

@@ -1,0 +1,74 @@
+"""Registering the providers with LLDB: one category, ``matrix``, and the ``matrix`` command.
+
+Types are matched by anchored regular expressions on the type name -- the
+catalog's BUILTIN_PATTERNS and each user registration -- so ``type category
+disable matrix`` turns everything off at once.  Registering through the SB
+API (not ``type summary add`` command lines) keeps regexes free of shell-style
+quoting and prints nothing.
+"""
+
+import lldb
+
+from matrix_decompose import adapter, catalog
+
+CATEGORY = "matrix"
+
+# Plain arrays get a summary only (they keep their own children); the
+# summary function returns None when the numbers are no transform.
+ARRAY_PATTERNS = (r"^(float|double) ?\[16\]$", r"^(float|double) ?\[4\]\[4\]$")
+# The parts our synthetic children create (float[3] translation, ...).
+PART_PATTERN = r"^(float|double) ?\[[34]\]$"
+
+# what `type summary add` does by default: cascade through typedefs, and
+# show the summary alone on the command line (IDEs expand the children)
+_SUMMARY_OPTIONS = lldb.eTypeOptionCascade | lldb.eTypeOptionHideChildren
+_SYNTHETIC_OPTIONS = lldb.eTypeOptionCascade
+
+_module = "lldb_formatters"
+
+
+def category(debugger):
+    found = debugger.GetCategory(CATEGORY)
+    if not found.IsValid():
+        found = debugger.CreateCategory(CATEGORY)
+    return found
+
+
+def add_matrix_pattern(debugger, pattern):
+    """Summary and synthetic children for every type whose name matches ``pattern``."""
+    matrix = category(debugger)
+    matrix.AddTypeSummary(lldb.SBTypeNameSpecifier(pattern, True), _summary("matrix_summary"))
+    matrix.AddTypeSynthetic(lldb.SBTypeNameSpecifier(pattern, True), lldb.SBTypeSynthetic
+                            .CreateWithClassName(_module + ".providers.MatrixChildren",
+                                                 _SYNTHETIC_OPTIONS))
+
+
+def _summary(function):
+    return lldb.SBTypeSummary.CreateWithFunctionName(
+        "%s.providers.%s" % (_module, function), _SUMMARY_OPTIONS)
+
+
+def register_all(debugger, module_name):
+    """What ``__lldb_init_module`` does; safe to repeat."""
+    global _module
+    _module = module_name
+    adapter.load_registrations()
+    for pattern in catalog.BUILTIN_PATTERNS:
+        add_matrix_pattern(debugger, pattern)
+    for user in reversed(catalog.user_types()):
+        add_matrix_pattern(debugger, user.pattern)
+    matrix = category(debugger)
+    for pattern in ARRAY_PATTERNS:
+        matrix.AddTypeSummary(lldb.SBTypeNameSpecifier(pattern, True), _summary("matrix_summary"))
+    matrix.AddTypeSummary(lldb.SBTypeNameSpecifier(PART_PATTERN, True), _summary("part_summary"))
+    matrix.SetEnabled(True)
+    from . import commands  # LLDB resolves the class by name: it must be imported
+    result = _run(debugger, "command script add -o -c %s.commands.MatrixCommand matrix"
+                  % module_name)
+    return result
+
+
+def _run(debugger, line):
+    result = lldb.SBCommandReturnObject()
+    debugger.GetCommandInterpreter().HandleCommand(line, result)
+    return result
