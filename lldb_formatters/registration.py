@@ -52,7 +52,9 @@ def register_all(debugger, module_name):
     """What ``__lldb_init_module`` does; safe to repeat."""
     global _module
     _module = module_name
-    adapter.load_registrations()
+    _, errors = adapter.load_registrations()
+    for error in errors:  # a bad line is reported, never raised
+        print("matrix: " + error)
     for pattern in catalog.BUILTIN_PATTERNS:
         add_matrix_pattern(debugger, pattern)
     for user in reversed(catalog.user_types()):

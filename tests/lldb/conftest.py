@@ -1,0 +1,45 @@
+import pytest
+
+import lldb_harness
+
+support = lldb_harness.support
+
+
+def pytest_collection_modifyitems(config, items):
+    if lldb_harness.have_lldb():
+        return
+    skip = pytest.mark.skip(reason=lldb_harness.SKIP_REASON)
+    for item in items:
+        if "tests/lldb/" in str(item.fspath).replace("\\", "/"):
+            item.add_marker(skip)
+
+
+# the compilers and standard libraries the LLDB tests build matrices.cpp with
+BUILDS = {
+    "clang++": ("clang++", ("-g", "-O0")),
+    "g++": ("g++", ("-g", "-O0")),
+    "clang++-libc++": ("clang++", ("-g", "-O0", "-stdlib=libc++")),
+}
+
+
+def build(name, source="matrices.cpp"):
+    compiler, flags = BUILDS[name]
+    if not support.have(compiler):
+        pytest.skip("%s not installed" % compiler)
+    try:
+        return support.build(source, compiler, flags)
+    except Exception as error:  # e.g. no libc++ headers: apt-get install libc++-16-dev
+        pytest.skip("cannot build %s with %s %s: %s" % (source, compiler, " ".join(flags),
+                                                         getattr(error, "stderr", error)))
+
+
+@pytest.fixture(scope="session", params=sorted(BUILDS))
+def any_build(request):
+    """matrices.cpp from every compiler and standard library."""
+    return build(request.param)
+
+
+@pytest.fixture(scope="session")
+def matrices():
+    """matrices.cpp from clang++ -g -O0 (libstdc++)."""
+    return build("clang++")
