@@ -47,7 +47,9 @@ class Precision(namedtuple("Precision", "name tolerance lock_tolerance digits"))
 
 
 PRECISIONS = {
-    "float64": Precision("float64", 1e-9, 1e-13, 17),
+    # float64 keeps a scale of 1e-6 beside 1e6 (ratio 1e-12): zeroing it would break the
+    # 1e-12 round trip; rounding noise of float64 data is ~1e-16, far below either
+    "float64": Precision("float64", 1e-13, 1e-13, 17),
     "float32": Precision("float32", 1e-5, 4e-6, 6),
 }
 _FLOAT64 = PRECISIONS["float64"]
