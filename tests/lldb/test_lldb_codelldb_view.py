@@ -1,0 +1,104 @@
+"""What CodeLLDB shows, through the SB API it is built on.
+
+CodeLLDB bundles its own LLDB (21-22) and cannot be installed here; it reads
+a variable's text the same way for every LLDB: the summary, else the value,
+else a summary of the first children.  This test loads the formatters the
+way its ``initCommands`` do, into Debian's LLDB 16 driven from a standalone
+Python (``PYTHONPATH=$(lldb-16 -P)``), and reads locals and their children
+through the same SB calls.
+"""
+
+import json
+import os
+import shutil
+import subprocess
+
+import pytest
+
+import lldb_harness
+from lldb_harness import support
+
+SYSTEM_PYTHON = "/usr/bin/python3"  # the Python liblldb-16 was built for
+DEBUGSERVER = "/usr/lib/llvm-16/bin/lldb-server"
+
+_VIEW = r"""
+import json, sys
+import lldb
+
+def shown(value):
+    # CodeLLDB: the summary, else the value, else a summary of the children
+    text = value.GetSummary() or value.GetValue()
+    if text:
+        return text
+    if value.MightHaveChildren():
+        parts = []
+        for index in range(min(value.GetNumChildren(), 4)):
+            child = value.GetChildAtIndex(index)
+            parts.append("%s:%s" % (child.GetName(), shown(child)))
+        return "{" + ", ".join(parts) + "}"
+    return ""
+
+program, import_command, register_command = sys.argv[1:4]
+debugger = lldb.SBDebugger.Create(False)
+debugger.SetAsync(False)
+interpreter = debugger.GetCommandInterpreter()
+errors = []
+for command in (import_command, register_command):
+    result = lldb.SBCommandReturnObject()
+    interpreter.HandleCommand(command, result)
+    if not result.Succeeded():
+        errors.append(result.GetError())
+target = debugger.CreateTarget(program)
+target.BreakpointCreateByName("stop_here")
+process = target.LaunchSimple(None, None, None)
+frame = process.GetSelectedThread().GetFrameAtIndex(1)
+view = {}
+for variable in frame.GetVariables(True, True, False, True):
+    children = [(child.GetName(), shown(child), child.GetNumChildren())
+                for child in (variable.GetChildAtIndex(i)
+                              for i in range(variable.GetNumChildren()))]
+    view[variable.GetName()] = {"shown": shown(variable), "children": children}
+process.Kill()
+print(json.dumps({"errors": errors, "view": view}))
+"""
+
+
+@pytest.fixture(scope="module")
+def view(matrices):
+    if not os.access(SYSTEM_PYTHON, os.X_OK) or not shutil.which(lldb_harness.LLDB):
+        pytest.skip("needs %s and lldb-16" % SYSTEM_PYTHON)
+    lldb_python = subprocess.run([lldb_harness.LLDB, "-P"], capture_output=True,
+                                 text=True).stdout.strip()
+    env = lldb_harness.environment({"PYTHONPATH": lldb_python,
+                                    "LLDB_DEBUGSERVER_PATH": DEBUGSERVER})
+    completed = subprocess.run(
+        [SYSTEM_PYTHON, "-c", _VIEW, matrices, lldb_harness.IMPORT,
+         "matrix register " + lldb_harness.USER_TYPE],
+        capture_output=True, text=True, env=env, timeout=180, cwd=lldb_harness.ROOT)
+    if "No module named 'lldb'" in completed.stderr:
+        pytest.skip("import lldb needs liblldb-16-dev: " + completed.stderr.strip())
+    assert completed.returncode == 0, completed.stderr
+    assert "Traceback" not in completed.stderr, completed.stderr
+    result = json.loads(completed.stdout.strip().splitlines()[-1])
+    assert result["errors"] == []
+    return result["view"]
+
+
+def test_codelldb_shows_every_summary(view):
+    for name, expected in support.expectations():
+        if name != "NAME":
+            assert view[name]["shown"] == expected, name
+
+
+def test_codelldb_expands_a_matrix_into_its_parts(view):
+    children = view["world"]["children"]
+    assert [name for name, _, _ in children] == ["translation", "rotation", "scale",
+                                                 "quaternion", "row0", "row1", "row2", "row3"]
+    assert children[:3] == [["translation", "(1, 2, 3)", 3], ["rotation", "(0°, 0°, 30°)", 3],
+                            ["scale", "(2, 3, 4)", 3]]
+
+
+def test_codelldb_leaves_other_values_alone(view):
+    assert view["plain"]["shown"] == "{a:7, b:2.5}"
+    assert view["not_a_matrix"]["shown"] == "{[0]:1, [1]:2, [2]:3, [3]:4}"
+    assert len(view["not_a_matrix"]["children"]) == 16

@@ -1,0 +1,105 @@
+"""VS Code with lldb-dap: Debian's lldb-vscode-16 (lldb-dap before its rename) over stdio.
+
+The same sequence VS Code sends: initialize, launch with initCommands,
+wait for initialized, setBreakpoints, configurationDone, stopped,
+stackTrace, scopes, variables -- then expanding a matrix, and evaluate in
+the watch and hover contexts.
+"""
+
+import os
+import shutil
+
+import pytest
+
+import lldb_harness
+from lldb_harness import support
+
+import dap_client
+
+WORLD = dict(support.expectations())["world"]
+PARTS = {"translation": "(1, 2, 3)", "rotation": "(0°, 0°, 30°)", "scale": "(2, 3, 4)"}
+
+pytestmark = pytest.mark.skipif(shutil.which(lldb_harness.LLDB_VSCODE) is None,
+                                reason="lldb-vscode-16 not found (apt-get install lldb-16)")
+
+
+@pytest.fixture(scope="module")
+def session(matrices):
+    """Stopped in main's frame after stop_here() returns: the matrices' own frame."""
+    client = dap_client.DapClient([lldb_harness.LLDB_VSCODE], cwd=lldb_harness.ROOT,
+                                  env=lldb_harness.environment())
+    try:
+        client.request("initialize", {"clientID": "vscode", "adapterID": "lldb-dap",
+                                      "linesStartAt1": True, "columnsStartAt1": True,
+                                      "pathFormat": "path", "supportsVariableType": True})
+        launch = client.send("launch", {"program": matrices, "cwd": lldb_harness.ROOT,
+                                        "initCommands": [lldb_harness.IMPORT, "matrix register "
+                                                         + lldb_harness.USER_TYPE]})
+        client.event("initialized")
+        source = os.path.join(support.FIXTURES, "matrices.cpp")
+        line = lldb_harness.fixture_line("matrices.cpp", "    stop_here();")
+        breakpoints = client.request("setBreakpoints", {"source": {"path": source},
+                                                        "breakpoints": [{"line": line}]})
+        assert breakpoints["breakpoints"][0]["verified"], breakpoints
+        client.request("configurationDone")
+        client.response(launch)
+        client.event("stopped", timeout=120)
+        threads = client.request("threads")["threads"]
+        frames = client.request("stackTrace", {"threadId": threads[0]["id"]})["stackFrames"]
+        assert frames[0]["name"] == "main"
+        scopes = client.request("scopes", {"frameId": frames[0]["id"]})["scopes"]
+        local = next(scope for scope in scopes if scope["name"].lower().startswith("local"))
+        variables = client.request("variables", {
+            "variablesReference": local["variablesReference"]})["variables"]
+        yield client, frames[0]["id"], {variable["name"]: variable for variable in variables}
+    finally:
+        client.close()
+
+
+def test_a_matrix_local_shows_the_summary(session):
+    _, _, variables = session
+    # lldb-vscode 16 writes value + " " + summary; a struct has no value
+    assert variables["world"]["value"] == " " + WORLD
+    assert variables["world"]["variablesReference"] > 0
+
+
+def test_every_catalog_type_shows_its_summary(session):
+    _, _, variables = session
+    for name, expected in support.expectations():
+        if name != "NAME":
+            assert variables[name]["value"].strip() == expected, name
+
+
+def test_expanding_shows_the_parts_with_values(session):
+    client, _, variables = session
+    children = client.request("variables", {
+        "variablesReference": variables["world"]["variablesReference"]})["variables"]
+    names = [child["name"] for child in children]
+    assert names == ["translation", "rotation", "scale", "quaternion", "row0", "row1", "row2",
+                     "row3"]
+    for child in children[:3]:
+        assert child["value"].strip() == PARTS[child["name"]]
+        numbers = client.request("variables", {
+            "variablesReference": child["variablesReference"]})["variables"]
+        assert [number["name"] for number in numbers] == ["[0]", "[1]", "[2]"]
+        assert all(number["value"] for number in numbers)
+    translation = client.request("variables", {
+        "variablesReference": children[0]["variablesReference"]})["variables"]
+    assert [number["value"] for number in translation] == ["1", "2", "3"]
+
+
+def test_watch_and_hover_give_the_same_summary(session):
+    client, frame, _ = session
+    for context in ("watch", "hover"):
+        body = client.request("evaluate", {"expression": "world", "frameId": frame,
+                                           "context": context})
+        assert body["result"].strip() == WORLD, context
+        assert body["variablesReference"] > 0
+
+
+def test_no_traceback_reaches_the_debug_console(session):
+    client, _, _ = session
+    for output in client.events("output"):
+        assert "Traceback" not in output.get("output", ""), output
+        assert output.get("category") != "stderr" or "matrix" not in output.get("output", "")
+    assert "Traceback" not in client.stderr
