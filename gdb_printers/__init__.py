@@ -1,4 +1,6 @@
-"""GDB pretty-printers for 4x4 transforms: ``print m`` -> ``T=(1, 2, 3) R[xyz]=(0°, 0°, 30°) S=(2, 3, 4)``.
+"""GDB pretty-printers for 4x4 transforms.
+
+``print m`` -> ``$1 = T=(1, 2, 3) R[xyz]=(0°, 0°, 30°) S=(2, 3, 4)``.
 
 Load with ``source DIR/gdb_printers/load.py`` (from ~/.gdbinit, ``-iex`` or an
 IDE's setup commands), or ``python import gdb_printers; gdb_printers.register()``

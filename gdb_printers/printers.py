@@ -236,8 +236,10 @@ class MatrixCollection(gdb.printing.PrettyPrinter):
         matrix_type = self._named(value_type, code)
         if matrix_type is None:
             return None
-        if code == gdb.TYPE_CODE_TYPEDEF and value_type.strip_typedefs().code == gdb.TYPE_CODE_ARRAY:
-            return self._array(value, value_type.strip_typedefs())
+        if code == gdb.TYPE_CODE_TYPEDEF:
+            stripped = value_type.strip_typedefs()
+            if stripped.code == gdb.TYPE_CODE_ARRAY:
+                return self._array(value, stripped)
         return self._printer(value, matrix_type)
 
     def _named(self, value_type, code):

@@ -2,9 +2,7 @@
 
 import os
 import shutil
-import subprocess
 
-import pytest
 
 from gdb_harness import LOAD, NO_TRACEBACK, ROOT, STOP, USER_TYPE, history, printed, run, support
 

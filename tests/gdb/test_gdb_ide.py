@@ -1,0 +1,136 @@
+"""What an IDE shows: the VS Code C/C++ extension's GDB/MI sequence, and GDB 18's DAP."""
+
+import re
+
+import pytest
+
+from gdb_clients import DAP, MI
+from gdb_harness import LOAD, NO_TRACEBACK, SYSTEM_PRINTERS, USER_TYPE, support
+
+EXPECTED = [(name, text) for name, text in support.expectations("matrices.cpp") if name != "NAME"]
+WORLD = dict(EXPECTED)["world"]
+WORLD_CHILDREN = [("translation", "(1, 2, 3)"), ("rotation", "(0°, 0°, 30°)"),
+                  ("scale", "(2, 3, 4)"), ("quaternion", "(0.965926, 0, 0, 0.258819)"),
+                  ("row0", "(1.73205, -1.5, 0, 1)"), ("row1", "(1, 2.59808, 0, 2)"),
+                  ("row2", "(0, 0, 4, 3)"), ("row3", "(0, 0, 0, 1)")]
+# the launch.json setupCommands docs/gdb.md gives; non-MI ones are wrapped as the extension does
+SETUP = ["-enable-pretty-printing"] + [
+    '-interpreter-exec console "%s"' % command for command in
+    list(SYSTEM_PRINTERS) + ["source " + LOAD, "matrix register " + USER_TYPE]]
+
+
+def _major(gdb):
+    from subprocess import run
+    first = run([gdb, "--version"], capture_output=True, text=True).stdout.splitlines()[0]
+    return int(re.search(r"(\d+)\.\d+", first.split(")")[-1]).group(1))
+
+
+@pytest.fixture
+def mi_session(gdb, matrices):
+    session = MI(gdb)
+    for command in SETUP + ['-interpreter-exec console "set pagination off"',
+                            "-file-exec-and-symbols " + matrices,
+                            "-break-insert -f stop_here"]:
+        result_class, _ = session.send(command)
+        assert result_class == "done", (command, session.log[-3:])
+    assert session.send("-exec-run")[0] == "running"
+    stopped = session.wait_for("*stopped")
+    assert stopped["reason"] == "breakpoint-hit"
+    session.thread = stopped["thread-id"]
+    yield session
+    session.close()
+
+
+def _variables(session, frame):
+    """What the Variables view does for one frame: list the locals, a varobj for each."""
+    result_class, listing = session.send("-stack-list-variables --thread %s --frame %d 0"
+                                         % (session.thread, frame))
+    assert result_class == "done"
+    shown = {}
+    for variable in listing["variables"]:
+        shown[variable["name"]] = _varobj(session, variable["name"], frame)
+    return shown
+
+
+def _varobj(session, expression, frame=1):
+    result_class, varobj = session.send('-var-create --thread %s --frame %d - * "%s"'
+                                        % (session.thread, frame, expression))
+    assert result_class == "done", (expression, varobj)
+    return varobj
+
+
+def _children(session, varobj):
+    result_class, listing = session.send("-var-list-children --simple-values %s 0 1000"
+                                         % varobj["name"])
+    assert result_class == "done", listing
+    return [(child["child"]["exp"], child["child"].get("value"))
+            for child in listing.get("children", [])]
+
+
+def test_mi_variables_view_shows_the_summary(gdb, mi_session):
+    shown = _variables(mi_session, 1)  # main, the caller of stop_here
+    for name, text in EXPECTED:
+        assert shown[name]["value"] == text, name
+    pointer = shown["world_ptr"]["value"]
+    assert re.match(r"^0x[0-9a-f]+ " + re.escape(WORLD) + "$", pointer), pointer
+    assert shown["plain"]["value"] == "{...}" and shown["plain"]["numchild"] == "1"  # public
+    assert shown["not_a_matrix"]["value"] == "[16]"
+    if _major(gdb) >= 16:  # the summary and the parts on expand
+        assert shown["world"].get("dynamic") == "1"
+        assert _children(mi_session, shown["world"]) == WORLD_CHILDREN
+        assert _children(mi_session, shown["world_ptr"]) == WORLD_CHILDREN
+    else:  # GDB 13: a printer with children would read "{...}"; the summary it is
+        assert shown["world"]["numchild"] == "0"
+        assert shown["world"].get("has_more", "0") == "0"
+    log = mi_session.console_log()
+    assert not NO_TRACEBACK.search(log), log
+
+
+def test_mi_watch_hover_and_the_raw_numbers(gdb, mi_session):
+    assert _varobj(mi_session, "several[1]")["value"] == dict(EXPECTED)["mirror"]
+    assert _varobj(mi_session, "*world_ptr")["value"] == WORLD
+    # the raw numbers: a member is no matrix, and print/r in the Debug Console
+    raw = _varobj(mi_session, "world.value")
+    assert raw["numchild"] == "4"
+    columns = _children(mi_session, raw)
+    assert [name for name, _ in columns] == ["0", "1", "2", "3"]
+    result_class, _ = mi_session.send('-interpreter-exec --thread %s --frame 1 console '
+                                      '"print/r world"' % mi_session.thread)
+    assert result_class == "done"
+    assert "{value = {{{x = 1.73205078" in mi_session.console_log()
+    assert not NO_TRACEBACK.search(mi_session.console_log())
+
+
+def test_dap_variables_show_the_summary_and_expand(gdb18, matrices):
+    session = DAP(gdb18, ["-iex", "set debuginfod enabled off"] +
+                  [word for command in list(SYSTEM_PRINTERS) + ["source " + LOAD,
+                                                                "matrix register " + USER_TYPE]
+                   for word in ("-iex", command)])
+    try:
+        session.call("initialize", {"clientID": "pytest", "adapterID": "gdb",
+                                    "linesStartAt1": True, "columnsStartAt1": True,
+                                    "supportsVariableType": True})
+        launch = session.request("launch", {"program": matrices, "cwd": support.ROOT})
+        session.event("initialized")
+        session.call("setFunctionBreakpoints", {"breakpoints": [{"name": "stop_here"}]})
+        session.call("configurationDone")
+        assert session.response(launch).get("success")
+        stopped = session.event("stopped")
+        frames = session.call("stackTrace", {"threadId": stopped["body"]["threadId"]})
+        main = [frame for frame in frames["stackFrames"] if frame["name"].startswith("main")][0]
+        scopes = session.call("scopes", {"frameId": main["id"]})["scopes"]
+        local = [scope for scope in scopes if scope["name"] == "Locals"][0]
+        variables = {variable["name"]: variable for variable in
+                     session.call("variables",
+                                  {"variablesReference": local["variablesReference"]})["variables"]}
+        for name, text in EXPECTED:
+            assert variables[name]["value"] == text, name
+        world = variables["world"]
+        assert world["variablesReference"] > 0
+        children = session.call("variables", {"variablesReference": world["variablesReference"]})
+        assert [(child["name"], child["value"]) for child in children["variables"]] == \
+            WORLD_CHILDREN
+        assert variables["plain"]["variablesReference"] > 0
+        assert not NO_TRACEBACK.search(session.output())
+    finally:
+        session.close()
