@@ -204,8 +204,8 @@ def decompose(values, layout=COLUMN_MAJOR, order="xyz", dtype=None, depth="gl"):
     if depth != "gl":
         depth = projection.normalize_depth(depth)
     tolerance = precision.tolerance
-    if (abs(m30) > tolerance or abs(m31) > tolerance or abs(m32) > tolerance
-            or abs(m33 - 1.0) > tolerance):
+    if not (-tolerance <= m30 <= tolerance and -tolerance <= m31 <= tolerance
+            and -tolerance <= m32 <= tolerance and -tolerance <= m33 - 1.0 <= tolerance):
         rows = canonical_rows(flat, layout)
         params = projection.decode_perspective(rows, depth, tolerance)
         warnings = ("bottom row is not (0, 0, 0, 1): not an affine transform",) if params is None \
@@ -220,7 +220,9 @@ def decompose(values, layout=COLUMN_MAJOR, order="xyz", dtype=None, depth="gl"):
     norm_x = hypot(m00, m10, m20)
     norm_y = hypot(m01, m11, m21)
     norm_z = hypot(m02, m12, m22)
-    largest = max(norm_x, norm_y, norm_z)
+    largest = norm_x if norm_x > norm_y else norm_y
+    if norm_z > largest:
+        largest = norm_z
     zero_limit = tolerance * largest
     warnings = ()
     # Modified Gram--Schmidt, x then y then z: columns = Q . U with U = H . S.

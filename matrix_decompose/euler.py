@@ -107,10 +107,13 @@ def angles_from_matrix(rotation, order, lock_tolerance):
     ``rotation`` is 3x3, rows of the canonical (column-vector) matrix.
     """
     _, _, is_extrinsic, is_proper, (i, j, k), is_odd = CONVENTIONS.get(order) or convention(order)
-    ri, rj, rk = rotation[i], rotation[j], rotation[k]
-    r00, r01, r02 = ri[i], ri[j], ri[k]
-    r10, r11, r12 = rj[i], rj[j], rj[k]
-    r20, r21, r22 = rk[i], rk[j], rk[k]
+    if i == 0 and j == 1:  # xyz or xyx: no relabelling
+        (r00, r01, r02), (r10, r11, r12), (r20, r21, r22) = rotation
+    else:
+        ri, rj, rk = rotation[i], rotation[j], rotation[k]
+        r00, r01, r02 = ri[i], ri[j], ri[k]
+        r10, r11, r12 = rj[i], rj[j], rj[k]
+        r20, r21, r22 = rk[i], rk[j], rk[k]
     # Extrinsic conventions pin their first angle; intrinsic ones are solved
     # as the reversed extrinsic sequence, whose *third* angle is the user's first.
     pin_first = is_extrinsic
