@@ -71,21 +71,28 @@ def main():
             zooms = numpy.linalg.norm(linear, axis=0)
             return matrix[:3, 3], Rotation.from_matrix(linear / zooms).as_euler("xyz"), zooms
 
-        # interleave the three so that machine load hits them alike
-        rounds = max(3, args.rounds // 3)
-        totals = {"ours (decompose)": [], "transforms3d (decompose44 + mat2euler)": [],
-                  "scipy (from_matrix + as_euler)": []}
+        # interleave the three, round by round, so machine load hits them alike;
+        # each ratio is the median of the per-round ratios
+        rounds = max(3, args.rounds)
+        times = {"ours (decompose)": [], "transforms3d (decompose44 + mat2euler)": [],
+                 "scipy (from_matrix + as_euler)": []}
+        ratios = {name: [] for name in times}
         for _ in range(rounds):
-            totals["ours (decompose)"].append(per_call_microseconds(decompose, matrices, 1))
-            totals["transforms3d (decompose44 + mat2euler)"].append(
-                per_call_microseconds(with_transforms3d, arrays, 1))
-            totals["scipy (from_matrix + as_euler)"].append(
-                per_call_microseconds(with_scipy, arrays, 1))
-        results = {name: statistics.median(values) for name, values in totals.items()}
+            ours = per_call_microseconds(decompose, matrices, 1)
+            theirs = {"transforms3d (decompose44 + mat2euler)":
+                      per_call_microseconds(with_transforms3d, arrays, 1),
+                      "scipy (from_matrix + as_euler)": per_call_microseconds(with_scipy, arrays, 1)}
+            times["ours (decompose)"].append(ours)
+            for name, microseconds in theirs.items():
+                times[name].append(microseconds)
+                ratios[name].append(microseconds / ours)
+        results = {name: statistics.median(values) for name, values in times.items()}
+        ratio_of = {name: statistics.median(values) for name, values in ratios.items() if values}
+    else:
+        ratio_of = {}
     print("Python %s, %d matrices, median per matrix:" % (sys.version.split()[0], len(matrices)))
-    ours = results["ours (decompose)"]
     for name, microseconds in results.items():
-        ratio = "" if name.startswith("ours") else "   ours is %.1fx faster" % (microseconds / ours)
+        ratio = "   ours is %.1fx faster" % ratio_of[name] if name in ratio_of else ""
         print("  %-42s %7.2f us%s" % (name, microseconds, ratio))
 
 

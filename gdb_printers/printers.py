@@ -34,6 +34,9 @@ _STRUCT_CODES = (gdb.TYPE_CODE_STRUCT, gdb.TYPE_CODE_UNION)
 _REFERENCE_CODES = tuple(getattr(gdb, name) for name in ("TYPE_CODE_REF", "TYPE_CODE_RVALUE_REF")
                          if hasattr(gdb, name))
 _SCALARS = {4: "float", 8: "double"}
+_OTHER_CANDIDATE_CODES = frozenset((gdb.TYPE_CODE_TYPEDEF, gdb.TYPE_CODE_ARRAY, gdb.TYPE_CODE_PTR)
+                                   + _REFERENCE_CODES)
+_UNSEEN = object()
 
 
 def _gdb_major():
@@ -132,13 +135,18 @@ class MatrixPrinter:
         self._data = data
         self._parts = None
 
-    def _summary_and_children(self):
+    def _summary_and_children(self, with_children=True):
         if self._parts is None:
             try:
                 data = self._data
                 if data is None:
                     data = matrix_bytes(self._value, self._matrix_type)
-                summary, parts = adapter.summary_and_children(self._matrix_type, data, SETTINGS)
+                if with_children:
+                    summary, parts = adapter.summary_and_children(self._matrix_type, data,
+                                                                  SETTINGS)
+                else:
+                    summary, parts = adapter.summary_or_marker(self._matrix_type, data,
+                                                               SETTINGS), []
                 if summary is None:  # an array that stopped being a transform
                     summary = adapter.marker("not a transform")
             except Unreadable as error:
@@ -149,11 +157,14 @@ class MatrixPrinter:
         return self._parts
 
     def to_string(self):
-        return self._summary_and_children()[0]
+        return self._summary_and_children(with_children=False)[0]
 
 
 class ExpandableMatrixPrinter(MatrixPrinter):
     """The summary, and translation, rotation, scale, quaternion and rows on expand."""
+
+    def to_string(self):
+        return self._summary_and_children()[0]
 
     def children(self):
         for name, numbers in self._summary_and_children()[1]:
@@ -210,21 +221,30 @@ class MatrixCollection(gdb.printing.PrettyPrinter):
     def __init__(self):
         super().__init__(COLLECTION, [FamilyPrinter(family) for family in catalog.FAMILIES])
         self._families = {printer.name: printer for printer in self.subprinters}
-        self._by_name = {}  # (type code, type name) -> MatrixType or None
+        self._by_name = {}  # type name (struct, union or typedef) -> MatrixType or None
 
     def forget_types(self):
         """Call after a registration: names may now mean a matrix."""
         self._by_name.clear()
 
     def __call__(self, value):
+        # the hot path: GDB asks about every value it prints, and most are
+        # scalars or structs that are no matrix -- answer those with one
+        # dictionary hit (measured: within a few % of a lookup that does nothing)
         try:
-            return self._lookup(value)
+            value_type = value.type
+            code = value_type.code
+            if code in _STRUCT_CODES:
+                matrix_type = self._by_name.get(value_type.name, _UNSEEN)
+                if matrix_type is None:
+                    return None
+            elif code not in _OTHER_CANDIDATE_CODES:
+                return None
+            return self._lookup(value, value_type, code)
         except Exception:  # a raising lookup breaks GDB/MI's -var-list-children
             return None
 
-    def _lookup(self, value):
-        value_type = value.type
-        code = value_type.code
+    def _lookup(self, value, value_type, code):
         if code in _REFERENCE_CODES:
             value = value.referenced_value()
             value_type = value.type
@@ -244,11 +264,12 @@ class MatrixCollection(gdb.printing.PrettyPrinter):
 
     def _named(self, value_type, code):
         """The MatrixType of a struct or typedef type, or None; cached by name."""
-        key = (code, value_type.name)
-        try:
-            matrix_type = self._by_name[key]
-        except KeyError:
-            matrix_type = self._by_name[key] = _classify(value_type)
+        name = value_type.name
+        matrix_type = self._by_name.get(name, _UNSEEN)
+        if matrix_type is _UNSEEN:
+            matrix_type = _classify(value_type)
+            if name is not None:
+                self._by_name[name] = matrix_type
         if matrix_type is None or not self._families[matrix_type.family].enabled:
             return None
         return matrix_type

@@ -3,7 +3,6 @@
 import os
 import shutil
 
-
 from gdb_harness import LOAD, NO_TRACEBACK, ROOT, STOP, USER_TYPE, history, printed, run, support
 
 # the fixture's header comment explains the syntax with a line the parser also reads

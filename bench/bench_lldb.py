@@ -1,0 +1,137 @@
+"""Benchmarks of the LLDB formatters (issue 4, item 9): ratios measured side by side in one run.
+
+    python3 bench/bench_lldb.py [--repeat N] [--lldb lldb-16]
+
+1. `frame variable matrices`, a std::vector<glm::mat4> of 10 000, with
+   `settings set target.max-children-count 100000`: the whole LLDB process
+   with the formatters loaded vs without them (goal: <= 0.3; LLDB's own
+   form of glm is slow).  For scale, the same with a minimal one-read
+   summary and nothing else (no synthetic children, no decomposition).
+2. The cost on values that are no matrix: `frame variable plain_array`,
+   10 000 plain structs, loaded vs not (goal: <= 1.05), timed inside LLDB
+   around the command alone and as the whole process.
+
+Runs alternate between the variants so drift on a shared machine hits all
+of them; the figures are medians.
+"""
+
+import argparse
+import os
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(ROOT, "tests"))
+sys.path.insert(0, os.path.join(ROOT, "tests", "lldb"))
+
+import lldb_harness  # noqa: E402
+import support  # noqa: E402
+
+TIMED = ("script import time; _result = lldb.SBCommandReturnObject(); "
+         "_start = time.perf_counter(); "
+         "lldb.debugger.GetCommandInterpreter().HandleCommand('frame variable %s', _result); "
+         "print('command-seconds %%.4f %%d' %% (time.perf_counter() - _start, "
+         "len(_result.GetOutput())))")
+
+MINIMAL = '''\
+import struct
+
+import lldb
+
+
+def summary(valobj, internal_dict):
+    error = lldb.SBError()
+    raw = valobj.GetNonSyntheticValue().GetData().ReadRawData(error, 0, 64)
+    numbers = struct.unpack("=16f", raw)
+    return "T=(%g, %g, %g)" % numbers[12:15]
+
+
+def __lldb_init_module(debugger, internal_dict):
+    debugger.HandleCommand('type summary add -w minimal -x "^glm::mat<.+>$" -F '
+                           'minimal_summary.summary')
+    debugger.HandleCommand("type category enable minimal")
+'''
+
+
+def whole_process(lldb, program, expression, load_commands):
+    """Seconds for the whole LLDB process that prints ``frame variable EXPRESSION``."""
+    arguments = _arguments(lldb, program, load_commands, "frame variable " + expression)
+    start = time.perf_counter()
+    finished = subprocess.run(arguments, capture_output=True, text=True,
+                              env=lldb_harness.environment())
+    seconds = time.perf_counter() - start
+    if finished.stderr or "frame variable " + expression not in finished.stdout:
+        raise SystemExit("lldb failed:\n" + finished.stdout[-2000:] + finished.stderr[-2000:])
+    return seconds
+
+
+def command_alone(lldb, program, expression, load_commands):
+    """Seconds for the ``frame variable EXPRESSION`` command alone, timed inside LLDB."""
+    arguments = _arguments(lldb, program, load_commands, TIMED % expression)
+    finished = subprocess.run(arguments, capture_output=True, text=True,
+                              env=lldb_harness.environment())
+    timed = [line for line in finished.stdout.splitlines() if line.startswith("command-seconds")]
+    if not timed or finished.stderr:
+        raise SystemExit("lldb failed:\n" + finished.stdout[-2000:] + finished.stderr[-2000:])
+    return float(timed[0].split()[1])
+
+
+def _arguments(lldb, program, load_commands, command):
+    arguments = [lldb, "--no-lldbinit", "-b"]
+    for each in load_commands:
+        arguments += ["-o", each]
+    return arguments + ["-o", "settings set target.max-children-count 100000",
+                        "-o", "breakpoint set -n stop_here", "-o", "run", "-o", "up",
+                        "-o", command, program]
+
+
+def compare(lldb, program, expression, variants, repeat):
+    """{variant: (median whole-process seconds, median command seconds)}, runs interleaved."""
+    timings = {name: ([], []) for name in variants}
+    for _ in range(repeat):
+        for name, load_commands in variants.items():
+            timings[name][0].append(whole_process(lldb, program, expression, load_commands))
+            timings[name][1].append(command_alone(lldb, program, expression, load_commands))
+    return {name: (statistics.median(whole), statistics.median(alone))
+            for name, (whole, alone) in timings.items()}
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--repeat", type=int, default=5)
+    parser.add_argument("--lldb", default=lldb_harness.LLDB)
+    options = parser.parse_args()
+    program = support.build("bench.cpp", "clang++", ("-g", "-O0"))
+    scratch = tempfile.mkdtemp(prefix="bench-lldb-")
+    minimal = os.path.join(scratch, "minimal_summary.py")
+    with open(minimal, "w", encoding="utf-8") as handle:
+        handle.write(MINIMAL)
+    version = subprocess.run([options.lldb, "--version"], capture_output=True,
+                             text=True).stdout.splitlines()[0]
+    print("%s, %s, median of %d runs each" % (version, os.path.basename(program), options.repeat))
+
+    found = compare(options.lldb, program, "matrices", {
+        "without": [], "loaded": [lldb_harness.IMPORT],
+        "minimal": ["command script import " + minimal]}, options.repeat)
+    bare, loaded, reference = found["without"], found["loaded"], found["minimal"]
+    print("  frame variable std::vector<glm::mat4> x 10000, whole process: loaded %.2f s, "
+          "without %.2f s, ratio %.3f (goal <= 0.3)" % (loaded[0], bare[0], loaded[0] / bare[0]))
+    print("      the command alone: loaded %.2f s, without %.2f s, ratio %.3f"
+          % (loaded[1], bare[1], loaded[1] / bare[1]))
+    print("      for scale, a minimal one-read summary alone: whole process %.2f s, ratio %.3f"
+          % (reference[0], reference[0] / bare[0]))
+
+    found = compare(options.lldb, program, "plain_array", {
+        "without": [], "loaded": [lldb_harness.IMPORT]}, options.repeat)
+    bare, loaded = found["without"], found["loaded"]
+    print("  frame variable of 10000 plain structs, the command alone: loaded %.3f s, "
+          "without %.3f s, ratio %.3f (goal <= 1.05)" % (loaded[1], bare[1], loaded[1] / bare[1]))
+    print("      whole process: loaded %.2f s, without %.2f s, ratio %.3f"
+          % (loaded[0], bare[0], loaded[0] / bare[0]))
+
+
+if __name__ == "__main__":
+    main()
