@@ -26,12 +26,14 @@ relative noise, up to 1e-6 after chained products, and still reads clean.
 
 import math
 from collections import namedtuple
+from math import hypot
 
 from . import euler, projection
 from .layout import COLUMN_MAJOR, canonical_rows, flatten, memory_index, memory_order, \
     normalize_layout
 
 _new = tuple.__new__
+_angles_from_matrix = euler.angles_from_matrix
 _DEGREES = 180.0 / math.pi
 
 AFFINE, DEGENERATE, PROJECTIVE, NON_FINITE = "affine", "degenerate", "projective", "non-finite"
@@ -214,7 +216,6 @@ def decompose(values, layout=COLUMN_MAJOR, order="xyz", dtype=None, depth="gl"):
                                     _determinant4(rows), params, warnings, precision.name,
                                     layout, shape, flat, None, None))
 
-    hypot = math.hypot
     determinant = (m00 * (m11 * m22 - m12 * m21) - m01 * (m10 * m22 - m12 * m20)
                    + m02 * (m10 * m21 - m11 * m20))
     norm_x = hypot(m00, m10, m20)
@@ -300,7 +301,7 @@ def decompose(values, layout=COLUMN_MAJOR, order="xyz", dtype=None, depth="gl"):
             warnings = ("zero scale on axes %s: the turn about the remaining axis is arbitrary"
                         % " and ".join(missing),)
     rotation_matrix = ((x0, y0, z0), (x1, y1, z1), (x2, y2, z2))
-    (a, b, c), locked = euler.angles_from_matrix(rotation_matrix, order, precision.lock_tolerance)
+    (a, b, c), locked = _angles_from_matrix(rotation_matrix, order, precision.lock_tolerance)
     rotation = (a * _DEGREES, b * _DEGREES, c * _DEGREES)
     return _new(Decomposition, (kind, (m03, m13, m23), scale, rotation, order,
                                 (shear_xy, shear_xz, shear_yz), mirrored, locked, determinant,

@@ -30,6 +30,9 @@ units of the data's own precision, not a loose margin such as 0.999.
 """
 
 import math
+from math import atan2, hypot
+
+_PI = math.pi
 
 AXIS_INDEX = {"x": 0, "y": 1, "z": 2}
 _EVEN_PERMUTATIONS = {(0, 1, 2), (1, 2, 0), (2, 0, 1)}
@@ -117,7 +120,6 @@ def angles_from_matrix(rotation, order, lock_tolerance):
     # Extrinsic conventions pin their first angle; intrinsic ones are solved
     # as the reversed extrinsic sequence, whose *third* angle is the user's first.
     pin_first = is_extrinsic
-    atan2, hypot = math.atan2, math.hypot
     if not is_proper:
         # canonical extrinsic xyz: R = Rz(c) Ry(b) Rx(a)
         if pin_first:
@@ -166,9 +168,9 @@ def angles_from_matrix(rotation, order, lock_tolerance):
                 # R_i(c) R_j(-b) R_i(a) == R_i(c + pi) R_j(b) R_i(a + pi)
                 a += math.pi
                 c += math.pi
-    if a <= -math.pi or a > math.pi:
+    if a <= -_PI or a > _PI:
         a = _wrap(a)
-    if c <= -math.pi or c > math.pi:
+    if c <= -_PI or c > _PI:
         c = _wrap(c)
     if is_extrinsic:
         return (a, b, c), locked
