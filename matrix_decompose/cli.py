@@ -58,8 +58,16 @@ def _is_numbers(word):
         return False
 
 
+class _OneLineErrorParser(argparse.ArgumentParser):
+    """Bad options get the same one line and exit status 2 as bad numbers."""
+
+    def error(self, message):
+        print("matrix_decompose: %s" % message, file=sys.stderr)
+        sys.exit(2)
+
+
 def main(argv=None):
-    parser = argparse.ArgumentParser(
+    parser = _OneLineErrorParser(
         prog="python -m matrix_decompose",
         description="Show a 4x4 transform as translation, rotation (degrees) and scale.")
     parser.add_argument("numbers", nargs="*", help="16 numbers in memory order (else stdin)")

@@ -25,8 +25,7 @@ def number(value, digits=6, zero_below=0.0):
         return "0"
     if value != value or value in (math.inf, -math.inf):
         return str(value)
-    text = "%.*g" % (digits, value)
-    return "0" if text == "-0" else text
+    return "%.*g" % (digits, value)
 
 
 def triple(values, digits=6, zero_below=0.0, unit=""):
