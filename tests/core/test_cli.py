@@ -137,6 +137,8 @@ def test_ascii_and_precision_options():
     ([], ""),                                                  # nothing at all
     (["--layout", "diagonal"] + [str(v) for v in MIRROR], None),
     (["--order", "xxy"] + [str(v) for v in MIRROR], None),
+    (["--dtype", "float16"] + [str(v) for v in MIRROR], None),  # argparse's own error
+    (["--no-such-option"] + [str(v) for v in MIRROR], None),
 ])
 def test_malformed_input_is_one_line_on_stderr_and_exit_2(args, stdin):
     status, out, err = run(*args, stdin=stdin)
