@@ -39,20 +39,21 @@ _DEGREES = 180.0 / math.pi
 AFFINE, DEGENERATE, PROJECTIVE, NON_FINITE = "affine", "degenerate", "projective", "non-finite"
 
 
-class Precision(namedtuple("Precision", "name tolerance lock_tolerance digits")):
+class Precision(namedtuple("Precision", "name tolerance lock_tolerance digits roundoff")):
     """How noisy numbers of one storage type are.
 
     ``tolerance`` (relative) decides zero scale, zero shear, the bottom row
     and which printed values are 0; ``lock_tolerance`` when the middle Euler
-    angle counts as exactly at its pole; ``digits`` caps printed precision.
+    angle counts as exactly at its pole; ``digits`` caps printed precision;
+    ``roundoff`` is the unit roundoff of one stored number.
     """
 
 
 PRECISIONS = {
     # float64 keeps a scale of 1e-6 beside 1e6 (ratio 1e-12): zeroing it would break the
     # 1e-12 round trip; rounding noise of float64 data is ~1e-16, far below either
-    "float64": Precision("float64", 1e-13, 1e-13, 17),
-    "float32": Precision("float32", 1e-5, 4e-6, 6),
+    "float64": Precision("float64", 1e-13, 1e-13, 17, 2.0 ** -53),
+    "float32": Precision("float32", 1e-5, 4e-6, 6, 2.0 ** -24),
 }
 _FLOAT64 = PRECISIONS["float64"]
 _PLAIN_SEQUENCES = (list, tuple)
@@ -209,7 +210,7 @@ def decompose(values, layout=COLUMN_MAJOR, order="xyz", dtype=None, depth="gl"):
     if not (-tolerance <= m30 <= tolerance and -tolerance <= m31 <= tolerance
             and -tolerance <= m32 <= tolerance and -tolerance <= m33 - 1.0 <= tolerance):
         rows = canonical_rows(flat, layout)
-        params = projection.decode_perspective(rows, depth, tolerance)
+        params = projection.decode_perspective(rows, depth, tolerance, precision.roundoff)
         warnings = ("bottom row is not (0, 0, 0, 1): not an affine transform",) if params is None \
             else ("depth range assumed: " + projection.DEPTH_RANGES[depth],)
         return _new(Decomposition, (PROJECTIVE, None, None, None, order, None, False, False,

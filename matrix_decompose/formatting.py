@@ -90,7 +90,8 @@ def _projective_summary(result, digits, degree):
     conventions.append(DEPTH_RANGES[params["depth"]] + " assumed")
     return "perspective fovy=%s%s aspect=%s near=%s far=%s (%s)" % (
         number(params["fovy"], digits), degree, number(params["aspect"], digits),
-        number(params["near"], digits), number(params["far"], digits), ", ".join(conventions))
+        number(params["near"], min(digits, params["near_digits"])),
+        number(params["far"], min(digits, params["far_digits"])), ", ".join(conventions))
 
 
 def _json_number(value):
@@ -181,7 +182,8 @@ def report(result, precision=6, ascii=False):
         params = result.projection
         lines.append("  perspective: fovy=%s%s aspect=%s near=%s far=%s" % (
             number(params["fovy"], digits), degree, number(params["aspect"], digits),
-            number(params["near"], digits), number(params["far"], digits)))
+            number(params["near"], min(digits, params["near_digits"])),
+            number(params["far"], min(digits, params["far_digits"]))))
         lines.append("               %s-handed, %s%s, %s assumed" % (
             params["handedness"], "reversed-z, " if params["reversed_z"] else "",
             "infinite far plane" if params["infinite_far"] else "finite far plane",

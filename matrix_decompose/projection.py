@@ -51,13 +51,16 @@ def _planes(a_rh, b, depth):
     return near, far
 
 
-def decode_perspective(rows, depth="gl", tolerance=1e-9):
+def decode_perspective(rows, depth="gl", tolerance=1e-9, roundoff=2.0 ** -53):
     """Return the decoded parameters of a standard perspective matrix, or None.
 
     ``rows`` is the canonical 4x4.  The dict has ``fovy`` (degrees),
     ``aspect``, ``near``, ``far`` (``math.inf`` for an infinite far plane),
     ``handedness`` (``"right"``/``"left"``), ``depth`` (as assumed),
-    ``reversed_z`` and ``infinite_far``.
+    ``reversed_z`` and ``infinite_far``, and ``near_digits`` / ``far_digits``:
+    the significant digits the stored numbers can carry for each plane
+    (``roundoff`` is their unit roundoff; far planes of float32 matrices are
+    ill-conditioned: A + 1 is small, so few of far's digits are real).
     """
     (sx, m01, m02, m03), (m10, sy, m12, m13), (m20, m21, a, b), (m30, m31, h, m33) = rows
     scale = max(abs(sx), abs(sy), abs(a), abs(b), 1.0)
@@ -77,9 +80,11 @@ def decode_perspective(rows, depth="gl", tolerance=1e-9):
     elif depth == "d3d" and abs(a_rh) <= tolerance:
         a_rh = 0.0
     near, far = _planes(a_rh, b, depth)
+    near_digits, far_digits = _plane_digits(a_rh, depth, roundoff)
     reversed_z = near > far
     if reversed_z:
         near, far = far, near
+        near_digits, far_digits = far_digits, near_digits
     if not (near > 0.0 and far > 0.0) or near == far:
         return None
     return {
@@ -91,7 +96,23 @@ def decode_perspective(rows, depth="gl", tolerance=1e-9):
         "depth": depth,
         "reversed_z": reversed_z,
         "infinite_far": math.isinf(far),
+        "near_digits": near_digits,
+        "far_digits": far_digits,
     }
+
+
+def _plane_digits(a_rh, depth, roundoff):
+    """Significant digits of (near, far) that survive A's rounding, as the formulas divide by
+    A - 1 and A + 1 (gl) or A and A + 1 (d3d)."""
+    denominators = (a_rh - 1.0, a_rh + 1.0) if depth == "gl" else (a_rh, a_rh + 1.0)
+    digits = []
+    for denominator in denominators:
+        if denominator == 0.0:
+            digits.append(17)  # an infinite plane, snapped exactly
+            continue
+        relative_error = roundoff * (2.0 + abs(a_rh) / abs(denominator))
+        digits.append(max(1, min(17, int(-math.log10(relative_error)))))
+    return tuple(digits)
 
 
 def perspective_rows(fovy, aspect, near, far, handedness="right", depth="gl", reversed_z=False):

@@ -137,3 +137,17 @@ def test_oblique_or_off_centre_frustum_is_projective_without_parameters():
     rows[0][2] = 0.3  # glm::frustum with left != -right
     result = decompose(column_major(rows))
     assert result.kind == PROJECTIVE and result.projection is None
+
+
+@pytest.mark.parametrize("depth", ["gl", "d3d"])
+def test_float32_far_plane_prints_only_the_digits_the_data_carries(depth):
+    # glm::perspective(60°, 16/9, 0.1, 500) in float32: A + 1 is about -4e-4, so A's float32
+    # rounding moves far by about 0.02 — "far=500", not "far=500.017"
+    import struct
+    flat = column_major(glm_perspective(60.0, 16.0 / 9.0, 0.1, 500.0, "right", depth))
+    flat32 = struct.unpack("16f", struct.pack("16f", *flat))
+    result = decompose(flat32, dtype="float32", depth=depth)
+    assert result.projection["far_digits"] < 6
+    assert "near=0.1 far=500 " in result.summary()
+    exact = decompose(flat, depth=depth)
+    assert exact.projection["far_digits"] >= 10 and "near=0.1 far=500 " in exact.summary()
