@@ -89,6 +89,7 @@ def test_mi_variables_view_shows_the_summary(gdb, mi_session):
 def test_mi_watch_hover_and_the_raw_numbers(gdb, mi_session):
     assert _varobj(mi_session, "several[1]")["value"] == dict(EXPECTED)["mirror"]
     assert _varobj(mi_session, "*world_ptr")["value"] == WORLD
+    assert _varobj(mi_session, "$matrix_translation(world, 2)")["value"] == "3"  # a Watch
     # the raw numbers: a member is no matrix, and print/r in the Debug Console
     raw = _varobj(mi_session, "world.value")
     assert raw["numchild"] == "4"
