@@ -9,8 +9,12 @@
    plain structs, loaded vs not loaded (goal: <= 1.05), timed inside GDB
    around the print alone and as the whole process.
 
-Runs alternate loaded and unloaded so drift on a shared machine hits both;
-the figures are medians.
+For scale, (1) is also measured with a minimal one-read printer (one
+read_memory, struct.unpack, the translation only): the floor any printer
+that reads the matrix can reach on this machine.
+
+Runs alternate so drift on a shared machine hits every variant; the figures
+are medians.
 """
 
 import argparse
@@ -18,6 +22,7 @@ import os
 import statistics
 import subprocess
 import sys
+import tempfile
 import time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -27,17 +32,33 @@ sys.path.insert(0, os.path.join(ROOT, "tests", "gdb"))
 import gdb_harness  # noqa: E402
 import support  # noqa: E402
 
+MINIMAL_PRINTER = """\
+import gdb, struct
+class Minimal:
+    def __init__(self, value):
+        self.value = value
+    def to_string(self):
+        data = gdb.selected_inferior().read_memory(int(self.value.address), 64)
+        numbers = struct.unpack("16f", bytes(data))
+        return "T=(%g, %g, %g)" % numbers[12:15]
+def lookup(value):
+    value_type = value.type.strip_typedefs()
+    if value_type.code == gdb.TYPE_CODE_STRUCT and (value_type.tag or "").startswith("glm::mat<4"):
+        return Minimal(value)
+gdb.pretty_printers.append(lookup)
+"""
+
 TIMED_PRINT = ("python import time; _start = time.perf_counter(); "
                "gdb.execute('print %s', to_string=True); "
                "print('print-seconds %%.4f' %% (time.perf_counter() - _start))")
 
 
-def one_run(gdb, program, expression, loaded):
+def one_run(gdb, program, expression, script):
     arguments = [gdb, "-nx", "-batch", "-iex", "set debuginfod enabled off"]
     for command in gdb_harness.SYSTEM_PRINTERS:
         arguments += ["-iex", command]
-    if loaded:
-        arguments += ["-iex", "source " + gdb_harness.LOAD]
+    if script:
+        arguments += ["-iex", "source " + script]
     arguments += ["-ex", "set print elements unlimited", "-ex", "set print repeats unlimited",
                   "-ex", "set max-value-size unlimited",
                   "-ex", "break stop_here", "-ex", "run", "-ex", "up",
@@ -52,14 +73,14 @@ def one_run(gdb, program, expression, loaded):
     return whole, float(printed[0].split()[1])
 
 
-def compare(gdb, program, expression, repeat):
-    timings = {True: [], False: []}
+def compare(gdb, program, expression, repeat, scripts):
+    """{variant: (median whole-process seconds, median print seconds)}."""
+    timings = {name: [] for name in scripts}
     for _ in range(repeat):
-        for loaded in (False, True):
-            timings[loaded].append(one_run(gdb, program, expression, loaded))
-    median = {loaded: (statistics.median(w for w, _ in runs), statistics.median(p for _, p in runs))
-              for loaded, runs in timings.items()}
-    return median[True], median[False]
+        for name, script in scripts.items():
+            timings[name].append(one_run(gdb, program, expression, script))
+    return {name: (statistics.median(w for w, _ in runs), statistics.median(p for _, p in runs))
+            for name, runs in timings.items()}
 
 
 def main():
@@ -69,22 +90,28 @@ def main():
     options = parser.parse_args()
     gdbs = options.gdb or [path for path in (gdb_harness.gdb13(), gdb_harness.gdb18()) if path]
     program = support.build("bench.cpp")
+    minimal = os.path.join(tempfile.mkdtemp(), "minimal_printer.py")
+    with open(minimal, "w") as handle:
+        handle.write(MINIMAL_PRINTER)
     for gdb in gdbs:
         version = subprocess.run([gdb, "--version"], capture_output=True,
                                  text=True).stdout.splitlines()[0]
         print("%s (%s), median of %d runs each" % (version, gdb, options.repeat))
-        (loaded, loaded_print), (bare, bare_print) = compare(gdb, program, "matrices",
-                                                             options.repeat)
-        print("  print std::vector<glm::mat4> x 10000, whole process: loaded %.2f s, "
-              "without %.2f s, ratio %.3f (goal <= 0.2)" % (loaded, bare, loaded / bare))
-        print("      the print alone: loaded %.2f s, without %.2f s, ratio %.3f"
-              % (loaded_print, bare_print, loaded_print / bare_print))
-        (loaded, loaded_print), (bare, bare_print) = compare(gdb, program, "plain_array",
-                                                             options.repeat)
-        print("  print 10000 plain structs, the print alone: loaded %.3f s, without %.3f s, "
-              "ratio %.3f (goal <= 1.05)" % (loaded_print, bare_print, loaded_print / bare_print))
-        print("      whole process: loaded %.2f s, without %.2f s, ratio %.3f"
-              % (loaded, bare, loaded / bare))
+        vector = compare(gdb, program, "matrices", options.repeat,
+                         {"without": None, "loaded": gdb_harness.LOAD, "minimal": minimal})
+        bare = vector["without"]
+        print("  print std::vector<glm::mat4> x 10000 (goal <= 0.2, whole process):")
+        for name in ("loaded", "minimal"):
+            whole, alone = vector[name]
+            print("    %-8s whole process %.2f s vs %.2f s: ratio %.3f; the print alone "
+                  "%.2f s vs %.2f s: ratio %.3f" % (name, whole, bare[0], whole / bare[0],
+                                                   alone, bare[1], alone / bare[1]))
+        plain = compare(gdb, program, "plain_array", options.repeat,
+                        {"without": None, "loaded": gdb_harness.LOAD})
+        (whole, alone), bare = plain["loaded"], plain["without"]
+        print("  print 10000 plain structs (goal <= 1.05): the print alone %.3f s vs %.3f s: "
+              "ratio %.3f; whole process %.2f s vs %.2f s: ratio %.3f"
+              % (alone, bare[1], alone / bare[1], whole, bare[0], whole / bare[0]))
 
 
 if __name__ == "__main__":
