@@ -23,14 +23,18 @@ def number(value, digits=6, zero_below=0.0):
     """``value`` with up to ``digits`` significant digits; 0 for -0 and |value| <= zero_below."""
     if -zero_below <= value <= zero_below:
         return "0"
-    if value != value or value in (math.inf, -math.inf):
-        return str(value)
-    return "%.*g" % (digits, value)
+    return "%.*g" % (digits, value)  # also "nan", "inf", "-inf"
 
 
 def triple(values, digits=6, zero_below=0.0, unit=""):
     """``(a, b, c)`` with every number formatted by ``number`` and followed by ``unit``."""
-    return "(" + ", ".join(number(v, digits, zero_below) + unit for v in values) + ")"
+    if len(values) != 3:
+        return "(" + ", ".join(number(v, digits, zero_below) + unit for v in values) + ")"
+    a, b, c = values
+    return "(%s%s, %s%s, %s%s)" % (
+        "0" if -zero_below <= a <= zero_below else "%.*g" % (digits, a), unit,
+        "0" if -zero_below <= b <= zero_below else "%.*g" % (digits, b), unit,
+        "0" if -zero_below <= c <= zero_below else "%.*g" % (digits, c), unit)
 
 
 def _degree_sign(ascii):
@@ -40,29 +44,42 @@ def _degree_sign(ascii):
 def display_tolerances(result):
     """(translation, scale, angle in degrees) thresholds below which a part prints as 0."""
     tolerance = result.precision.tolerance
-    scale_reference = max(abs(s) for s in result.scale) if result.scale else 0.0
-    translation_reference = max([scale_reference] + [abs(t) for t in result.translation])
+    scale_reference = translation_reference = 0.0
+    for value in result.scale:
+        if abs(value) > scale_reference:
+            scale_reference = abs(value)
+    translation_reference = scale_reference
+    for value in result.translation:
+        if abs(value) > translation_reference:
+            translation_reference = abs(value)
     return (tolerance * translation_reference, tolerance * scale_reference,
-            math.degrees(tolerance))
+            tolerance * _DEGREES_PER_RADIAN)
+
+
+_DEGREES_PER_RADIAN = 180.0 / math.pi
 
 
 def summary(result, precision=6, ascii=False):
     """The one-line summary of a Decomposition."""
-    digits = min(int(precision), result.precision.digits)
-    degree = _degree_sign(ascii)
+    digits = result.precision.digits
+    if precision < digits:
+        digits = int(precision)
+    degree = "deg" if ascii else "\N{DEGREE SIGN}"
     if result.kind == _decomposition.NON_FINITE:
         index, row, column, value = _decomposition.first_bad_element(result)
         return "non-finite: %s at [%d] (row %d, column %d)" % (value, index, row, column)
     if result.kind == _decomposition.PROJECTIVE:
         return _projective_summary(result, digits, degree)
     zero_translation, zero_scale, zero_angle = display_tolerances(result)
-    parts = []
+    text = "R[%s]=%s S=%s" % (result.order, triple(result.rotation, digits, zero_angle, degree),
+                              triple(result.scale, digits, zero_scale))
     if result.shape != (3, 3):
-        parts.append("T=" + triple(result.translation, digits, zero_translation))
-    parts.append("R[%s]=%s" % (result.order, triple(result.rotation, digits, zero_angle, degree)))
-    parts.append("S=" + triple(result.scale, digits, zero_scale))
-    parts.extend(flags(result, digits))
-    return " ".join(parts)
+        text = "T=%s %s" % (triple(result.translation, digits, zero_translation), text)
+    shear_xy, shear_xz, shear_yz = result.shear
+    if (result.mirrored or result.gimbal_lock or shear_xy or shear_xz or shear_yz
+            or result.kind == _decomposition.DEGENERATE):
+        text += " " + " ".join(flags(result, digits))
+    return text
 
 
 def flags(result, digits=6):

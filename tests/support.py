@@ -15,7 +15,8 @@ import tempfile
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 FIXTURES = os.path.join(ROOT, "tests", "fixtures")
 BUILD = os.path.join(tempfile.gettempdir(), "matrix-printers-fixtures")
-_EXPECT = re.compile(r"//\s*expect:\s*(\w+)\s*=>\s*(.*?)\s*$")
+# a comment that quotes the syntax (after a '"') is no expectation
+_EXPECT = re.compile(r'^[^"]*?//\s*expect:\s*(\w+)\s*=>\s*(.*?)\s*$')
 
 
 def expectations(source="matrices.cpp"):
