@@ -5,8 +5,12 @@
 1. `frame variable matrices`, a std::vector<glm::mat4> of 10 000, with
    `settings set target.max-children-count 100000`: the whole LLDB process
    with the formatters loaded vs without them (goal: <= 0.3; LLDB's own
-   form of glm is slow).  For scale, the same with a minimal one-read
-   summary and nothing else (no synthetic children, no decomposition).
+   form of glm is slow).  For scale, two floors: a minimal one-read summary
+   alone, and that summary beside a synthetic provider that does nothing.
+   LLDB 16 enters its Python session (sets lldb.frame and friends, wraps
+   stdout and stderr) for each call into Python, and creates a synthetic
+   provider for every element it prints, used or not: two entries per
+   element are the floor for any summary plus synthetic children.
 2. The cost on values that are no matrix: `frame variable plain_array`,
    10 000 plain structs, loaded vs not (goal: <= 1.05), timed inside LLDB
    around the command alone and as the whole process.
@@ -49,9 +53,20 @@ def summary(valobj, internal_dict):
     return "T=(%g, %g, %g)" % numbers[12:15]
 
 
+class NoChildren:
+    def __init__(self, valobj, internal_dict):
+        self.valobj = valobj
+
+    def num_children(self):
+        return 0
+
+
 def __lldb_init_module(debugger, internal_dict):
     debugger.HandleCommand('type summary add -w minimal -x "^glm::mat<.+>$" -F '
                            'minimal_summary.summary')
+    if "@VARIANT@" == "with synthetic":
+        debugger.HandleCommand('type synthetic add -w minimal -x "^glm::mat<.+>$" -l '
+                               'minimal_summary.NoChildren')
     debugger.HandleCommand("type category enable minimal")
 '''
 
@@ -89,14 +104,33 @@ def _arguments(lldb, program, load_commands, command):
 
 
 def compare(lldb, program, expression, variants, repeat):
-    """{variant: (median whole-process seconds, median command seconds)}, runs interleaved."""
+    """{variant: (median whole-process s, median command s, best whole, best command)}.
+
+    The runs of the variants are interleaved.
+    """
     timings = {name: ([], []) for name in variants}
     for _ in range(repeat):
         for name, load_commands in variants.items():
             timings[name][0].append(whole_process(lldb, program, expression, load_commands))
             timings[name][1].append(command_alone(lldb, program, expression, load_commands))
-    return {name: (statistics.median(whole), statistics.median(alone))
+    return {name: (statistics.median(whole), statistics.median(alone), min(whole), min(alone))
             for name, (whole, alone) in timings.items()}
+
+
+def whole(figures):
+    """(median, best) of the whole-process runs."""
+    return figures[0], figures[2]
+
+
+def alone(figures):
+    """(median, best) of the command-alone runs."""
+    return figures[1], figures[3]
+
+
+def _line(label, loaded, bare, goal=""):
+    return ("%s: loaded %.2f s, without %.2f s, ratio %.3f%s (best runs: %.2f s vs %.2f s, %.3f)"
+            % (label, loaded[0], bare[0], loaded[0] / bare[0], goal, loaded[1], bare[1],
+               loaded[1] / bare[1]))
 
 
 def main():
@@ -106,31 +140,37 @@ def main():
     options = parser.parse_args()
     program = support.build("bench.cpp", "clang++", ("-g", "-O0"))
     scratch = tempfile.mkdtemp(prefix="bench-lldb-")
-    minimal = os.path.join(scratch, "minimal_summary.py")
-    with open(minimal, "w", encoding="utf-8") as handle:
-        handle.write(MINIMAL)
+    floors = {}
+    for name in ("alone", "with synthetic"):
+        directory = os.path.join(scratch, name.replace(" ", "_"))
+        os.makedirs(directory)
+        floors[name] = os.path.join(directory, "minimal_summary.py")
+        with open(floors[name], "w", encoding="utf-8") as handle:
+            handle.write(MINIMAL.replace("@VARIANT@", name))
     version = subprocess.run([options.lldb, "--version"], capture_output=True,
                              text=True).stdout.splitlines()[0]
     print("%s, %s, median of %d runs each" % (version, os.path.basename(program), options.repeat))
 
     found = compare(options.lldb, program, "matrices", {
         "without": [], "loaded": [lldb_harness.IMPORT],
-        "minimal": ["command script import " + minimal]}, options.repeat)
-    bare, loaded, reference = found["without"], found["loaded"], found["minimal"]
-    print("  frame variable std::vector<glm::mat4> x 10000, whole process: loaded %.2f s, "
-          "without %.2f s, ratio %.3f (goal <= 0.3)" % (loaded[0], bare[0], loaded[0] / bare[0]))
-    print("      the command alone: loaded %.2f s, without %.2f s, ratio %.3f"
-          % (loaded[1], bare[1], loaded[1] / bare[1]))
-    print("      for scale, a minimal one-read summary alone: whole process %.2f s, ratio %.3f"
-          % (reference[0], reference[0] / bare[0]))
+        "minimal": ["command script import " + floors["alone"]],
+        "minimal+synthetic": ["command script import " + floors["with synthetic"]]},
+        options.repeat)
+    bare = found["without"]
+    print("  frame variable std::vector<glm::mat4> x 10000")
+    print(_line("    whole process", whole(found["loaded"]), whole(bare), " (goal <= 0.3)"))
+    print(_line("    the command alone", alone(found["loaded"]), alone(bare)))
+    print(_line("    floor: a minimal one-read summary, whole process",
+                whole(found["minimal"]), whole(bare)))
+    print(_line("    floor: the same beside a do-nothing synthetic provider, whole process",
+                whole(found["minimal+synthetic"]), whole(bare)))
 
     found = compare(options.lldb, program, "plain_array", {
         "without": [], "loaded": [lldb_harness.IMPORT]}, options.repeat)
-    bare, loaded = found["without"], found["loaded"]
-    print("  frame variable of 10000 plain structs, the command alone: loaded %.3f s, "
-          "without %.3f s, ratio %.3f (goal <= 1.05)" % (loaded[1], bare[1], loaded[1] / bare[1]))
-    print("      whole process: loaded %.2f s, without %.2f s, ratio %.3f"
-          % (loaded[0], bare[0], loaded[0] / bare[0]))
+    print("  frame variable of 10000 plain structs (Plain plain_array[10000])")
+    print(_line("    the command alone", alone(found["loaded"]), alone(found["without"]),
+                " (goal <= 1.05)"))
+    print(_line("    whole process", whole(found["loaded"]), whole(found["without"])))
 
 
 if __name__ == "__main__":

@@ -51,16 +51,37 @@ def matrix_type_of(sbtype):
     return found
 
 
+# (type name, byte size) -> (MatrixType or None, reached through a pointer or reference):
+# LLDB calls a summary once per element of a 10 000-element vector, and one
+# GetTypeName() is far cheaper than walking the SBType each time
+_by_type_name = {}
+
+
+def forget_types():
+    """After a registration: a name may mean a matrix now."""
+    _by_type_name.clear()
+
+
+def _classify_value(value):
+    sbtype = value.GetType()
+    if sbtype.IsPointerType():
+        return matrix_type_of(sbtype.GetPointeeType()), True
+    if sbtype.IsReferenceType():
+        return matrix_type_of(sbtype.GetDereferencedType()), True
+    return matrix_type_of(sbtype), False
+
+
 def matrix_value(valobj):
     """(the non-synthetic matrix value, its MatrixType, the pointer or reference followed or None)."""
     value = valobj.GetNonSyntheticValue()
-    sbtype = value.GetType()
-    followed = None
-    if sbtype.IsPointerType() or sbtype.IsReferenceType():
-        followed = value
-        value = value.Dereference()
-        sbtype = value.GetType()
-    return value, matrix_type_of(sbtype), followed
+    key = (value.GetTypeName(), value.GetByteSize())
+    try:
+        matrix_type, through = _by_type_name[key]
+    except KeyError:
+        matrix_type, through = _by_type_name[key] = _classify_value(value)
+    if through and matrix_type is not None:
+        return value.Dereference(), matrix_type, value
+    return value, matrix_type, None
 
 
 def read_matrix(value, matrix_type, followed=None):
@@ -70,14 +91,13 @@ def read_matrix(value, matrix_type, followed=None):
     whose value is the address to name when the memory cannot be read.
     """
     needed = matrix_type.offset + matrix_type.byte_size
+    # a dereferenced null pointer has data (zeros) and an error: look at the error
+    if followed is None or value.GetError().Success():
+        error = lldb.SBError()
+        raw = value.GetData().ReadRawData(error, 0, needed)
+        if raw is not None and error.Success() and len(raw) >= needed:
+            return raw
     error = value.GetError()
-    raw = None
-    if error.Success():
-        data = value.GetData()
-        if data.GetByteSize() >= needed:
-            raw = data.ReadRawData(error, 0, needed)
-    if error.Success() and raw is not None and len(raw) >= needed:
-        return raw
     address = followed.GetValueAsUnsigned() if followed is not None else value.GetLoadAddress()
     if address == lldb.LLDB_INVALID_ADDRESS:  # optimized out, in registers, ...
         return adapter.marker(error.GetCString() or "value not available")
@@ -127,26 +147,30 @@ class MatrixChildren:
     rejects) or cannot be read keeps its own children.
     """
 
+    # No update(): LLDB makes one provider per element of a printed vector
+    # and calls update() on each, a Python call apiece, though only an
+    # expanded value is asked for children.  Instead the parts are cached
+    # against the bytes and settings they were computed from.
+
     def __init__(self, valobj, internal_dict=None):
         self.valobj = valobj
-        self.parts = None
-
-    def update(self):
-        self.parts = None
-        return False  # let LLDB ask again after every stop
+        self.parts = []
+        self.computed_from = None
 
     def has_children(self):
         return True
 
     def _compute(self):
-        if self.parts is not None:
-            return self.parts
-        self.parts = []
         try:
             value, matrix_type, followed = matrix_value(self.valobj)
             if matrix_type is None:
+                self.parts = []
                 return self.parts
             data = read_matrix(value, matrix_type, followed)
+            key = (data, SETTINGS.order, SETTINGS.arrays, SETTINGS.depth)
+            if key == self.computed_from:
+                return self.parts
+            self.computed_from, self.parts = key, []
             if isinstance(data, str):
                 return self.parts
             result = adapter.decompose_data(matrix_type, data, SETTINGS)

@@ -36,6 +36,8 @@ def category(debugger):
 
 def add_matrix_pattern(debugger, pattern):
     """Summary and synthetic children for every type whose name matches ``pattern``."""
+    from . import providers
+    providers.forget_types()
     matrix = category(debugger)
     matrix.AddTypeSummary(lldb.SBTypeNameSpecifier(pattern, True), _summary("matrix_summary"))
     matrix.AddTypeSynthetic(lldb.SBTypeNameSpecifier(pattern, True), lldb.SBTypeSynthetic
