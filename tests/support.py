@@ -34,7 +34,8 @@ def build(source="matrices.cpp", compiler="g++", flags=("-g", "-O0"), output=Non
     with open(path, "rb") as handle:
         digest = hashlib.sha1(handle.read() + repr((compiler, flags)).encode()).hexdigest()[:12]
     os.makedirs(BUILD, exist_ok=True)
-    program = output or os.path.join(BUILD, "%s-%s-%s" % (os.path.splitext(source)[0],
+    name = os.path.basename(os.path.splitext(source)[0])
+    program = output or os.path.join(BUILD, "%s-%s-%s" % (name,
                                                           os.path.basename(compiler), digest))
     if not os.path.exists(program):
         command = [compiler, *flags, "-std=c++17", "-I/usr/include/eigen3", "-o",
