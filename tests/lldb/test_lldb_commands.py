@@ -131,3 +131,18 @@ def test_help_matrix_documents_the_commands_and_settings(matrices):
                    "matrix set NAME VALUE", "matrix show [NAME]", "order", "precision", "ascii",
                    "arrays", "depth"):
         assert needle in text, needle
+
+
+def test_children_follow_the_memory_and_the_settings(matrices):
+    run = lldb_harness.run(matrices, [
+        "frame variable world.translation", "expr world[3][0] = 10",
+        "frame variable world.translation", "frame variable world", "matrix set order ZYX",
+        "frame variable world.rotation"])
+    run.assert_clean()
+    assert run.output("frame variable world.translation", 0) == [
+        "(float[3]) translation = (1, 2, 3)"]
+    assert run.output("frame variable world.translation", 1) == [
+        "(float[3]) translation = (10, 2, 3)"]
+    assert run.output("frame variable world") == [
+        "(glm::mat4) world = T=(10, 2, 3) R[xyz]=(0°, 0°, 30°) S=(2, 3, 4)"]
+    assert run.output("frame variable world.rotation") == ["(float[3]) rotation = (30°, 0°, 0°)"]

@@ -103,3 +103,11 @@ def test_no_traceback_reaches_the_debug_console(session):
         assert "Traceback" not in output.get("output", ""), output
         assert output.get("category") != "stderr" or "matrix" not in output.get("output", "")
     assert "Traceback" not in client.stderr
+
+
+def test_the_matrix_command_runs_in_the_debug_console(session):
+    client, frame, _ = session
+    # lldb-vscode 16 runs a debug-console line as a command when it starts with a backtick
+    body = client.request("evaluate", {"expression": "`matrix world", "frameId": frame,
+                                       "context": "repl"})
+    assert "  summary:     " + WORLD in body["result"].splitlines()
