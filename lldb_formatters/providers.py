@@ -18,7 +18,6 @@ _SCALAR_OF_BASIC_TYPE = {lldb.eBasicTypeFloat: "float", lldb.eBasicTypeDouble: "
 _BASIC_TYPE_OF_SCALAR = {"float": lldb.eBasicTypeFloat, "double": lldb.eBasicTypeDouble}
 # the plain array shapes that may hold a matrix: float[16], double[4][4], ...
 _ARRAY_SHAPES = ((16,), (4, 4))
-_PARTS = frozenset(adapter.CHILD_NAMES)
 
 
 def array_matrix_type(sbtype):
@@ -122,26 +121,12 @@ def matrix_summary(valobj, internal_dict=None, options=None):
         return adapter.marker(str(error) or type(error).__name__)
 
 
-def part_summary(valobj, internal_dict=None, options=None):
-    """The text of a part we created ("(1, 2, 3)"); "" for the user's own float[3]s.
-
-    Our parts are float[N]/double[N] values made from data: they are named
-    after a part and have no address in the inferior.
-    """
-    try:
-        name = valobj.GetName()
-        if name not in _PARTS or valobj.GetLoadAddress() != lldb.LLDB_INVALID_ADDRESS:
-            return ""
-        data = valobj.GetData()
-        element = valobj.GetType().GetArrayElementType()
-        numbers = data.doubles if element.GetBasicType() == lldb.eBasicTypeDouble else data.floats
-        return adapter.child_text(name, numbers, SETTINGS)
-    except Exception:
-        return ""
-
-
 class MatrixChildren:
     """``type synthetic add -l``: translation, rotation, scale, quaternion, row0..row3.
+
+    Each part is a plain float[N] (double[N] for double matrices) that LLDB
+    shows natively.  No summary gives them a text: it would have to match
+    every float[3] and float[4] in the user's program, one Python call each.
 
     A value that is no matrix after all (a regex matched a name the catalog
     rejects) or cannot be read keeps its own children.

@@ -13,15 +13,18 @@ from matrix_decompose import adapter, catalog
 
 CATEGORY = "matrix"
 
-# Plain arrays get a summary only (they keep their own children); the
-# summary function returns None when the numbers are no transform.
+# Plain arrays get a summary only, and keep their own children; the summary
+# function returns "" when the numbers are no transform.
 ARRAY_PATTERNS = (r"^(float|double) ?\[16\]$", r"^(float|double) ?\[4\]\[4\]$")
-# The parts our synthetic children create (float[3] translation, ...).
-PART_PATTERN = r"^(float|double) ?\[[34]\]$"
 
 # what `type summary add` does by default: cascade through typedefs, and
 # show the summary alone on the command line (IDEs expand the children)
 _SUMMARY_OPTIONS = lldb.eTypeOptionCascade | lldb.eTypeOptionHideChildren
+# Arrays (`type summary add -e`): a summary that hides children would make
+# LLDB 16 print a struct holding a float[16] that is no transform on one
+# line, the array as "float[16] @ 0x...": showing children leaves such
+# values exactly as LLDB prints them without us.
+_ARRAY_SUMMARY_OPTIONS = lldb.eTypeOptionCascade
 _SYNTHETIC_OPTIONS = lldb.eTypeOptionCascade
 
 _module = "lldb_formatters"
@@ -45,9 +48,9 @@ def add_matrix_pattern(debugger, pattern):
                                                  _SYNTHETIC_OPTIONS))
 
 
-def _summary(function):
+def _summary(function, options=_SUMMARY_OPTIONS):
     return lldb.SBTypeSummary.CreateWithFunctionName(
-        "%s.providers.%s" % (_module, function), _SUMMARY_OPTIONS)
+        "%s.providers.%s" % (_module, function), options)
 
 
 def register_all(debugger, module_name):
@@ -63,8 +66,8 @@ def register_all(debugger, module_name):
         add_matrix_pattern(debugger, user.pattern)
     matrix = category(debugger)
     for pattern in ARRAY_PATTERNS:
-        matrix.AddTypeSummary(lldb.SBTypeNameSpecifier(pattern, True), _summary("matrix_summary"))
-    matrix.AddTypeSummary(lldb.SBTypeNameSpecifier(PART_PATTERN, True), _summary("part_summary"))
+        matrix.AddTypeSummary(lldb.SBTypeNameSpecifier(pattern, True),
+                              _summary("matrix_summary", _ARRAY_SUMMARY_OPTIONS))
     matrix.SetEnabled(True)
     from . import commands  # LLDB resolves the class by name: it must be imported
     result = _run(debugger, "command script add -o -c %s.commands.MatrixCommand matrix"

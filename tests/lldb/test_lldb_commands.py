@@ -86,8 +86,8 @@ def test_matrix_register_shows_a_user_type(matrices):
                                       "frame variable user", "matrix user"])
     run.assert_clean()
     # before: only its double[4][4] member reads as a matrix
-    assert run.output("frame variable user", 0) == [
-        "(MyTransform) user = (id = 42, rows = %s)" % USER]
+    before = run.output("frame variable user", 0)
+    assert before[:3] == ["(MyTransform) user = {", "  id = 42", "  rows = %s {" % USER]
     assert run.output("matrix register " + USER_TYPE) == [
         "registered ^MyTransform$: 16 double values, row-major, at offset 8"]
     assert run.output("frame variable user", 1) == ["(MyTransform) user = " + USER]
@@ -140,9 +140,10 @@ def test_children_follow_the_memory_and_the_settings(matrices):
         "frame variable world.rotation"])
     run.assert_clean()
     assert run.output("frame variable world.translation", 0) == [
-        "(float[3]) translation = (1, 2, 3)"]
+        "(float[3]) translation = ([0] = 1, [1] = 2, [2] = 3)"]
     assert run.output("frame variable world.translation", 1) == [
-        "(float[3]) translation = (10, 2, 3)"]
+        "(float[3]) translation = ([0] = 10, [1] = 2, [2] = 3)"]
     assert run.output("frame variable world") == [
         "(glm::mat4) world = T=(10, 2, 3) R[xyz]=(0°, 0°, 30°) S=(2, 3, 4)"]
-    assert run.output("frame variable world.rotation") == ["(float[3]) rotation = (30°, 0°, 0°)"]
+    assert run.output("frame variable world.rotation") == [
+        "(float[3]) rotation = ([0] = 30, [1] = 0, [2] = 0)"]

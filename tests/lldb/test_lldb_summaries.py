@@ -32,10 +32,18 @@ def listing(program):
     return run
 
 
+PLAIN_ARRAYS = {"array16": 16, "array44": 4, "darray16": 16}
+
+
 @pytest.mark.parametrize("name,expected", EXPECTATIONS, ids=[name for name, _ in EXPECTATIONS])
 def test_every_catalog_type_shows_its_summary_on_one_line(any_build, name, expected):
     lines = listing(any_build).output("frame variable %s" % name)
-    assert [value_line(line) for line in lines] == ["%s = %s" % (name, expected)]
+    if name in PLAIN_ARRAYS:  # the summary, then the array's own children
+        assert value_line(lines[0]) == "%s = %s {" % (name, expected)
+        assert [line.split(" = ")[0] for line in lines[1:-1]] == [
+            "  [%d]" % index for index in range(PLAIN_ARRAYS[name])] and lines[-1] == "}"
+    else:
+        assert [value_line(line) for line in lines] == ["%s = %s" % (name, expected)]
 
 
 @pytest.mark.parametrize("command,expected", [
@@ -90,15 +98,18 @@ def test_expanding_shows_translation_rotation_scale_quaternion_and_rows(any_buil
     lines = listing(any_build).output("frame variable -P 1 world_ptr")
     assert lines[0].endswith(" " + WORLD + " {")
     assert lines[1:] == [
-        "  translation = (1, 2, 3)", "  rotation = (0°, 0°, 30°)", "  scale = (2, 3, 4)",
-        "  quaternion = (0.965926, 0, 0, 0.258819)", "  row0 = (1.73205, -1.5, 0, 1)",
-        "  row1 = (1, 2.59808, 0, 2)", "  row2 = (0, 0, 4, 3)", "  row3 = (0, 0, 0, 1)", "}"]
+        "  translation = ([0] = 1, [1] = 2, [2] = 3)", "  rotation = ([0] = 0, [1] = 0, [2] = 30)",
+        "  scale = ([0] = 2, [1] = 3, [2] = 4)",
+        # LLDB's own "vector types" summary writes a float[4] as a tuple
+        "  quaternion = (0.965925812, 0, 0, 0.258819044)", "  row0 = (1.73205078, -1.5, 0, 1)",
+        "  row1 = (1, 2.59807611, 0, 2)", "  row2 = (0, 0, 4, 3)", "  row3 = (0, 0, 0, 1)", "}"]
 
 
 def test_the_parts_are_arrays_of_numbers(any_build):
     assert listing(any_build).output(EXTRA[-1]) == [
-        "(float[3]) translation = (1, 2, 3)", "(float[3]) rotation = (0°, 0°, 30°)",
-        "(float[3]) scale = (2, 3, 4)", "(float) world.translation[2] = 3"]
+        "(float[3]) translation = ([0] = 1, [1] = 2, [2] = 3)",
+        "(float[3]) rotation = ([0] = 0, [1] = 0, [2] = 30)",
+        "(float[3]) scale = ([0] = 2, [1] = 3, [2] = 4)", "(float) world.translation[2] = 3"]
 
 
 def test_without_the_formatters_lldb_shows_its_raw_form(matrices):
