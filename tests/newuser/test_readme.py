@@ -1,0 +1,145 @@
+"""The README says only true things: its worked example runs as shown, and every
+command, setting and function its tables name exists in the debuggers."""
+
+import os
+import re
+import subprocess
+import sys
+
+import pytest
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+import support  # noqa: E402
+
+README = os.path.join(support.ROOT, "README.md")
+LOAD_GDB = "source %s/gdb_printers/load.py" % support.ROOT
+LOAD_LLDB = "command script import %s/lldb_formatters" % support.ROOT
+
+
+def readme():
+    with open(README, encoding="utf-8") as handle:
+        return handle.read()
+
+
+def table_after(heading_cells):
+    """Rows (lists of cells, backticks kept) of the first table whose header starts with cells."""
+    lines = readme().splitlines()
+    for index, line in enumerate(lines):
+        cells = [cell.strip() for cell in line.strip().strip("|").split("|")]
+        if cells[:len(heading_cells)] == heading_cells:
+            rows = []
+            for row in lines[index + 2:]:
+                if not row.startswith("|"):
+                    break
+                rows.append([cell.strip() for cell in
+                             re.split(r"(?<!\\)\|", row.strip().strip("|"))])
+            return rows
+    raise AssertionError("no table headed %s in README.md" % heading_cells)
+
+
+def code(cell):
+    match = re.match(r"`([^`]*)`", cell)
+    assert match, cell
+    return match.group(1).replace("\\|", "|")
+
+
+def test_worked_example_runs_as_shown():
+    text = readme()
+    block = text.split("<!-- worked-example -->", 1)[1].split("```", 2)[1]
+    commands = []
+    for line in block.strip().splitlines():
+        if line.startswith("$ "):
+            commands.append([line[2:], []])
+        elif commands:
+            commands[-1][1].append(line)
+    assert len(commands) >= 2
+    for command, expected in commands:
+        done = subprocess.run(command, shell=True, cwd=support.ROOT, capture_output=True,
+                              text=True)
+        assert done.stdout.splitlines() == expected, command
+    # the prose after the block quotes the row-major reading too
+    quoted = re.search(r"tool says `([^`]*)`", text).group(1)
+    numbers = commands[0][0].split("matrix_decompose", 1)[1]
+    done = subprocess.run("python3 -m matrix_decompose --layout row-major " + numbers, shell=True,
+                          cwd=support.ROOT, capture_output=True, text=True)
+    assert done.stdout.strip() == quoted
+
+
+def gdb(*commands):
+    arguments = ["gdb", "-nx", "-batch", "-iex", LOAD_GDB]
+    for command in commands:
+        arguments += ["-ex", command]
+    done = subprocess.run(arguments, capture_output=True, text=True, timeout=60)
+    return done.stdout + done.stderr
+
+
+def lldb(*commands):
+    arguments = ["lldb-16", "--no-lldbinit", "-b", "-o", LOAD_LLDB]
+    for command in commands:
+        arguments += ["-o", command]
+    done = subprocess.run(arguments, capture_output=True, text=True, timeout=60)
+    return done.stdout + done.stderr
+
+
+def test_every_setting_exists_with_its_default():
+    rows = table_after(["setting", "values", "default"])
+    assert [code(row[0]) for row in rows] == ["order", "precision", "ascii", "arrays", "depth",
+                                              "children"]
+    for name_cell, values, default_cell in rows:
+        name, default = code(name_cell), code(default_cell)
+        assert "matrix %s is %s." % (name, default) in gdb("show matrix " + name).splitlines()
+        if values.startswith("GDB only"):
+            continue
+        assert "%s = %s" % (name, default) in lldb("matrix show " + name).splitlines()
+
+
+# placeholders of the command table, filled with harmless values
+_FILL = {"NAME": "precision", "VALUE": "6", "REGEX": "^ReadmeCheck$", "[NAME]": "precision"}
+
+
+def concrete(command):
+    words = [_FILL.get(word, word) for word in re.sub(r"\[--[^]]*\]", "", command).split()]
+    return " ".join(words)
+
+
+def test_every_command_exists():
+    rows = table_after(["GDB", "LLDB", "what it does"])
+    gdb_help, lldb_help = gdb("help matrix"), lldb("help matrix")
+    for gdb_cell, lldb_cell, _ in rows:
+        for command, output_of, help_text in ((code(gdb_cell), gdb, gdb_help),
+                                              (code(lldb_cell), lldb, lldb_help)):
+            if "EXPR" in command:  # needs a program: its syntax is in help matrix
+                assert command.replace(" [--", "\n[--").split("\n")[0] in help_text
+                assert "[--depth gl|d3d]" in help_text
+                continue
+            output = output_of(concrete(command))
+            assert "error" not in output.lower() and "undefined" not in output.lower(), \
+                (command, output)
+
+
+def test_every_convenience_function_exists():
+    rows = table_after(["function", "value"])
+    assert len(rows) == 5
+    for function_cell, _ in rows:
+        name = re.match(r"\$(\w+)\(", code(function_cell)).group(1)
+        output = gdb("help function " + name)
+        assert "Undefined" not in output and output.strip(), name
+
+
+def test_every_matrix_printers_command_exists():
+    rows = table_after(["command", "what it does"])
+    for command_cell, _ in rows:
+        words = code(command_cell).split()
+        assert words[0] == "matrix-printers"
+        done = subprocess.run([sys.executable, "-m", "matrix_decompose.install", words[1],
+                               "--help"], cwd=support.ROOT, capture_output=True, text=True)
+        assert done.returncode == 0, words
+        for option in re.findall(r"--[a-z]+", code(command_cell)):
+            assert option in done.stdout, (words, option)
+
+
+@pytest.mark.parametrize("family", ["glm", "eigen", "directx", "unreal", "qt", "arrays", "user"])
+def test_every_family_in_the_types_table_is_a_sub_printer(family):
+    families = [code(row[0]) for row in table_after(["family", "types", "layout"])]
+    assert family in families
+    assert "    " + family in gdb("info pretty-printer").splitlines()
