@@ -146,19 +146,14 @@ def status():
         current = _read_lines(path) or []
         lines.append("%s init file %s: %s" % (debugger, path,
                                               "installed" if line in current else "not installed"))
-    gdb, lldb = find_gdb(), find_lldb()
-    if gdb:
-        version, python, loads = probe_gdb(gdb)
-        lines.append("gdb %s: %s; Python %s; printers load: %s" % (gdb, version, python,
-                                                                   "yes" if loads else "no"))
-    else:
-        lines.append("gdb: not found")
-    if lldb:
-        version, python, loads = probe_lldb(lldb)
-        lines.append("lldb %s: %s; Python %s; formatters load: %s" % (lldb, version, python,
-                                                                      "yes" if loads else "no"))
-    else:
-        lines.append("lldb: not found")
+    for name, path, probe, what in (("gdb", find_gdb(), probe_gdb, "printers"),
+                                    ("lldb", find_lldb(), probe_lldb, "formatters")):
+        if path is None:
+            lines.append("%s: not found" % name)
+            continue
+        version, python, loads = probe(path)
+        lines.append("%s %s: %s; Python %s; %s load: %s" % (name, path, version, python, what,
+                                                           "yes" if loads else "no"))
     return "\n".join(lines)
 
 

@@ -65,20 +65,20 @@ def test_worked_example_runs_as_shown():
     assert done.stdout.strip() == quoted
 
 
-def gdb(*commands):
-    arguments = ["gdb", "-nx", "-batch", "-iex", LOAD_GDB]
+def run(base, flag, commands):
+    arguments = list(base)
     for command in commands:
-        arguments += ["-ex", command]
+        arguments += [flag, command]
     done = subprocess.run(arguments, capture_output=True, text=True, timeout=60)
     return done.stdout + done.stderr
+
+
+def gdb(*commands):
+    return run(["gdb", "-nx", "-batch", "-iex", LOAD_GDB], "-ex", commands)
 
 
 def lldb(*commands):
-    arguments = ["lldb-16", "--no-lldbinit", "-b", "-o", LOAD_LLDB]
-    for command in commands:
-        arguments += ["-o", command]
-    done = subprocess.run(arguments, capture_output=True, text=True, timeout=60)
-    return done.stdout + done.stderr
+    return run(["lldb-16", "--no-lldbinit", "-b", "-o", LOAD_LLDB], "-o", commands)
 
 
 def test_every_setting_exists_with_its_default():
