@@ -15,7 +15,7 @@ import struct
 
 from .catalog import array_layout, register_user_type
 from .decomposition import decompose
-from .formatting import number, report, summary
+from .formatting import display_tolerances, number, report, summary
 from .layout import normalize_layout
 from .projection import normalize_depth
 from .settings import SETTING_DOCS, SETTINGS
@@ -79,17 +79,40 @@ def children(result):
     """[(name, numbers)] shown when a matrix is expanded: its parts, then the rows of M.
 
     ``rotation`` is in degrees in the result's order, ``quaternion`` is
-    (w, x, y, z); rows are the canonical matrix's rows (column vectors).
-    Projective and non-finite matrices have only their rows.
+    (w, x, y, z); rows are the canonical matrix's rows (column vectors), as
+    stored.  In the parts, rounding noise is cleaned as in the summary: what
+    the summary prints as 0 is 0.0 (never -0.0), and a float64 part within a
+    few units of roundoff of a shorter decimal is that decimal (10, not
+    10.000000000000002).  Float32 parts need no more: a debugger shows them
+    as float32, which rounds 1.9999999730 to 2.  Projective and non-finite
+    matrices have only their rows.
     """
     found = []
     if result.is_affine:
+        zero_translation, zero_scale, zero_angle = display_tolerances(result)
+        noise = 0.0 if result.dtype == "float32" else 8.0 * result.precision.roundoff
         if result.shape != (3, 3):
-            found.append(("translation", result.translation))
-        found += [("rotation", result.rotation), ("scale", result.scale),
-                  ("quaternion", result.quaternion)]
+            found.append(("translation", _cleaned(result.translation, zero_translation, noise)))
+        found += [("rotation", _cleaned(result.rotation, zero_angle, noise)),
+                  ("scale", _cleaned(result.scale, zero_scale, noise)),
+                  ("quaternion", _cleaned(result.quaternion, result.precision.tolerance, noise))]
     found += [("row%d" % index, row) for index, row in enumerate(result.matrix)]
     return found
+
+
+def _cleaned(values, zero_below, noise):
+    cleaned = []
+    for value in values:
+        if -zero_below <= value <= zero_below:
+            value = 0.0
+        elif noise:
+            for digits in range(1, 17):
+                shorter = float("%.*g" % (digits, value))
+                if abs(shorter - value) <= noise * abs(value):
+                    value = shorter
+                    break
+        cleaned.append(value)
+    return tuple(cleaned)
 
 
 def summary_and_children(matrix_type, data, settings=SETTINGS):

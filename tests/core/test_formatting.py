@@ -117,3 +117,26 @@ def test_as_dict_names_the_bad_element():
     back = json.loads(json.dumps(decompose(flat).as_dict(), allow_nan=False))
     assert back["bad_element"] == {"index": 13, "row": 1, "column": 3, "value": "-inf"}
     assert back["rotation"] is None and back["residual"] is None
+
+
+def test_children_parts_are_cleaned_of_rounding_noise():
+    # translate(1, 2, 3) * rotate(30°, z) * scale(2, 3, 4)
+    import math
+    import struct
+
+    from matrix_decompose import adapter
+    c, s = math.cos(math.radians(30)), math.sin(math.radians(30))
+    flat = [2 * c, 2 * s, 0, 0, -3 * s, 3 * c, 0, 0, 0, 0, 4, 0, 1, 2, 3, 1]
+    parts = dict(adapter.children(decompose(flat)))
+    assert parts["translation"] == (1.0, 2.0, 3.0)
+    assert parts["rotation"] == (0.0, 0.0, 30.0)  # not 29.999999999999996, not -0.0
+    assert parts["scale"] == (2.0, 3.0, 4.0)
+    w, x, y, z = parts["quaternion"]
+    assert (x, y) == (0.0, 0.0) and abs(w - math.cos(math.radians(15))) < 1e-15
+    assert abs(z - math.sin(math.radians(15))) < 1e-15  # a real value keeps its digits
+    assert parts["row0"] == tuple(flat[0::4])  # the rows stay the stored numbers
+    # float32: only noise around 0 is cleaned; float32 display does the rest
+    flat32 = struct.unpack("16f", struct.pack("16f", *flat))
+    parts32 = dict(adapter.children(decompose(flat32, dtype="float32")))
+    assert parts32["rotation"][:2] == (0.0, 0.0) and abs(parts32["rotation"][2] - 30) < 1e-5
+    assert struct.unpack("3f", struct.pack("3f", *parts32["scale"])) == (2.0, 3.0, 4.0)
