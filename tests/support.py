@@ -28,11 +28,12 @@ def expectations(source="matrices.cpp"):
 def build(source="matrices.cpp", compiler="g++", flags=("-g", "-O0"), output=None):
     """Compile tests/fixtures/SOURCE with COMPILER and FLAGS; return the program's path.
 
-    Builds are cached by source contents, compiler and flags.
+    Builds are cached by source path and contents, compiler and flags.
     """
     path = os.path.join(FIXTURES, source)
     with open(path, "rb") as handle:
-        digest = hashlib.sha1(handle.read() + repr((compiler, flags)).encode()).hexdigest()[:12]
+        # the path too: debug info names the source file, which DAP breakpoints match
+        digest = hashlib.sha1(handle.read() + repr((path, compiler, flags)).encode()).hexdigest()[:12]
     os.makedirs(BUILD, exist_ok=True)
     name = os.path.basename(os.path.splitext(source)[0])
     program = output or os.path.join(BUILD, "%s-%s-%s" % (name,
