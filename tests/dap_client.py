@@ -117,6 +117,10 @@ class DapClient:
         return [m.get("body") or {} for m in self.received
                 if m.get("type") == "event" and m.get("event") == name]
 
+    def output(self):
+        """The text of every ``output`` event received so far, joined."""
+        return "".join(body.get("output", "") for body in self.events("output"))
+
     def close(self):
         try:
             self.send("disconnect", {"terminateDebuggee": True})

@@ -1,10 +1,10 @@
-"""Talking to GDB as the IDEs do: GDB/MI (the VS Code C/C++ extension) and DAP.
+"""Talking to GDB as the IDEs do: GDB/MI (the VS Code C/C++ extension).
 
-Small on purpose: enough of each protocol to replay an IDE's requests and
-read what its variables view would show.
+Small on purpose: enough of the protocol to replay an IDE's requests and
+read what its variables view would show.  DAP (GDB 18's ``-i dap``) is
+tests/dap_client.py's DapClient, shared with the LLDB tests.
 """
 
-import json
 import queue
 import subprocess
 import threading
@@ -134,76 +134,3 @@ class MI:
         return "".join(parse_mi_value(line, 1)[0] for line in self.log
                        if line[:2] in ('~"', '&"'))
 
-
-# ---------------------------------------------------------------- DAP
-
-
-class DAP:
-    """gdb -i dap: Content-Length framed JSON over stdio."""
-
-    def __init__(self, gdb, arguments=()):
-        self.process = subprocess.Popen([gdb, "-i", "dap", "-nx", *arguments],
-                                        stdin=subprocess.PIPE, stdout=subprocess.PIPE,
-                                        stderr=subprocess.PIPE, env=environment())
-        self.messages = queue.Queue()
-        self.seen = []
-        self.seq = 0
-        threading.Thread(target=self._read, daemon=True).start()
-
-    def _read(self):
-        stream = self.process.stdout
-        while True:
-            header = b""
-            while not header.endswith(b"\r\n\r\n"):
-                byte = stream.read(1)
-                if not byte:
-                    self.messages.put(None)
-                    return
-                header += byte
-            length = int(header.split(b"Content-Length:")[1].split(b"\r\n")[0])
-            self.messages.put(json.loads(stream.read(length).decode("utf-8")))
-
-    def request(self, command, arguments=None):
-        self.seq += 1
-        body = json.dumps({"seq": self.seq, "type": "request", "command": command,
-                           "arguments": arguments or {}}).encode("utf-8")
-        self.process.stdin.write(b"Content-Length: %d\r\n\r\n%s" % (len(body), body))
-        self.process.stdin.flush()
-        return self.seq
-
-    def _wait(self, matches, timeout):
-        for message in self.seen:
-            if matches(message):
-                self.seen.remove(message)
-                return message
-        deadline = time.time() + timeout
-        while True:
-            message = self.messages.get(timeout=max(0.1, deadline - time.time()))
-            if message is None:
-                raise EOFError("gdb -i dap exited")
-            if matches(message):
-                return message
-            self.seen.append(message)
-
-    def response(self, seq, timeout=60):
-        return self._wait(lambda m: m.get("type") == "response" and m.get("request_seq") == seq,
-                          timeout)
-
-    def event(self, name, timeout=60):
-        return self._wait(lambda m: m.get("type") == "event" and m.get("event") == name, timeout)
-
-    def call(self, command, arguments=None, timeout=60):
-        response = self.response(self.request(command, arguments), timeout)
-        assert response.get("success"), response
-        return response.get("body", {})
-
-    def output(self):
-        return "".join(m["body"].get("output", "") for m in self.seen
-                       if m.get("event") == "output")
-
-    def close(self):
-        try:
-            self.request("disconnect", {"terminateDebuggee": True})
-            self.process.wait(timeout=10)
-        except Exception:
-            self.process.kill()

@@ -4,10 +4,11 @@ import re
 
 import pytest
 
-from gdb_clients import DAP, MI
-from gdb_harness import LOAD, NO_TRACEBACK, SYSTEM_PRINTERS, USER_TYPE, support
+import dap_client
+from gdb_clients import MI
+from gdb_harness import LOAD, NO_TRACEBACK, SYSTEM_PRINTERS, USER_TYPE, environment, support
 
-EXPECTED = [(name, text) for name, text in support.expectations("matrices.cpp") if name != "NAME"]
+EXPECTED = support.expectations("matrices.cpp")
 WORLD = dict(EXPECTED)["world"]
 WORLD_CHILDREN = [("translation", "(1, 2, 3)"), ("rotation", "(0°, 0°, 30°)"),
                   ("scale", "(2, 3, 4)"), ("quaternion", "(0.965926, 0, 0, 0.258819)"),
@@ -103,32 +104,33 @@ def test_mi_watch_hover_and_the_raw_numbers(gdb, mi_session):
 
 
 def test_dap_variables_show_the_summary_and_expand(gdb18, matrices):
-    session = DAP(gdb18, ["-iex", "set debuginfod enabled off"] +
-                  [word for command in list(SYSTEM_PRINTERS) + ["source " + LOAD,
-                                                                "matrix register " + USER_TYPE]
-                   for word in ("-iex", command)])
+    session = dap_client.DapClient(
+        [gdb18, "-i", "dap", "-nx", "-iex", "set debuginfod enabled off"] +
+        [word for command in list(SYSTEM_PRINTERS) + ["source " + LOAD,
+                                                      "matrix register " + USER_TYPE]
+         for word in ("-iex", command)], env=environment())
     try:
-        session.call("initialize", {"clientID": "pytest", "adapterID": "gdb",
-                                    "linesStartAt1": True, "columnsStartAt1": True,
-                                    "supportsVariableType": True})
-        launch = session.request("launch", {"program": matrices, "cwd": support.ROOT})
+        session.request("initialize", {"clientID": "pytest", "adapterID": "gdb",
+                                       "linesStartAt1": True, "columnsStartAt1": True,
+                                       "supportsVariableType": True})
+        launch = session.send("launch", {"program": matrices, "cwd": support.ROOT})
         session.event("initialized")
-        session.call("setFunctionBreakpoints", {"breakpoints": [{"name": "stop_here"}]})
-        session.call("configurationDone")
-        assert session.response(launch).get("success")
+        session.request("setFunctionBreakpoints", {"breakpoints": [{"name": "stop_here"}]})
+        session.request("configurationDone")
+        session.response(launch)  # raises unless it succeeded
         stopped = session.event("stopped")
-        frames = session.call("stackTrace", {"threadId": stopped["body"]["threadId"]})
+        frames = session.request("stackTrace", {"threadId": stopped["threadId"]})
         main = [frame for frame in frames["stackFrames"] if frame["name"].startswith("main")][0]
-        scopes = session.call("scopes", {"frameId": main["id"]})["scopes"]
+        scopes = session.request("scopes", {"frameId": main["id"]})["scopes"]
         local = [scope for scope in scopes if scope["name"] == "Locals"][0]
-        variables = {variable["name"]: variable for variable in
-                     session.call("variables",
-                                  {"variablesReference": local["variablesReference"]})["variables"]}
+        listing = session.request("variables", {"variablesReference": local["variablesReference"]})
+        variables = {variable["name"]: variable for variable in listing["variables"]}
         for name, text in EXPECTED:
             assert variables[name]["value"] == text, name
         world = variables["world"]
         assert world["variablesReference"] > 0
-        children = session.call("variables", {"variablesReference": world["variablesReference"]})
+        children = session.request("variables",
+                                   {"variablesReference": world["variablesReference"]})
         assert [(child["name"], child["value"]) for child in children["variables"]] == \
             WORLD_CHILDREN
         assert variables["plain"]["variablesReference"] > 0

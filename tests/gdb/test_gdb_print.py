@@ -5,8 +5,7 @@ import shutil
 
 from gdb_harness import LOAD, NO_TRACEBACK, ROOT, STOP, USER_TYPE, history, printed, run, support
 
-# the fixture's header comment explains the syntax with a line the parser also reads
-EXPECTED = [(name, text) for name, text in support.expectations("matrices.cpp") if name != "NAME"]
+EXPECTED = support.expectations("matrices.cpp")
 WORLD = dict(EXPECTED)["world"]
 MIRROR = dict(EXPECTED)["mirror"]
 IDENTITY = "T=(0, 0, 0) R[xyz]=(0°, 0°, 0°) S=(1, 1, 1)"

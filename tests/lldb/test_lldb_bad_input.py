@@ -57,7 +57,7 @@ def test_a_core_file_shows_the_same_summaries(matrices, tmp_path):
                     "-ex", "gcore " + core, matrices], capture_output=True, check=True,
                    timeout=120)
     assert os.path.exists(core)
-    expected = dict((name, text) for name, text in support.expectations() if name != "NAME")
+    expected = dict(support.expectations())
     run = lldb_harness.run(matrices, ["frame variable world eigen_affine d3d",
                                       "frame variable many", "matrix dworld"], core=core)
     run.assert_clean()
