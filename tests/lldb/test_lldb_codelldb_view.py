@@ -86,8 +86,7 @@ def view(matrices):
 
 def test_codelldb_shows_every_summary(view):
     for name, expected in support.expectations():
-        if name != "NAME":
-            assert view[name]["shown"] == expected, name
+        assert view[name]["shown"] == expected, name
 
 
 def test_codelldb_expands_a_matrix_into_its_parts(view):

@@ -66,8 +66,7 @@ def test_a_matrix_local_shows_the_summary(session):
 def test_every_catalog_type_shows_its_summary(session):
     _, _, variables = session
     for name, expected in support.expectations():
-        if name != "NAME":
-            assert variables[name]["value"].strip() == expected, name
+        assert variables[name]["value"].strip() == expected, name
 
 
 def test_expanding_shows_the_parts_with_values(session):

@@ -11,9 +11,7 @@ import pytest
 import lldb_harness
 from lldb_harness import USER_TYPE, value_line
 
-# (the fixture's header explains the format with a "NAME => TEXT" example)
-EXPECTATIONS = [(name, text) for name, text in lldb_harness.support.expectations("matrices.cpp")
-                if name != "NAME"]
+EXPECTATIONS = lldb_harness.support.expectations("matrices.cpp")
 WORLD = dict(EXPECTATIONS)["world"]
 MIRROR = dict(EXPECTATIONS)["mirror"]
 IDENTITY = "T=(0, 0, 0) R[xyz]=(0°, 0°, 0°) S=(1, 1, 1)"
