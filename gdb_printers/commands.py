@@ -64,7 +64,7 @@ class _ShowAll(_Prefix):
 
     def invoke(self, argument, from_tty):
         for name in list(SETTING_DOCS) + ["children"]:
-            gdb.write("matrix %s: %s\n" % (name, _current(name)))
+            gdb.write("matrix %s is %s.\n" % (name, _current(name)))
 
 
 def _current(name):

@@ -137,8 +137,10 @@ def test_settings(gdb, matrices):
 
 def test_show_matrix_lists_every_setting(gdb, matrices):
     lines, _ = run(gdb, matrices, ["set matrix precision 4", "show matrix"])
-    assert lines == ["matrix order: xyz", "matrix precision: 4", "matrix ascii: off",
-                     "matrix arrays: auto", "matrix depth: gl", "matrix children: auto"]
+    assert lines == ["matrix order is xyz.", "matrix precision is 4.", "matrix ascii is off.",
+                     "matrix arrays is auto.", "matrix depth is gl.", "matrix children is auto."]
+    # the same form as one setting's show
+    assert run(gdb, matrices, ["show matrix precision"])[0] == ["matrix precision is 6."]
 
 
 def test_help_matrix_documents_everything(gdb, matrices):
