@@ -15,7 +15,7 @@ import struct
 
 from .catalog import array_layout, register_user_type
 from .decomposition import decompose
-from .formatting import display_tolerances, number, report, summary
+from .formatting import degree_sign, display_tolerances, report, summary, triple
 from .layout import normalize_layout
 from .projection import normalize_depth
 from .settings import SETTING_DOCS, SETTINGS
@@ -165,8 +165,8 @@ def quantity(matrix_type, data, name, index=0, settings=SETTINGS):
 
 def child_text(name, numbers, settings=SETTINGS):
     """A child's value as text, for views that show text only: "(1, 2, 3)"."""
-    unit = ("deg" if settings.ascii else "\N{DEGREE SIGN}") if name == "rotation" else ""
-    return "(" + ", ".join(number(v, settings.precision) + unit for v in numbers) + ")"
+    unit = degree_sign(settings.ascii) if name == "rotation" else ""
+    return triple(numbers, settings.precision, 0.0, unit)
 
 
 class UsageError(ValueError):

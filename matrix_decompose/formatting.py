@@ -37,7 +37,7 @@ def triple(values, digits=6, zero_below=0.0, unit=""):
         "0" if -zero_below <= c <= zero_below else "%.*g" % (digits, c), unit)
 
 
-def _degree_sign(ascii):
+def degree_sign(ascii):
     return "deg" if ascii else "\N{DEGREE SIGN}"
 
 
@@ -64,7 +64,7 @@ def summary(result, precision=6, ascii=False):
     digits = result.precision.digits
     if precision < digits:
         digits = int(precision)
-    degree = "deg" if ascii else "\N{DEGREE SIGN}"
+    degree = degree_sign(ascii)
     if result.kind == _decomposition.NON_FINITE:
         index, row, column, value = _decomposition.first_bad_element(result)
         return "non-finite: %s at [%d] (row %d, column %d)" % (value, index, row, column)
@@ -105,10 +105,16 @@ def _projective_summary(result, digits, degree):
     if params["reversed_z"]:
         conventions.append("reversed-z")
     conventions.append(DEPTH_RANGES[params["depth"]] + " assumed")
-    return "perspective fovy=%s%s aspect=%s near=%s far=%s (%s)" % (
+    return "perspective %s (%s)" % (_perspective_parameters(params, digits, degree),
+                                    ", ".join(conventions))
+
+
+def _perspective_parameters(params, digits, degree):
+    """fovy=60° aspect=1.5 near=0.1 far=100, near and far with only the digits they carry."""
+    return "fovy=%s%s aspect=%s near=%s far=%s" % (
         number(params["fovy"], digits), degree, number(params["aspect"], digits),
         number(params["near"], min(digits, params["near_digits"])),
-        number(params["far"], min(digits, params["far_digits"])), ", ".join(conventions))
+        number(params["far"], min(digits, params["far_digits"])))
 
 
 def _json_number(value):
@@ -160,7 +166,7 @@ def as_dict(result):
 def report(result, precision=6, ascii=False):
     """The full multi-line report of the ``matrix`` command in either debugger."""
     digits = min(int(precision), result.precision.digits)
-    degree = _degree_sign(ascii)
+    degree = degree_sign(ascii)
     lines = ["matrix (%s, %s, stored %s)" % (
         "x".join(str(n) for n in result.shape), result.dtype, result.layout)]
     lines.append("  stored:")
@@ -197,10 +203,7 @@ def report(result, precision=6, ascii=False):
     lines.append("  flags:       " + (", ".join(found) if found else "none"))
     if result.projection is not None:
         params = result.projection
-        lines.append("  perspective: fovy=%s%s aspect=%s near=%s far=%s" % (
-            number(params["fovy"], digits), degree, number(params["aspect"], digits),
-            number(params["near"], min(digits, params["near_digits"])),
-            number(params["far"], min(digits, params["far_digits"]))))
+        lines.append("  perspective: " + _perspective_parameters(params, digits, degree))
         lines.append("               %s-handed, %s%s, %s assumed" % (
             params["handedness"], "reversed-z, " if params["reversed_z"] else "",
             "infinite far plane" if params["infinite_far"] else "finite far plane",
