@@ -42,10 +42,18 @@ def _hex(address):
 
 def unpack(matrix_type, data):
     """The numbers of ``matrix_type`` in ``data`` (bytes from the start of the value)."""
-    end = matrix_type.offset + matrix_type.byte_size
+    try:
+        layout, end = _unpackers[matrix_type]
+    except KeyError:
+        layout = struct.Struct(matrix_type.struct_format)
+        end = matrix_type.offset + layout.size
+        _unpackers[matrix_type] = layout, end
     if len(data) < end:
         raise ValueError("%d bytes where %d are needed" % (len(data), end))
-    return struct.unpack_from(matrix_type.struct_format, data, matrix_type.offset)
+    return layout.unpack_from(data, matrix_type.offset)
+
+
+_unpackers = {}  # MatrixType -> (struct.Struct, bytes needed)
 
 
 def decompose_data(matrix_type, data, settings=SETTINGS, order=None, layout=None, depth=None):

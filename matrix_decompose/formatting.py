@@ -59,6 +59,10 @@ def display_tolerances(result):
 _DEGREES_PER_RADIAN = 180.0 / math.pi
 
 
+_ROTATION_SCALE = "R[%s]=(%.*g%s, %.*g%s, %.*g%s) S=(%.*g, %.*g, %.*g)"
+_TRANSLATION_ROTATION_SCALE = "T=(%.*g, %.*g, %.*g) " + _ROTATION_SCALE
+
+
 def summary(result, precision=6, ascii=False):
     """The one-line summary of a Decomposition."""
     digits = result.precision.digits
@@ -71,10 +75,25 @@ def summary(result, precision=6, ascii=False):
     if result.kind == _decomposition.PROJECTIVE:
         return _projective_summary(result, digits, degree)
     zero_translation, zero_scale, zero_angle = display_tolerances(result)
-    text = "R[%s]=%s S=%s" % (result.order, triple(result.rotation, digits, zero_angle, degree),
-                              triple(result.scale, digits, zero_scale))
-    if result.shape != (3, 3):
-        text = "T=%s %s" % (triple(result.translation, digits, zero_translation), text)
+    # one format operation for the nine numbers: this line is printed for
+    # every element of a 10 000-matrix vector; 0.0 also turns -0.0 into 0
+    rx, ry, rz = result.rotation
+    sx, sy, sz = result.scale
+    numbers = (digits, 0.0 if -zero_angle <= rx <= zero_angle else rx, degree,
+               digits, 0.0 if -zero_angle <= ry <= zero_angle else ry, degree,
+               digits, 0.0 if -zero_angle <= rz <= zero_angle else rz, degree,
+               digits, 0.0 if -zero_scale <= sx <= zero_scale else sx,
+               digits, 0.0 if -zero_scale <= sy <= zero_scale else sy,
+               digits, 0.0 if -zero_scale <= sz <= zero_scale else sz)
+    if result.shape == (3, 3):
+        text = _ROTATION_SCALE % ((result.order,) + numbers)
+    else:
+        tx, ty, tz = result.translation
+        text = _TRANSLATION_ROTATION_SCALE % ((
+            digits, 0.0 if -zero_translation <= tx <= zero_translation else tx,
+            digits, 0.0 if -zero_translation <= ty <= zero_translation else ty,
+            digits, 0.0 if -zero_translation <= tz <= zero_translation else tz,
+            result.order) + numbers)
     shear_xy, shear_xz, shear_yz = result.shear
     if (result.mirrored or result.gimbal_lock or shear_xy or shear_xz or shear_yz
             or result.kind == _decomposition.DEGENERATE):
