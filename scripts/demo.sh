@@ -29,7 +29,13 @@ gdb "${gdb_args[@]}" "$build/scene" 2>&1 | grep -v -e '^Breakpoint' -e '^\[' -e 
 echo
 echo "== LLDB $(lldb-16 --version | head -1 | sed 's/lldb version //')"
 lldb_args=(-b -o "command script import $root/lldb_formatters" -o "breakpoint set -n render"
+           -o "settings set stop-line-count-before 0" -o "settings set stop-line-count-after 0"
            -o run -o "frame select 1")
 for value in "${values[@]}"; do lldb_args+=(-o "frame variable $value"); done
 lldb_args+=(-o "frame variable raw" -o "frame variable --raw raw")
-lldb-16 "${lldb_args[@]}" "$build/scene" 2>&1 | grep -e '^(' -e '^ ' -e '^}' -e '^(lldb) frame variable'
+# keep the frame variable commands and what they print (of LLDB's raw glm, the first lines)
+lldb-16 "${lldb_args[@]}" "$build/scene" 2>&1 | awk '
+    /^\(lldb\) frame variable/ { shown = 1; lines = 0; raw = /--raw/; print; next }
+    /^\(lldb\)/ { shown = 0; next }
+    shown && (!raw || ++lines <= 12) { print }
+    shown && raw && lines == 13 { print "  ... (and so on, for all sixteen numbers)" }'
