@@ -5,6 +5,7 @@ Matrices are built by builders.affine from the drawn parts, not by our compose, 
 compose(decompose(M)) == M checks decompose against an independent construction."""
 
 import math
+import os
 
 from hypothesis import given, settings
 from hypothesis import strategies as st
@@ -14,7 +15,9 @@ from builders import affine, angle_difference, column_major, euler_rotation, rel
 from matrix_decompose import CONVENTIONS, compose, decompose
 
 ORDERS = sorted(CONVENTIONS)
-SETTINGS = settings(max_examples=600, deadline=None)
+# CI runs the same examples every time (a landing must not hang on a new draw);
+# elsewhere each run explores new ones
+SETTINGS = settings(max_examples=600, deadline=None, derandomize=bool(os.environ.get("CI")))
 
 outer_angle = st.floats(-180.0, 180.0)
 translation = st.tuples(*[st.one_of(st.floats(-1e3, 1e3), st.sampled_from([0.0, 1e6, -1e6]))] * 3)
