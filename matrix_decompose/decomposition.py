@@ -333,24 +333,27 @@ def _rebuild_basis(axes, scale):
         if axis[index] < 0.0:
             axis = basis[index] = [-v for v in axis]
             scale[index] = -scale[index]
-        # Rodrigues' formula for the turn from e_index to axis (at most 90 degrees here)
-        cosine = axis[index]
-        unit = [0.0, 0.0, 0.0]
-        unit[index] = 1.0
-        v = _cross(unit, axis)
-        k = 1.0 / (1.0 + cosine)
-        rows = [[(1.0 if r == c else 0.0)
-                 + (0.0, -v[2], v[1], v[2], 0.0, -v[0], -v[1], v[0], 0.0)[r * 3 + c]
-                 for c in range(3)] for r in range(3)]
-        vv = [[v[r] * v[c] for c in range(3)] for r in range(3)]
-        norm2 = v[0] * v[0] + v[1] * v[1] + v[2] * v[2]
-        for r in range(3):
-            for c in range(3):
-                rows[r][c] += k * (vv[r][c] - (norm2 if r == c else 0.0))
-        return [[rows[0][c], rows[1][c], rows[2][c]] for c in range(3)]
+        return _shortest_turn(index, axis)
     missing = 3 - present[0] - present[1]
     basis[missing] = _cross(basis[(missing + 1) % 3], basis[(missing + 2) % 3])
     return basis
+
+
+def _shortest_turn(index, axis):
+    """Columns of the rotation taking coordinate axis ``index`` to the unit ``axis``.
+
+    Rodrigues' formula with v = e x axis, cos = e . axis (here >= 0):
+    R = I + [v]x + (v v^T - |v|^2 I) / (1 + cos).
+    """
+    unit = [0.0, 0.0, 0.0]
+    unit[index] = 1.0
+    vx, vy, vz = _cross(unit, axis)
+    k = 1.0 / (1.0 + axis[index])
+    skew = ((0.0, -vz, vy), (vz, 0.0, -vx), (-vy, vx, 0.0))
+    v, norm2 = (vx, vy, vz), vx * vx + vy * vy + vz * vz
+    rows = [[(1.0 - k * norm2 if r == c else 0.0) + skew[r][c] + k * v[r] * v[c]
+             for c in range(3)] for r in range(3)]
+    return [[rows[0][c], rows[1][c], rows[2][c]] for c in range(3)]
 
 
 def _determinant4(rows):
