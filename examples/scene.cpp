@@ -8,18 +8,7 @@
 #include <glm/glm.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
-// Direct3D 9's matrix: row vectors, stored row by row (d3d9types.h layout).
-typedef struct _D3DMATRIX {
-    union {
-        struct {
-            float _11, _12, _13, _14;
-            float _21, _22, _23, _24;
-            float _31, _32, _33, _34;
-            float _41, _42, _43, _44;
-        };
-        float m[4][4];
-    };
-} D3DMATRIX;
+#include "d3dmatrix.h"
 
 struct Camera {
     glm::mat4 view;
