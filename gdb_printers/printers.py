@@ -141,12 +141,8 @@ class MatrixPrinter:
                 data = self._data
                 if data is None:
                     data = matrix_bytes(self._value, self._matrix_type)
-                if with_children:
-                    summary, parts = adapter.summary_and_children(self._matrix_type, data,
-                                                                  SETTINGS)
-                else:
-                    summary, parts = adapter.summary_or_marker(self._matrix_type, data,
-                                                               SETTINGS), []
+                summary, parts = adapter.summary_and_children(self._matrix_type, data, SETTINGS,
+                                                              with_children)
                 if summary is None:  # an array that stopped being a transform
                     summary = adapter.marker("not a transform")
             except Unreadable as error:
@@ -289,8 +285,11 @@ class MatrixCollection(gdb.printing.PrettyPrinter):
             data = matrix_bytes(value, matrix_type)
         except Unreadable:
             return None  # GDB's own output says what is wrong with a plain array
-        if adapter.summary_and_children(matrix_type, data, SETTINGS)[0] is None:
-            return None  # numbers that are no transform keep GDB's output
+        try:
+            if not adapter.is_transform(matrix_type, data, SETTINGS):
+                return None  # numbers that are no transform keep GDB's output
+        except ValueError:
+            return None
         return self._printer(value, matrix_type, data=data)
 
     def _pointer(self, value, pointer_type):

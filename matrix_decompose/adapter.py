@@ -56,31 +56,31 @@ def unpack(matrix_type, data):
 _unpackers = {}  # MatrixType -> (struct.Struct, bytes needed)
 
 
+def _layout(matrix_type, values, settings):
+    """The type's layout; for a plain array, the one its numbers fit (None: no transform)."""
+    if matrix_type.layout is not None:
+        return matrix_type.layout
+    return array_layout(values, settings.arrays)
+
+
+def is_transform(matrix_type, data, settings=SETTINGS):
+    """False for a plain array whose numbers form no transform (it keeps the debugger's output)."""
+    return _layout(matrix_type, unpack(matrix_type, data), settings) is not None
+
+
 def decompose_data(matrix_type, data, settings=SETTINGS, order=None, layout=None, depth=None):
     """The Decomposition of the matrix in ``data``, or None for an array that is no transform."""
     values = unpack(matrix_type, data)
+    layout = layout or _layout(matrix_type, values, settings)
     if layout is None:
-        layout = matrix_type.layout
-        if layout is None:
-            layout = array_layout(values, settings.arrays, 1e-5)
-            if layout is None:
-                return None
+        return None
     return decompose(values, layout=layout, order=order or settings.order,
                      dtype=matrix_type.dtype, depth=depth or settings.depth)
 
 
 def summary_or_marker(matrix_type, data, settings=SETTINGS):
     """The summary line for ``data``; None for an array that is no transform; never raises."""
-    try:
-        result = decompose_data(matrix_type, data, settings)
-        if result is None:
-            return None
-        return summary(result, settings.precision, settings.ascii)
-    except Exception as error:  # the debugger must never see a traceback
-        return marker(str(error) or type(error).__name__)
-
-
-CHILD_NAMES = ("translation", "rotation", "scale", "quaternion", "row0", "row1", "row2", "row3")
+    return summary_and_children(matrix_type, data, settings, with_children=False)[0]
 
 
 def children(result):
@@ -123,17 +123,18 @@ def _cleaned(values, zero_below, noise):
     return tuple(cleaned)
 
 
-def summary_and_children(matrix_type, data, settings=SETTINGS):
+def summary_and_children(matrix_type, data, settings=SETTINGS, with_children=True):
     """(summary, children(result)) from one decomposition, for views that expand a value.
 
     (None, []) for an array that is no transform; (marker, []) when the
-    data cannot be taken apart.  Never raises.
+    data cannot be taken apart; no children unless ``with_children``.  Never raises.
     """
     try:
         result = decompose_data(matrix_type, data, settings)
         if result is None:
             return None, []
-        return summary(result, settings.precision, settings.ascii), children(result)
+        return (summary(result, settings.precision, settings.ascii),
+                children(result) if with_children else [])
     except Exception as error:  # the debugger must never see a traceback
         return marker(str(error) or type(error).__name__), []
 
@@ -214,9 +215,9 @@ def parse_matrix_command(text):
 def report_or_marker(matrix_type, data, settings=SETTINGS, order=None, layout=None, depth=None):
     """The ``matrix`` command's full report; a marker line when it cannot be made."""
     try:
-        if matrix_type.layout is None and layout is None:
-            layout = array_layout(unpack(matrix_type, data), settings.arrays, 1e-5) or \
-                "column-major"
+        if layout is None:
+            # the command reports any plain array, transform or not
+            layout = _layout(matrix_type, unpack(matrix_type, data), settings) or "column-major"
         result = decompose_data(matrix_type, data, settings, order, layout, depth)
         return report(result, settings.precision, settings.ascii)
     except Exception as error:

@@ -44,7 +44,7 @@ def degree_sign(ascii):
 def display_tolerances(result):
     """(translation, scale, angle in degrees) thresholds below which a part prints as 0."""
     tolerance = result.precision.tolerance
-    scale_reference = translation_reference = 0.0
+    scale_reference = 0.0
     for value in result.scale:
         if abs(value) > scale_reference:
             scale_reference = abs(value)
