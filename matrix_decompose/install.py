@@ -9,7 +9,8 @@ Without ``--gdb``/``--lldb``, install covers the debuggers found on PATH.
 The lines point at this installation's own files by absolute path, so
 they work whichever Python the package was installed into.  An existing
 init file is backed up once (``FILE.matrix-printers.bak``) before the first
-change.  Only ``$HOME/.gdbinit`` and ``$HOME/.lldbinit`` are touched.
+change.  Nothing but ``$HOME/.gdbinit``, ``$HOME/.lldbinit`` and their
+backups is touched.
 Runs from a checkout too: ``python3 -m matrix_decompose.install``.
 """
 
@@ -46,12 +47,16 @@ def find_gdb():
     return shutil.which("gdb")
 
 
-def find_lldb():
-    for name in LLDB_NAMES:
+def _first_on_path(names):
+    for name in names:
         path = shutil.which(name)
         if path:
             return path
     return None
+
+
+def find_lldb():
+    return _first_on_path(LLDB_NAMES)
 
 
 def _read_lines(path):
@@ -160,7 +165,7 @@ def status():
 def vscode_configurations(program="${workspaceFolder}/build/app"):
     """launch.json configurations for the C/C++ extension (GDB), lldb-dap and CodeLLDB."""
     gdb = find_gdb() or "gdb"
-    dap = next((shutil.which(name) for name in LLDB_DAP_NAMES if shutil.which(name)), "lldb-dap")
+    dap = _first_on_path(LLDB_DAP_NAMES) or "lldb-dap"
     return {
         "version": "0.2.0",
         "configurations": [
