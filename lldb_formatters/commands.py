@@ -63,10 +63,11 @@ class MatrixCommand:
     def show(self, name, result):
         names = [name] if name else list(SETTING_DOCS)
         for each in names:
-            if each not in SETTING_DOCS:
-                raise adapter.UsageError("unknown setting %r (one of %s)" % (
-                    each, ", ".join(SETTING_DOCS)))
-            result.AppendMessage("%s = %s" % (each, SETTINGS.show(each)))
+            try:
+                shown = SETTINGS.show(each)
+            except ValueError as error:
+                raise adapter.UsageError(str(error)) from None
+            result.AppendMessage("%s = %s" % (each, shown))
 
     def report(self, command, exe_ctx, result):
         expression, options = adapter.parse_matrix_command(command)

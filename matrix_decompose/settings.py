@@ -63,6 +63,11 @@ _PARSERS = {"order": _order, "precision": _precision, "ascii": _boolean, "arrays
             "depth": projection.normalize_depth}
 
 
+def _check_name(name):
+    if name not in SETTING_DOCS:
+        raise ValueError("unknown setting %r (one of %s)" % (name, ", ".join(SETTING_DOCS)))
+
+
 class Settings:
     """The current values; ``set(name, text)`` validates and raises ValueError with the reason."""
 
@@ -71,15 +76,12 @@ class Settings:
             setattr(self, name, default)
 
     def set(self, name, value):
-        try:
-            parse = _PARSERS[name]
-        except KeyError:
-            raise ValueError("unknown setting %r (one of %s)" % (name, ", ".join(SETTING_DOCS))) \
-                from None
-        setattr(self, name, parse(value))
+        _check_name(name)
+        setattr(self, name, _PARSERS[name](value))
         return getattr(self, name)
 
     def show(self, name):
+        _check_name(name)
         value = getattr(self, name)
         if isinstance(value, bool):
             return "on" if value else "off"
