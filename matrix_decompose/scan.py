@@ -1,0 +1,567 @@
+"""``matrix scan``: many matrices at once -- counts, anomalies, ranges.
+
+The adapters find where the elements are (data address, element count,
+element stride, the matrix's offset inside an element) and hand over a
+``read(address, size) -> bytes`` function; everything else is here: reading
+in chunks of at most ``CHUNK_BYTES``, finding unreadable stretches, taking
+every element apart, counting kinds and flags, keeping the first few
+indices of each anomaly with their summaries, and the report text.
+
+Two paths give the same answer.  With numpy (imported here only, guarded)
+a chunk is decoded with strided views and taken apart by ``decompose_batch``,
+a vectorised copy of ``decomposition.decompose`` for the well-conditioned
+majority.  Every element for which any of decompose's decisions (bottom
+row, zero scale, zero shear, mirror, gimbal lock, uniform scale) lies
+within a factor ``MARGIN`` of its threshold, or that is non-affine, is
+handed to the pure-Python ``decompose`` itself, so decisions near a
+tolerance are always decompose's own.  Without numpy every element goes
+through ``decompose``.  Elements whose type has no canonical index map
+(a kind the vectorised path does not know) also go through ``decompose``
+(``adapter.decompose_data``), so any type the catalog and the adapter can
+take apart can be scanned.
+"""
+
+import math
+import struct
+import time
+
+from . import euler
+from .adapter import decompose_data, marker
+from .decomposition import AFFINE, DEGENERATE, NON_FINITE, PRECISIONS, PROJECTIVE
+from .formatting import degree_sign, summary, triple
+from .layout import COLUMN_MAJOR, canonical_rows
+
+CHUNK_BYTES = 64 * 1024 * 1024  # the largest single read
+CHUNK_ELEMENTS = 65536          # elements per chunk: progress and Ctrl-C granularity
+MAX_ELEMENTS = 1 << 32          # more than this is garbage, not a container
+MAX_BYTES = 1 << 40
+PROGRESS_AFTER = 1.0            # seconds before the first progress line
+MARGIN = 8.0                    # how far from a threshold the vectorised path decides alone
+
+UNREADABLE = "unreadable"
+KINDS = (AFFINE, DEGENERATE, PROJECTIVE, NON_FINITE, UNREADABLE)
+PERSPECTIVE, MIRRORED, SHEARED, NON_UNIFORM, GIMBAL = (
+    "perspective", "mirrored", "sheared", "non-uniform-scale", "gimbal-lock")
+FLAGS = (PERSPECTIVE, MIRRORED, SHEARED, NON_UNIFORM, GIMBAL)
+ANOMALIES = (NON_FINITE, UNREADABLE, DEGENERATE, PROJECTIVE) + FLAGS
+LIST_CHOICES = KINDS + FLAGS + ("all",)
+_FLAG_BITS = {name: 1 << bit for bit, name in enumerate(FLAGS)}
+_KIND_CODES = {name: code for code, name in enumerate(KINDS)}
+
+
+def numpy_or_reason():
+    """(numpy module, None) where it imports, else (None, the one-line reason)."""
+    try:
+        import numpy
+        numpy.frombuffer(b"\0" * 8, dtype=numpy.float64)
+        return numpy, None
+    except Exception as error:  # missing, or broken for this interpreter
+        return None, "%s: %s" % (type(error).__name__, error)
+
+
+def numpy_status():
+    """"numpy 1.24.2" or "no numpy (ImportError: ...)", for ``matrix-printers status``."""
+    numpy, reason = numpy_or_reason()
+    return "numpy " + numpy.__version__ if numpy is not None else "no numpy (%s)" % reason
+
+
+class Garbage(ValueError):
+    """The container's own numbers say it is no container; the message is the marker text."""
+
+
+def check_container(address, count, stride):
+    """Raise Garbage for a null data pointer, a negative or implausible size."""
+    if count < 0:
+        raise Garbage("begin is after end (%d elements)" % count)
+    if count > MAX_ELEMENTS or count * stride > MAX_BYTES:
+        raise Garbage("size %d is not plausible (%d bytes)" % (count, count * stride))
+    if count and not address:
+        raise Garbage("null data pointer with %d elements" % count)
+    if stride <= 0:
+        raise Garbage("element size %d" % stride)
+
+
+# -- where the 16 canonical numbers come from ------------------------------------
+
+def canonical_map(count, layout):
+    """For the 16 entries of canonical M in column-major order (M[r][c] at c*4 + r):
+    the memory index of the stored number, or a float constant; None if unknown.
+
+    Derived from ``layout.canonical_rows`` itself, so it follows whatever
+    shapes and layouts the core knows.
+    """
+    class Slot(int):
+        pass
+    try:
+        rows = canonical_rows([Slot(index) for index in range(count)], layout)
+    except (ValueError, TypeError):
+        return None
+    found = []
+    for column in range(4):
+        for row in range(4):
+            entry = rows[row][column]
+            found.append(int(entry) if isinstance(entry, Slot) else float(entry))
+    return found
+
+
+def scalar_offsets(matrix_type):
+    """Byte offsets, from the matrix value's start, of its stored numbers in memory order."""
+    size = 4 if matrix_type.scalar == "float" else 8
+    return [matrix_type.offset + index * size for index in range(matrix_type.count)]
+
+
+def value_span(matrix_type):
+    """Bytes from a matrix value's start that hold its numbers."""
+    return matrix_type.offset + matrix_type.byte_size
+
+
+# -- the vectorised decomposition ---------------------------------------------------
+
+class Batch:
+    """What ``decompose_batch`` found: ``sure`` elements are affine, with these parts."""
+
+    def __init__(self, sure, translation, scale, rotation, shear, flags):
+        self.sure = sure                # bool (n,)
+        self.translation = translation  # (n, 3)
+        self.scale = scale              # (n, 3)
+        self.rotation = rotation        # (n, 3) degrees
+        self.shear = shear              # (n, 3)
+        self.flags = flags              # int (n,), bits of FLAGS
+
+
+def _decide(np, values, threshold, sure):
+    """values > threshold, and clear sure where it is within MARGIN of it."""
+    above = values > threshold
+    near = (values > threshold / MARGIN) & (values <= threshold * MARGIN)
+    sure &= ~near
+    return above
+
+
+def decompose_batch(np, canonical, dtype, order):
+    """Take ``canonical`` ((n, 16) float64, M column-major) apart as ``decompose`` does.
+
+    Elements not ``sure`` (non-finite, projective, degenerate, mirrored,
+    gimbal-locked, or any decision within MARGIN of its tolerance) have no
+    parts here: the caller takes them apart with ``decompose``.
+    """
+    precision = PRECISIONS[dtype]
+    tolerance, lock_tolerance = precision.tolerance, precision.lock_tolerance
+    m = canonical
+    with np.errstate(all="ignore"):
+        sure = np.isfinite(m).all(axis=1)
+        bottom = np.maximum(np.maximum(np.abs(m[:, 3]), np.abs(m[:, 7])),
+                            np.maximum(np.abs(m[:, 11]), np.abs(m[:, 15] - 1.0)))
+        sure &= bottom <= tolerance / MARGIN
+        m00, m10, m20 = m[:, 0], m[:, 1], m[:, 2]
+        m01, m11, m21 = m[:, 4], m[:, 5], m[:, 6]
+        m02, m12, m22 = m[:, 8], m[:, 9], m[:, 10]
+        hypot = np.hypot
+        norm_x = hypot(hypot(m00, m10), m20)
+        norm_y = hypot(hypot(m01, m11), m21)
+        norm_z = hypot(hypot(m02, m12), m22)
+        largest = np.maximum(np.maximum(norm_x, norm_y), norm_z)
+        zero_limit = tolerance * largest
+        sure &= norm_x > zero_limit * MARGIN
+        x0, x1, x2 = m00 / norm_x, m10 / norm_x, m20 / norm_x
+        u_xy = x0 * m01 + x1 * m11 + x2 * m21
+        y0, y1, y2 = m01 - u_xy * x0, m11 - u_xy * x1, m21 - u_xy * x2
+        u_xz = x0 * m02 + x1 * m12 + x2 * m22
+        z0, z1, z2 = m02 - u_xz * x0, m12 - u_xz * x1, m22 - u_xz * x2
+        scale_y = hypot(hypot(y0, y1), y2)
+        sure &= scale_y > zero_limit * MARGIN
+        y0, y1, y2 = y0 / scale_y, y1 / scale_y, y2 / scale_y
+        u_yz = y0 * z0 + y1 * z1 + y2 * z2
+        z0, z1, z2 = z0 - u_yz * y0, z1 - u_yz * y1, z2 - u_yz * y2
+        scale_z = hypot(hypot(z0, z1), z2)
+        sure &= scale_z > zero_limit * MARGIN
+        z0, z1, z2 = z0 / scale_z, z1 / scale_z, z2 / scale_z
+        shears = []
+        for value in (u_xy / scale_y, u_xz / scale_z, u_yz / scale_z):
+            nonzero = _decide(np, np.abs(value), tolerance, sure)
+            shears.append(np.where(nonzero, value, 0.0))
+        determinant = (m00 * (m11 * m22 - m12 * m21) - m01 * (m10 * m22 - m12 * m20)
+                       + m02 * (m10 * m21 - m11 * m20))
+        sure &= determinant > 0.0  # mirrored: decompose picks the axis
+        rotation = ((x0, y0, z0), (x1, y1, z1), (x2, y2, z2))
+        angles = _angles_batch(np, rotation, order, lock_tolerance, sure)
+        scale = np.stack([norm_x, scale_y, scale_z], axis=1)
+        magnitudes = np.abs(scale)
+        spread = magnitudes.max(axis=1) - magnitudes.min(axis=1)
+        non_uniform = _decide(np, spread / magnitudes.max(axis=1), tolerance, sure)
+        sheared = (shears[0] != 0.0) | (shears[1] != 0.0) | (shears[2] != 0.0)
+        flags = np.where(sheared, _FLAG_BITS[SHEARED], 0) | \
+            np.where(non_uniform, _FLAG_BITS[NON_UNIFORM], 0)
+    translation = np.stack([m[:, 12], m[:, 13], m[:, 14]], axis=1)
+    return Batch(sure, translation, scale, np.degrees(np.stack(angles, axis=1)),
+                 np.stack(shears, axis=1), flags)
+
+
+def _angles_batch(np, rotation, order, lock_tolerance, sure):
+    """``euler.angles_from_matrix`` on arrays; clears ``sure`` near gimbal lock."""
+    conv = euler.convention(order)
+    _, _, is_extrinsic, is_proper, (i, j, k), is_odd = conv
+    (r00, r01, r02), (r10, r11, r12), (r20, r21, r22) = (
+        (rotation[i][i], rotation[i][j], rotation[i][k]),
+        (rotation[j][i], rotation[j][j], rotation[j][k]),
+        (rotation[k][i], rotation[k][j], rotation[k][k]))
+    atan2, hypot = np.arctan2, np.hypot
+    if not is_proper:
+        if is_extrinsic:
+            cos_b = hypot(r21, r22)
+            a, sa, ca = atan2(r21, r22), r21 / cos_b, r22 / cos_b
+            b = atan2(-r20, hypot(r00, r10))
+            c = atan2(sa * r02 - ca * r01, ca * r11 - sa * r12)
+        else:
+            cos_b = hypot(r00, r10)
+            c, sc, cc = atan2(r10, r00), r10 / cos_b, r00 / cos_b
+            b = atan2(-r20, hypot(r21, r22))
+            a = atan2(sc * r02 - cc * r12, cc * r11 - sc * r01)
+    else:
+        if is_extrinsic:
+            cos_b = hypot(r01, r02)
+            a, sa, ca = atan2(r01, r02), r01 / cos_b, r02 / cos_b
+            b = atan2(cos_b, r00)
+            c = atan2(ca * r21 - sa * r22, ca * r11 - sa * r12)
+        else:
+            cos_b = hypot(r10, r20)
+            c, sc, cc = atan2(r10, -r20), r10 / cos_b, -r20 / cos_b
+            b = atan2(cos_b, r00)
+            a = atan2(-(cc * r12 + sc * r22), cc * r11 + sc * r21)
+    sure &= cos_b > lock_tolerance * MARGIN  # near the pole: decompose decides
+    if is_odd:
+        a, b, c = -a, -b, -c
+        if is_proper:
+            flip = b < 0.0
+            b = np.where(flip, -b, b)
+            a = np.where(flip, a + math.pi, a)
+            c = np.where(flip, c + math.pi, c)
+    a = _wrap(np, a)
+    c = _wrap(np, c)
+    return (a, b, c) if is_extrinsic else (c, b, a)
+
+
+def _wrap(np, angle):
+    return np.where(angle <= -math.pi, angle + 2.0 * math.pi,
+                    np.where(angle > math.pi, angle - 2.0 * math.pi, angle))
+
+
+# -- one element, the pure-Python way ------------------------------------------------
+
+def classify(result):
+    """(kind, flag names) of one Decomposition -- the definitions the report counts."""
+    found = []
+    if result.kind == PROJECTIVE and result.projection is not None:
+        found.append(PERSPECTIVE)
+    if result.mirrored:
+        found.append(MIRRORED)
+    if result.shear is not None and any(result.shear):
+        found.append(SHEARED)
+    if result.kind == AFFINE and _non_uniform(result.scale, result.precision.tolerance):
+        found.append(NON_UNIFORM)
+    if result.gimbal_lock:
+        found.append(GIMBAL)
+    return result.kind, found
+
+
+def _non_uniform(scale, tolerance):
+    magnitudes = [abs(value) for value in scale]
+    largest = max(magnitudes)
+    return (largest - min(magnitudes)) / largest > tolerance
+
+
+# -- the scan ---------------------------------------------------------------------------
+
+class Scan:
+    """Counts, first indices and ranges of everything scanned so far."""
+
+    def __init__(self, total, limit, listed, precision, ascii):
+        self.total, self.limit, self.listed = total, limit, listed
+        self.precision, self.ascii = precision, ascii
+        self.done = 0
+        self.kinds = dict.fromkeys(KINDS, 0)
+        self.flags = dict.fromkeys(FLAGS, 0)
+        self.examples = {name: [] for name in ANOMALIES}  # name -> [(index, text)]
+        self.listing = []  # [(index, text)] for --list
+        self.low = [math.inf] * 9   # translation, scale, rotation: min of each component
+        self.high = [-math.inf] * 9
+        self.interrupted = False
+        self.notes = []
+
+    def wants(self, name, count_before):
+        return name == self.listed or self.listed == "all" or count_before < self.limit
+
+    def add(self, index, kind, flag_names, parts, text_of):
+        """One element; ``text_of()`` gives its summary, asked only when it is shown."""
+        text = None
+        shown = self.listed == "all" or self.listed == kind or self.listed in flag_names
+        if kind in self.examples and self.kinds[kind] < self.limit:
+            text = text_of()
+            self.examples[kind].append((index, text))
+        self.kinds[kind] += 1
+        for name in flag_names:
+            if self.flags[name] < self.limit:
+                text = text or text_of()
+                self.examples[name].append((index, text))
+            self.flags[name] += 1
+        if shown:
+            self.listing.append((index, text or text_of()))
+        if parts is not None:
+            low, high = self.low, self.high
+            for position, value in enumerate(parts):
+                if value < low[position]:
+                    low[position] = value
+                if value > high[position]:
+                    high[position] = value
+
+
+    def add_run(self, index, count, kind, text_of):
+        """``count`` elements of ``kind`` with no flags and no parts from ``index`` on."""
+        shown = count if self.listed in ("all", kind) else min(count, max(
+            0, self.limit - self.kinds[kind]))
+        for position in range(index, index + shown):
+            self.add(position, kind, (), None, lambda position=position: text_of(position))
+        self.kinds[kind] += count - shown
+
+
+def scan(matrix_type, read, address, count, stride, settings, limit=5, listed=None,
+         layout=None, use_numpy=True, progress=None, interrupted=None, clock=time.monotonic):
+    """Scan ``count`` matrices of ``matrix_type``, the first at ``address``, ``stride`` apart.
+
+    ``read(address, size)`` returns bytes or raises (unreadable memory);
+    KeyboardInterrupt from it, or ``interrupted()`` returning True between
+    chunks, ends the scan keeping what was scanned.  ``layout`` is the
+    layout of plain arrays (None: the first element that fits decides).
+    Raises Garbage for a container that cannot be one.  Returns a Scan.
+    """
+    check_container(address, count, stride)
+    numpy, reason = numpy_or_reason() if use_numpy else (None, "switched off")
+    result = Scan(count, limit, listed, settings.precision, settings.ascii)
+    result.engine = "numpy " + numpy.__version__ if numpy is not None else None
+    if numpy is None:
+        result.notes.append("numpy is not importable in this debugger's Python (%s): "
+                            "pure-Python scan" % reason)
+    span = value_span(matrix_type)
+    per_chunk = max(1, min(CHUNK_ELEMENTS, (CHUNK_BYTES - span) // stride + 1))
+    started = last_report = clock()
+    state = {"layout": layout if matrix_type.layout is None else matrix_type.layout}
+    index = 0
+    try:
+        while index < count:
+            if interrupted is not None and interrupted():
+                raise KeyboardInterrupt
+            n = min(per_chunk, count - index)
+            start = address + index * stride
+            data = _read(read, start, (n - 1) * stride + span)
+            if data is None:
+                readable = _readable_prefix(read, start, n, stride, span)
+                if readable == n:  # it read this time
+                    continue
+                if readable:
+                    _chunk(result, matrix_type, state, settings, numpy, index, readable,
+                           _read(read, start, (readable - 1) * stride + span), stride)
+                    index += readable
+                bad = _unreadable_run(read, address, index, count, stride, span)
+                result.add_run(index, bad, UNREADABLE, lambda position: "cannot read %d bytes "
+                               "at 0x%x" % (span, address + position * stride))
+                index += bad
+                result.done = index
+                continue
+            _chunk(result, matrix_type, state, settings, numpy, index, n, data, stride)
+            index += n
+            result.done = index
+            now = clock()
+            if progress is not None and now - started > PROGRESS_AFTER and \
+                    now - last_report > PROGRESS_AFTER and index < count:
+                last_report = now
+                progress(index, count)
+    except KeyboardInterrupt:
+        result.interrupted = True
+    result.layout = state["layout"]
+    return result
+
+
+def _read(read, address, size):
+    try:
+        data = read(address, size)
+    except KeyboardInterrupt:
+        raise
+    except Exception:
+        return None
+    return data if data is not None and len(data) >= size else None
+
+
+def _readable_prefix(read, start, n, stride, span):
+    """How many of the ``n`` elements from ``start`` can be read, by bisection."""
+    low, high = 0, n  # the first low are readable; element high - 1 may not be
+    while low < high:
+        middle = (low + high + 1) // 2
+        if _read(read, start, (middle - 1) * stride + span) is not None:
+            low = middle
+        else:
+            high = middle - 1
+    return low
+
+
+def _unreadable_run(read, address, index, count, stride, span):
+    """How many elements from ``index`` (which cannot be read) on are unreadable.
+
+    Probes at doubling distances for a readable element, then bisects back:
+    O(log count) reads even for a terabyte of garbage.
+    """
+    def readable(position):
+        return _read(read, address + position * stride, span) is not None
+
+    last_bad, step = index, 1
+    while True:
+        probe = min(index + step, count - 1)
+        if probe <= last_bad:
+            return count - index
+        if readable(probe):
+            break
+        last_bad = probe
+        step *= 2
+    low, high = last_bad + 1, probe  # the first readable element is in [low, high]
+    while low < high:
+        middle = (low + high) // 2
+        if readable(middle):
+            high = middle
+        else:
+            low = middle + 1
+    return low - index
+
+
+def _chunk(result, matrix_type, state, settings, numpy, first, n, data, stride):
+    """Take ``n`` elements apart; ``data`` starts at element ``first``'s matrix."""
+    if state["layout"] is None:
+        state["layout"] = _array_layout(matrix_type, data)
+    layout = state["layout"]
+    order, depth = settings.order, settings.depth
+
+    def scalar(position):
+        view = memoryview(data)[position * stride:position * stride + value_span(matrix_type)]
+        return decompose_data(matrix_type, view, settings, order, layout, depth)
+
+    def scalar_element(position):
+        try:
+            decomposition = scalar(position)
+        except Exception as error:  # a number decompose cannot take: say so, per element
+            message = str(error) or type(error).__name__
+            result.add(first + position, UNREADABLE, (), None, lambda: marker(message))
+            return
+        kind, flag_names = classify(decomposition)
+        parts = None
+        if decomposition.is_affine:
+            parts = tuple(decomposition.translation or (0.0, 0.0, 0.0)) + \
+                tuple(decomposition.scale) + tuple(decomposition.rotation)
+        result.add(first + position, kind, flag_names, parts,
+                   lambda: summary(decomposition, settings.precision, settings.ascii))
+
+    index_map = canonical_map(matrix_type.count, layout) if numpy is not None else None
+    if index_map is None:
+        for position in range(n):
+            scalar_element(position)
+        return
+    np = numpy
+    raw = _numpy_values(np, data, n, stride, scalar_offsets(matrix_type), matrix_type.scalar)
+    canonical = np.empty((n, 16))
+    for slot, source in enumerate(index_map):
+        canonical[:, slot] = raw[:, source] if isinstance(source, int) else source
+    batch = decompose_batch(np, canonical, matrix_type.dtype, order)
+    sure = batch.sure
+    count = int(sure.sum())
+    if count:
+        # every sure element is affine: counted at once, taken one by one only when shown
+        result.kinds[AFFINE] += count
+        parts = np.concatenate([batch.translation[sure], batch.scale[sure],
+                                batch.rotation[sure]], axis=1)
+        low, high = parts.min(axis=0).tolist(), parts.max(axis=0).tolist()
+        for position in range(9):
+            result.low[position] = min(result.low[position], low[position])
+            result.high[position] = max(result.high[position], high[position])
+    everything = result.listed in ("all", AFFINE)
+    one_by_one = ~sure if everything else ~sure | (batch.flags != 0)
+    flag_list = batch.flags.tolist()
+    sure_list = sure.tolist()
+    for position in np.nonzero(one_by_one | everything)[0].tolist():  # in index order
+        if not sure_list[position]:
+            scalar_element(position)
+            continue
+        bits = flag_list[position]
+        _add_flags_only(result, first + position, [name for name in FLAGS
+                                                   if bits & _FLAG_BITS[name]],
+                        lambda position=position: summary(scalar(position), settings.precision,
+                                                          settings.ascii))
+
+
+def _add_flags_only(result, index, flag_names, text_of):
+    """``Scan.add`` for an element already counted as affine, parts already in the ranges."""
+    text = None
+    for name in flag_names:
+        if result.flags[name] < result.limit:
+            text = text or text_of()
+            result.examples[name].append((index, text))
+        result.flags[name] += 1
+    if result.listed == "all" or result.listed == AFFINE or result.listed in flag_names:
+        result.listing.append((index, text or text_of()))
+
+
+def _numpy_values(np, data, n, stride, offsets, scalar):
+    """(n, count) float64: the stored numbers of each element, in memory order."""
+    dtype = np.dtype(np.float32 if scalar == "float" else np.float64)
+    size = dtype.itemsize
+    steps = {later - earlier for earlier, later in zip(offsets, offsets[1:])}
+    if len(steps) <= 1:
+        step = steps.pop() if steps else size
+        view = np.ndarray((n, len(offsets)), dtype, buffer=data, offset=offsets[0],
+                          strides=(stride, step))
+        return view.astype(np.float64)
+    return np.stack([np.ndarray((n,), dtype, buffer=data, offset=offset, strides=(stride,))
+                     for offset in offsets], axis=1).astype(np.float64)
+
+
+def _array_layout(matrix_type, data):
+    """A plain array's layout: the first element's numbers decide (column-major on a tie)."""
+    from .catalog import array_layout
+    values = struct.unpack_from(matrix_type.struct_format, data, matrix_type.offset)
+    return array_layout(values, "on")
+
+
+# -- the report ------------------------------------------------------------------------
+
+def report(result, description, expression, order):
+    """The text ``matrix scan`` prints."""
+    lines = ["matrix scan %s: %d elements of %s%s" % (
+        expression, result.total, description,
+        ", %s" % result.engine if result.engine else "")]
+    lines += result.notes
+    if result.layout is not None and description.startswith(("float[", "double[")):
+        lines.append("plain arrays read as %s" % result.layout)
+    if result.interrupted:
+        lines.append("interrupted: the counts cover elements 0 to %d (%d of %d)" % (
+            result.done - 1, result.done, result.total))
+    lines.append("kinds: " + "  ".join("%s %d" % (name, result.kinds[name]) for name in KINDS))
+    lines.append("flags: " + "  ".join("%s %d" % (name, result.flags[name]) for name in FLAGS))
+    counts = dict(result.kinds, **result.flags)
+    for name in ANOMALIES:
+        examples = result.examples[name]
+        if not examples or result.listed in (name, "all"):
+            continue
+        lines.append("%s (%d):" % (name, counts[name]))
+        lines += ["  [%d] %s" % example for example in examples]
+        if counts[name] > len(examples):
+            lines.append("  ... %d more: matrix scan %s --list %s" % (
+                counts[name] - len(examples), expression, name))
+    if result.listed is not None:
+        lines.append("--list %s (%d):" % (result.listed, len(result.listing)))
+        lines += ["  [%d] %s" % example for example in sorted(result.listing)]
+    if result.low[0] <= result.high[0]:
+        digits = result.precision
+        lines.append("ranges over %d affine and degenerate elements:" % (
+            result.kinds[AFFINE] + result.kinds[DEGENERATE]))
+        degree = degree_sign(result.ascii)
+        for name, start, unit in (("translation", 0, ""), ("scale", 3, ""),
+                                  ("rotation[%s]" % order, 6, degree)):
+            lines.append("  %-14s min %s  max %s" % (
+                name, triple(result.low[start:start + 3], digits, 0.0, unit),
+                triple(result.high[start:start + 3], digits, 0.0, unit)))
+    return "\n".join(lines)

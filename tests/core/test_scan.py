@@ -1,0 +1,308 @@
+"""matrix scan's core: the numpy path against decompose, element by element, and the scan
+itself (chunks, unreadable stretches, garbage containers, Ctrl-C) over fake memory.
+
+The property test builds random and adversarial batches (NaN, infinity, zero scale on one to
+three axes, mirrors, shear at and around the tolerance, perspective and other projective
+matrices, gimbal lock, float32 noise), in every layout and shape the catalog knows and several
+Euler orders, and asserts that every element the vectorised path decides alone agrees with
+``decompose`` on kind, flags and parts, and that the whole scan -- counts, first indices,
+ranges -- is the same with and without numpy.
+"""
+
+import math
+import struct
+
+import pytest
+
+from matrix_decompose import euler, scan
+from matrix_decompose.catalog import MatrixType
+from matrix_decompose.decomposition import PRECISIONS, decompose
+from matrix_decompose.settings import Settings
+
+import builders
+
+np = pytest.importorskip("numpy")
+
+ORDERS = ("xyz", "ZYX", "yxz", "XZX", "zxz", "YXY")
+TYPES = {
+    "glm float": MatrixType("glm", "float", (4, 4), "column-major", 0),
+    "eigen rowmajor double": MatrixType("eigen", "double", (4, 4), "row-major", 0),
+    "eigen compact": MatrixType("eigen", "float", (3, 4), "column-major", 0),
+    "glm mat3": MatrixType("glm", "double", (3, 3), "column-major", 0),
+    "user offset": MatrixType("user", "double", (4, 4), "row-major", 8),
+}
+
+
+def _affine_rows(rng, adversarial):
+    angles = rng.uniform(-180.0, 180.0, 3)
+    if adversarial and rng.random() < 0.15:
+        angles[1] = rng.choice([90.0, -90.0, 0.0, 180.0])  # poles of both families
+    rotation = builders.euler_rotation("xyz", angles.tolist())
+    scale = rng.uniform(0.2, 5.0, 3)
+    if rng.random() < 0.5:
+        scale[:] = scale[0]
+    shear = [0.0, 0.0, 0.0]
+    if adversarial:
+        choice = rng.random()
+        if choice < 0.1:
+            scale[rng.integers(3)] = 0.0
+        elif choice < 0.15:
+            scale[:2] = 0.0
+        elif choice < 0.2:
+            scale[:] = 0.0
+        elif choice < 0.3:
+            scale[rng.integers(3)] *= -1.0
+        elif choice < 0.45:
+            # shear at 1/100 to 100 times the float32 tolerance: both sides of every threshold
+            shear[rng.integers(3)] = 1e-5 * 10.0 ** rng.uniform(-2.0, 2.0)
+        elif choice < 0.5:
+            scale[1] = scale[0] * (1.0 + 1e-5 * 10.0 ** rng.uniform(-1.0, 1.0))
+        elif choice < 0.55:
+            scale[2] = scale[0] * 1e-5 * 10.0 ** rng.uniform(-1.0, 1.0)  # near zero scale
+    rows = builders.affine(rng.uniform(-100.0, 100.0, 3).tolist(), rotation, scale.tolist(),
+                           shear)
+    if adversarial:
+        choice = rng.random()
+        if choice < 0.05:
+            rows[rng.integers(4)][rng.integers(4)] = rng.choice([math.nan, math.inf, -math.inf])
+        elif choice < 0.1:
+            rows = builders.glm_perspective(rng.uniform(20.0, 100.0), rng.uniform(0.5, 2.0),
+                                            0.1, 100.0)
+        elif choice < 0.13:
+            rows[3][0] = 1e-5 * 10.0 ** rng.uniform(-1.5, 1.5)  # a bottom row near the tolerance
+        elif choice < 0.15:
+            rows[3] = [0.0, 0.0, 0.0, 0.0]
+    return rows
+
+
+def _stored(rows, matrix_type):
+    """The numbers ``matrix_type`` stores for canonical ``rows``, in memory order."""
+    flat = [float(v) for v in (builders.column_major(rows) if matrix_type.layout == "column-major"
+                               else builders.row_major(rows))]
+    if matrix_type.count == 16:
+        return flat
+    three = [row[:3] for row in rows[:3]] if matrix_type.count == 9 else rows[:3]
+    if matrix_type.layout == "column-major":
+        return [three[r][c] for c in range(len(three[0])) for r in range(3)]
+    return [v for row in three for v in row]
+
+
+def _batch(seed, matrix_type, size, adversarial):
+    rng = np.random.default_rng(seed)
+    values = np.array([_stored(_affine_rows(rng, adversarial), matrix_type)
+                       for _ in range(size)])
+    if matrix_type.scalar == "float":
+        values = values.astype(np.float32).astype(np.float64)  # float32 noise, as in memory
+    return values
+
+
+def _memory(values, matrix_type, stride):
+    scalar = "f" if matrix_type.scalar == "float" else "d"
+    buffer = bytearray(stride * len(values))
+    for index, row in enumerate(values.tolist()):
+        struct.pack_into("=%d%s" % (len(row), scalar), buffer, index * stride + matrix_type.offset,
+                         *row)
+    return bytes(buffer)
+
+
+def _canonical(values, matrix_type):
+    index_map = scan.canonical_map(matrix_type.count, matrix_type.layout)
+    canonical = np.empty((len(values), 16))
+    for slot, source in enumerate(index_map):
+        canonical[:, slot] = values[:, source] if isinstance(source, int) else source
+    return canonical
+
+
+def _same_angles(first, second, tolerance):
+    return all(abs((a - b + 180.0) % 360.0 - 180.0) <= tolerance for a, b in zip(first, second))
+
+
+@pytest.mark.parametrize("name", sorted(TYPES))
+@pytest.mark.parametrize("order", ORDERS)
+@pytest.mark.parametrize("adversarial", [False, True], ids=["random", "adversarial"])
+def test_vectorised_elements_agree_with_decompose(name, order, adversarial):
+    matrix_type = TYPES[name]
+    values = _batch(hash((name, order, adversarial)) & 0xFFFF, matrix_type, 300, adversarial)
+    batch = scan.decompose_batch(np, _canonical(values, matrix_type), matrix_type.dtype, order)
+    tolerance = 1e-9 if matrix_type.scalar == "double" else 1e-7
+    for index in np.nonzero(batch.sure)[0].tolist():
+        expected = decompose(values[index].tolist(), matrix_type.layout, order,
+                             matrix_type.dtype)
+        kind, flags = scan.classify(expected)
+        got_flags = [flag for flag in scan.FLAGS if batch.flags[index] & scan._FLAG_BITS[flag]]
+        assert (kind, flags) == ("affine", got_flags), index
+        assert np.allclose(batch.scale[index], expected.scale, rtol=tolerance, atol=0)
+        assert np.allclose(batch.translation[index], expected.translation, rtol=tolerance,
+                           atol=tolerance)
+        assert np.allclose(batch.shear[index], expected.shear, rtol=1e-6, atol=1e-12)
+        rebuilt = euler.matrix_from_angles([math.radians(a) for a in batch.rotation[index]],
+                                           order)
+        assert np.allclose(rebuilt, expected.rotation_matrix, atol=1e-9)
+        assert _same_angles(batch.rotation[index], expected.rotation, 1e-6), \
+            (batch.rotation[index], expected.rotation)
+    if not adversarial:  # the fast path is not vacuous: it decides nearly all clean elements
+        assert batch.sure.mean() > 0.9
+
+
+def _read_from(memory, base=0x10000, holes=()):
+    def read(address, size):
+        start = address - base
+        if start < 0 or start + size > len(memory):
+            raise ValueError("outside")
+        for low, high in holes:
+            if start < high and start + size > low:
+                raise ValueError("hole")
+        return memory[start:start + size]
+    return read
+
+
+def _scan(memory, matrix_type, count, stride, use_numpy, **options):
+    return scan.scan(matrix_type, _read_from(memory, **options.pop("memory_options", {})),
+                     0x10000, count, stride, Settings(), use_numpy=use_numpy, **options)
+
+
+def _outcome(result):
+    return (result.kinds, result.flags, {name: [index for index, _ in examples]
+                                         for name, examples in result.examples.items()},
+            result.interrupted, result.done)
+
+
+@pytest.mark.parametrize("name", sorted(TYPES))
+def test_whole_scan_is_the_same_with_and_without_numpy(name, monkeypatch):
+    matrix_type = TYPES[name]
+    values = _batch(7, matrix_type, 2000, True)
+    stride = matrix_type.offset + matrix_type.byte_size + 24  # a struct holding the matrix
+    memory = _memory(values, matrix_type, stride)
+    monkeypatch.setattr(scan, "CHUNK_ELEMENTS", 300)  # many chunks, one ragged
+    fast = _scan(memory, matrix_type, len(values), stride, True, limit=1000)
+    slow = _scan(memory, matrix_type, len(values), stride, False, limit=1000)
+    assert _outcome(fast) == _outcome(slow)
+    assert fast.examples == slow.examples  # the summaries too
+    assert np.allclose(fast.low, slow.low, rtol=1e-6, atol=1e-6)
+    assert np.allclose(fast.high, slow.high, rtol=1e-6, atol=1e-6)
+    assert slow.notes and "pure-Python" in slow.notes[0] and not fast.notes
+    expected = {kind: 0 for kind in scan.KINDS}
+    for row in values.tolist():
+        expected[decompose(row, matrix_type.layout, "xyz", matrix_type.dtype).kind] += 1
+    assert fast.kinds == expected
+
+
+def _planted():
+    """A glm::mat4 vector image with anomalies at known indices (built by the builders)."""
+    matrix_type = TYPES["glm float"]
+    rows = [builders.affine((i, 2.0 * i, -i), builders.euler_rotation("xyz", (i % 90, 10, 20)),
+                            (1.0, 1.0, 1.0)) for i in range(1000)]
+    rows[17][1][1] = math.nan
+    rows[123] = builders.affine((1, 2, 3), None, (2.0, 0.0, 2.0))
+    rows[400] = builders.affine((0, 0, 0), None, (1.0, 1.0, -1.0))
+    rows[401] = builders.affine((0, 0, 0), None, (1.0, 1.0, 1.0), (0.5, 0.0, 0.0))
+    rows[777] = builders.glm_perspective(60.0, 1.5, 0.1, 100.0)
+    rows[900] = builders.affine((0, 0, 0), None, (1.0, 2.0, 1.0))
+    values = np.array([builders.column_major(r) for r in rows], dtype=np.float64)
+    return matrix_type, values.astype(np.float32).astype(np.float64)
+
+
+@pytest.mark.parametrize("use_numpy", [True, False], ids=["numpy", "pure"])
+def test_planted_anomalies_are_found_at_their_indices(use_numpy):
+    matrix_type, values = _planted()
+    memory = _memory(values, matrix_type, 64)
+    result = _scan(memory, matrix_type, 1000, 64, use_numpy)
+    found = {name: [index for index, _ in result.examples[name]] for name in scan.ANOMALIES}
+    assert found["non-finite"] == [17]
+    assert found["degenerate"] == [123]
+    assert found["mirrored"] == [400]
+    assert found["sheared"] == [401]
+    assert found["projective"] == [777] and found["perspective"] == [777]
+    assert found["non-uniform-scale"] == [900]
+    assert result.kinds["affine"] == 997 and result.done == 1000
+    text = scan.report(result, "glm::mat4", "v", "xyz")
+    assert "[17] non-finite: nan at [5] (row 1, column 1)" in text
+    assert "[777] perspective fovy=60" in text
+
+
+def test_list_gives_every_element_of_a_kind():
+    matrix_type, values = _planted()
+    values[500:510, 0] = math.nan
+    memory = _memory(values, matrix_type, 64)
+    result = _scan(memory, matrix_type, 1000, 64, True, listed="non-finite", limit=2)
+    assert [index for index, _ in result.listing] == [17] + list(range(500, 510))
+    every = _scan(memory, matrix_type, 1000, 64, True, listed="all")
+    assert [index for index, _ in sorted(every.listing)] == list(range(1000))
+
+
+def test_unreadable_stretches_are_marked_and_the_rest_scanned():
+    matrix_type, values = _planted()
+    memory = _memory(values, matrix_type, 64)
+    # elements 600..649 and the tail from 950 cannot be read
+    holes = ((600 * 64 + 10, 650 * 64 - 10), (950 * 64, 1000 * 64))
+    for use_numpy in (True, False):
+        result = _scan(memory, matrix_type, 1000, 64, use_numpy,
+                       memory_options={"holes": holes})
+        assert result.kinds["unreadable"] == 100
+        assert [index for index, _ in result.examples["unreadable"]] == list(range(600, 605))
+        assert result.examples["unreadable"][0][1] == "cannot read 64 bytes at 0x%x" % (
+            0x10000 + 600 * 64)
+        assert result.examples["non-finite"][0][0] == 17 and result.done == 1000
+
+
+def test_a_terabyte_of_garbage_takes_few_reads():
+    matrix_type = TYPES["glm float"]
+    reads = []
+
+    def read(address, size):
+        reads.append(address)
+        raise ValueError("nothing mapped")
+    count = scan.MAX_ELEMENTS  # 256 GiB
+    result = scan.scan(matrix_type, read, 0x10000, count, 64, Settings())
+    assert result.kinds["unreadable"] == count and len(reads) < 200
+    assert len(result.examples["unreadable"]) == 5
+
+
+@pytest.mark.parametrize("address, count, message", [
+    (0x1000, -3, "begin is after end"),
+    (0x1000, 10 ** 12, "size 1000000000000 is not plausible"),
+    (0, 5, "null data pointer with 5 elements"),
+])
+def test_garbage_containers_are_refused_in_one_line(address, count, message):
+    with pytest.raises(scan.Garbage, match=message):
+        scan.scan(TYPES["glm float"], lambda a, s: b"", address, count, 64, Settings())
+
+
+def test_ctrl_c_keeps_what_was_scanned(monkeypatch):
+    matrix_type, values = _planted()
+    memory = _memory(values, matrix_type, 64)
+    monkeypatch.setattr(scan, "CHUNK_ELEMENTS", 100)
+    inner = _read_from(memory)
+    calls = []
+
+    def read(address, size):
+        calls.append(address)
+        if len(calls) == 5:
+            raise KeyboardInterrupt
+        return inner(address, size)
+    result = scan.scan(matrix_type, read, 0x10000, 1000, 64, Settings())
+    assert result.interrupted and result.done == 400
+    assert sum(result.kinds.values()) == 400 and result.examples["non-finite"][0][0] == 17
+    assert "interrupted: the counts cover elements 0 to 399 (400 of 1000)" in \
+        scan.report(result, "glm::mat4", "v", "xyz")
+
+
+def test_progress_is_reported_for_long_scans(monkeypatch):
+    matrix_type, values = _planted()
+    memory = _memory(values, matrix_type, 64)
+    monkeypatch.setattr(scan, "CHUNK_ELEMENTS", 100)
+    ticks = iter(range(0, 10 ** 6, 2))
+    seen = []
+    scan.scan(matrix_type, _read_from(memory), 0x10000, 1000, 64, Settings(),
+              progress=lambda done, total: seen.append((done, total)),
+              clock=lambda: next(ticks))
+    assert seen and all(total == 1000 for _, total in seen)
+    assert [done for done, _ in seen] == sorted(done for done, _ in seen)
+
+
+def test_canonical_map_follows_the_layouts():
+    assert scan.canonical_map(16, "column-major") == list(range(16))
+    assert scan.canonical_map(16, "row-major")[:4] == [0, 4, 8, 12]
+    assert scan.canonical_map(9, "column-major") == [0, 1, 2, 0.0, 3, 4, 5, 0.0, 6, 7, 8, 0.0,
+                                                     0.0, 0.0, 0.0, 1.0]
+    assert PRECISIONS["float32"].tolerance > PRECISIONS["float64"].tolerance
