@@ -377,6 +377,7 @@ def scan(matrix_type, read, address, count, stride, settings, limit=5, listed=No
     except KeyboardInterrupt:
         result.interrupted = True
     result.layout = state["layout"]
+    result.plain = matrix_type.layout is None
     return result
 
 
@@ -534,7 +535,7 @@ def report(result, description, expression, order):
         expression, result.total, description,
         ", %s" % result.engine if result.engine else "")]
     lines += result.notes
-    if result.layout is not None and description.startswith(("float[", "double[")):
+    if result.plain and result.layout is not None:
         lines.append("plain arrays read as %s" % result.layout)
     if result.interrupted:
         lines.append("interrupted: the counts cover elements 0 to %d (%d of %d)" % (
@@ -565,3 +566,92 @@ def report(result, description, expression, order):
                 name, triple(result.low[start:start + 3], digits, 0.0, unit),
                 triple(result.high[start:start + 3], digits, 0.0, unit)))
     return "\n".join(lines)
+
+
+def count_nonfinite(matrix_type, read, address, count, stride):
+    """How many of the matrices hold NaN or infinity (unreadable ones count: they are not
+    known to be finite); for breakpoint conditions.  Raises Garbage as ``scan`` does."""
+    check_container(address, count, stride)
+    numpy, _ = numpy_or_reason()
+    span = value_span(matrix_type)
+    offsets = scalar_offsets(matrix_type)
+    per_chunk = max(1, min(CHUNK_ELEMENTS, (CHUNK_BYTES - span) // stride + 1))
+    unpack = struct.Struct(matrix_type.struct_format).unpack_from
+    found, index = 0, 0
+    while index < count:
+        n = min(per_chunk, count - index)
+        data = _read(read, address + index * stride, (n - 1) * stride + span)
+        if data is None:
+            readable = _readable_prefix(read, address + index * stride, n, stride, span)
+            if readable < n:
+                found += count_nonfinite(matrix_type, read, address + index * stride,
+                                         readable, stride) if readable else 0
+                index += readable
+                bad = _unreadable_run(read, address, index, count, stride, span)
+                found += bad
+                index += bad
+                continue
+            data = _read(read, address + index * stride, (n - 1) * stride + span)
+        if numpy is not None:
+            values = _numpy_values(numpy, data, n, stride, offsets, matrix_type.scalar)
+            found += int((~numpy.isfinite(values).all(axis=1)).sum())
+        else:
+            for position in range(n):
+                total = sum(unpack(data, position * stride + matrix_type.offset))
+                if total - total != 0.0:  # NaN, infinity, or a sum that overflowed
+                    values = unpack(data, position * stride + matrix_type.offset)
+                    found += not all(value - value == 0.0 for value in values)
+        index += n
+    return found
+
+
+SCAN_USAGE = "usage: matrix scan EXPR [--field MEMBER] [--count N] [--list KIND] [--limit K]"
+
+
+def parse_scan_command(text):
+    """``EXPR [--field MEMBER] [--count N] [--list KIND] [--limit K]`` ->
+    (expression, {"field", "count", "list", "limit", "layout"}); UsageError with the reason."""
+    from .adapter import UsageError
+    from .layout import normalize_layout
+    options = {"field": None, "count": None, "list": None, "limit": 5, "layout": None}
+    words, expression = text.split(), []
+    while words:
+        word = words.pop(0)
+        if not word.startswith("--"):
+            expression.append(word)
+            continue
+        name, _, value = word[2:].partition("=")
+        if name not in options:
+            raise UsageError("unknown option --%s; %s" % (name, SCAN_USAGE))
+        if not value:
+            if not words:
+                raise UsageError("option --%s needs a value; %s" % (name, SCAN_USAGE))
+            value = words.pop(0)
+        if name in ("count", "limit"):
+            try:
+                number = int(value, 0)
+            except ValueError:
+                raise UsageError("--%s needs a number, got %r" % (name, value)) from None
+            if number < 0:
+                raise UsageError("--%s must be >= 0, got %d" % (name, number))
+            value = number
+        elif name == "list" and value not in LIST_CHOICES:
+            raise UsageError("--list takes one of %s, got %r" % (", ".join(LIST_CHOICES), value))
+        elif name == "layout":
+            try:
+                value = normalize_layout(value)
+            except ValueError as error:
+                raise UsageError(str(error)) from None
+        options[name] = value
+    if not expression:
+        raise UsageError(SCAN_USAGE)
+    return " ".join(expression), options
+
+
+def describe(type_name, field, matrix_type):
+    """"Node, field local (glm::mat4: float32, column-major)"."""
+    layout = matrix_type.layout or "plain array"
+    own = "%s, %s" % (matrix_type.dtype, layout)
+    if field:
+        return "%s, field %s (%s)" % (type_name, field, own)
+    return "%s (%s)" % (type_name, own)

@@ -15,6 +15,7 @@ import struct
 import pytest
 
 from matrix_decompose import euler, scan
+from matrix_decompose.adapter import UsageError
 from matrix_decompose.catalog import MatrixType
 from matrix_decompose.decomposition import PRECISIONS, decompose
 from matrix_decompose.settings import Settings
@@ -306,3 +307,27 @@ def test_canonical_map_follows_the_layouts():
     assert scan.canonical_map(9, "column-major") == [0, 1, 2, 0.0, 3, 4, 5, 0.0, 6, 7, 8, 0.0,
                                                      0.0, 0.0, 0.0, 1.0]
     assert PRECISIONS["float32"].tolerance > PRECISIONS["float64"].tolerance
+
+
+def test_scan_arguments():
+    assert scan.parse_scan_command("nodes --field local --limit=3 --list mirrored") == (
+        "nodes", {"field": "local", "count": None, "list": "mirrored", "limit": 3,
+                  "layout": None})
+    assert scan.parse_scan_command("*p @ 4 --count 0x10")[1]["count"] == 16
+    for bad, reason in (("", "usage"), ("v --list wobbly", "--list takes one of"),
+                        ("v --count", "needs a value"), ("v --limit -1", ">= 0"),
+                        ("v --colour red", "unknown option --colour")):
+        with pytest.raises(UsageError, match=reason):
+            scan.parse_scan_command(bad)
+
+
+def test_count_nonfinite_with_and_without_numpy(monkeypatch):
+    matrix_type, values = _planted()
+    values[[3, 999], 15] = math.inf
+    memory = _memory(values, matrix_type, 64)
+    holes = ((100 * 64, 102 * 64),)
+    read = _read_from(memory, holes=holes)
+    assert scan.count_nonfinite(matrix_type, read, 0x10000, 1000, 64) == 5
+    monkeypatch.setattr(scan, "numpy_or_reason", lambda: (None, "hidden"))
+    assert scan.count_nonfinite(matrix_type, read, 0x10000, 1000, 64) == 5
+    assert scan.count_nonfinite(matrix_type, read, 0x10000, 10, 64) == 1

@@ -1,0 +1,109 @@
+"""``matrix diff A B``: the transform that takes A to B.
+
+Two ways to say it: B . A^-1 is the change in the parent's frame (B = D . A),
+A^-1 . B the change in A's own frame (B = A . D).  Each is taken apart by
+``decompose`` like any matrix, its rotation also given as one angle about one
+axis; the largest element difference B - A follows.  A and B may be any
+two catalog types of the same shape (4x4 and Eigen's 3x4 AffineCompact both
+read as the canonical 4x4); the precision of the coarser one applies.
+"""
+
+from .decomposition import PRECISIONS, decompose
+from .formatting import degree_sign, display_tolerances, number, summary, triple
+from .layout import COLUMN_MAJOR, memory_order
+
+
+def _multiply(left, right):
+    return [[sum(left[r][k] * right[k][c] for k in range(4)) for c in range(4)]
+            for r in range(4)]
+
+
+def _inverse(rows):
+    """The inverse of a 4x4 (rows) by Gauss--Jordan with partial pivoting; None if singular."""
+    work = [list(row) + [1.0 if r == c else 0.0 for c in range(4)]
+            for r, row in enumerate(rows)]
+    scale = max(abs(v) for row in rows for v in row) or 1.0
+    for column in range(4):
+        pivot = max(range(column, 4), key=lambda r: abs(work[r][column]))
+        if abs(work[pivot][column]) <= 1e-12 * scale:
+            return None
+        work[column], work[pivot] = work[pivot], work[column]
+        lead = work[column][column]
+        work[column] = [v / lead for v in work[column]]
+        for r in range(4):
+            if r != column and work[r][column]:
+                factor = work[r][column]
+                work[r] = [v - factor * p for v, p in zip(work[r], work[column])]
+    return [row[4:] for row in work]
+
+
+def _coarser(first, second):
+    return first if PRECISIONS[first].tolerance >= PRECISIONS[second].tolerance else second
+
+
+def _canonical_shape(result):
+    return "3x3" if result.shape == (3, 3) else "4x4"
+
+
+def diff_report(a, b, names=("A", "B"), precision=6, ascii=False, order="xyz", depth="gl"):
+    """The text of ``matrix diff`` for the Decompositions ``a`` and ``b``."""
+    name_a, name_b = names
+    if _canonical_shape(a) != _canonical_shape(b):
+        return "<matrix: %s is %s and %s is %s: no diff between different shapes>" % (
+            name_a, _canonical_shape(a), name_b, _canonical_shape(b))
+    dtype = _coarser(a.dtype, b.dtype)
+    digits = min(int(precision), PRECISIONS[dtype].digits)
+    lines = ["matrix diff %s %s (%s, %s)" % (name_a, name_b, _canonical_shape(a), dtype),
+             "  %s: %s" % (name_a, summary(a, precision, ascii)),
+             "  %s: %s" % (name_b, summary(b, precision, ascii))]
+    rows_a, rows_b = a.matrix, b.matrix
+    largest, where = -1.0, (0, 0)
+    for r in range(4):
+        for c in range(4):
+            difference = abs(rows_b[r][c] - rows_a[r][c])
+            if difference > largest or difference != difference:
+                largest, where = difference, (r, c)
+                if difference != difference:
+                    break
+    inverse = _inverse(rows_a) if a.is_affine and b.is_affine else None
+    if not (a.is_affine and b.is_affine):
+        lines.append("  no transform between them: %s is %s" % (
+            (name_a, a.kind) if not a.is_affine else (name_b, b.kind)))
+    elif inverse is None:
+        lines.append("  no transform between them: %s is singular (%s)" % (name_a, a.kind))
+    else:
+        degree = degree_sign(ascii)
+        for label, rows in (("%s*%s^-1 (parent frame)" % (name_b, name_a),
+                             _multiply(rows_b, inverse)),
+                            ("%s^-1*%s (%s's frame)" % (name_a, name_b, name_a),
+                             _multiply(inverse, rows_b))):
+            if _canonical_shape(a) == "3x3":
+                values = [rows[r][c] for c in range(3) for r in range(3)]
+            else:
+                values = memory_order(rows, COLUMN_MAJOR)
+            part = decompose(values, COLUMN_MAJOR, order, dtype, depth)
+            lines.append("  %-26s %s" % (label + ":", summary(part, precision, ascii)))
+            if part.is_affine:
+                axis, angle = part.axis_angle
+                lines.append("  %-26s %s%s about %s" % (
+                    "", number(angle, digits, display_tolerances(part)[2]), degree,
+                    triple(axis, digits, part.precision.tolerance)))
+    lines.append("  largest element difference: %s at row %d, column %d (%s - %s)" % (
+        number(largest, digits), where[0], where[1], name_b, name_a))
+    return "\n".join(lines)
+
+
+DIFF_USAGE = "usage: matrix diff A B (two expressions; quote one that has spaces)"
+
+
+def parse_diff_command(text):
+    """``A B`` -> (A, B); UsageError with the reason."""
+    import shlex
+    from .adapter import UsageError
+    try:
+        words = shlex.split(text)
+    except ValueError as error:
+        raise UsageError("%s (%s)" % (DIFF_USAGE, error)) from None
+    if len(words) != 2:
+        raise UsageError(DIFF_USAGE)
+    return words[0], words[1]
