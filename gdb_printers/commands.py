@@ -41,6 +41,8 @@ def help_text():
         "  $matrix_rotation(M, I)     Euler angle I in degrees, in the order set.",
         "  $matrix_scale(M, I)        component I of the scale.",
         "  $matrix_determinant(M)     the determinant.",
+        "  $matrix_count_nonfinite(V[, N])  how many matrices of an array, vector or pointer",
+        "                             (N elements) hold NaN or infinity.",
         "  e.g. break update if $matrix_finite(world) == 0",
         "",
         "print/r M shows GDB's raw output; disable pretty-printer global matrix;glm",
@@ -247,4 +249,6 @@ def install():
         function_class = type("MatrixFunction_" + quantity, (_Quantity,),
                               {"__doc__": _QUANTITY_DOCS[quantity]})
         made.append(function_class(quantity, quantity not in ("finite", "determinant")))
+    from . import scan
+    made += scan.install()
     _installed.extend(made)

@@ -317,4 +317,9 @@ matrix register REGEX [--layout column-major|row-major] [--scalar float|double] 
     Show every type whose name REGEX matches (search semantics: anchor it
     with ^...$) as a matrix of 16 scalars starting N bytes into the value.
     A file .matrix-types in the current directory (or the file named by
-    $MATRIX_TYPES_FILE) holding such lines is read when the printers load."""
+    $MATRIX_TYPES_FILE) holding such lines is read when the printers load.
+matrix scan EXPR [--field MEMBER] [--count N] [--list KIND] [--limit K]
+    Every matrix of an array, std::array, std::vector or pointer (--count N):
+    counts per kind and flag, the first K of each anomaly, ranges.
+matrix diff A B
+    The transform taking A to B, as B*A^-1 and A^-1*B."""

@@ -5,6 +5,7 @@ set -euo pipefail
 
 packages=(gdb g++ clang libglm-dev libeigen3-dev lldb-16 python3-lldb-16 liblldb-16-dev
           libc++-16-dev libc++abi-16-dev)
+packages+=(python3-numpy)  # numpy in the Python GDB and LLDB embed: matrix scan's fast path
 missing=()
 for package in "${packages[@]}"; do
     dpkg -s "$package" >/dev/null 2>&1 || missing+=("$package")

@@ -1,0 +1,200 @@
+"""GDB: `matrix scan` on every container form, with numpy and with numpy hidden, garbage
+containers, `matrix diff`, `$matrix_count_nonfinite`, on tests/fixtures/scan.cpp."""
+
+import re
+
+import pytest
+
+from gdb_harness import NO_TRACEBACK, gdb13, run, support
+from scan_fixture import HIDDEN, Report, planted
+
+
+@pytest.fixture(scope="session")
+def scan_program():
+    return support.build("scan.cpp")
+
+
+@pytest.fixture(scope="session")
+def scan_program_libcxx():
+    if not support.have("clang++"):
+        pytest.skip("clang++ not installed")
+    try:
+        return support.build("scan.cpp", "clang++", ("-g", "-O0", "-stdlib=libc++"))
+    except Exception as error:
+        pytest.skip("cannot build scan.cpp with libc++: %s" % getattr(error, "stderr", error))
+
+
+def _scans(gdb, program, commands, env=None, size=None, timeout=300):
+    stop = ["break stop_here", "run" if size is None else "run %d" % size, "up"]
+    lines, errors = run(gdb, program, stop + commands, env=env, timeout=timeout)
+    assert not NO_TRACEBACK.search(errors), errors
+    reports, current = [], None
+    for line in lines:
+        if line.startswith("matrix scan ") or line.startswith("<matrix:"):
+            current = [line]
+            reports.append(current)
+        elif current is not None:
+            current.append(line)
+    return reports, lines, errors
+
+
+@pytest.mark.parametrize("env", [None, HIDDEN], ids=["numpy", "no-numpy"])
+def test_planted_anomalies_at_their_indices(gdb, scan_program, env):
+    reports, _, _ = _scans(gdb, scan_program, ["matrix scan big", "matrix scan big --limit 1"],
+                           env)
+    report = Report(reports[0])
+    for name, indices in planted(1000).items():
+        assert report.indices(name) == indices, name
+    assert report.counts == {"affine": 997, "degenerate": 1, "projective": 1, "non-finite": 1,
+                             "unreadable": 0, "perspective": 1, "mirrored": 2, "sheared": 1,
+                             "non-uniform-scale": 1, "gimbal-lock": 0}
+    assert report.examples["non-finite"] == [(17, "non-finite: nan at [5] (row 1, column 1)")]
+    assert report.examples["degenerate"] == [
+        (123, "T=(0, 0, 0) R[xyz]=(0°, 0°, 0°) S=(2, 0, 2) degenerate")]
+    assert report.examples["mirrored"][0] == (400, "T=(0, 0, 0) R[xyz]=(0°, 0°, 0°) S=(1, 1, -1) "
+                                                   "mirrored")
+    if env is None and gdb == gdb13():  # Debian's GDB embeds /usr/bin/python3: python3-numpy
+        assert re.search(r", numpy \d+\.\d+", report.header), report.header
+    elif env is None:  # GDB 18 from the wheel: whichever its Python has, said in the report
+        assert ", numpy " in report.header or "pure-Python scan" in report.lines[1]
+    else:
+        assert report.lines[1].startswith("numpy is not importable in this debugger's Python")
+        assert report.lines[1].endswith("pure-Python scan")
+    limited = Report(reports[1])
+    assert limited.indices("mirrored") == [400]
+    assert "  ... 1 more: matrix scan big --list mirrored" in limited.lines
+    assert "  rotation[xyz]  min (0°, 0°, 0°)  max (10°, 0°, 89°)" in report.lines
+
+
+@pytest.mark.parametrize("env", [None, HIDDEN], ids=["numpy", "no-numpy"])
+def test_a_million_elements(scan_program, env):
+    gdb = gdb13()  # one GDB: the pure-Python path takes a while on a million
+    if not gdb:
+        pytest.skip("no gdb on PATH")
+    size = 1000000
+    reports, _, errors = _scans(gdb, scan_program, ["matrix scan big"], env, size=size,
+                                timeout=900)
+    report = Report(reports[0])
+    for name, indices in planted(size).items():
+        assert report.indices(name) == indices, name
+    assert report.counts["affine"] == size - 3
+    if env is not None:  # progress, on a scan this long
+        assert re.search(r"matrix scan: \d+ of 1000000 elements", errors)
+
+
+def test_every_container_form(gdb, scan_program):
+    commands = ["matrix scan nodes --field local", "matrix scan nodes --field world",
+                "matrix scan bones --field world", "matrix scan array",
+                "matrix scan pointer --count 12", "matrix scan *pointer@12",
+                "matrix scan doubles", "matrix scan bases", "matrix scan eigen",
+                "matrix scan raw", "matrix scan big --count 100"]
+    reports, _, _ = _scans(gdb, scan_program, commands)
+    found = [Report(lines) for lines in reports]
+    assert len(found) == len(commands)
+    local, world, bones, array, pointer, at, doubles, bases, eigen, raw, first = found
+    assert local.header.startswith("matrix scan nodes: 50 elements of Node, field local "
+                                   "(float32, column-major)")
+    assert local.indices("mirrored") == [5] and local.counts["affine"] == 50
+    assert world.examples["non-finite"] == [(6, "non-finite: inf at [15] (row 3, column 3)")]
+    assert bones.indices("degenerate") == [2] and bones.counts["affine"] == 7  # inherited member
+    assert array.indices("degenerate") == [10] and array.counts["affine"] == 63
+    for scanned in (pointer, at):
+        assert scanned.header.split(": ")[1].startswith("12 elements of glm::mat4")
+        assert scanned.indices("degenerate") == [10]
+    assert doubles.indices("perspective") == [7] and "float64" in doubles.header
+    assert doubles.examples["perspective"][0][1].startswith("perspective fovy=45° aspect=2 "
+                                                            "near=0.5 far=50")
+    assert bases.examples["mirrored"] == [(4, "R[xyz]=(0°, 0°, 0°) S=(1, 1, -1) mirrored")]
+    assert eigen.examples["sheared"] == [
+        (3, "T=(0, 0, 0) R[xyz]=(0°, 0°, 0°) S=(1, 1, 1) shear=(0.25, 0, 0)")]
+    assert raw.indices("non-uniform-scale") == [2] and "plain arrays read as column-major" in \
+        raw.lines
+    assert first.header.split(": ")[1].startswith("100 elements")
+    assert first.indices("non-finite") == [17] and not first.indices("mirrored")
+
+
+def test_libcxx_vectors(gdb, scan_program_libcxx):
+    reports, _, _ = _scans(gdb, scan_program_libcxx, ["matrix scan big",
+                                                      "matrix scan nodes --field local"])
+    assert Report(reports[0]).indices("mirrored") == [400, 997]
+    assert Report(reports[1]).indices("mirrored") == [5]
+
+
+def test_list_every_element_of_a_kind(gdb, scan_program):
+    reports, _, _ = _scans(gdb, scan_program, ["matrix scan big --list mirrored --limit 0",
+                                               "matrix scan array --list all"])
+    listed = Report(reports[0])
+    assert listed.examples["--list mirrored"] == [
+        (400, "T=(0, 0, 0) R[xyz]=(0°, 0°, 0°) S=(1, 1, -1) mirrored"),
+        (997, "T=(0, 0, 0) R[xyz]=(0°, 0°, 0°) S=(-1, 1, 1) mirrored")]
+    assert listed.indices("--list mirrored") == [400, 997]
+    assert Report(reports[1]).indices("--list all") == list(range(64))
+
+
+@pytest.mark.parametrize("env", [None, HIDDEN], ids=["numpy", "no-numpy"])
+def test_garbage_containers_give_one_line(gdb, scan_program, env):
+    reports, lines, _ = _scans(gdb, scan_program, [
+        "print first_unreadable", "matrix scan dangling", "matrix scan backwards",
+        "matrix scan huge", "matrix scan null_data"], env)
+    first = int([line for line in lines if line.startswith("$1 = ")][0].split()[-1])
+    dangling = Report(reports[0])
+    assert dangling.counts["unreadable"] == 20000 - first
+    assert dangling.counts["affine"] == first
+    assert dangling.examples["unreadable"][0][0] == first
+    assert dangling.examples["unreadable"][0][1].startswith("cannot read 64 bytes at 0x")
+    assert [r[0] for r in reports[1:]] == [
+        "<matrix: begin is after end (-10 elements)>",
+        "<matrix: size 1000000000000 is not plausible (64000000000000 bytes)>",
+        "<matrix: null data pointer with 5 elements>"]
+    assert all(len(r) == 1 for r in reports[1:])
+
+
+def test_held_out_scene(gdb, scan_program):
+    reports, lines, _ = _scans(gdb, scan_program, ["print held_out", "matrix scan scene"])
+    indices = [int(n) for n in re.findall(r"-?\d+", lines[[i for i, line in enumerate(lines)
+                                                           if line.startswith("$1 = ")][0]][5:])]
+    report = Report(reports[0])
+    kinds = ("non-finite", "degenerate", "mirrored", "sheared", "perspective",
+             "non-uniform-scale")
+    for kind, index in zip(kinds, indices):
+        assert index in report.indices(kind), (kind, index, report.lines)
+    assert report.counts["affine"] == 6000 - 3  # the NaN, the degenerate, the perspective
+
+
+def test_bad_arguments_are_one_line_errors(gdb, scan_program):
+    _, lines, errors = _scans(gdb, scan_program, [
+        "matrix scan before", "matrix scan nodes", "matrix scan pointer",
+        "matrix scan nodes --field nope", "matrix scan big --list wobbly", "matrix scan"])
+    assert "matrix scan: glm::mat4 is no array, std::array, std::vector or pointer" in errors
+    assert "matrix scan: element type Node is no matrix type (see `help matrix`, " \
+           "`matrix register`; --field MEMBER picks a member)" in errors
+    assert "matrix scan: glm::mat4 * is a pointer: give the element count with --count N" in \
+        errors
+    assert "matrix scan: Node has no member nope" in errors
+    assert "--list takes one of" in errors
+    assert "usage: matrix scan EXPR" in errors
+
+
+def test_diff_of_expressions_and_history_values(gdb, scan_program):
+    _, lines, errors = _scans(gdb, scan_program, [
+        "matrix diff before after", "print before", "print after", "matrix diff $1 $2",
+        "matrix diff eigen_before eigen_after", "matrix diff before bases[0]"])
+    text = "\n".join(lines)
+    assert "  after*before^-1 (parent frame): T=(5, 0, 0) R[xyz]=(0°, 0°, 20°) S=(1, 1, 1)" in lines
+    assert "  $2*$1^-1 (parent frame):   T=(5, 0, 0) R[xyz]=(0°, 0°, 20°) S=(1, 1, 1)" in lines
+    assert "20° about (0, 0, 1)" in text
+    assert "  eigen_after*eigen_before^-1 (parent frame): T=(0, 1, 0) R[xyz]=(0°, 0°, 0°) " \
+           "S=(1, 1, 1)" in lines
+    assert "<matrix: before is 4x4 and bases[0] is 3x3: no diff between different shapes>" in \
+        lines
+
+
+def test_count_nonfinite(gdb, scan_program):
+    _, lines, errors = _scans(gdb, scan_program, [
+        "print $matrix_count_nonfinite(big)", "print $matrix_count_nonfinite(big, 17)",
+        "print $matrix_count_nonfinite(pointer, 64)", "print $matrix_count_nonfinite(dangling)",
+        "print first_unreadable", "print $matrix_count_nonfinite(pointer)"])
+    values = [line.split(" = ")[1] for line in lines if line.startswith("$")]
+    assert values[:3] == ["1", "0", "0"]
+    assert int(values[3]) == 20000 - int(values[4])
+    assert "$matrix_count_nonfinite: glm::mat4 * is a pointer: give the element count" in errors

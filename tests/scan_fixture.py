@@ -1,0 +1,51 @@
+"""What tests/fixtures/scan.cpp plants, and reading `matrix scan` reports, for both debuggers."""
+
+import os
+import re
+
+import support
+
+NO_NUMPY = os.path.join(support.ROOT, "tests", "shims", "no-numpy")
+HIDDEN = {"PYTHONPATH": NO_NUMPY}
+
+
+def planted(size):
+    """{anomaly: [indices]} that scan.cpp builds into `big` of ``size`` elements."""
+    return {"non-finite": [17], "degenerate": [123], "projective": [777], "perspective": [777],
+            "mirrored": [400, size - 3], "sheared": [401], "non-uniform-scale": [900],
+            "unreadable": [], "gimbal-lock": []}
+
+
+_SECTION = re.compile(r"^((?:--list )?[a-z-]+) \((\d+)\):$")
+_EXAMPLE = re.compile(r"^  \[(\d+)\] (.*)$")
+_COUNTS = re.compile(r"([a-z-]+) (\d+)")
+
+
+class Report:
+    """A `matrix scan` report: header, counts of kinds and flags, examples by anomaly."""
+
+    def __init__(self, lines):
+        start = [i for i, line in enumerate(lines) if line.startswith("matrix scan ")]
+        assert start, "no scan report in:\n" + "\n".join(lines)
+        lines = lines[start[-1]:]
+        self.header = lines[0]
+        self.lines = lines
+        self.counts, self.examples, section = {}, {}, None
+        for line in lines[1:]:
+            if line.startswith(("kinds: ", "flags: ")):
+                self.counts.update((name, int(n)) for name, n in _COUNTS.findall(line[7:]))
+                continue
+            match = _SECTION.match(line)
+            if match:
+                section = self.examples.setdefault(match.group(1), [])
+                continue
+            match = _EXAMPLE.match(line)
+            if match and section is not None:
+                section.append((int(match.group(1)), match.group(2)))
+            elif not line.startswith("  "):
+                section = None
+            if line.startswith("ranges over"):
+                break
+
+    def indices(self, name):
+        return [index for index, _ in self.examples.get(name, [])]
