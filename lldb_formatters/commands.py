@@ -3,6 +3,8 @@
     matrix EXPR [--order O] [--layout L] [--depth gl|d3d]
     matrix set NAME VALUE        matrix show [NAME]
     matrix register REGEX [--layout L] [--scalar float|double] [--offset N]
+    matrix scan EXPR [--field MEMBER] [--count N] [--list KIND] [--limit K]
+    matrix diff A B
 
 The arguments are parsed, and the report written, by the core: the same
 text as GDB's ``matrix`` command.
@@ -43,6 +45,11 @@ class MatrixCommand:
                 result.AppendMessage("registered %s: %d %s values, %s, at offset %d" % (
                     pattern, matrix_type.count, matrix_type.scalar, matrix_type.layout,
                     matrix_type.offset))
+            elif verb in ("scan", "diff"):
+                from . import scan
+                result.AppendMessage(scan.scan_command(debugger, rest, exe_ctx, _evaluate)
+                                     if verb == "scan" else
+                                     scan.diff_command(rest, exe_ctx, _evaluate))
             else:
                 self.report(command, exe_ctx, result)
         except adapter.UsageError as error:

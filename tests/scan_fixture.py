@@ -6,7 +6,13 @@ import re
 import support
 
 NO_NUMPY = os.path.join(support.ROOT, "tests", "shims", "no-numpy")
-HIDDEN = {"PYTHONPATH": NO_NUMPY}
+# LLDB 16's embedded Python takes its standard library from the first python3 on PATH
+# (measured: pyenv's shims first gives pyenv's 3.11.7, without the system's numpy), so
+# the debugger runs with PATH as a system without pyenv has it
+SYSTEM = {"PATH": os.pathsep.join(part for part in os.environ.get("PATH", "").split(os.pathsep)
+                                  if ".pyenv" not in part) or "/usr/bin:/bin"}
+WITH_NUMPY = dict(SYSTEM)
+HIDDEN = dict(SYSTEM, PYTHONPATH=NO_NUMPY)
 
 
 def planted(size):

@@ -1,0 +1,181 @@
+"""LLDB's ``matrix scan`` and ``matrix diff``.
+
+Only where the elements are is found here -- a C array, ``std::array``,
+``std::vector`` (libstdc++'s ``_M_start``/``_M_finish`` or libc++'s
+``__begin_``/``__end_``, read directly, never through the synthetic
+children), a pointer with ``--count N`` -- and memory is read in chunks with
+``SBProcess.ReadMemory``; the core does the rest.
+"""
+
+import sys
+
+import lldb
+
+from matrix_decompose import adapter, diff, scan
+from matrix_decompose.settings import SETTINGS
+
+from . import providers
+
+_VECTOR_MEMBERS = ((("_M_impl", "_M_start"), ("_M_impl", "_M_finish")),  # libstdc++
+                   (("__begin_",), ("__end_",)))                          # libc++
+_ARRAY_MEMBERS = ("_M_elems", "__elems_")
+
+
+def _member(value, path):
+    for name in path:
+        value = value.GetChildMemberWithName(name)
+        if not value.IsValid():
+            return None
+    return value
+
+
+class Container:
+    def __init__(self, address, count, element_type, read):
+        self.address, self.count, self.element_type = address, count, element_type
+        self.stride = element_type.GetByteSize()
+        self.read = read
+
+
+def _process_reader(process):
+    def read(address, size):
+        error = lldb.SBError()
+        data = process.ReadMemory(address, size, error)
+        if not error.Success() or data is None:
+            raise ValueError(error.GetCString() or "cannot read")
+        return data
+    return read
+
+
+def _in_bytes(data):
+    base = 0x1000
+
+    def read(address, size):
+        start = address - base
+        if start < 0 or start + size > len(data):
+            raise ValueError("outside the value")
+        return data[start:start + size]
+    return base, read
+
+
+def locate(value, count, process):
+    """The Container of ``value``; UsageError for anything that is no container."""
+    value = value.GetNonSyntheticValue()
+    if value.GetType().IsReferenceType():
+        value = value.Dereference().GetNonSyntheticValue()
+    sbtype = value.GetType().GetCanonicalType()
+    read = _process_reader(process)
+    if sbtype.IsPointerType():
+        if count is None:
+            raise adapter.UsageError("matrix scan: %s is a pointer: give the element count with "
+                                     "--count N" % value.GetTypeName())
+        return Container(value.GetValueAsUnsigned(), count, sbtype.GetPointeeType(), read)
+    if sbtype.IsArrayType():
+        element = sbtype.GetArrayElementType()
+        total = sbtype.GetByteSize() // max(element.GetByteSize(), 1)
+        address = value.GetLoadAddress()
+        if address == lldb.LLDB_INVALID_ADDRESS:
+            error = lldb.SBError()
+            data = value.GetData().ReadRawData(error, 0, sbtype.GetByteSize())
+            if not error.Success():
+                raise adapter.UsageError("matrix scan: %s" % error.GetCString())
+            address, read = _in_bytes(data)
+        return Container(address, total if count is None else min(count, total), element, read)
+    for begin_path, end_path in _VECTOR_MEMBERS:
+        begin, end = _member(value, begin_path), _member(value, end_path)
+        if begin is None or end is None or not begin.GetType().GetCanonicalType().IsPointerType():
+            continue
+        element = begin.GetType().GetCanonicalType().GetPointeeType()
+        size = max(element.GetByteSize(), 1)
+        total = (end.GetValueAsUnsigned() - begin.GetValueAsUnsigned()) // size  # < 0: begin > end
+        if count is not None and 0 <= count < total:
+            total = count
+        return Container(begin.GetValueAsUnsigned(), total, element, read)
+    for name in _ARRAY_MEMBERS:
+        member = value.GetChildMemberWithName(name)
+        if member.IsValid():
+            return locate(member, count, process)
+    raise adapter.UsageError("matrix scan: %s is no array, std::array, std::vector or pointer"
+                             % value.GetTypeName())
+
+
+def _find_field(sbtype, name):
+    sbtype = sbtype.GetCanonicalType()
+    for index in range(sbtype.GetNumberOfFields()):
+        field = sbtype.GetFieldAtIndex(index)
+        if field.GetName() == name:
+            return field.GetOffsetInBytes(), field.GetType()
+    for index in range(sbtype.GetNumberOfDirectBaseClasses()):
+        base = sbtype.GetDirectBaseClassAtIndex(index)
+        found = _find_field(base.GetType(), name)
+        if found is not None:
+            return base.GetOffsetInBytes() + found[0], found[1]
+    return None
+
+
+def element_matrix(container, field):
+    """(MatrixType, byte offset of the matrix in an element, description)."""
+    offset, matrix_sbtype = 0, container.element_type
+    if field:
+        for name in field.split("."):
+            found = _find_field(matrix_sbtype, name)
+            if found is None:
+                raise adapter.UsageError("matrix scan: %s has no member %s" % (
+                    matrix_sbtype.GetName(), name))
+            offset += found[0]
+            matrix_sbtype = found[1]
+    matrix_type = providers.matrix_type_of(matrix_sbtype)
+    if matrix_type is None:
+        what = "member %s of %s" % (field, container.element_type.GetName()) if field else \
+            "element type %s" % container.element_type.GetName()
+        raise adapter.UsageError("matrix scan: %s is no matrix type (see matrix register; "
+                                 "--field MEMBER picks a member)" % what)
+    name = container.element_type.GetName() if field else matrix_sbtype.GetName()
+    return matrix_type, offset, scan.describe(name, field, matrix_type)
+
+
+def _progress(done, total):
+    sys.stderr.write("matrix scan: %d of %d elements...\n" % (done, total))
+    sys.stderr.flush()
+
+
+def scan_command(debugger, text, exe_ctx, evaluate):
+    """``matrix scan ...``: the report's text (a marker line for a garbage container)."""
+    expression, options = scan.parse_scan_command(text)
+    value = evaluate(exe_ctx, expression)
+    if not value.IsValid() or not value.GetType().IsValid():
+        raise adapter.UsageError("cannot evaluate %s: %s" % (
+            expression, value.GetError().GetCString()))
+    container = locate(value, options["count"], exe_ctx.GetProcess())
+    matrix_type, offset, description = element_matrix(container, options["field"])
+    interrupted = getattr(debugger, "InterruptRequested", None)  # LLDB 17+
+    try:
+        result = scan.scan(matrix_type, container.read, container.address + offset,
+                           container.count, container.stride, SETTINGS,
+                           limit=options["limit"], listed=options["list"],
+                           layout=options["layout"], progress=_progress,
+                           interrupted=interrupted)
+    except scan.Garbage as error:
+        return adapter.marker(str(error))
+    return scan.report(result, description, expression, SETTINGS.order)
+
+
+def diff_command(text, exe_ctx, evaluate):
+    """``matrix diff A B``: the text (a marker line for a value that cannot be read)."""
+    names = diff.parse_diff_command(text)
+    results = []
+    for name in names:
+        value = evaluate(exe_ctx, name)
+        if not value.IsValid() or not value.GetType().IsValid():
+            raise adapter.UsageError("cannot evaluate %s: %s" % (
+                name, value.GetError().GetCString()))
+        value, matrix_type, followed = providers.matrix_value(value)
+        if matrix_type is None:
+            raise adapter.UsageError("matrix diff: %s is of type %s, which is not a matrix type"
+                                     % (name, value.GetTypeName()))
+        data = providers.read_matrix(value, matrix_type, followed)
+        if isinstance(data, str):
+            return "%s: %s" % (name, data)
+        results.append(adapter.decompose_data(matrix_type, data, SETTINGS, layout=(
+            None if matrix_type.layout is not None else "column-major")))
+    return diff.diff_report(results[0], results[1], names, SETTINGS.precision, SETTINGS.ascii,
+                            SETTINGS.order, SETTINGS.depth)

@@ -1,0 +1,139 @@
+"""LLDB: `matrix scan` on every container form, with numpy and with numpy hidden, garbage
+containers and `matrix diff`, on tests/fixtures/scan.cpp (clang++ with libstdc++ and libc++)."""
+
+import re
+
+import pytest
+
+from conftest import build
+from lldb_harness import run
+from scan_fixture import HIDDEN, WITH_NUMPY, Report, planted
+
+
+@pytest.fixture(scope="session", params=["clang++", "clang++-libc++"])
+def scan_program(request):
+    return build(request.param, "scan.cpp")
+
+
+@pytest.fixture(scope="session")
+def libstdcxx_program():
+    return build("clang++", "scan.cpp")
+
+
+def _report(result, command):
+    return Report(result.output(command))
+
+
+@pytest.mark.parametrize("env", [WITH_NUMPY, HIDDEN], ids=["numpy", "no-numpy"])
+def test_planted_anomalies_at_their_indices(scan_program, env):
+    result = run(scan_program, ["matrix scan big", "matrix scan big --limit 1"], env=env)
+    result.assert_clean()
+    report = _report(result, "matrix scan big")
+    for name, indices in planted(1000).items():
+        assert report.indices(name) == indices, name
+    assert report.counts["affine"] == 997 and report.counts["mirrored"] == 2
+    assert report.examples["non-finite"] == [(17, "non-finite: nan at [5] (row 1, column 1)")]
+    if env is WITH_NUMPY:  # lldb-16 embeds /usr/bin/python3, which has python3-numpy
+        assert re.search(r", numpy \d+\.\d+", report.header), report.header
+    else:
+        assert report.lines[1].startswith("numpy is not importable in this debugger's Python")
+    limited = _report(result, "matrix scan big --limit 1")
+    assert limited.indices("mirrored") == [400]
+    assert "  ... 1 more: matrix scan big --list mirrored" in limited.lines
+
+
+@pytest.mark.parametrize("env", [WITH_NUMPY, HIDDEN], ids=["numpy", "no-numpy"])
+def test_a_million_elements(libstdcxx_program, env):
+    size = 1000000
+    result = run(libstdcxx_program, ["matrix scan big"], env=env,
+                 before=["settings set target.run-args %d" % size], timeout=900)
+    assert "Traceback" not in result.stdout + result.stderr
+    report = _report(result, "matrix scan big")
+    for name, indices in planted(size).items():
+        assert report.indices(name) == indices, name
+    assert report.counts["affine"] == size - 3
+
+
+def test_every_container_form(scan_program):
+    commands = ["matrix scan nodes --field local", "matrix scan nodes --field world",
+                "matrix scan bones --field world", "matrix scan array",
+                "matrix scan pointer --count 12", "matrix scan doubles", "matrix scan bases",
+                "matrix scan eigen", "matrix scan raw", "matrix scan big --count 100",
+                "matrix scan array --list all"]
+    result = run(scan_program, commands)
+    result.assert_clean()
+    (local, world, bones, array, pointer, doubles, bases, eigen, raw, first, listed) = [
+        _report(result, command) for command in commands]
+    assert local.header.startswith("matrix scan nodes: 50 elements of Node, field local "
+                                   "(float32, column-major)")
+    assert local.indices("mirrored") == [5] and local.counts["affine"] == 50
+    assert world.examples["non-finite"] == [(6, "non-finite: inf at [15] (row 3, column 3)")]
+    assert bones.indices("degenerate") == [2] and bones.counts["affine"] == 7
+    assert array.indices("degenerate") == [10] and array.counts["affine"] == 63
+    assert pointer.header.split(": ")[1].startswith("12 elements of glm::mat")
+    assert pointer.indices("degenerate") == [10]
+    assert doubles.indices("perspective") == [7] and "float64" in doubles.header
+    assert bases.examples["mirrored"] == [(4, "R[xyz]=(0°, 0°, 0°) S=(1, 1, -1) mirrored")]
+    assert eigen.examples["sheared"] == [
+        (3, "T=(0, 0, 0) R[xyz]=(0°, 0°, 0°) S=(1, 1, 1) shear=(0.25, 0, 0)")]
+    assert raw.indices("non-uniform-scale") == [2]
+    assert first.header.split(": ")[1].startswith("100 elements")
+    assert first.indices("non-finite") == [17] and not first.indices("mirrored")
+    assert listed.indices("--list all") == list(range(64))
+
+
+@pytest.mark.parametrize("env", [WITH_NUMPY, HIDDEN], ids=["numpy", "no-numpy"])
+def test_garbage_containers_give_one_line(scan_program, env):
+    commands = ["expr first_unreadable", "matrix scan dangling", "matrix scan backwards",
+                "matrix scan huge", "matrix scan null_data"]
+    result = run(scan_program, commands, env=env)
+    result.assert_clean()
+    first = int(result.first("expr first_unreadable").split(" = ")[1])
+    dangling = _report(result, "matrix scan dangling")
+    assert dangling.counts["unreadable"] == 20000 - first
+    assert dangling.examples["unreadable"][0][0] == first
+    assert [result.output(command) for command in commands[2:]] == [
+        ["<matrix: begin is after end (-10 elements)>"],
+        ["<matrix: size 1000000000000 is not plausible (64000000000000 bytes)>"],
+        ["<matrix: null data pointer with 5 elements>"]]
+
+
+def test_held_out_scene(scan_program):
+    result = run(scan_program, ["expr held_out", "matrix scan scene"])
+    indices = [int(n) for n in re.findall(r"\] = (-?\d+)", "\n".join(result.output(
+        "expr held_out")))]
+    assert len(indices) == 6
+    report = _report(result, "matrix scan scene")
+    kinds = ("non-finite", "degenerate", "mirrored", "sheared", "perspective",
+             "non-uniform-scale")
+    for kind, index in zip(kinds, indices):
+        assert index in report.indices(kind), (kind, index, report.lines)
+    assert report.counts["affine"] == 6000 - 3
+
+
+@pytest.mark.parametrize("command, error", [
+    ("matrix scan before", "matrix scan: glm::mat4 is no array, std::array, std::vector or "
+                           "pointer"),
+    ("matrix scan nodes", "matrix scan: element type Node is no matrix type"),
+    ("matrix scan pointer", "is a pointer: give the element count with --count N"),
+    ("matrix scan nodes --field nope", "matrix scan: Node has no member nope"),
+    ("matrix scan big --list wobbly", "--list takes one of"),
+    ("matrix diff before", "usage: matrix diff A B"),
+])
+def test_bad_arguments_are_one_line_errors(libstdcxx_program, command, error):
+    result = run(libstdcxx_program, [command])
+    assert error in result.stderr, result.stderr
+    assert "Traceback" not in result.stdout + result.stderr
+
+
+def test_diff_of_expressions_and_result_variables(libstdcxx_program):
+    result = run(libstdcxx_program, ["matrix diff before after", "expr before", "expr after",
+                                     "matrix diff $0 $1", "matrix diff before bases[0]"])
+    result.assert_clean()
+    assert "  after*before^-1 (parent frame): T=(5, 0, 0) R[xyz]=(0°, 0°, 20°) S=(1, 1, 1)" in \
+        result.output("matrix diff before after")
+    lines = result.output("matrix diff $0 $1")
+    assert "  $1*$0^-1 (parent frame):   T=(5, 0, 0) R[xyz]=(0°, 0°, 20°) S=(1, 1, 1)" in lines
+    assert "                             20° about (0, 0, 1)" in lines
+    assert result.output("matrix diff before bases[0]") == [
+        "<matrix: before is 4x4 and bases[0] is 3x3: no diff between different shapes>"]
