@@ -127,20 +127,34 @@ def _first_line(text):
     return text.strip().splitlines()[0] if text.strip() else "?"
 
 
+# for GDB's `python` and LLDB's `script`: "3.11.2; numpy 1.24.2" (matrix scan's fast path)
+# or "3.11.2; no numpy (...)", printed by a second command (measured: LLDB 16 in batch mode
+# drops what the command that first imports numpy prints)
+_PYTHON_PROBE = ('exec("import sys\\ntry:\\n import numpy; n = \'numpy \' + numpy.__version__\\n'
+                 'except Exception as e: n = \'no numpy (%s)\' % e\\n'
+                 'matrix_probe = \'PYTHON \' + sys.version.split()[0] + \'; \' + n")')
+_PYTHON_PRINT = "print(matrix_probe)"
+
+
+def _python_line(output):
+    found = [line[len("PYTHON "):] for line in output.splitlines() if line.startswith("PYTHON ")]
+    return found[0] if found else _first_line(output)
+
+
 def probe_gdb(gdb):
-    """(version, python version, loads) — loading checked through ~/.gdbinit as a user's GDB does."""
+    """(version, "python version; numpy", loads) — loading checked through ~/.gdbinit as a
+    user's GDB does."""
     version = _first_line(_run([gdb, "--version"]))
-    python = _first_line(_run([gdb, "-nx", "-batch", "-ex",
-                               "python import sys; print(sys.version.split()[0])"]))
+    python = _python_line(_run([gdb, "-nx", "-batch", "-ex", "python " + _PYTHON_PROBE,
+                                "-ex", "python " + _PYTHON_PRINT]))
     listing = _run([gdb, "-batch", "-ex", "info pretty-printer"])
     return version, python, "matrix" in listing.split()
 
 
 def probe_lldb(lldb):
     version = _first_line(_run([lldb, "--version"]))
-    python = _first_line(_run([lldb, "--no-lldbinit", "-b", "-o",
-                               "script import sys; print(sys.version.split()[0])"]).replace(
-        "(lldb) script import sys; print(sys.version.split()[0])", ""))
+    python = _python_line(_run([lldb, "--no-lldbinit", "-b", "-o", "script " + _PYTHON_PROBE,
+                                "-o", "script " + _PYTHON_PRINT]))
     listing = _run([lldb, "-b", "-o", "type category list"])
     return version, python, "matrix" in listing
 

@@ -198,3 +198,15 @@ def test_count_nonfinite(gdb, scan_program):
     assert values[:3] == ["1", "0", "0"]
     assert int(values[3]) == 20000 - int(values[4])
     assert "$matrix_count_nonfinite: glm::mat4 * is a pointer: give the element count" in errors
+
+
+def test_status_reports_numpy_in_gdbs_python(gdb):
+    import subprocess
+    from matrix_decompose import install
+    _, python, _ = install.probe_gdb(gdb)
+    if gdb == gdb13():  # Debian's GDB embeds /usr/bin/python3: ask that Python directly
+        version = subprocess.run(["/usr/bin/python3", "-c", "import numpy; print(numpy."
+                                  "__version__)"], capture_output=True, text=True).stdout.strip()
+        assert version and python.endswith("; numpy " + version), python
+    else:
+        assert re.match(r"3\.\d+\.\d+; (numpy \d|no numpy \()", python), python

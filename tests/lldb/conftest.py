@@ -43,3 +43,14 @@ def any_build(request):
 def matrices():
     """matrices.cpp from clang++ -g -O0 (libstdc++)."""
     return build("clang++")
+
+
+@pytest.fixture(scope="session", params=["clang++", "clang++-libc++"])
+def scan_program(request):
+    """scan.cpp (matrix scan's planted anomalies) with libstdc++ and libc++."""
+    return build(request.param, "scan.cpp")
+
+
+@pytest.fixture(scope="session")
+def scan_libstdcxx():
+    return build("clang++", "scan.cpp")

@@ -5,19 +5,8 @@ import re
 
 import pytest
 
-from conftest import build
 from lldb_harness import run
 from scan_fixture import HIDDEN, WITH_NUMPY, Report, planted
-
-
-@pytest.fixture(scope="session", params=["clang++", "clang++-libc++"])
-def scan_program(request):
-    return build(request.param, "scan.cpp")
-
-
-@pytest.fixture(scope="session")
-def libstdcxx_program():
-    return build("clang++", "scan.cpp")
 
 
 def _report(result, command):
@@ -43,9 +32,9 @@ def test_planted_anomalies_at_their_indices(scan_program, env):
 
 
 @pytest.mark.parametrize("env", [WITH_NUMPY, HIDDEN], ids=["numpy", "no-numpy"])
-def test_a_million_elements(libstdcxx_program, env):
+def test_a_million_elements(scan_libstdcxx, env):
     size = 1000000
-    result = run(libstdcxx_program, ["matrix scan big"], env=env,
+    result = run(scan_libstdcxx, ["matrix scan big"], env=env,
                  before=["settings set target.run-args %d" % size], timeout=900)
     assert "Traceback" not in result.stdout + result.stderr
     report = _report(result, "matrix scan big")
@@ -120,14 +109,14 @@ def test_held_out_scene(scan_program):
     ("matrix scan big --list wobbly", "--list takes one of"),
     ("matrix diff before", "usage: matrix diff A B"),
 ])
-def test_bad_arguments_are_one_line_errors(libstdcxx_program, command, error):
-    result = run(libstdcxx_program, [command])
+def test_bad_arguments_are_one_line_errors(scan_libstdcxx, command, error):
+    result = run(scan_libstdcxx, [command])
     assert error in result.stderr, result.stderr
     assert "Traceback" not in result.stdout + result.stderr
 
 
-def test_diff_of_expressions_and_result_variables(libstdcxx_program):
-    result = run(libstdcxx_program, ["matrix diff before after", "expr before", "expr after",
+def test_diff_of_expressions_and_result_variables(scan_libstdcxx):
+    result = run(scan_libstdcxx, ["matrix diff before after", "expr before", "expr after",
                                      "matrix diff $0 $1", "matrix diff before bases[0]"])
     result.assert_clean()
     assert "  after*before^-1 (parent frame): T=(5, 0, 0) R[xyz]=(0°, 0°, 20°) S=(1, 1, 1)" in \
@@ -137,3 +126,17 @@ def test_diff_of_expressions_and_result_variables(libstdcxx_program):
     assert "                             20° about (0, 0, 1)" in lines
     assert result.output("matrix diff before bases[0]") == [
         "<matrix: before is 4x4 and bases[0] is 3x3: no diff between different shapes>"]
+
+
+def test_status_reports_numpy_in_lldbs_python(monkeypatch):
+    import subprocess
+    from matrix_decompose import install
+    from scan_fixture import SYSTEM
+    monkeypatch.setenv("PATH", SYSTEM["PATH"])
+    _, python, _ = install.probe_lldb("lldb-16")
+    version = subprocess.run(["/usr/bin/python3", "-c", "import numpy; print(numpy.__version__)"],
+                             capture_output=True, text=True).stdout.strip()
+    assert version and python.endswith("; numpy " + version), python
+    monkeypatch.setenv("PYTHONPATH", HIDDEN["PYTHONPATH"])
+    assert install.probe_lldb("lldb-16")[1].endswith(
+        "; no numpy (numpy hidden by tests/shims/no-numpy)")
