@@ -32,7 +32,7 @@ from .formatting import degree_sign, summary, triple
 from .layout import COLUMN_MAJOR, canonical_rows
 
 CHUNK_BYTES = 64 * 1024 * 1024  # the largest single read
-CHUNK_ELEMENTS = 65536          # elements per chunk: progress and Ctrl-C granularity
+CHUNK_ELEMENTS = 16384          # elements per chunk: numpy's temporaries, progress, Ctrl-C
 MAX_ELEMENTS = 1 << 32          # more than this is garbage, not a container
 MAX_BYTES = 1 << 40
 PROGRESS_AFTER = 1.0            # seconds before the first progress line
@@ -122,23 +122,28 @@ class Batch:
 
     def __init__(self, sure, translation, scale, rotation, shear, flags):
         self.sure = sure                # bool (n,)
-        self.translation = translation  # (n, 3)
-        self.scale = scale              # (n, 3)
-        self.rotation = rotation        # (n, 3) degrees
-        self.shear = shear              # (n, 3)
+        self.translation = translation  # (3, n)
+        self.scale = scale              # (3, n)
+        self.rotation = rotation        # (3, n) degrees
+        self.shear = shear              # (3, n)
         self.flags = flags              # int (n,), bits of FLAGS
 
 
 def _decide(np, values, threshold, sure):
     """values > threshold, and clear sure where it is within MARGIN of it."""
-    above = values > threshold
     near = (values > threshold / MARGIN) & (values <= threshold * MARGIN)
     sure &= ~near
-    return above
+    return values > threshold
+
+
+# norms by sqrt(a*a + b*b + c*c), which over- and underflows where decompose's hypot does
+# not: elements with a column norm outside these bounds are left to decompose
+_NORM_RANGE = (1e-150, 1e150)
 
 
 def decompose_batch(np, canonical, dtype, order):
-    """Take ``canonical`` ((n, 16) float64, M column-major) apart as ``decompose`` does.
+    """Take ``canonical`` apart as ``decompose`` does: 16 entries, those of M in column-major
+    order, each an (n,) float64 array (that entry of every element) or a float constant.
 
     Elements not ``sure`` (non-finite, projective, degenerate, mirrored,
     gimbal-locked, or any decision within MARGIN of its tolerance) have no
@@ -146,54 +151,56 @@ def decompose_batch(np, canonical, dtype, order):
     """
     precision = PRECISIONS[dtype]
     tolerance, lock_tolerance = precision.tolerance, precision.lock_tolerance
-    m = canonical
+    (m00, m10, m20, m30, m01, m11, m21, m31,
+     m02, m12, m22, m32, m03, m13, m23, m33) = canonical
+    absolute, sqrt, maximum = np.abs, np.sqrt, np.maximum
+    arrays = [entry for entry in canonical if not isinstance(entry, float)]
     with np.errstate(all="ignore"):
-        sure = np.isfinite(m).all(axis=1)
-        bottom = np.maximum(np.maximum(np.abs(m[:, 3]), np.abs(m[:, 7])),
-                            np.maximum(np.abs(m[:, 11]), np.abs(m[:, 15] - 1.0)))
+        sure = np.isfinite(arrays[0])
+        for entry in arrays[1:]:
+            sure &= np.isfinite(entry)
+        bottom = maximum(maximum(absolute(m30), absolute(m31)),
+                         maximum(absolute(m32), absolute(m33 - 1.0)))
         sure &= bottom <= tolerance / MARGIN
-        m00, m10, m20 = m[:, 0], m[:, 1], m[:, 2]
-        m01, m11, m21 = m[:, 4], m[:, 5], m[:, 6]
-        m02, m12, m22 = m[:, 8], m[:, 9], m[:, 10]
-        hypot = np.hypot
-        norm_x = hypot(hypot(m00, m10), m20)
-        norm_y = hypot(hypot(m01, m11), m21)
-        norm_z = hypot(hypot(m02, m12), m22)
-        largest = np.maximum(np.maximum(norm_x, norm_y), norm_z)
-        zero_limit = tolerance * largest
-        sure &= norm_x > zero_limit * MARGIN
+        norm_x = sqrt(m00 * m00 + m10 * m10 + m20 * m20)
+        norm_y = sqrt(m01 * m01 + m11 * m11 + m21 * m21)
+        norm_z = sqrt(m02 * m02 + m12 * m12 + m22 * m22)
+        largest = maximum(maximum(norm_x, norm_y), norm_z)
+        sure &= (largest > _NORM_RANGE[0]) & (largest < _NORM_RANGE[1])
+        zero_limit = (tolerance * MARGIN) * largest
+        sure &= norm_x > zero_limit
         x0, x1, x2 = m00 / norm_x, m10 / norm_x, m20 / norm_x
         u_xy = x0 * m01 + x1 * m11 + x2 * m21
         y0, y1, y2 = m01 - u_xy * x0, m11 - u_xy * x1, m21 - u_xy * x2
         u_xz = x0 * m02 + x1 * m12 + x2 * m22
         z0, z1, z2 = m02 - u_xz * x0, m12 - u_xz * x1, m22 - u_xz * x2
-        scale_y = hypot(hypot(y0, y1), y2)
-        sure &= scale_y > zero_limit * MARGIN
+        scale_y = sqrt(y0 * y0 + y1 * y1 + y2 * y2)
+        sure &= scale_y > zero_limit
         y0, y1, y2 = y0 / scale_y, y1 / scale_y, y2 / scale_y
         u_yz = y0 * z0 + y1 * z1 + y2 * z2
         z0, z1, z2 = z0 - u_yz * y0, z1 - u_yz * y1, z2 - u_yz * y2
-        scale_z = hypot(hypot(z0, z1), z2)
-        sure &= scale_z > zero_limit * MARGIN
+        scale_z = sqrt(z0 * z0 + z1 * z1 + z2 * z2)
+        sure &= scale_z > zero_limit
         z0, z1, z2 = z0 / scale_z, z1 / scale_z, z2 / scale_z
         shears = []
+        sheared = np.zeros(sure.shape, dtype=bool)
         for value in (u_xy / scale_y, u_xz / scale_z, u_yz / scale_z):
-            nonzero = _decide(np, np.abs(value), tolerance, sure)
+            nonzero = _decide(np, absolute(value), tolerance, sure)
+            sheared |= nonzero
             shears.append(np.where(nonzero, value, 0.0))
         determinant = (m00 * (m11 * m22 - m12 * m21) - m01 * (m10 * m22 - m12 * m20)
                        + m02 * (m10 * m21 - m11 * m20))
         sure &= determinant > 0.0  # mirrored: decompose picks the axis
         rotation = ((x0, y0, z0), (x1, y1, z1), (x2, y2, z2))
         angles = _angles_batch(np, rotation, order, lock_tolerance, sure)
-        scale = np.stack([norm_x, scale_y, scale_z], axis=1)
-        magnitudes = np.abs(scale)
-        spread = magnitudes.max(axis=1) - magnitudes.min(axis=1)
-        non_uniform = _decide(np, spread / magnitudes.max(axis=1), tolerance, sure)
-        sheared = (shears[0] != 0.0) | (shears[1] != 0.0) | (shears[2] != 0.0)
-        flags = np.where(sheared, _FLAG_BITS[SHEARED], 0) | \
-            np.where(non_uniform, _FLAG_BITS[NON_UNIFORM], 0)
-    translation = np.stack([m[:, 12], m[:, 13], m[:, 14]], axis=1)
-    return Batch(sure, translation, scale, np.degrees(np.stack(angles, axis=1)),
-                 np.stack(shears, axis=1), flags)
+        low = np.minimum(np.minimum(norm_x, scale_y), scale_z)  # all positive where sure
+        high = maximum(maximum(norm_x, scale_y), scale_z)
+        non_uniform = _decide(np, (high - low) / high, tolerance, sure)
+        flags = sheared * _FLAG_BITS[SHEARED] | non_uniform * _FLAG_BITS[NON_UNIFORM]
+    translation = [entry if not isinstance(entry, float) else np.full(sure.shape, entry)
+                   for entry in (m03, m13, m23)]
+    return Batch(sure, np.stack(translation), np.stack([norm_x, scale_y, scale_z]),
+                 np.degrees(np.stack(angles)), np.stack(shears), flags)
 
 
 def _angles_batch(np, rotation, order, lock_tolerance, sure):
@@ -204,7 +211,10 @@ def _angles_batch(np, rotation, order, lock_tolerance, sure):
         (rotation[i][i], rotation[i][j], rotation[i][k]),
         (rotation[j][i], rotation[j][j], rotation[j][k]),
         (rotation[k][i], rotation[k][j], rotation[k][k]))
-    atan2, hypot = np.arctan2, np.hypot
+    atan2, sqrt = np.arctan2, np.sqrt
+
+    def hypot(a, b):  # entries of a rotation: no overflow to guard against
+        return sqrt(a * a + b * b)
     if not is_proper:
         if is_extrinsic:
             cos_b = hypot(r21, r22)
@@ -464,30 +474,27 @@ def _chunk(result, matrix_type, state, settings, numpy, first, n, data, stride):
         return
     np = numpy
     raw = _numpy_values(np, data, n, stride, scalar_offsets(matrix_type), matrix_type.scalar)
-    canonical = np.empty((n, 16))
-    for slot, source in enumerate(index_map):
-        canonical[:, slot] = raw[:, source] if isinstance(source, int) else source
+    canonical = [raw[source] if isinstance(source, int) else source for source in index_map]
     batch = decompose_batch(np, canonical, matrix_type.dtype, order)
     sure = batch.sure
     count = int(sure.sum())
     if count:
         # every sure element is affine: counted at once, taken one by one only when shown
         result.kinds[AFFINE] += count
-        parts = np.concatenate([batch.translation[sure], batch.scale[sure],
-                                batch.rotation[sure]], axis=1)
-        low, high = parts.min(axis=0).tolist(), parts.max(axis=0).tolist()
-        for position in range(9):
-            result.low[position] = min(result.low[position], low[position])
-            result.high[position] = max(result.high[position], high[position])
+        every = count == n
+        for position, values in enumerate(tuple(batch.translation) + tuple(batch.scale)
+                                          + tuple(batch.rotation)):
+            values = values if every else values[sure]
+            result.low[position] = min(result.low[position], float(values.min()))
+            result.high[position] = max(result.high[position], float(values.max()))
     everything = result.listed in ("all", AFFINE)
-    one_by_one = ~sure if everything else ~sure | (batch.flags != 0)
-    flag_list = batch.flags.tolist()
-    sure_list = sure.tolist()
-    for position in np.nonzero(one_by_one | everything)[0].tolist():  # in index order
-        if not sure_list[position]:
+    one_by_one = np.ones(n, dtype=bool) if everything else ~sure | (batch.flags != 0)
+    flags = batch.flags
+    for position in np.nonzero(one_by_one)[0].tolist():  # in index order
+        if not sure[position]:
             scalar_element(position)
             continue
-        bits = flag_list[position]
+        bits = int(flags[position])
         _add_flags_only(result, first + position, [name for name in FLAGS
                                                    if bits & _FLAG_BITS[name]],
                         lambda position=position: summary(scalar(position), settings.precision,
@@ -507,17 +514,12 @@ def _add_flags_only(result, index, flag_names, text_of):
 
 
 def _numpy_values(np, data, n, stride, offsets, scalar):
-    """(n, count) float64: the stored numbers of each element, in memory order."""
+    """(count, n) float64: row k is the k-th stored number of every element."""
     dtype = np.dtype(np.float32 if scalar == "float" else np.float64)
-    size = dtype.itemsize
-    steps = {later - earlier for earlier, later in zip(offsets, offsets[1:])}
-    if len(steps) <= 1:
-        step = steps.pop() if steps else size
-        view = np.ndarray((n, len(offsets)), dtype, buffer=data, offset=offsets[0],
-                          strides=(stride, step))
-        return view.astype(np.float64)
-    return np.stack([np.ndarray((n,), dtype, buffer=data, offset=offset, strides=(stride,))
-                     for offset in offsets], axis=1).astype(np.float64)
+    values = np.empty((len(offsets), n))
+    for row, offset in enumerate(offsets):
+        values[row] = np.ndarray((n,), dtype, buffer=data, offset=offset, strides=(stride,))
+    return values
 
 
 def _array_layout(matrix_type, data):
@@ -594,7 +596,7 @@ def count_nonfinite(matrix_type, read, address, count, stride):
             data = _read(read, address + index * stride, (n - 1) * stride + span)
         if numpy is not None:
             values = _numpy_values(numpy, data, n, stride, offsets, matrix_type.scalar)
-            found += int((~numpy.isfinite(values).all(axis=1)).sum())
+            found += n - int(numpy.isfinite(values).all(axis=0).sum())
         else:
             for position in range(n):
                 total = sum(unpack(data, position * stride + matrix_type.offset))

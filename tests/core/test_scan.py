@@ -108,10 +108,8 @@ def _memory(values, matrix_type, stride):
 
 def _canonical(values, matrix_type):
     index_map = scan.canonical_map(matrix_type.count, matrix_type.layout)
-    canonical = np.empty((len(values), 16))
-    for slot, source in enumerate(index_map):
-        canonical[:, slot] = values[:, source] if isinstance(source, int) else source
-    return canonical
+    return [np.ascontiguousarray(values[:, source]) if isinstance(source, int) else source
+            for source in index_map]
 
 
 def _same_angles(first, second, tolerance):
@@ -132,15 +130,15 @@ def test_vectorised_elements_agree_with_decompose(name, order, adversarial):
         kind, flags = scan.classify(expected)
         got_flags = [flag for flag in scan.FLAGS if batch.flags[index] & scan._FLAG_BITS[flag]]
         assert (kind, flags) == ("affine", got_flags), index
-        assert np.allclose(batch.scale[index], expected.scale, rtol=tolerance, atol=0)
-        assert np.allclose(batch.translation[index], expected.translation, rtol=tolerance,
+        assert np.allclose(batch.scale[:, index], expected.scale, rtol=tolerance, atol=0)
+        assert np.allclose(batch.translation[:, index], expected.translation, rtol=tolerance,
                            atol=tolerance)
-        assert np.allclose(batch.shear[index], expected.shear, rtol=1e-6, atol=1e-12)
-        rebuilt = euler.matrix_from_angles([math.radians(a) for a in batch.rotation[index]],
+        assert np.allclose(batch.shear[:, index], expected.shear, rtol=1e-6, atol=1e-12)
+        rebuilt = euler.matrix_from_angles([math.radians(a) for a in batch.rotation[:, index]],
                                            order)
         assert np.allclose(rebuilt, expected.rotation_matrix, atol=1e-9)
-        assert _same_angles(batch.rotation[index], expected.rotation, 1e-6), \
-            (batch.rotation[index], expected.rotation)
+        assert _same_angles(batch.rotation[:, index], expected.rotation, 1e-6), \
+            (batch.rotation[:, index], expected.rotation)
     if not adversarial:  # the fast path is not vacuous: it decides nearly all clean elements
         assert batch.sure.mean() > 0.9
 
