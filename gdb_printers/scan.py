@@ -187,7 +187,7 @@ Uses numpy when the debugger's Python has it; Ctrl-C stops and keeps the counts.
 class DiffCommand(gdb.Command):
     """The transform that takes matrix A to matrix B.
 
-Usage: matrix diff A B
+Usage: matrix diff EXPR_A EXPR_B
 Shows B*A^-1 (the change in the parent's frame) and A^-1*B (in A's own frame)
 as translation, rotation and scale, each rotation also as one angle about one
 axis, and the largest element difference.  A and B: expressions or history

@@ -4,7 +4,7 @@
     matrix set NAME VALUE        matrix show [NAME]
     matrix register REGEX [--layout L] [--scalar float|double] [--offset N]
     matrix scan EXPR [--field MEMBER] [--count N] [--list KIND] [--limit K]
-    matrix diff A B
+    matrix diff EXPR_A EXPR_B
 
 The arguments are parsed, and the report written, by the core: the same
 text as GDB's ``matrix`` command.

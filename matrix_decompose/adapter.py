@@ -321,5 +321,5 @@ matrix register REGEX [--layout column-major|row-major] [--scalar float|double] 
 matrix scan EXPR [--field MEMBER] [--count N] [--list KIND] [--limit K]
     Every matrix of an array, std::array, std::vector or pointer (--count N):
     counts per kind and flag, the first K of each anomaly, ranges.
-matrix diff A B
+matrix diff EXPR_A EXPR_B
     The transform taking A to B, as B*A^-1 and A^-1*B."""

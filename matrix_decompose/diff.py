@@ -93,7 +93,7 @@ def diff_report(a, b, names=("A", "B"), precision=6, ascii=False, order="xyz", d
     return "\n".join(lines)
 
 
-DIFF_USAGE = "usage: matrix diff A B (two expressions; quote one that has spaces)"
+DIFF_USAGE = "usage: matrix diff EXPR_A EXPR_B (quote an expression that has spaces)"
 
 
 def parse_diff_command(text):

@@ -210,3 +210,31 @@ def test_status_reports_numpy_in_gdbs_python(gdb):
         assert version and python.endswith("; numpy " + version), python
     else:
         assert re.match(r"3\.\d+\.\d+; (numpy \d|no numpy \()", python), python
+
+
+def test_readme_transcript_is_real(scan_program):
+    import os
+    gdb = gdb13()
+    if not gdb:
+        pytest.skip("no gdb on PATH")
+    with open(os.path.join(support.ROOT, "README.md"), encoding="utf-8") as handle:
+        block = handle.read().split("<!-- scan-transcript -->", 1)[1].split("```", 2)[1]
+    expected = []
+    for line in block.strip().splitlines():
+        if line.startswith("(gdb) "):
+            expected.append((line[6:], []))
+        else:
+            expected[-1][1].append(line)
+    commands = []
+    for command, _ in expected:
+        commands += ["echo @@@\\n", command]
+    lines, errors = run(gdb, scan_program, ["break stop_here", "run", "up"] + commands)
+    assert not NO_TRACEBACK.search(errors), errors
+    text = "\n".join(lines)
+    outputs = [part.strip("\n").splitlines() for part in text.split("@@@\n")[1:]]
+
+    def version_free(lines):
+        return [re.sub(r"numpy \d+(\.\d+)+", "numpy N", line) for line in lines]
+    assert len(outputs) == len(expected)
+    for (command, want), got in zip(expected, outputs):
+        assert version_free(got) == version_free(want), command

@@ -107,7 +107,7 @@ def test_held_out_scene(scan_program):
     ("matrix scan pointer", "is a pointer: give the element count with --count N"),
     ("matrix scan nodes --field nope", "matrix scan: Node has no member nope"),
     ("matrix scan big --list wobbly", "--list takes one of"),
-    ("matrix diff before", "usage: matrix diff A B"),
+    ("matrix diff before", "usage: matrix diff EXPR_A EXPR_B"),
 ])
 def test_bad_arguments_are_one_line_errors(scan_libstdcxx, command, error):
     result = run(scan_libstdcxx, [command])

@@ -119,7 +119,7 @@ def test_every_command_exists():
 
 def test_every_convenience_function_exists():
     rows = table_after(["function", "value"])
-    assert len(rows) == 5
+    assert len(rows) == 6
     for function_cell, _ in rows:
         name = re.match(r"\$(\w+)\(", code(function_cell)).group(1)
         output = gdb("help function " + name)
