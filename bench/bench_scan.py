@@ -51,8 +51,9 @@ def _measure(run, command):
     start = time.perf_counter()
     output = run(command)
     seconds = time.perf_counter() - start
-    print('BENCH seconds %.4f peak-extra %d output-lines %d' % (
-        seconds, _status('VmHWM:') - base, output.count(chr(10))))
+    global bench_line
+    bench_line = 'BENCH seconds %.4f peak-extra %d output-lines %d' % (
+        seconds, _status('VmHWM:') - base, output.count(chr(10)))
 """
 
 # each run first scans a 64-element array untimed: numpy's import (about 0.1 s and 20 MB,
@@ -61,6 +62,7 @@ GDB_RUN = """
 import gdb
 gdb.execute('matrix scan array', to_string=True)
 _measure(lambda command: gdb.execute(command, to_string=True), %r)
+print(bench_line)
 """
 
 LLDB_RUN = """
@@ -97,7 +99,10 @@ def one_run(debugger, program, size, command, hide_numpy, settings=()):
         arguments = [lldb_harness.LLDB, "--no-lldbinit", "-b", "-o", lldb_harness.IMPORT]
         for line in list(settings) + ["settings set target.run-args %d" % size,
                                       "breakpoint set -n stop_here", "run", "up",
-                                      "script exec(open(%r).read())" % script]:
+                                      "script exec(open(%r).read())" % script,
+                                      # LLDB 16 drops what the command that first imports
+                                      # numpy prints: print from the next one
+                                      "script print(bench_line)"]:
             arguments += ["-o", line]
         arguments.append(program)
         environment = lldb_harness.environment(env)

@@ -40,7 +40,7 @@ class Container:
 
 
 def _read_memory(address, size):
-    return bytes(gdb.selected_inferior().read_memory(address, size))
+    return memoryview(gdb.selected_inferior().read_memory(address, size))  # no copy
 
 
 def _in_bytes(data):

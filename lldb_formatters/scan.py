@@ -30,10 +30,21 @@ def _member(value, path):
 
 
 class Container:
-    def __init__(self, address, count, element_type, read):
+    def __init__(self, address, count, element_type, read, read_is_process=True):
         self.address, self.count, self.element_type = address, count, element_type
         self.stride = element_type.GetByteSize()
         self.read = read
+        self.read_is_process = read_is_process
+
+
+def _falling_back(fast, slow):
+    """The fast reader; where it fails, LLDB's own (which says why it cannot read)."""
+    def read(address, size):
+        try:
+            return fast(address, size)
+        except (OSError, ValueError, OverflowError):
+            return slow(address, size)
+    return read
 
 
 def _process_reader(process):
@@ -44,6 +55,56 @@ def _process_reader(process):
             raise ValueError(error.GetCString() or "cannot read")
         return data
     return read
+
+
+def _fast_reader(process, address, size):
+    """A reader of /proc/PID/mem for a live, stopped, local process, or None.
+
+    LLDB 16's ReadMemory moves about 33 MB/s through lldb-server (measured here: 64 MB in
+    1.9 s), more than the whole numpy scan takes.  Used only when the process is the
+    target's own live one on this host (its executable is the target's) and the first
+    bytes of the container read the same both ways; else None (core files, remote targets).
+    """
+    import os
+    try:
+        if process.GetState() != lldb.eStateStopped or \
+                not process.GetTarget().GetPlatform().GetName() == "host":
+            return None
+        pid = process.GetProcessID()
+        executable = process.GetTarget().GetExecutable()
+        if not pid or os.path.realpath("/proc/%d/exe" % pid) != os.path.realpath(
+                os.path.join(executable.GetDirectory() or "", executable.GetFilename() or "")):
+            return None
+        handle = os.open("/proc/%d/mem" % pid, os.O_RDONLY)
+    except (OSError, AttributeError, TypeError):
+        return None
+
+    def read(start, length):
+        data = os.pread(handle, length, start)
+        if len(data) != length:
+            raise ValueError("short read at 0x%x" % start)
+        return data
+    sample = min(size, 4096)
+    try:
+        if sample and read(address, sample) != _process_reader(process)(address, sample):
+            os.close(handle)
+            return None
+    except (OSError, ValueError, OverflowError):
+        pass  # the first bytes are unreadable both ways or one: the scan says so per element
+    _open_handles.append(handle)
+    return read
+
+
+_open_handles = []  # closed at the next scan
+
+
+def _close_handles():
+    import os
+    while _open_handles:
+        try:
+            os.close(_open_handles.pop())
+        except OSError:
+            pass
 
 
 def _in_bytes(data):
@@ -79,6 +140,8 @@ def locate(value, count, process):
             if not error.Success():
                 raise adapter.UsageError("matrix scan: %s" % error.GetCString())
             address, read = _in_bytes(data)
+            return Container(address, total if count is None else min(count, total), element,
+                             read, read_is_process=False)
         return Container(address, total if count is None else min(count, total), element, read)
     for begin_path, end_path in _VECTOR_MEMBERS:
         begin, end = _member(value, begin_path), _member(value, end_path)
@@ -148,6 +211,12 @@ def scan_command(debugger, text, exe_ctx, evaluate):
     container = locate(value, options["count"], exe_ctx.GetProcess())
     matrix_type, offset, description = element_matrix(container, options["field"])
     interrupted = getattr(debugger, "InterruptRequested", None)  # LLDB 17+
+    _close_handles()
+    if container.read_is_process and container.count > 0:
+        fast = _fast_reader(exe_ctx.GetProcess(), container.address,
+                            container.count * max(container.stride, 0))
+        if fast is not None:
+            container.read = _falling_back(fast, container.read)
     try:
         result = scan.scan(matrix_type, container.read, container.address + offset,
                            container.count, container.stride, SETTINGS,

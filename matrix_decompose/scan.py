@@ -251,8 +251,10 @@ def _angles_batch(np, rotation, order, lock_tolerance, sure):
 
 
 def _wrap(np, angle):
-    return np.where(angle <= -math.pi, angle + 2.0 * math.pi,
-                    np.where(angle > math.pi, angle - 2.0 * math.pi, angle))
+    """Into (-pi, pi], in place (atan2's -pi, and pi + pi from a proper Euler flip)."""
+    angle[angle <= -math.pi] += 2.0 * math.pi
+    angle[angle > math.pi] -= 2.0 * math.pi
+    return angle
 
 
 # -- one element, the pure-Python way ------------------------------------------------
@@ -324,6 +326,18 @@ class Scan:
                     high[position] = value
 
 
+    def checkpoint(self):
+        return (dict(self.kinds), dict(self.flags),
+                {name: len(found) for name, found in self.examples.items()},
+                len(self.listing), list(self.low), list(self.high), self.done)
+
+    def restore(self, saved):
+        """Back to a checkpoint: a chunk that Ctrl-C cut short is not counted at all."""
+        self.kinds, self.flags, lengths, listed, self.low, self.high, self.done = saved
+        for name, length in lengths.items():
+            del self.examples[name][length:]
+        del self.listing[listed:]
+
     def add_run(self, index, count, kind, text_of):
         """``count`` elements of ``kind`` with no flags and no parts from ``index`` on."""
         shown = count if self.listed in ("all", kind) else min(count, max(
@@ -355,8 +369,10 @@ def scan(matrix_type, read, address, count, stride, settings, limit=5, listed=No
     started = last_report = clock()
     state = {"layout": layout if matrix_type.layout is None else matrix_type.layout}
     index = 0
+    saved = result.checkpoint()
     try:
         while index < count:
+            saved = result.checkpoint()
             if interrupted is not None and interrupted():
                 raise KeyboardInterrupt
             n = min(per_chunk, count - index)
@@ -385,6 +401,7 @@ def scan(matrix_type, read, address, count, stride, settings, limit=5, listed=No
                 last_report = now
                 progress(index, count)
     except KeyboardInterrupt:
+        result.restore(saved)
         result.interrupted = True
     result.layout = state["layout"]
     result.plain = matrix_type.layout is None

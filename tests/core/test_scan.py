@@ -329,3 +329,26 @@ def test_count_nonfinite_with_and_without_numpy(monkeypatch):
     monkeypatch.setattr(scan, "numpy_or_reason", lambda: (None, "hidden"))
     assert scan.count_nonfinite(matrix_type, read, 0x10000, 1000, 64) == 5
     assert scan.count_nonfinite(matrix_type, read, 0x10000, 10, 64) == 1
+
+
+def test_ctrl_c_inside_a_chunk_drops_that_whole_chunk(monkeypatch):
+    matrix_type, values = _planted()
+    memory = _memory(values, matrix_type, 64)
+    monkeypatch.setattr(scan, "CHUNK_ELEMENTS", 300)
+    real = scan.summary
+    calls = []
+
+    def summary(*arguments):  # the examples of the second chunk: interrupted there
+        calls.append(1)
+        if len(calls) == 4:
+            raise KeyboardInterrupt
+        return real(*arguments)
+    monkeypatch.setattr(scan, "summary", summary)
+    for use_numpy in (True, False):
+        del calls[:]
+        result = _scan(memory, matrix_type, 1000, 64, use_numpy)
+        assert result.interrupted and result.done == 300
+        assert sum(result.kinds.values()) == 300
+        assert [i for i, _ in result.examples["non-finite"]] == [17]
+        assert [i for i, _ in result.examples["degenerate"]] == [123]
+        assert not result.examples["mirrored"]  # 400 was in the chunk cut short

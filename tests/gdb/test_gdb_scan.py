@@ -1,6 +1,7 @@
 """GDB: `matrix scan` on every container form, with numpy and with numpy hidden, garbage
 containers, `matrix diff`, `$matrix_count_nonfinite`, on tests/fixtures/scan.cpp."""
 
+import os
 import re
 
 import pytest
@@ -238,3 +239,44 @@ def test_readme_transcript_is_real(scan_program):
     assert len(outputs) == len(expected)
     for (command, want), got in zip(expected, outputs):
         assert version_free(got) == version_free(want), command
+
+
+def test_ctrl_c_keeps_what_was_scanned(scan_program):
+    """SIGINT to GDB during a long (pure-Python) scan: the report of what was scanned."""
+    import signal
+    import subprocess
+    import time
+    from gdb_harness import LOAD, environment
+    gdb = gdb13()
+    if not gdb:
+        pytest.skip("no gdb on PATH")
+    arguments = [gdb, "-nx", "-batch", "-iex", "set debuginfod enabled off", "-iex",
+                 "source " + LOAD, "-ex", "break stop_here", "-ex", "run 1000000", "-ex", "up",
+                 "-ex", "matrix scan big", "-ex", "echo still here\\n", scan_program]
+    process = subprocess.Popen(arguments, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                               text=True, env=environment(HIDDEN), start_new_session=True)
+    try:
+        deadline = time.monotonic() + 120
+        line = ""
+        while "matrix scan: " not in line and time.monotonic() < deadline:
+            line = process.stderr.readline()
+            if not line and process.poll() is not None:
+                break
+        assert "matrix scan: " in line, "no progress line"
+        process.send_signal(signal.SIGINT)
+        out, errors = process.communicate(timeout=120)
+    finally:
+        if process.poll() is None:
+            os.killpg(process.pid, signal.SIGKILL)
+    lines = out.splitlines()
+    report = Report(lines)
+    done = re.search(r"interrupted: the counts cover elements 0 to (\d+) \((\d+) of 1000000\)",
+                     out)
+    assert done, out[-2000:]
+    scanned = int(done.group(2))
+    assert 0 < scanned < 1000000
+    assert sum(report.counts[kind] for kind in ("affine", "degenerate", "projective",
+                                                 "non-finite", "unreadable")) == scanned
+    assert report.indices("non-finite") == [17]
+    assert "still here" in lines  # GDB went on with the next command
+    assert not NO_TRACEBACK.search(errors)
