@@ -29,7 +29,7 @@ from . import euler
 from .adapter import decompose_data, marker
 from .decomposition import AFFINE, DEGENERATE, NON_FINITE, PRECISIONS, PROJECTIVE
 from .formatting import degree_sign, summary, triple
-from .layout import COLUMN_MAJOR, canonical_rows
+from .layout import canonical_rows
 
 CHUNK_BYTES = 64 * 1024 * 1024  # the largest single read
 CHUNK_ELEMENTS = 16384          # elements per chunk: numpy's temporaries, progress, Ctrl-C
@@ -297,10 +297,10 @@ class Scan:
         self.low = [math.inf] * 9   # translation, scale, rotation: min of each component
         self.high = [-math.inf] * 9
         self.interrupted = False
-        self.notes = []
-
-    def wants(self, name, count_before):
-        return name == self.listed or self.listed == "all" or count_before < self.limit
+        self.notes = []      # one-line notes under the header (no numpy)
+        self.engine = None   # "numpy 1.24.2" when the numpy path ran
+        self.layout = None   # the layout the elements were read in
+        self.plain = False   # plain arrays: the layout was decided from their numbers
 
     def add(self, index, kind, flag_names, parts, text_of):
         """One element; ``text_of()`` gives its summary, asked only when it is shown."""
@@ -325,6 +325,17 @@ class Scan:
                 if value > high[position]:
                     high[position] = value
 
+
+    def add_flags(self, index, flag_names, text_of):
+        """An element already counted as affine, its parts already in the ranges."""
+        text = None
+        for name in flag_names:
+            if self.flags[name] < self.limit:
+                text = text or text_of()
+                self.examples[name].append((index, text))
+            self.flags[name] += 1
+        if self.listed in ("all", AFFINE) or self.listed in flag_names:
+            self.listing.append((index, text or text_of()))
 
     def checkpoint(self):
         return (dict(self.kinds), dict(self.flags),
@@ -360,7 +371,8 @@ def scan(matrix_type, read, address, count, stride, settings, limit=5, listed=No
     check_container(address, count, stride)
     numpy, reason = numpy_or_reason() if use_numpy else (None, "switched off")
     result = Scan(count, limit, listed, settings.precision, settings.ascii)
-    result.engine = "numpy " + numpy.__version__ if numpy is not None else None
+    if numpy is not None:
+        result.engine = "numpy " + numpy.__version__
     if numpy is None:
         result.notes.append("numpy is not importable in this debugger's Python (%s): "
                             "pure-Python scan" % reason)
@@ -512,22 +524,9 @@ def _chunk(result, matrix_type, state, settings, numpy, first, n, data, stride):
             scalar_element(position)
             continue
         bits = int(flags[position])
-        _add_flags_only(result, first + position, [name for name in FLAGS
-                                                   if bits & _FLAG_BITS[name]],
-                        lambda position=position: summary(scalar(position), settings.precision,
-                                                          settings.ascii))
-
-
-def _add_flags_only(result, index, flag_names, text_of):
-    """``Scan.add`` for an element already counted as affine, parts already in the ranges."""
-    text = None
-    for name in flag_names:
-        if result.flags[name] < result.limit:
-            text = text or text_of()
-            result.examples[name].append((index, text))
-        result.flags[name] += 1
-    if result.listed == "all" or result.listed == AFFINE or result.listed in flag_names:
-        result.listing.append((index, text or text_of()))
+        result.add_flags(first + position, [name for name in FLAGS if bits & _FLAG_BITS[name]],
+                         lambda position=position: summary(scalar(position), settings.precision,
+                                                           settings.ascii))
 
 
 def _numpy_values(np, data, n, stride, offsets, scalar):
