@@ -54,7 +54,8 @@ def test_core_never_imports_numpy():
             guarded = [node for node in ast.walk(tree) if isinstance(node, ast.Try)
                        for inner in node.body if isinstance(inner, ast.Import)
                        and inner.names[0].name == "numpy"]
-            top_level = [node for node in tree.body if isinstance(node, (ast.Import, ast.ImportFrom))
+            top_level = [node for node in tree.body
+                         if isinstance(node, (ast.Import, ast.ImportFrom))
                          and "numpy" in ast.dump(node)]
             assert guarded and not top_level, path
             continue

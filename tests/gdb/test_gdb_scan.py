@@ -52,8 +52,8 @@ def test_planted_anomalies_at_their_indices(gdb, scan_program, env):
     assert report.examples["non-finite"] == [(17, "non-finite: nan at [5] (row 1, column 1)")]
     assert report.examples["degenerate"] == [
         (123, "T=(0, 0, 0) R[xyz]=(0°, 0°, 0°) S=(2, 0, 2) degenerate")]
-    assert report.examples["mirrored"][0] == (400, "T=(0, 0, 0) R[xyz]=(0°, 0°, 0°) S=(1, 1, -1) "
-                                                   "mirrored")
+    assert report.examples["mirrored"][0] == (
+        400, "T=(0, 0, 0) R[xyz]=(0°, 0°, 0°) S=(1, 1, -1) mirrored")
     if env is None and gdb == gdb13():  # Debian's GDB embeds /usr/bin/python3: python3-numpy
         assert re.search(r", numpy \d+\.\d+", report.header), report.header
     elif env is None:  # GDB 18 from the wheel: whichever its Python has, said in the report
@@ -181,7 +181,8 @@ def test_diff_of_expressions_and_history_values(gdb, scan_program):
         "matrix diff before after", "print before", "print after", "matrix diff $1 $2",
         "matrix diff eigen_before eigen_after", "matrix diff before bases[0]"])
     text = "\n".join(lines)
-    assert "  after*before^-1 (parent frame): T=(5, 0, 0) R[xyz]=(0°, 0°, 20°) S=(1, 1, 1)" in lines
+    assert "  after*before^-1 (parent frame): T=(5, 0, 0) R[xyz]=(0°, 0°, 20°) " \
+           "S=(1, 1, 1)" in lines
     assert "  $2*$1^-1 (parent frame):   T=(5, 0, 0) R[xyz]=(0°, 0°, 20°) S=(1, 1, 1)" in lines
     assert "20° about (0, 0, 1)" in text
     assert "  eigen_after*eigen_before^-1 (parent frame): T=(0, 1, 0) R[xyz]=(0°, 0°, 0°) " \
