@@ -17,7 +17,10 @@ command alone:
 
 Every run first scans a small array untimed, so numpy's one-time import is not counted.
 
-Runs alternate so drift on a shared machine hits every variant; figures are medians.
+Runs alternate so drift on a shared machine hits every variant; figures are medians, as wall
+time and as the CPU time of the debugger process (steadier on a loaded machine; LLDB's
+ReadMemory works in lldb-server, outside it, but the scan of a live local process reads
+/proc/PID/mem itself).
 """
 
 import argparse
@@ -48,12 +51,12 @@ def _measure(run, command):
     base = _status('VmRSS:')
     with open('/proc/self/clear_refs', 'w') as handle:
         handle.write('5')  # reset VmHWM to the current RSS
-    start = time.perf_counter()
+    start, cpu = time.perf_counter(), time.process_time()
     output = run(command)
-    seconds = time.perf_counter() - start
+    seconds, cpu = time.perf_counter() - start, time.process_time() - cpu
     global bench_line
-    bench_line = 'BENCH seconds %.4f peak-extra %d output-lines %d' % (
-        seconds, _status('VmHWM:') - base, output.count(chr(10)))
+    bench_line = 'BENCH seconds %.4f peak-extra %d cpu %.4f output-lines %d' % (
+        seconds, _status('VmHWM:') - base, cpu, output.count(chr(10)))
 """
 
 # each run first scans a 64-element array untimed: numpy's import (about 0.1 s and 20 MB,
@@ -112,16 +115,17 @@ def one_run(debugger, program, size, command, hide_numpy, settings=()):
     if not found:
         raise SystemExit("%s failed:\n%s%s" % (debugger, finished.stdout[-2000:],
                                                finished.stderr[-2000:]))
-    return float(found[0][2]), int(found[0][4])
+    return float(found[0][2]), int(found[0][4]), float(found[0][6])
 
 
 def median_runs(debugger, program, size, variants, repeat):
-    """{name: (median seconds, median peak extra bytes)} over ``repeat`` alternating runs."""
+    """{name: (median seconds, median peak extra bytes, median CPU seconds of the debugger
+    process)} over ``repeat`` alternating runs."""
     runs = {name: [] for name in variants}
     for _ in range(repeat):
         for name, (command, hide, settings) in variants.items():
             runs[name].append(one_run(debugger, program, size, command, hide, settings))
-    return {name: (statistics.median(s for s, _ in found), statistics.median(m for _, m in found))
+    return {name: tuple(statistics.median(run[part] for run in found) for part in range(3))
             for name, found in runs.items()}
 
 
@@ -148,8 +152,9 @@ def main():
             "pure": ("matrix scan big", True, []),
             "print": printing,
         }, options.repeat)
-        numpy_seconds, numpy_memory = figures["numpy"]
-        pure_seconds, pure_memory = figures["pure"]
+        numpy_seconds, numpy_memory, numpy_cpu = figures["numpy"]
+        pure_seconds, pure_memory, pure_cpu = figures["pure"]
+        print_cpu = figures["print"][2] * size / print_size
         print_seconds = figures["print"][0] * size / print_size
         print("%s, std::vector<glm::mat4> x %d (%.0f MB), median of %d runs:" % (
             debugger, size, vector_bytes / 1e6, options.repeat))
@@ -159,8 +164,12 @@ def main():
                                   " (%.1f s for %d, per element)" % (figures["print"][0],
                                                                      print_size),
                                   numpy_seconds / print_seconds))
-        print("  2. numpy %.2f s vs pure Python %.2f s: numpy %.1fx faster (goal >= 20x)" % (
-            numpy_seconds, pure_seconds, pure_seconds / numpy_seconds))
+        print("     CPU time of the debugger process: %.2f s vs %.1f s: ratio %.4f" % (
+            numpy_cpu, print_cpu, numpy_cpu / print_cpu))
+        print("  2. numpy %.2f s vs pure Python %.2f s: numpy %.1fx faster (goal >= 20x); "
+              "CPU time %.2f s vs %.2f s: %.1fx" % (numpy_seconds, pure_seconds,
+                                                   pure_seconds / numpy_seconds, numpy_cpu,
+                                                   pure_cpu, pure_cpu / numpy_cpu))
         print("  3. peak extra memory during the scan: numpy %.1f MB = %.2fx the vector, pure "
               "Python %.1f MB = %.2fx (goal <= 3x)" % (
                   numpy_memory / 1e6, numpy_memory / vector_bytes, pure_memory / 1e6,
