@@ -325,7 +325,6 @@ class Scan:
                 if value > high[position]:
                     high[position] = value
 
-
     def add_flags(self, index, flag_names, text_of):
         """An element already counted as affine, its parts already in the ranges."""
         text = None
@@ -373,15 +372,14 @@ def scan(matrix_type, read, address, count, stride, settings, limit=5, listed=No
     result = Scan(count, limit, listed, settings.precision, settings.ascii)
     if numpy is not None:
         result.engine = "numpy " + numpy.__version__
-    if numpy is None:
+    else:
         result.notes.append("numpy is not importable in this debugger's Python (%s): "
                             "pure-Python scan" % reason)
     span = value_span(matrix_type)
     per_chunk = max(1, min(CHUNK_ELEMENTS, (CHUNK_BYTES - span) // stride + 1))
     started = last_report = clock()
     state = {"layout": layout if matrix_type.layout is None else matrix_type.layout}
-    index = 0
-    saved = result.checkpoint()
+    index, saved = 0, result.checkpoint()
     try:
         while index < count:
             saved = result.checkpoint()
