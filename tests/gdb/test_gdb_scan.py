@@ -88,11 +88,13 @@ def test_every_container_form(gdb, scan_program):
                 "matrix scan bones --field world", "matrix scan array",
                 "matrix scan pointer --count 12", "matrix scan *pointer@12",
                 "matrix scan doubles", "matrix scan bases", "matrix scan eigen",
-                "matrix scan raw", "matrix scan big --count 100"]
+                "matrix scan raw", "matrix scan big --count 100",
+                "matrix scan row_major", "matrix scan compact"]
     reports, _, _ = _scans(gdb, scan_program, commands)
     found = [Report(lines) for lines in reports]
     assert len(found) == len(commands)
-    local, world, bones, array, pointer, at, doubles, bases, eigen, raw, first = found
+    local, world, bones, array, pointer, at, doubles, bases, eigen, raw, first, rows, compact = \
+        found
     assert local.header.startswith("matrix scan nodes: 50 elements of Node, field local "
                                    "(float32, column-major)")
     assert local.indices("mirrored") == [5] and local.counts["affine"] == 50
@@ -112,6 +114,11 @@ def test_every_container_form(gdb, scan_program):
         raw.lines
     assert first.header.split(": ")[1].startswith("100 elements")
     assert first.indices("non-finite") == [17] and not first.indices("mirrored")
+    # Eigen RowMajor (translation stored at 3, 7, 11) and AffineCompact (3x4, 12 numbers)
+    assert rows.indices("mirrored") == [4] and "(float32, row-major)" in rows.header
+    assert "  translation    min (0, 0, 0)  max (1, 2, 3)" in rows.lines
+    assert compact.examples["non-uniform-scale"] == [(1, "T=(0, 0, 0) R[xyz]=(0°, 0°, 0°) "
+                                                         "S=(1, 2, 1)")]
 
 
 def test_libcxx_vectors(gdb, scan_program_libcxx):

@@ -48,10 +48,12 @@ def test_every_container_form(scan_program):
                 "matrix scan bones --field world", "matrix scan array",
                 "matrix scan pointer --count 12", "matrix scan doubles", "matrix scan bases",
                 "matrix scan eigen", "matrix scan raw", "matrix scan big --count 100",
-                "matrix scan array --list all"]
+                "matrix scan array --list all",
+                "matrix scan row_major", "matrix scan compact"]
     result = run(scan_program, commands)
     result.assert_clean()
-    (local, world, bones, array, pointer, doubles, bases, eigen, raw, first, listed) = [
+    (local, world, bones, array, pointer, doubles, bases, eigen, raw, first, listed, rows,
+     compact) = [
         _report(result, command) for command in commands]
     assert local.header.startswith("matrix scan nodes: 50 elements of Node, field local "
                                    "(float32, column-major)")
@@ -68,6 +70,11 @@ def test_every_container_form(scan_program):
     assert raw.indices("non-uniform-scale") == [2]
     assert first.header.split(": ")[1].startswith("100 elements")
     assert first.indices("non-finite") == [17] and not first.indices("mirrored")
+    # Eigen RowMajor (translation stored at 3, 7, 11) and AffineCompact (3x4, 12 numbers)
+    assert rows.indices("mirrored") == [4] and "(float32, row-major)" in rows.header
+    assert "  translation    min (0, 0, 0)  max (1, 2, 3)" in rows.lines
+    assert compact.examples["non-uniform-scale"] == [(1, "T=(0, 0, 0) R[xyz]=(0°, 0°, 0°) "
+                                                         "S=(1, 2, 1)")]
     assert listed.indices("--list all") == list(range(64))
 
 
