@@ -47,9 +47,10 @@ class MatrixCommand:
                     matrix_type.offset))
             elif verb in ("scan", "diff"):
                 from . import scan
-                result.AppendMessage(scan.scan_command(debugger, rest, exe_ctx, _evaluate)
-                                     if verb == "scan" else
-                                     scan.diff_command(rest, exe_ctx, _evaluate))
+                text = scan.scan_command(debugger, rest, exe_ctx, _evaluate) if verb == "scan" \
+                    else scan.diff_command(rest, exe_ctx, _evaluate)
+                if text is not None:  # None: written already (an interrupted scan)
+                    result.AppendMessage(text)
             else:
                 self.report(command, exe_ctx, result)
         except adapter.UsageError as error:

@@ -210,7 +210,8 @@ def scan_command(debugger, text, exe_ctx, evaluate):
             expression, value.GetError().GetCString()))
     container = locate(value, options["count"], exe_ctx.GetProcess())
     matrix_type, offset, description = element_matrix(container, options["field"])
-    interrupted = getattr(debugger, "InterruptRequested", None)  # LLDB 17+
+    interpreter = debugger.GetCommandInterpreter()
+    interrupted = getattr(debugger, "InterruptRequested", None) or interpreter.WasInterrupted
     _close_handles()
     if container.read_is_process and container.count > 0:
         fast = _fast_reader(exe_ctx.GetProcess(), container.address,
@@ -225,7 +226,23 @@ def scan_command(debugger, text, exe_ctx, evaluate):
                            interrupted=interrupted)
     except scan.Garbage as error:
         return adapter.marker(str(error))
-    return scan.report(result, description, expression, SETTINGS.order)
+    text = scan.report(result, description, expression, SETTINGS.order)
+    if result.interrupted:
+        # LLDB drops an interrupted command's result ("... Interrupted."): what was scanned
+        # goes straight to the debugger's output
+        _write_output(debugger, text + "\n")
+        return None
+    return text
+
+
+def _write_output(debugger, text):
+    try:
+        debugger.GetOutputFile().Write(text.encode("utf-8"))
+        debugger.GetOutputFile().Flush()
+    except Exception:  # older LLDB: the Python file object
+        handle = debugger.GetOutputFileHandle()
+        handle.write(text)
+        handle.flush()
 
 
 def diff_command(text, exe_ctx, evaluate):

@@ -55,3 +55,37 @@ class Report:
 
     def indices(self, name):
         return [index for index, _ in self.examples.get(name, [])]
+
+
+def interrupt_after_progress(arguments, env):
+    """Start a debugger, send it SIGINT once a scan prints progress; (stdout, stderr)."""
+    import signal
+    import subprocess
+    import time
+    process = subprocess.Popen(arguments, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                               text=True, env=env, start_new_session=True)
+    try:
+        deadline = time.monotonic() + 120
+        line = ""
+        while "matrix scan: " not in line and time.monotonic() < deadline:
+            line = process.stderr.readline()
+            if not line and process.poll() is not None:
+                break
+        assert "matrix scan: " in line, "no progress line"
+        process.send_signal(signal.SIGINT)
+        return process.communicate(timeout=120)
+    finally:
+        if process.poll() is None:
+            os.killpg(process.pid, signal.SIGKILL)
+
+
+def check_interrupted(report, out, size):
+    """The report of an interrupted scan of `big` covers a prefix, and what it found there."""
+    done = re.search(r"interrupted: the counts cover elements 0 to (\d+) \((\d+) of %d\)" % size,
+                     out)
+    assert done, out[-2000:]
+    scanned = int(done.group(2))
+    assert 0 < scanned < size
+    assert sum(report.counts[kind] for kind in ("affine", "degenerate", "projective",
+                                                 "non-finite", "unreadable")) == scanned
+    assert report.indices("non-finite") == [17]

@@ -1,13 +1,13 @@
 """GDB: `matrix scan` on every container form, with numpy and with numpy hidden, garbage
 containers, `matrix diff`, `$matrix_count_nonfinite`, on tests/fixtures/scan.cpp."""
 
-import os
 import re
 
 import pytest
 
 from gdb_harness import NO_TRACEBACK, gdb13, run, support
-from scan_fixture import HIDDEN, Report, planted
+from scan_fixture import (HIDDEN, Report, check_interrupted, interrupt_after_progress,
+                          planted)
 
 
 @pytest.fixture(scope="session")
@@ -251,9 +251,6 @@ def test_readme_transcript_is_real(scan_program):
 
 def test_ctrl_c_keeps_what_was_scanned(scan_program):
     """SIGINT to GDB during a long (pure-Python) scan: the report of what was scanned."""
-    import signal
-    import subprocess
-    import time
     from gdb_harness import LOAD, environment
     gdb = gdb13()
     if not gdb:
@@ -261,30 +258,8 @@ def test_ctrl_c_keeps_what_was_scanned(scan_program):
     arguments = [gdb, "-nx", "-batch", "-iex", "set debuginfod enabled off", "-iex",
                  "source " + LOAD, "-ex", "break stop_here", "-ex", "run 1000000", "-ex", "up",
                  "-ex", "matrix scan big", "-ex", "echo still here\\n", scan_program]
-    process = subprocess.Popen(arguments, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                               text=True, env=environment(HIDDEN), start_new_session=True)
-    try:
-        deadline = time.monotonic() + 120
-        line = ""
-        while "matrix scan: " not in line and time.monotonic() < deadline:
-            line = process.stderr.readline()
-            if not line and process.poll() is not None:
-                break
-        assert "matrix scan: " in line, "no progress line"
-        process.send_signal(signal.SIGINT)
-        out, errors = process.communicate(timeout=120)
-    finally:
-        if process.poll() is None:
-            os.killpg(process.pid, signal.SIGKILL)
+    out, errors = interrupt_after_progress(arguments, environment(HIDDEN))
     lines = out.splitlines()
-    report = Report(lines)
-    done = re.search(r"interrupted: the counts cover elements 0 to (\d+) \((\d+) of 1000000\)",
-                     out)
-    assert done, out[-2000:]
-    scanned = int(done.group(2))
-    assert 0 < scanned < 1000000
-    assert sum(report.counts[kind] for kind in ("affine", "degenerate", "projective",
-                                                 "non-finite", "unreadable")) == scanned
-    assert report.indices("non-finite") == [17]
+    check_interrupted(Report(lines), out, 1000000)
     assert "still here" in lines  # GDB went on with the next command
     assert not NO_TRACEBACK.search(errors)

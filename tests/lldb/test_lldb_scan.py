@@ -6,7 +6,8 @@ import re
 import pytest
 
 from lldb_harness import run
-from scan_fixture import HIDDEN, WITH_NUMPY, Report, planted
+from scan_fixture import (HIDDEN, WITH_NUMPY, Report, check_interrupted, interrupt_after_progress,
+                          planted)
 
 
 def _report(result, command):
@@ -147,3 +148,18 @@ def test_status_reports_numpy_in_lldbs_python(monkeypatch):
     monkeypatch.setenv("PYTHONPATH", HIDDEN["PYTHONPATH"])
     assert install.probe_lldb("lldb-16")[1].endswith(
         "; no numpy (numpy hidden by tests/shims/no-numpy)")
+
+
+def test_ctrl_c_keeps_what_was_scanned(scan_libstdcxx):
+    """SIGINT to LLDB during a long (pure-Python) scan: the report of what was scanned (LLDB
+    itself drops an interrupted command's result, so the scan writes it out)."""
+    import lldb_harness
+    arguments = [lldb_harness.LLDB, "--no-lldbinit", "-b", "-o", lldb_harness.IMPORT,
+                 "-o", "settings set target.run-args 1000000", "-o", "breakpoint set -n stop_here",
+                 "-o", "run", "-o", "up", "-o", "matrix scan big", "-o",
+                 "script print('still here')", scan_libstdcxx]
+    out, errors = interrupt_after_progress(arguments, lldb_harness.environment(HIDDEN))
+    lldb_run = lldb_harness.Run(out, errors)
+    check_interrupted(Report(lldb_run.output("matrix scan big")), out, 1000000)
+    assert lldb_run.output("script print('still here')") == ["still here"]
+    assert "Traceback" not in out + errors
