@@ -36,6 +36,7 @@ CHUNK_ELEMENTS = 16384          # elements per chunk: numpy's temporaries, progr
 MAX_ELEMENTS = 1 << 32          # more than this is garbage, not a container
 MAX_BYTES = 1 << 40
 PROGRESS_AFTER = 1.0            # seconds before the first progress line
+MAX_LISTED = 1000000            # --list shows at most this many elements
 MARGIN = 8.0                    # how far from a threshold the vectorised path decides alone
 
 UNREADABLE = "unreadable"
@@ -294,6 +295,7 @@ class Scan:
         self.flags = dict.fromkeys(FLAGS, 0)
         self.examples = {name: [] for name in ANOMALIES}  # name -> [(index, text)]
         self.listing = []  # [(index, text)] for --list
+        self.unlisted = 0  # what --list matched beyond MAX_LISTED
         self.low = [math.inf] * 9   # translation, scale, rotation: min of each component
         self.high = [-math.inf] * 9
         self.interrupted = False
@@ -316,7 +318,7 @@ class Scan:
                 self.examples[name].append((index, text))
             self.flags[name] += 1
         if shown:
-            self.listing.append((index, text or text_of()))
+            self._list(index, text, text_of)
         if parts is not None:
             low, high = self.low, self.high
             for position, value in enumerate(parts):
@@ -334,27 +336,36 @@ class Scan:
                 self.examples[name].append((index, text))
             self.flags[name] += 1
         if self.listed in ("all", AFFINE) or self.listed in flag_names:
+            self._list(index, text, text_of)
+
+    def _list(self, index, text, text_of):
+        if len(self.listing) < MAX_LISTED:
             self.listing.append((index, text or text_of()))
+        else:
+            self.unlisted += 1
 
     def checkpoint(self):
         return (dict(self.kinds), dict(self.flags),
                 {name: len(found) for name, found in self.examples.items()},
-                len(self.listing), list(self.low), list(self.high), self.done)
+                len(self.listing), list(self.low), list(self.high), self.done, self.unlisted)
 
     def restore(self, saved):
         """Back to a checkpoint: a chunk that Ctrl-C cut short is not counted at all."""
-        self.kinds, self.flags, lengths, listed, self.low, self.high, self.done = saved
+        (self.kinds, self.flags, lengths, listed, self.low, self.high, self.done,
+         self.unlisted) = saved
         for name, length in lengths.items():
             del self.examples[name][length:]
         del self.listing[listed:]
 
     def add_run(self, index, count, kind, text_of):
         """``count`` elements of ``kind`` with no flags and no parts from ``index`` on."""
-        shown = count if self.listed in ("all", kind) else min(count, max(
-            0, self.limit - self.kinds[kind]))
+        room = MAX_LISTED - len(self.listing) if self.listed in ("all", kind) else 0
+        shown = min(count, max(0, self.limit - self.kinds[kind], room))
         for position in range(index, index + shown):
             self.add(position, kind, (), None, lambda position=position: text_of(position))
         self.kinds[kind] += count - shown
+        if self.listed in ("all", kind):
+            self.unlisted += count - shown
 
 
 def scan(matrix_type, read, address, count, stride, settings, limit=5, listed=None,
@@ -569,8 +580,11 @@ def report(result, description, expression, order):
             lines.append("  ... %d more: matrix scan %s --list %s" % (
                 counts[name] - len(examples), expression, name))
     if result.listed is not None:
-        lines.append("--list %s (%d):" % (result.listed, len(result.listing)))
+        lines.append("--list %s (%d):" % (result.listed, len(result.listing) + result.unlisted))
         lines += ["  [%d] %s" % example for example in sorted(result.listing)]
+        if result.unlisted:
+            lines.append("  ... %d more not listed (--list shows at most %d)" % (
+                result.unlisted, MAX_LISTED))
     if result.low[0] <= result.high[0]:
         digits = result.precision
         lines.append("ranges over %d affine and degenerate elements:" % (

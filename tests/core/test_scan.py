@@ -352,3 +352,19 @@ def test_ctrl_c_inside_a_chunk_drops_that_whole_chunk(monkeypatch):
         assert [i for i, _ in result.examples["non-finite"]] == [17]
         assert [i for i, _ in result.examples["degenerate"]] == [123]
         assert not result.examples["mirrored"]  # 400 was in the chunk cut short
+
+
+def test_list_is_bounded_even_for_garbage(monkeypatch):
+    monkeypatch.setattr(scan, "MAX_LISTED", 50)
+
+    def read(address, size):
+        raise ValueError("nothing mapped")
+    result = scan.scan(TYPES["glm float"], read, 0x10000, scan.MAX_ELEMENTS, 64, Settings(),
+                       listed="unreadable")
+    assert len(result.listing) == 50 and result.unlisted == scan.MAX_ELEMENTS - 50
+    text = scan.report(result, "glm::mat4", "v", "xyz")
+    assert "--list unreadable (%d):" % scan.MAX_ELEMENTS in text
+    assert "  ... %d more not listed (--list shows at most 50)" % (scan.MAX_ELEMENTS - 50) in text
+    matrix_type, values = _planted()
+    every = _scan(_memory(values, matrix_type, 64), matrix_type, 1000, 64, True, listed="all")
+    assert len(every.listing) == 50 and every.unlisted == 950
