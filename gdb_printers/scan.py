@@ -153,7 +153,8 @@ EXPR: a C array, std::array, std::vector (libstdc++ or libc++), *p@N, or a
 pointer with --count N.  --field MEMBER scans the matrix member of each struct
 element; --limit K shows the first K (default 5) of each anomaly; --list KIND
 lists every element of a kind or flag (affine degenerate projective non-finite
-unreadable perspective mirrored sheared non-uniform-scale gimbal-lock all).
+unreadable perspective mirrored sheared non-uniform-scale gimbal-lock all);
+--layout column-major|row-major reads plain float[16] arrays in that layout.
 Uses numpy when the debugger's Python has it; Ctrl-C stops and keeps the counts."""
 
     def __init__(self):

@@ -320,6 +320,7 @@ matrix register REGEX [--layout column-major|row-major] [--scalar float|double] 
     $MATRIX_TYPES_FILE) holding such lines is read when the printers load.
 matrix scan EXPR [--field MEMBER] [--count N] [--list KIND] [--limit K]
     Every matrix of an array, std::array, std::vector or pointer (--count N):
-    counts per kind and flag, the first K of each anomaly, ranges.
+    counts per kind and flag, the first K of each anomaly, ranges; --list KIND
+    lists every element of a kind or flag, --layout L reads plain arrays in L.
 matrix diff EXPR_A EXPR_B
     The transform taking A to B, as B*A^-1 and A^-1*B."""
