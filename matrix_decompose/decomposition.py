@@ -9,19 +9,39 @@ The canonical matrix M acts on column vectors (p' = M . p).  Its parts:
   so ``glm::scale(1, 1, -1)`` reads S=(1, 1, -1) with no rotation.  Ties go
   to X, as the seed article does;
 * H -- shear, unit upper triangular, found by Gram--Schmidt in x, y, z order
-  (Graphics Gems II "unmatrix"); factors within tolerance are exactly 0;
+  (Graphics Gems II "unmatrix"); factors within rounding are exactly 0;
 * R -- a proper rotation, reported as Euler angles in any of the 24
   conventions (see ``euler``), and as a quaternion and an axis--angle.
 
-Axes with zero scale (relative to the largest column, never an absolute
-threshold) are rebuilt by cyclic cross products so R stays a proper
-rotation; the result is then ``degenerate``.  A bottom row other than
-(0, 0, 0, 1) is never taken apart as if affine: standard perspective
-matrices are decoded (see ``projection``), others are just ``projective``.
-NaN or infinity anywhere gives ``non-finite`` and nothing else is computed.
+Which numbers are zero (the precision rules).  Every stored number carries
+the rounding of its storage type, ``u`` = 2^-24 for float32 and 2^-53 for
+float64.  A part is treated as zero only when it is within ``tolerance``
+(float32: 16 u, about 9.5e-7; float64: 1e-13) of the magnitudes that entered
+it -- never of the largest number in the matrix:
 
-Tolerances follow the data's precision: float32 memory carries about 1e-7
-relative noise, up to 1e-6 after chained products, and still reads clean.
+* a scale: the part of its column left after Gram--Schmidt, relative to that
+  column's own length (so S=(1000, 1000, 0.01) and T=(100000, 1, 0.5) keep
+  every component, and only truly dependent columns are ``degenerate``);
+* a shear factor: relative to its column's length over its scale;
+* a translation component: relative to the length of the translation;
+* an angle: ``tolerance`` radians; the bottom row: ``tolerance`` absolute.
+
+Float64 data whose every number is exactly a float32 (a float matrix
+converted to double) carries float32 noise, so it is read at float32
+precision (``read_as`` says so).  Angles are put in their ranges after that
+rounding: an outer angle within rounding of -180 degrees reads 180.
+
+Magnitudes: any finite input decomposes.  Columns are scaled by powers of
+two before any product when they would overflow, and the determinant's sign
+comes from the orthonormalised columns, so 1e300 entries keep their mirror
+(a scale longer than the largest double is ``inf`` with a note).
+
+Axes with zero scale are rebuilt by cyclic cross products so R stays a
+proper rotation; the result is then ``degenerate``.  A bottom row other than
+(0, 0, 0, 1) is never taken apart as if affine: (0, 0, 0, w) is homogeneous
+scale (divided by w, flagged ``w=``), projections are decoded (see
+``projection``), all zeros read ``zero matrix``, others are ``projective``.
+NaN or infinity anywhere gives ``non-finite`` and nothing else is computed.
 """
 
 import math
@@ -42,21 +62,39 @@ AFFINE, DEGENERATE, PROJECTIVE, NON_FINITE = "affine", "degenerate", "projective
 class Precision(namedtuple("Precision", "name tolerance lock_tolerance digits roundoff")):
     """How noisy numbers of one storage type are.
 
-    ``tolerance`` (relative) decides zero scale, zero shear, the bottom row
-    and which printed values are 0; ``lock_tolerance`` when the middle Euler
-    angle counts as exactly at its pole; ``digits`` caps printed precision;
-    ``roundoff`` is the unit roundoff of one stored number.
+    ``tolerance`` (relative to the magnitudes that entered a part, see the
+    module docstring) decides zero scale, zero shear, zero translation
+    components and angles, and the bottom row; ``lock_tolerance`` when the
+    middle Euler angle counts as at its pole (pinning the first angle there
+    moves the matrix by at most this much); ``digits`` caps printed
+    precision; ``roundoff`` is the unit roundoff of one stored number.
     """
 
 
 PRECISIONS = {
     # float64 keeps a scale of 1e-6 beside 1e6 (ratio 1e-12): zeroing it would break the
     # 1e-12 round trip; rounding noise of float64 data is ~1e-16, far below either
-    "float64": Precision("float64", 1e-13, 1e-13, 17, 2.0 ** -53),
-    "float32": Precision("float32", 1e-5, 4e-6, 6, 2.0 ** -24),
+    "float64": Precision("float64", 1e-13, 16 * 2.0 ** -53, 17, 2.0 ** -53),
+    # glm float chains (translate . rotate . scale, rotate . translate) measured here: shear
+    # and Gram--Schmidt noise <= 3 u; lock at 4 u (a pole stored as cos(pi/2) is 0.73 u)
+    "float32": Precision("float32", 16 * 2.0 ** -24, 4 * 2.0 ** -24, 6, 2.0 ** -24),
 }
 _FLOAT64 = PRECISIONS["float64"]
+_FLOAT32 = PRECISIONS["float32"]
 _PLAIN_SEQUENCES = (list, tuple)
+_FLOAT32_MAX = 3.4028234663852886e38
+_FLOAT32_SPLIT = 2.0 ** 29 + 1.0  # Veltkamp: keeps the top 24 of a double's 53 bits
+# columns beyond this may overflow in products; scaled by powers of two first
+_HUGE = 2.0 ** 500
+
+
+def is_float32_exact(values):
+    """True when every number of ``values`` is exactly a float32 (a float read as double)."""
+    for value in values:
+        split = value * _FLOAT32_SPLIT
+        if split - (split - value) != value or not -_FLOAT32_MAX <= value <= _FLOAT32_MAX:
+            return False
+    return True
 
 
 def precision_for(dtype, values=None):
@@ -72,7 +110,7 @@ def precision_for(dtype, values=None):
 
 
 _FIELDS = ("kind translation scale rotation order shear mirrored gimbal_lock determinant "
-           "projection warnings dtype layout shape values rotation_matrix bad_element")
+           "projection warnings dtype layout shape values rotation_matrix bad_element read_as")
 
 
 class Decomposition(namedtuple("Decomposition", _FIELDS)):
@@ -83,7 +121,11 @@ class Decomposition(namedtuple("Decomposition", _FIELDS)):
     ``values`` are the numbers as given, in memory order of ``layout``;
     ``matrix`` is the canonical 4x4 as rows; ``rotation_matrix`` the proper
     3x3 rotation R.  ``bad_element`` is the memory index of the first
-    non-finite number.
+    non-finite number.  ``read_as`` is the precision the numbers were read
+    at: ``dtype``, or ``"float32"`` for float64 data that are all float32.
+    ``projection`` is a dict whose ``type`` is ``"perspective"``,
+    ``"orthographic"``, ``"homogeneous"`` (bottom row (0, 0, 0, w): the
+    parts are those of M / w) or ``"zero"``, or None.
     """
 
     __slots__ = ()
@@ -110,25 +152,34 @@ class Decomposition(namedtuple("Decomposition", _FIELDS)):
 
     @property
     def precision(self):
-        return PRECISIONS[self.dtype]
+        return PRECISIONS[self.read_as]
 
     @property
     def residual(self):
         """||M - compose(parts)|| / ||M|| (Frobenius); None for non-finite input."""
         if self.kind == NON_FINITE:
             return None
-        if self.kind == PROJECTIVE:
-            if self.projection is None:
-                return None
-            rebuilt = projection.perspective_rows(**_perspective_arguments(self.projection))
-        else:
-            rebuilt = canonical_rows(compose(self.translation, self.rotation, self.scale,
-                                             self.order, self.shear, COLUMN_MAJOR), COLUMN_MAJOR)
+        params = self.projection
         matrix = self.matrix
-        difference = sum((a - b) ** 2 for row, other in zip(matrix, rebuilt)
-                         for a, b in zip(row, other))
-        norm = sum(a * a for row in matrix for a in row)
-        return math.sqrt(difference / norm) if norm else math.sqrt(difference)
+        if self.kind == PROJECTIVE:
+            if params is None:
+                return None
+            if params["type"] == "zero":
+                return 0.0
+            return _relative_difference(matrix, projection.rebuild(params))
+        scale = self.scale
+        weights = [1.0, 1.0, 1.0, 1.0]
+        if not all(-math.inf < s < math.inf for s in scale):
+            # a column longer than the largest double: compare every column scaled by 2^-e
+            weights = [_power_of_two_below(max(abs(matrix[r][c]) for r in range(3)))
+                       for c in range(3)] + [1.0]
+            scale = [s * w for s, w in zip(scale, weights)]
+        rebuilt = canonical_rows(compose(self.translation, self.rotation, scale, self.order,
+                                         self.shear, COLUMN_MAJOR), COLUMN_MAJOR)
+        w = params["w"] if params is not None else 1.0
+        rebuilt = [[value * w for value in row] for row in rebuilt]
+        matrix = [[value * weight for value, weight in zip(row, weights)] for row in matrix]
+        return _relative_difference(matrix, rebuilt)
 
     @property
     def is_affine(self):
@@ -145,9 +196,23 @@ class Decomposition(namedtuple("Decomposition", _FIELDS)):
         return as_dict(self)
 
 
-def _perspective_arguments(params):
-    return {key: params[key] for key in ("fovy", "aspect", "near", "far", "handedness", "depth",
-                                         "reversed_z")}
+def _power_of_two_below(value):
+    """2^-e with value * 2^-e in [0.5, 1) (1 for 0): an exact rescaling."""
+    return 1.0 if value == 0.0 or value != value or value == math.inf else \
+        math.ldexp(1.0, -math.frexp(value)[1])
+
+
+def _relative_difference(matrix, rebuilt):
+    """Frobenius ||matrix - rebuilt|| / ||matrix||, scaled first so no square overflows."""
+    largest = max(max(abs(v) for v in row) for row in matrix)
+    factor = _power_of_two_below(largest)
+    difference = norm = 0.0
+    for row, other in zip(matrix, rebuilt):
+        for a, b in zip(row, other):
+            a, d = a * factor, (a - b) * factor
+            difference += d * d
+            norm += a * a
+    return math.sqrt(difference / norm) if norm else math.sqrt(difference)
 
 
 def _non_finite(flat):
@@ -157,6 +222,15 @@ def _non_finite(flat):
     return None
 
 
+def _result(kind, order, dtype, layout, shape, flat, read_as, translation=None, scale=None,
+            rotation=None, shear=None, mirrored=False, gimbal_lock=False, determinant=None,
+            projection=None, warnings=(), rotation_matrix=None, bad_element=None):
+    """A Decomposition built by keyword, for the rare paths."""
+    return _new(Decomposition, (kind, translation, scale, rotation, order, shear, mirrored,
+                                gimbal_lock, determinant, projection, warnings, dtype,
+                                layout, shape, flat, rotation_matrix, bad_element, read_as))
+
+
 def decompose(values, layout=COLUMN_MAJOR, order="xyz", dtype=None, depth="gl"):
     """Take ``values`` apart into translation, rotation, scale and shear.
 
@@ -164,8 +238,8 @@ def decompose(values, layout=COLUMN_MAJOR, order="xyz", dtype=None, depth="gl"):
     flat or nested, list, tuple or numpy array, in memory order of
     ``layout``.  ``dtype`` is ``"float32"`` when the numbers came from
     float32 memory (None: float32 for a float32 numpy array, else float64).
-    ``depth`` is the clip-space depth range assumed for perspective
-    matrices, ``"gl"`` or ``"d3d"``.
+    ``depth`` is the clip-space depth range assumed for projection
+    matrices, ``"gl"`` or ``"d3d"`` (used only where both readings are valid).
 
     >>> decompose([2, 0, 0, 0,  0, 3, 0, 0,  0, 0, 4, 0,  1, 2, 3, 1]).summary()
     'T=(1, 2, 3) R[xyz]=(0°, 0°, 0°) S=(2, 3, 4)'
@@ -201,34 +275,29 @@ def decompose(values, layout=COLUMN_MAJOR, order="xyz", dtype=None, depth="gl"):
     if total - total != 0.0:  # NaN or infinity somewhere (or an overflowing sum)
         bad = _non_finite(flat)
         if bad is not None:
-            return _new(Decomposition, (NON_FINITE, None, None, None, order, None, False, False,
-                                        None, None, (), precision.name, layout, shape, flat,
-                                        None, bad))
+            return _result(NON_FINITE, order, precision.name, layout, shape, flat,
+                           precision.name, bad_element=bad)
+    read_as = stored = precision.name
+    # a float matrix converted to double (its first number is the quick reject)
+    split = m00 * _FLOAT32_SPLIT
+    if read_as == "float64" and split - (split - m00) == m00 and is_float32_exact(flat):
+        read_as = "float32"
+        precision = _FLOAT32
     if depth != "gl":
         depth = projection.normalize_depth(depth)
     tolerance = precision.tolerance
     if not (-tolerance <= m30 <= tolerance and -tolerance <= m31 <= tolerance
             and -tolerance <= m32 <= tolerance and -tolerance <= m33 - 1.0 <= tolerance):
-        rows = canonical_rows(flat, layout)
-        params = projection.decode_perspective(rows, depth, tolerance, precision.roundoff)
-        warnings = ("bottom row is not (0, 0, 0, 1): not an affine transform",) if params is None \
-            else ("depth range assumed: " + projection.DEPTH_RANGES[depth],)
-        return _new(Decomposition, (PROJECTIVE, None, None, None, order, None, False, False,
-                                    _determinant4(rows), params, warnings, precision.name,
-                                    layout, shape, flat, None, None))
+        return _not_affine(flat, layout, order, depth, precision, shape, stored, read_as)
 
-    determinant = (m00 * (m11 * m22 - m12 * m21) - m01 * (m10 * m22 - m12 * m20)
-                   + m02 * (m10 * m21 - m11 * m20))
     norm_x = hypot(m00, m10, m20)
     norm_y = hypot(m01, m11, m21)
     norm_z = hypot(m02, m12, m22)
-    largest = norm_x if norm_x > norm_y else norm_y
-    if norm_z > largest:
-        largest = norm_z
-    zero_limit = tolerance * largest
+    if not (norm_x < _HUGE and norm_y < _HUGE and norm_z < _HUGE):
+        return _huge_columns(flat, layout, order, depth, precision, stored, read_as)
     warnings = ()
     # Modified Gram--Schmidt, x then y then z: columns = Q . U with U = H . S.
-    has_x = norm_x > zero_limit
+    has_x = norm_x > 0.0
     if has_x:
         scale_x = norm_x
         x0, x1, x2 = m00 / norm_x, m10 / norm_x, m20 / norm_x
@@ -241,7 +310,7 @@ def decompose(values, layout=COLUMN_MAJOR, order="xyz", dtype=None, depth="gl"):
         x0 = x1 = x2 = 0.0
         y0, y1, y2, z0, z1, z2 = m01, m11, m21, m02, m12, m22
     scale_y = hypot(y0, y1, y2)
-    has_y = scale_y > zero_limit
+    has_y = scale_y > tolerance * norm_y
     if has_y:
         y0, y1, y2 = y0 / scale_y, y1 / scale_y, y2 / scale_y
         u_yz = y0 * z0 + y1 * z1 + y2 * z2
@@ -249,46 +318,33 @@ def decompose(values, layout=COLUMN_MAJOR, order="xyz", dtype=None, depth="gl"):
     else:
         scale_y = u_xy = u_yz = 0.0
     scale_z = hypot(z0, z1, z2)
-    has_z = scale_z > zero_limit
+    has_z = scale_z > tolerance * norm_z
     if has_z:
         z0, z1, z2 = z0 / scale_z, z1 / scale_z, z2 / scale_z
     else:
         scale_z = u_xz = u_yz = 0.0
 
-    shear_xy = u_xy / scale_y if scale_y else 0.0
-    shear_xz = u_xz / scale_z if scale_z else 0.0
-    shear_yz = u_yz / scale_z if scale_z else 0.0
-    if -tolerance <= shear_xy <= tolerance:
-        shear_xy = 0.0
-    if -tolerance <= shear_xz <= tolerance:
-        shear_xz = 0.0
-    if -tolerance <= shear_yz <= tolerance:
-        shear_yz = 0.0
+    # a shear factor u / s is zero within rounding of its column: |u| <= tol * |column|
+    shear_xy = u_xy / scale_y if -tolerance * norm_y > u_xy or u_xy > tolerance * norm_y else 0.0
+    shear_xz = u_xz / scale_z if -tolerance * norm_z > u_xz or u_xz > tolerance * norm_z else 0.0
+    shear_yz = u_yz / scale_z if -tolerance * norm_z > u_yz or u_yz > tolerance * norm_z else 0.0
 
     mirrored = False
     if has_x and has_y and has_z:
         kind = AFFINE
-        if determinant < 0.0:
-            # Q has det -1: negate the axis whose diagonal entry is smallest,
-            # which leaves the largest trace, i.e. the smallest rotation angle.
+        # det M = det Q . sx sy sz: its sign from the orthonormal columns never overflows
+        orientation = x0 * (y1 * z2 - y2 * z1) - y0 * (x1 * z2 - x2 * z1) + z0 * (x1 * y2 - x2 * y1)
+        determinant = orientation * scale_x * scale_y * scale_z
+        if orientation < 0.0:
+            (x0, x1, x2), (y0, y1, y2), (z0, z1, z2), scale, (shear_xy, shear_xz, shear_yz) = \
+                _mirror_axis((x0, x1, x2), (y0, y1, y2), (z0, z1, z2), (scale_x, scale_y, scale_z),
+                             (shear_xy, shear_xz, shear_yz), tolerance)
             mirrored = True
-            axis = 0
-            if y1 < x0 - tolerance:
-                axis = 1
-            if z2 < (x0, y1)[axis] - tolerance:
-                axis = 2
-            if axis == 0:
-                x0, x1, x2, scale_x = -x0, -x1, -x2, -scale_x
-                shear_xy, shear_xz = -shear_xy, -shear_xz
-            elif axis == 1:
-                y0, y1, y2, scale_y = -y0, -y1, -y2, -scale_y
-                shear_xy, shear_yz = -shear_xy, -shear_yz
-            else:
-                z0, z1, z2, scale_z = -z0, -z1, -z2, -scale_z
-                shear_xz, shear_yz = -shear_xz, -shear_yz
-        scale = (scale_x, scale_y, scale_z)
+        else:
+            scale = (scale_x, scale_y, scale_z)
     else:
         kind = DEGENERATE
+        determinant = 0.0
         scale = [scale_x, scale_y, scale_z]
         (x0, x1, x2), (y0, y1, y2), (z0, z1, z2) = _rebuild_basis(
             [(x0, x1, x2) if has_x else None, (y0, y1, y2) if has_y else None,
@@ -303,11 +359,99 @@ def decompose(values, layout=COLUMN_MAJOR, order="xyz", dtype=None, depth="gl"):
                         % " and ".join(missing),)
     rotation_matrix = ((x0, y0, z0), (x1, y1, z1), (x2, y2, z2))
     (a, b, c), locked = _angles_from_matrix(rotation_matrix, order, precision.lock_tolerance)
+    # the range (-180, 180] after rounding: an outer angle within rounding of -180 reads 180
+    if a < _NEAR_MINUS_PI or c < _NEAR_MINUS_PI:
+        a, c = _into_range(a, tolerance), _into_range(c, tolerance)
     rotation = (a * _DEGREES, b * _DEGREES, c * _DEGREES)
     return _new(Decomposition, (kind, (m03, m13, m23), scale, rotation, order,
                                 (shear_xy, shear_xz, shear_yz), mirrored, locked, determinant,
-                                None, warnings, precision.name, layout, shape, flat,
-                                rotation_matrix, None))
+                                None, warnings, stored, layout, shape, flat,
+                                rotation_matrix, None, read_as))
+
+
+_NEAR_MINUS_PI = -math.pi + 1e-6
+
+
+def _into_range(angle, tolerance):
+    return math.pi if angle <= -math.pi + tolerance else angle
+
+
+def _mirror_axis(x, y, z, scale, shear, tolerance):
+    """Q has det -1: negate the axis whose diagonal entry is smallest, which leaves the
+    largest trace, i.e. the smallest rotation angle.  Returns the new x, y, z, scale, shear."""
+    shear_xy, shear_xz, shear_yz = shear
+    scale_x, scale_y, scale_z = scale
+    axis = 0
+    if y[1] < x[0] - tolerance:
+        axis = 1
+    if z[2] < (x[0], y[1])[axis] - tolerance:
+        axis = 2
+    if axis == 0:
+        x, scale_x = tuple(-v for v in x), -scale_x
+        shear_xy, shear_xz = -shear_xy, -shear_xz
+    elif axis == 1:
+        y, scale_y = tuple(-v for v in y), -scale_y
+        shear_xy, shear_yz = -shear_xy, -shear_yz
+    else:
+        z, scale_z = tuple(-v for v in z), -scale_z
+        shear_xz, shear_yz = -shear_xz, -shear_yz
+    return x, y, z, (scale_x, scale_y, scale_z), (shear_xy, shear_xz, shear_yz)
+
+
+def _huge_columns(flat, layout, order, depth, precision, stored, read_as):
+    """Columns long enough to overflow a product: take apart M . D with D = 2^-e per column
+    (exact), whose shear and rotation are M's; only the scales take D back."""
+    rows = canonical_rows(flat, layout)
+    weights = [_power_of_two_below(max(abs(rows[r][c]) for r in range(3))) for c in range(3)]
+    scaled = [[rows[r][c] * weights[c] for c in range(3)] + [rows[r][3]] for r in range(3)]
+    part = decompose(memory_order(scaled + [[0.0, 0.0, 0.0, 1.0]], COLUMN_MAJOR),
+                     order=order, dtype=precision.name, depth=depth)
+    scale = tuple(s / w for s, w in zip(part.scale, weights))
+    determinant = part.determinant
+    for weight in weights:
+        determinant /= weight
+    warnings = part.warnings
+    overflowing = [axis for axis, s in zip("xyz", scale) if s in (math.inf, -math.inf)]
+    if overflowing:
+        warnings += ("scale on axis %s is beyond the largest double (shown as inf)"
+                     % " and ".join(overflowing),)
+    return part._replace(scale=scale, determinant=determinant, warnings=warnings,
+                         values=flat, layout=layout, read_as=read_as, dtype=stored,
+                         shape=(4, 4) if len(flat) == 16 else ((3, 4) if len(flat) == 12 else
+                                                                (3, 3)))
+
+
+def _not_affine(flat, layout, order, depth, precision, shape, stored, read_as):
+    """A bottom row other than (0, 0, 0, 1): homogeneous scale, a projection, all zeros, or
+    just projective."""
+    rows = canonical_rows(flat, layout)
+    tolerance = precision.tolerance
+    (m30, m31, m32, m33) = rows[3]
+    bottom_free = -tolerance <= m30 <= tolerance and -tolerance <= m31 <= tolerance and \
+        -tolerance <= m32 <= tolerance
+    if bottom_free and m33 != 0.0:
+        divided = [[value / m33 for value in row] for row in rows[:3]]
+        part = decompose(memory_order(divided + [[0.0, 0.0, 0.0, 1.0]], COLUMN_MAJOR),
+                         order=order, dtype=precision.name, depth=depth)
+        if part.is_affine:
+            return part._replace(projection={"type": "homogeneous", "w": m33}, values=flat,
+                                 layout=layout, shape=shape, read_as=read_as, dtype=stored,
+                                 determinant=None if part.determinant is None else
+                                 _determinant4(rows))
+    if not any(flat):
+        return _result(PROJECTIVE, order, stored, layout, shape, flat, read_as,
+                       determinant=0.0, projection={"type": "zero"},
+                       warnings=("every number is 0",))
+    params = projection.decode(rows, depth, tolerance, precision.roundoff)
+    if params is None:
+        warnings = ("bottom row is not (0, 0, 0, 1): not an affine transform",)
+    elif params["depth_assumed"]:
+        warnings = ("depth range assumed: " + projection.DEPTH_RANGES[params["depth"]],)
+    else:
+        warnings = ("depth range %s: the only reading with 0 < near < far"
+                    % projection.DEPTH_RANGES[params["depth"]],)
+    return _result(PROJECTIVE, order, stored, layout, shape, flat, read_as,
+                   determinant=_determinant4(rows), projection=params, warnings=warnings)
 
 
 def _cross(a, b):
@@ -357,11 +501,20 @@ def _shortest_turn(index, axis):
 
 
 def _determinant4(rows):
-    (a, b, c, d), (e, f, g, h), (i, j, k, l), (m, n, o, p) = rows
-    return (a * (f * (k * p - l * o) - g * (j * p - l * n) + h * (j * o - k * n))
-            - b * (e * (k * p - l * o) - g * (i * p - l * m) + h * (i * o - k * m))
-            + c * (e * (j * p - l * n) - f * (i * p - l * m) + h * (i * n - j * m))
-            - d * (e * (j * o - k * n) - f * (i * o - k * m) + g * (i * n - j * m)))
+    """det of the 4x4 ``rows``, each row scaled by a power of two first so no product
+    overflows; the result may be +-inf but keeps its sign."""
+    weights = [_power_of_two_below(max(abs(v) for v in row)) for row in rows]
+    (a, b, c, d), (e, f, g, h), (i, j, k, l), (m, n, o, p) = [
+        [v * w for v in row] for row, w in zip(rows, weights)]
+    determinant = (a * (f * (k * p - l * o) - g * (j * p - l * n) + h * (j * o - k * n))
+                   - b * (e * (k * p - l * o) - g * (i * p - l * m) + h * (i * o - k * m))
+                   + c * (e * (j * p - l * n) - f * (i * p - l * m) + h * (i * n - j * m))
+                   - d * (e * (j * o - k * n) - f * (i * o - k * m) + g * (i * n - j * m)))
+    for weight in weights:
+        if determinant == 0.0 or determinant in (math.inf, -math.inf):
+            break
+        determinant /= weight
+    return determinant
 
 
 def compose(translation, rotation, scale, order="xyz", shear=(0.0, 0.0, 0.0),

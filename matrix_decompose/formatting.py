@@ -4,16 +4,21 @@
 
 In that order; up to ``precision`` significant digits (6 by default, and
 never more than the data's own precision allows: float32 data prints at
-most 6); -0 and values within the data's tolerance of 0 print as 0.  Flags
-follow only when they apply: ``mirrored``, ``shear=(xy, xz, yz)``,
-``gimbal-lock``, ``degenerate``.  A 3x3 matrix has no T.  Perspective
-matrices read ``perspective fovy=60° aspect=1.5 near=0.1 far=100`` with the
-conventions found and the one assumed; other projective matrices and
+most 6); -0 and values within rounding of 0 (the rules are in
+``decomposition``) print as 0, and an angle that rounds to -180 prints 180.
+Flags follow only when they apply: ``mirrored``, ``shear=(xy, xz, yz)``,
+``gimbal-lock``, ``degenerate``, ``w=…`` (homogeneous scale).  A 3x3 matrix
+has no T.  Perspective matrices read ``perspective fovy=60° aspect=1.5
+near=0.1 far=100``, off-centre ones ``perspective left=… right=… bottom=…
+top=… near=… far=…``, with the conventions found and any one assumed;
+near and far show only the digits the data carries, never in exponent form
+below 1e16.  All zeros read ``zero matrix``; other projective matrices and
 non-finite ones get a short message.  With ``ascii`` the degree sign is
 written ``deg``.
 """
 
 import math
+from math import hypot
 
 from . import decomposition as _decomposition
 from .projection import DEPTH_RANGES
@@ -42,18 +47,16 @@ def degree_sign(ascii):
 
 
 def display_tolerances(result):
-    """(translation, scale, angle in degrees) thresholds below which a part prints as 0."""
+    """(translation, scale, angle in degrees) thresholds below which a part prints as 0.
+
+    A translation component is 0 within rounding of the translation's length; a scale
+    only when it is 0 (zero scale is decided by the decomposition, per column); an
+    angle within ``tolerance`` radians.
+    """
     tolerance = result.precision.tolerance
-    scale_reference = 0.0
-    for value in result.scale:
-        if abs(value) > scale_reference:
-            scale_reference = abs(value)
-    translation_reference = scale_reference
-    for value in result.translation:
-        if abs(value) > translation_reference:
-            translation_reference = abs(value)
-    return (tolerance * translation_reference, tolerance * scale_reference,
-            tolerance * _DEGREES_PER_RADIAN)
+    translation = result.translation
+    length = hypot(*translation) if translation is not None else 0.0
+    return tolerance * length, 0.0, tolerance * _DEGREES_PER_RADIAN
 
 
 _DEGREES_PER_RADIAN = 180.0 / math.pi
@@ -78,6 +81,8 @@ def summary(result, precision=6, ascii=False):
     # one format operation for the nine numbers: this line is printed for
     # every element of a 10 000-matrix vector; 0.0 also turns -0.0 into 0
     rx, ry, rz = result.rotation
+    if rx < -179.0 or rz < -179.0:  # (-180, 180] after rounding to the printed digits
+        rx, rz = _into_range(rx, digits), _into_range(rz, digits)
     sx, sy, sz = result.scale
     numbers = (digits, 0.0 if -zero_angle <= rx <= zero_angle else rx, degree,
                digits, 0.0 if -zero_angle <= ry <= zero_angle else ry, degree,
@@ -96,7 +101,7 @@ def summary(result, precision=6, ascii=False):
             result.order) + numbers)
     shear_xy, shear_xz, shear_yz = result.shear
     if (result.mirrored or result.gimbal_lock or shear_xy or shear_xz or shear_yz
-            or result.kind == _decomposition.DEGENERATE):
+            or result.kind == _decomposition.DEGENERATE or result.projection is not None):
         text += " " + " ".join(flags(result, digits))
     return text
 
@@ -112,28 +117,74 @@ def flags(result, digits=6):
         found.append("gimbal-lock")
     if result.kind == _decomposition.DEGENERATE:
         found.append("degenerate")
+    if result.projection is not None and result.projection["type"] == "homogeneous":
+        found.append("w=" + distinct(result.projection["w"], digits, 1.0))
     return found
+
+
+def distinct(value, digits, other):
+    """``value`` with ``digits``, or with as many more as it takes not to read as ``other``."""
+    text = number(value, digits)
+    if value != other and float(text) == other:
+        text = repr(value)
+    return text
+
+
+def _into_range(angle, digits):
+    return 180.0 if "%.*g" % (digits, angle) == "-180" else angle
+
+
+def plain(value, digits):
+    """``value`` rounded to ``digits`` significant digits, written without an exponent below
+    1e16 (``20000``, not ``2e+04``)."""
+    if value in (math.inf, -math.inf) or value != value or value == 0.0:
+        return number(value, digits)
+    rounded = float("%.*e" % (max(digits, 1) - 1, value))
+    exponent = int(math.floor(math.log10(abs(rounded))))
+    if 0 <= exponent < 16:
+        return "%.*g" % (max(digits, exponent + 1), rounded)
+    return "%.*g" % (digits, rounded)
 
 
 def _projective_summary(result, digits, degree):
     params = result.projection
     if params is None:
         bottom = result.matrix[3]
-        return "projective: bottom row " + triple(bottom, digits) + ", not (0, 0, 0, 1)"
-    conventions = [params["handedness"] + "-handed"]
-    if params["reversed_z"]:
-        conventions.append("reversed-z")
-    conventions.append(DEPTH_RANGES[params["depth"]] + " assumed")
+        text = triple(bottom, digits)
+        if text == "(0, 0, 0, 1)":  # off by less than the printed digits show
+            text = "(" + ", ".join(distinct(v, digits, float(i == 3))
+                                   for i, v in enumerate(bottom)) + ")"
+        return "projective: bottom row " + text + ", not (0, 0, 0, 1)"
+    if params["type"] == "zero":
+        return "zero matrix"
     return "perspective %s (%s)" % (_perspective_parameters(params, digits, degree),
-                                    ", ".join(conventions))
+                                    ", ".join(_conventions(params)))
+
+
+def _conventions(params):
+    found = [params["handedness"] + "-handed"]
+    if params["reversed_z"]:
+        found.append("reversed-z")
+    if params["y_flipped"]:
+        found.append("y-flipped")
+    found.append(DEPTH_RANGES[params["depth"]] + (" assumed" if params["depth_assumed"] else ""))
+    return found
 
 
 def _perspective_parameters(params, digits, degree):
-    """fovy=60° aspect=1.5 near=0.1 far=100, near and far with only the digits they carry."""
-    return "fovy=%s%s aspect=%s near=%s far=%s" % (
-        number(params["fovy"], digits), degree, number(params["aspect"], digits),
-        number(params["near"], min(digits, params["near_digits"])),
-        number(params["far"], min(digits, params["far_digits"])))
+    """fovy=60° aspect=1.5 near=0.1 far=100 (or the window at the near plane when it is
+    off-centre), near and far with only the digits they carry."""
+    planes = "near=%s far=%s" % (plain(params["near"], min(digits, params["near_digits"])),
+                                 plain(params["far"], min(digits, params["far_digits"])))
+    if params["aspect"] is not None:
+        return "fovy=%s%s aspect=%s %s" % (number(params["fovy"], digits), degree,
+                                           number(params["aspect"], digits), planes)
+    window = "left=%s right=%s bottom=%s top=%s %s" % (
+        number(params["left"], digits), number(params["right"], digits),
+        number(params["bottom"], digits), number(params["top"], digits), planes)
+    if params["fovy"] is not None:
+        window += " fovy=%s%s" % (number(params["fovy"], digits), degree)
+    return window
 
 
 def _json_number(value):
@@ -154,14 +205,15 @@ def as_dict(result):
     axis_angle = result.axis_angle
     projection = None
     if result.projection is not None:
-        projection = dict(result.projection)
-        projection["far"] = _json_number(projection["far"])
+        projection = {key: _json_number(value) if isinstance(value, float) else value
+                      for key, value in result.projection.items()}
     bad = _decomposition.first_bad_element(result)
     return {
         "kind": result.kind,
         "summary": summary(result),
         "layout": result.layout,
         "dtype": result.dtype,
+        "read_as": result.read_as,
         "order": result.order,
         "matrix": [numbers(row) for row in result.matrix],
         "translation": numbers(result.translation),
@@ -188,6 +240,9 @@ def report(result, precision=6, ascii=False):
     degree = degree_sign(ascii)
     lines = ["matrix (%s, %s, stored %s)" % (
         "x".join(str(n) for n in result.shape), result.dtype, result.layout)]
+    if result.read_as != result.dtype:
+        lines.append("  read as:     %s (every number is exactly a %s)" % (result.read_as,
+                                                                        result.read_as))
     lines.append("  stored:")
     per_line = 3 if result.shape != (4, 4) and result.layout == "column-major" else \
         (3 if result.shape == (3, 3) else 4)
@@ -220,13 +275,13 @@ def report(result, precision=6, ascii=False):
         lines.append("  residual:    %.3g" % residual)
     found = flags(result, digits)
     lines.append("  flags:       " + (", ".join(found) if found else "none"))
-    if result.projection is not None:
-        params = result.projection
+    params = result.projection
+    if params is not None and params["type"] == "perspective":
         lines.append("  perspective: " + _perspective_parameters(params, digits, degree))
-        lines.append("               %s-handed, %s%s, %s assumed" % (
-            params["handedness"], "reversed-z, " if params["reversed_z"] else "",
-            "infinite far plane" if params["infinite_far"] else "finite far plane",
-            DEPTH_RANGES[params["depth"]]))
+        conventions = _conventions(params)
+        conventions.insert(-1, "infinite far plane" if params["infinite_far"]
+                           else "finite far plane")
+        lines.append("               " + ", ".join(conventions))
     for warning in result.warnings:
         lines.append("  note:        " + warning)
     return "\n".join(lines)

@@ -1,25 +1,30 @@
-"""Perspective projection matrices: recognising and decoding them.
+"""Projection matrices: recognising and decoding them.
 
-A standard (symmetric) perspective matrix, in the canonical column-vector
-form, is::
+A perspective frustum (glm's ``perspective*``, ``frustum*``,
+``gluPerspective``, and once transposed ``D3DXMatrixPerspective*``), in the
+canonical column-vector form, is::
 
-    | sx  0   0   0 |        sx = 1 / (aspect * tan(fovy / 2))
-    | 0   sy  0   0 |        sy = 1 / tan(fovy / 2)
+    | sx  0   ox  0 |        sx = 2n / (r - l),  ox = -h (r + l) / (r - l)
+    | 0   sy  oy  0 |        sy = 2n / (t - b),  oy = -h (t + b) / (t - b)
     | 0   0   A   B |
     | 0   0   h   0 |        h = -1 right-handed (camera looks down -z), +1 left-handed
 
-as written by glm's ``perspective*`` family, ``gluPerspective`` and, once
-transposed, ``D3DXMatrixPerspectiveFov*``.  A and B encode near and far, and
-how they do depends on the clip-space depth range:
+with l, r, b, t the window at the near plane; symmetric ones (ox = oy = 0)
+also read as ``fovy`` = 2 atan(1 / sy) and ``aspect`` = sy / sx.  A
+negative sy is Vulkan's y flip (``proj[1][1] *= -1``), decoded and flagged
+``y-flipped``.  A and B encode near and far, and how they do depends on the
+clip-space depth range:
 
 * ``gl``  -- OpenGL, depth in [-1, 1]: A = -(f+n)/(f-n), B = -2fn/(f-n);
 * ``d3d`` -- Direct3D and Vulkan, depth in [0, 1]: A = f/(n-f), B = fn/(n-f)
 
-(right-handed; a left-handed matrix negates A).
-
-One matrix cannot tell the two apart, so the caller chooses (default ``gl``)
-and the result says which was assumed.  Reversed-Z (near and far swapped)
-and an infinite far plane are recognised under either.
+(right-handed; a left-handed matrix negates A).  Reversed-Z swaps n and f
+in A and B.  Both readings are tried: when only one gives a valid frustum
+(0 < near < far, far possibly infinite) it is the result, whatever depth is
+set; when both do, the set depth is used and the result says it was
+assumed.  A far plane is infinite only when A is within its own rounding of
+the infinite limit; otherwise it is finite and printed with the digits the
+stored numbers carry (``near_digits``/``far_digits``).
 """
 
 import math
@@ -51,51 +56,82 @@ def _planes(a_rh, b, depth):
     return near, far
 
 
-def decode_perspective(rows, depth="gl", tolerance=1e-9, roundoff=2.0 ** -53):
-    """Return the decoded parameters of a standard perspective matrix, or None.
-
-    ``rows`` is the canonical 4x4.  The dict has ``fovy`` (degrees),
-    ``aspect``, ``near``, ``far`` (``math.inf`` for an infinite far plane),
-    ``handedness`` (``"right"``/``"left"``), ``depth`` (as assumed),
-    ``reversed_z`` and ``infinite_far``, and ``near_digits`` / ``far_digits``:
-    the significant digits the stored numbers can carry for each plane
-    (``roundoff`` is their unit roundoff; far planes of float32 matrices are
-    ill-conditioned: A + 1 is small, so few of far's digits are real).
-    """
-    (sx, m01, m02, m03), (m10, sy, m12, m13), (m20, m21, a, b), (m30, m31, h, m33) = rows
-    scale = max(abs(sx), abs(sy), abs(a), abs(b), 1.0)
-    limit = tolerance * scale
-    if max(abs(m01), abs(m02), abs(m03), abs(m10), abs(m12), abs(m13),
-           abs(m20), abs(m21), abs(m30), abs(m31), abs(m33)) > limit:
-        return None
-    if abs(abs(h) - 1.0) > tolerance or sx <= 0.0 or sy <= 0.0 or b == 0.0:
-        return None
-    handedness = "right" if h < 0.0 else "left"
-    a_rh = a if h < 0.0 else -a
-    # an infinite plane shows as A within rounding of its limit; snap it
-    if depth == "gl" and abs(abs(a_rh) - 1.0) <= tolerance:
+def _depth_reading(a_rh, b, depth, roundoff):
+    """(near, far, reversed_z, near_digits, far_digits) of one depth reading, or None when it
+    is no frustum (0 < near < far, far may be infinite)."""
+    # an infinite plane shows as A within its own rounding of the limit; snap it
+    if depth == "gl" and abs(abs(a_rh) - 1.0) <= 2.0 * roundoff:
         a_rh = math.copysign(1.0, a_rh)
-    elif depth == "d3d" and abs(a_rh + 1.0) <= tolerance:
+    elif depth == "d3d" and abs(a_rh + 1.0) <= 2.0 * roundoff:
         a_rh = -1.0
-    elif depth == "d3d" and abs(a_rh) <= tolerance:
-        a_rh = 0.0
     near, far = _planes(a_rh, b, depth)
     near_digits, far_digits = _plane_digits(a_rh, depth, roundoff)
     reversed_z = near > far
     if reversed_z:
         near, far = far, near
         near_digits, far_digits = far_digits, near_digits
-    if not (near > 0.0 and far > 0.0) or near == far:
+    if not (0.0 < near < far) or math.isinf(near):
         return None
+    return near, far, reversed_z, near_digits, far_digits
+
+
+def decode(rows, depth="gl", tolerance=1e-9, roundoff=2.0 ** -53):
+    """Return the decoded parameters of a perspective frustum, or None.
+
+    ``rows`` is the canonical 4x4.  The dict has ``type`` ("perspective"),
+    ``left``, ``right``, ``bottom``, ``top`` (the window at the near plane),
+    ``near``, ``far`` (``math.inf`` for an infinite far plane), ``fovy``
+    (degrees) when it is symmetric in y and ``aspect`` when symmetric in
+    both (else None), ``handedness`` (``"right"``/``"left"``), ``depth`` and
+    ``depth_assumed`` (True when the other depth range reads a valid frustum
+    too), ``reversed_z``, ``infinite_far``, ``y_flipped``, and
+    ``near_digits`` / ``far_digits``: the significant digits the stored
+    numbers can carry for each plane (``roundoff`` is their unit roundoff;
+    far planes of float32 matrices are ill-conditioned: A + 1 is small, so
+    few of far's digits are real).
+    """
+    (sx, m01, ox, m03), (m10, sy, oy, m13), (m20, m21, a, b), (m30, m31, h, m33) = rows
+    scale = max(abs(sx), abs(sy), abs(a), abs(b), 1.0)
+    limit = tolerance * scale
+    if max(abs(m01), abs(m03), abs(m10), abs(m13), abs(m20), abs(m21), abs(m30), abs(m31),
+           abs(m33)) > limit:
+        return None
+    if abs(abs(h) - 1.0) > tolerance or sx <= 0.0 or sy == 0.0 or b == 0.0:
+        return None
+    handedness = "right" if h < 0.0 else "left"
+    sign = -1.0 if h < 0.0 else 1.0
+    a_rh = a if h < 0.0 else -a
+    readings = {name: _depth_reading(a_rh, b, name, roundoff) for name in DEPTH_RANGES}
+    if readings[depth] is None:
+        depth = "d3d" if depth == "gl" else "gl"
+        if readings[depth] is None:
+            return None
+        assumed = False
+    else:
+        assumed = readings["gl" if depth == "d3d" else "d3d"] is not None
+    near, far, reversed_z, near_digits, far_digits = readings[depth]
+    y_flipped = sy < 0.0
+    if y_flipped:
+        sy = -sy
+    ox = 0.0 if -tolerance <= ox <= tolerance else -sign * ox
+    oy = 0.0 if -tolerance <= oy <= tolerance else -sign * oy
+    symmetric_y = oy == 0.0
     return {
-        "fovy": math.degrees(2.0 * math.atan(1.0 / sy)),
-        "aspect": sy / sx,
+        "type": "perspective",
+        "left": (ox - 1.0) * near / sx,
+        "right": (ox + 1.0) * near / sx,
+        "bottom": (oy - 1.0) * near / sy,
+        "top": (oy + 1.0) * near / sy,
+        "fovy": math.degrees(2.0 * math.atan(1.0 / sy)) if symmetric_y else None,
+        "aspect": sy / sx if symmetric_y and ox == 0.0 else None,
         "near": near,
         "far": far,
         "handedness": handedness,
         "depth": depth,
+        "depth_assumed": assumed,
         "reversed_z": reversed_z,
         "infinite_far": math.isinf(far),
+        "y_flipped": y_flipped,
         "near_digits": near_digits,
         "far_digits": far_digits,
     }
@@ -115,28 +151,44 @@ def _plane_digits(a_rh, depth, roundoff):
     return tuple(digits)
 
 
-def perspective_rows(fovy, aspect, near, far, handedness="right", depth="gl", reversed_z=False):
-    """Build the canonical 4x4 perspective matrix (glm's formulas); ``far`` may be inf."""
-    focal = 1.0 / math.tan(math.radians(fovy) / 2.0)
+def _depth_terms(near, far, depth, reversed_z):
+    """(A, B) of a right-handed frustum (glm's formulas); ``far`` may be inf."""
     if reversed_z:
         near, far = far, near
     if depth == "gl":
         if math.isinf(far):
-            a_rh, b = -1.0, -2.0 * near
-        elif math.isinf(near):
-            a_rh, b = 1.0, 2.0 * far
-        else:
-            a_rh, b = -(far + near) / (far - near), -2.0 * far * near / (far - near)
-    else:
-        if math.isinf(far):
-            a_rh, b = -1.0, -near
-        elif math.isinf(near):
-            a_rh, b = 0.0, far
-        else:
-            a_rh, b = far / (near - far), far * near / (near - far)
+            return -1.0, -2.0 * near
+        if math.isinf(near):
+            return 1.0, 2.0 * far
+        return -(far + near) / (far - near), -2.0 * far * near / (far - near)
+    if math.isinf(far):
+        return -1.0, -near
+    if math.isinf(near):
+        return 0.0, far
+    return far / (near - far), far * near / (near - far)
+
+
+def frustum_rows(left, right, bottom, top, near, far, handedness="right", depth="gl",
+                 reversed_z=False, y_flipped=False):
+    """Build the canonical 4x4 frustum (glm's ``frustum`` formulas); ``far`` may be inf."""
     h = -1.0 if handedness == "right" else 1.0
-    a = a_rh if h < 0.0 else -a_rh
-    return [[focal / aspect, 0.0, 0.0, 0.0],
-            [0.0, focal, 0.0, 0.0],
-            [0.0, 0.0, a, b],
+    a_rh, b = _depth_terms(near, far, depth, reversed_z)
+    sy = 2.0 * near / (top - bottom)
+    return [[2.0 * near / (right - left), 0.0, -h * (right + left) / (right - left), 0.0],
+            [0.0, -sy if y_flipped else sy, -h * (top + bottom) / (top - bottom), 0.0],
+            [0.0, 0.0, a_rh if h < 0.0 else -a_rh, b],
             [0.0, 0.0, h, 0.0]]
+
+
+def perspective_rows(fovy, aspect, near, far, handedness="right", depth="gl", reversed_z=False):
+    """Build the canonical 4x4 symmetric perspective matrix; ``far`` may be inf."""
+    top = near * math.tan(math.radians(fovy) / 2.0)
+    return frustum_rows(-top * aspect, top * aspect, -top, top, near, far, handedness, depth,
+                        reversed_z)
+
+
+def rebuild(params):
+    """The canonical 4x4 of decoded parameters (as ``decode`` returns them)."""
+    return frustum_rows(params["left"], params["right"], params["bottom"], params["top"],
+                        params["near"], params["far"], params["handedness"], params["depth"],
+                        params["reversed_z"], params["y_flipped"])

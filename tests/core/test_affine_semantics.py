@@ -230,11 +230,17 @@ def test_zero_scale_threshold_is_relative(magnitude):
     assert result.kind == AFFINE
     assert_close(result.scale, scale)
     assert_close(result.rotation, (10.0, 20.0, 30.0), 1e-9)
-    # and a column 1e-15 of the others is zero at any magnitude
-    flat = decompose(column_major(affine(rotation=rotation,
-                                         scale=(magnitude, magnitude * 1e-15, magnitude))))
-    assert flat.kind == DEGENERATE
-    assert flat.scale[1] == 0.0
+    # a short column is its own numbers, not noise (issue 8 item 1): it keeps its scale
+    short = decompose(column_major(affine(rotation=rotation,
+                                          scale=(magnitude, magnitude * 1e-15, magnitude))))
+    assert short.kind == AFFINE
+    assert_close(short.scale, (magnitude, magnitude * 1e-15, magnitude), 1e-9)
+    # but a column that is the others' sum up to 1e-15 of its own length is zero
+    rows = affine(rotation=rotation, scale=scale)
+    for row in rows[:3]:
+        row[2] = (row[0] + row[1]) * (1.0 + 1e-15)
+    dependent = decompose(column_major(rows))
+    assert dependent.kind == DEGENERATE and dependent.scale[2] == 0.0
 
 
 def test_zero_scale_in_the_fixture_reads_degenerate():

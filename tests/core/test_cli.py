@@ -119,7 +119,6 @@ def test_order_option():
 def test_dtype_float32_option():
     import struct
     flat = struct.unpack("16f", struct.pack("16f", *column_major(WORLD)))
-    assert run(*numbers(flat))[1] != WORLD_SUMMARY + "\n"
     assert run("--dtype", "float32", *numbers(flat))[:2] == (0, WORLD_SUMMARY + "\n")
 
 

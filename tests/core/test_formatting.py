@@ -35,9 +35,10 @@ def test_six_significant_digits_by_default_and_a_precision_option():
 
 
 def test_negative_zero_and_rounding_noise_print_as_zero():
-    rows = affine((-0.0, -1e-300, 1e-17), rotation_about("z", 30.0), (2.0, 3.0, 4.0))
-    # R computed from cos/sin carries ~1e-16 noise into the x and y angles
-    assert summary_of(rows) == "T=(0, 0, 0) R[xyz]=(0°, 0°, 30°) S=(2, 3, 4)"
+    rows = affine((-0.0, -1e-300, 1.0), rotation_about("z", 30.0), (2.0, 3.0, 4.0))
+    # R computed from cos/sin carries ~1e-16 noise into the x and y angles; -1e-300 is
+    # within rounding of the translation's length (1)
+    assert summary_of(rows) == "T=(0, 0, 1) R[xyz]=(0°, 0°, 30°) S=(2, 3, 4)"
     assert "-0" not in summary_of(affine(rotation=rotation_about("x", -1e-20)))
 
 

@@ -62,7 +62,8 @@ def test_huge_finite_values_are_not_called_non_finite():
 def test_float32_rounded_input_reads_clean():
     flat = [float32(v) for v in column_major(WORLD)]
     assert flat != column_major(WORLD)  # the rounding really happened
-    assert decompose(flat).summary(precision=17) != WORLD_SUMMARY  # noisy as float64 ...
+    # as float64 with some number not a float32 it would be noisy; all float32: read so
+    assert decompose(flat).read_as == "float32" and decompose(flat).summary() == WORLD_SUMMARY
     result = decompose(flat, dtype="float32")
     assert result.summary() == WORLD_SUMMARY  # ... clean as float32
     assert result.shear == (0.0, 0.0, 0.0)
@@ -104,16 +105,27 @@ def test_float32_gimbal_lock_reads_clean():
 
 
 def test_float32_zero_scale_noise_reads_degenerate():
-    rows = affine((0.0, 0.0, 0.0), rotation_about("z", 30.0), (2.0, 1e-7, 4.0))
+    # column y is column x times 0.5 plus column z, rounded to float32: dependent up to noise
+    rows = affine((0.0, 0.0, 0.0), rotation_about("z", 30.0), (2.0, 1.0, 4.0))
+    for row in rows[:3]:
+        row[1] = float32(float32(0.5 * row[0]) + row[2])
     result = decompose([float32(v) for v in column_major(rows)], dtype="float32")
     assert result.kind == "degenerate"
-    assert result.scale[1] == 0.0
+    assert result.scale[2] == 0.0  # Gram--Schmidt in x, y, z order: z is the dependent one
+    # while a short column of its own keeps its scale (issue 8 item 1)
+    rows = affine((0.0, 0.0, 0.0), rotation_about("z", 30.0), (2.0, 1e-7, 4.0))
+    result = decompose([float32(v) for v in column_major(rows)], dtype="float32")
+    assert result.kind == "affine" and abs(result.scale[1] - 1e-7) < 1e-13
 
 
 def test_float32_caps_printed_precision():
     flat = [float32(v) for v in column_major(affine((1.0 / 3.0, 0.0, 0.0)))]
     assert decompose(flat, dtype="float32").summary(precision=17).startswith("T=(0.333333, ")
-    assert decompose(flat).summary(precision=17).startswith("T=(0.3333333432674408")
+    # float64 data that are all float32 read as float32 (issue 8 item 1) ...
+    assert decompose(flat).summary(precision=17).startswith("T=(0.333333, ")
+    # ... and real float64 data keeps its 17 digits
+    assert decompose(flat[:12] + [1.0 / 3.0] + flat[13:]).summary(precision=17).startswith(
+        "T=(0.33333333333333331")
 
 
 def test_unknown_dtype_is_refused():

@@ -113,8 +113,7 @@ def test_glm_issue_1422_perspective_times_translate_is_not_affine():
     assert result.summary().startswith("projective")
 
 
-@pytest.mark.parametrize("bottom", [(0.0, 0.0, 0.0, 2.0), (0.1, 0.0, 0.0, 1.0),
-                                    (0.0, 0.0, 1e-6, 1.0)])
+@pytest.mark.parametrize("bottom", [(0.1, 0.0, 0.0, 1.0), (0.0, 0.0, 1e-6, 1.0)])
 def test_other_projective_matrices_get_no_angles(bottom):
     rows = affine((1.0, 2.0, 3.0), None, (2.0, 3.0, 4.0))
     rows[3] = list(bottom)
@@ -132,9 +131,9 @@ def test_bottom_row_within_rounding_is_affine():
     assert decompose(column_major(rows)).kind == "affine"
 
 
-def test_oblique_or_off_centre_frustum_is_projective_without_parameters():
+def test_oblique_frustum_is_projective_without_parameters():
     rows = glm_perspective(FOVY, ASPECT, NEAR, FAR)
-    rows[0][2] = 0.3  # glm::frustum with left != -right
+    rows[2][0] = 0.3  # an oblique near plane (Lengyel's clip-plane trick) is no frustum
     result = decompose(column_major(rows))
     assert result.kind == PROJECTIVE and result.projection is None
 
