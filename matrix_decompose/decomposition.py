@@ -23,7 +23,10 @@ it -- never of the largest number in the matrix:
   column's own length (so S=(1000, 1000, 0.01) and T=(100000, 1, 0.5) keep
   every component, and only truly dependent columns are ``degenerate``);
 * a shear factor: relative to its column's length over its scale;
-* a translation component: relative to the length of the translation;
+* a translation component: within 4 u of the length of the translation
+  (what rotating a stored translation in that precision can leave; a
+  translation that is stored as given is exact, so its smaller components
+  show down to that limit);
 * an angle: ``tolerance`` radians; the bottom row: ``tolerance`` absolute.
 
 Float64 data whose every number is exactly a float32 (a float matrix
@@ -197,9 +200,10 @@ class Decomposition(namedtuple("Decomposition", _FIELDS)):
 
 
 def _power_of_two_below(value):
-    """2^-e with value * 2^-e in [0.5, 1) (1 for 0): an exact rescaling."""
+    """2^-e with value * 2^-e in [0.5, 1) (1 for 0; at most 2^1022 for subnormals): an exact
+    rescaling."""
     return 1.0 if value == 0.0 or value != value or value == math.inf else \
-        math.ldexp(1.0, -math.frexp(value)[1])
+        math.ldexp(1.0, min(1022, -math.frexp(value)[1]))
 
 
 def _relative_difference(matrix, rebuilt):
@@ -310,6 +314,10 @@ def decompose(values, layout=COLUMN_MAJOR, order="xyz", dtype=None, depth="gl"):
         x0 = x1 = x2 = 0.0
         y0, y1, y2, z0, z1, z2 = m01, m11, m21, m02, m12, m22
     scale_y = hypot(y0, y1, y2)
+    if scale_y < 1e-3 * norm_y and has_x:  # cancellation: project again ("twice is enough")
+        again = x0 * y0 + x1 * y1 + x2 * y2
+        y0, y1, y2, u_xy = y0 - again * x0, y1 - again * x1, y2 - again * x2, u_xy + again
+        scale_y = hypot(y0, y1, y2)
     has_y = scale_y > tolerance * norm_y
     if has_y:
         y0, y1, y2 = y0 / scale_y, y1 / scale_y, y2 / scale_y
@@ -318,6 +326,14 @@ def decompose(values, layout=COLUMN_MAJOR, order="xyz", dtype=None, depth="gl"):
     else:
         scale_y = u_xy = u_yz = 0.0
     scale_z = hypot(z0, z1, z2)
+    if scale_z < 1e-3 * norm_z:
+        if has_x:
+            again = x0 * z0 + x1 * z1 + x2 * z2
+            z0, z1, z2, u_xz = z0 - again * x0, z1 - again * x1, z2 - again * x2, u_xz + again
+        if has_y:
+            again = y0 * z0 + y1 * z1 + y2 * z2
+            z0, z1, z2, u_yz = z0 - again * y0, z1 - again * y1, z2 - again * y2, u_yz + again
+        scale_z = hypot(z0, z1, z2)
     has_z = scale_z > tolerance * norm_z
     if has_z:
         z0, z1, z2 = z0 / scale_z, z1 / scale_z, z2 / scale_z

@@ -49,14 +49,14 @@ def degree_sign(ascii):
 def display_tolerances(result):
     """(translation, scale, angle in degrees) thresholds below which a part prints as 0.
 
-    A translation component is 0 within rounding of the translation's length; a scale
-    only when it is 0 (zero scale is decided by the decomposition, per column); an
+    A translation component is 0 within 4 units of rounding of the translation's length;
+    a scale only when it is 0 (zero scale is decided by the decomposition, per column); an
     angle within ``tolerance`` radians.
     """
-    tolerance = result.precision.tolerance
+    precision = result.precision
     translation = result.translation
     length = hypot(*translation) if translation is not None else 0.0
-    return tolerance * length, 0.0, tolerance * _DEGREES_PER_RADIAN
+    return 4.0 * precision.roundoff * length, 0.0, precision.tolerance * _DEGREES_PER_RADIAN
 
 
 _DEGREES_PER_RADIAN = 180.0 / math.pi
@@ -226,7 +226,7 @@ def as_dict(result):
         "mirrored": result.mirrored,
         "gimbal_lock": result.gimbal_lock,
         "determinant": _json_number(result.determinant),
-        "residual": result.residual,
+        "residual": _json_number(result.residual),
         "projection": projection,
         "bad_element": None if bad is None else
         {"index": bad[0], "row": bad[1], "column": bad[2], "value": _json_number(bad[3])},

@@ -116,12 +116,16 @@ def decode(rows, depth="gl", tolerance=1e-9, roundoff=2.0 ** -53):
     ox = 0.0 if -tolerance <= ox <= tolerance else -sign * ox
     oy = 0.0 if -tolerance <= oy <= tolerance else -sign * oy
     symmetric_y = oy == 0.0
+    left, right = (ox - 1.0) * near / sx, (ox + 1.0) * near / sx
+    bottom, top = (oy - 1.0) * near / sy, (oy + 1.0) * near / sy
+    if not (-math.inf < left < right < math.inf and -math.inf < bottom < top < math.inf):
+        return None  # a window beyond the float range (or none): not a frustum to show
     return {
         "type": "perspective",
-        "left": (ox - 1.0) * near / sx,
-        "right": (ox + 1.0) * near / sx,
-        "bottom": (oy - 1.0) * near / sy,
-        "top": (oy + 1.0) * near / sy,
+        "left": left,
+        "right": right,
+        "bottom": bottom,
+        "top": top,
         "fovy": math.degrees(2.0 * math.atan(1.0 / sy)) if symmetric_y else None,
         "aspect": sy / sx if symmetric_y and ox == 0.0 else None,
         "near": near,

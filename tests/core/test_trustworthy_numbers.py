@@ -1,0 +1,337 @@
+"""Issue 8 (numbers you can trust) and issue 12 item 4 (magnitudes), on matrices glm builds
+itself (tests/core/glm_matrices.cpp, compiled by the glm_matrices fixture) in float32 and
+float64, or written from cited formulas.  Nothing here takes an expected value from
+matrix_decompose."""
+
+import json
+import math
+import random
+import re
+
+import pytest
+
+from builders import affine, column_major, euler_rotation, float32, rotation_about, row_major
+from glm_oracle import glm_matrices  # noqa: F401  (the fixture)
+from matrix_decompose import AFFINE, DEGENERATE, PROJECTIVE, CONVENTIONS, decompose
+from matrix_decompose.formatting import report
+
+U32 = 2.0 ** -24
+WORLD = "translate 1.5 -2 3 rotate 30 0 0 1 rotate 20 0 1 0 rotate 10 1 0 0 scale 2 3 4"
+WORLD_SUMMARY = "T=(1.5, -2, 3) R[xyz]=(10°, 20°, 30°) S=(2, 3, 4)"
+
+
+def glm_one(glm_matrices, line):
+    return glm_matrices([line])[0]
+
+
+def f32(glm_matrices, line, **keywords):
+    return decompose(glm_one(glm_matrices, "f " + line), dtype="float32", **keywords)
+
+
+def summary_numbers(text, name):
+    """The numbers of ``name=(a, b, c)`` in a summary."""
+    match = re.search(re.escape(name) + r"=\(([^)]*)\)", text)
+    return [float(word.replace("°", "")) for word in match.group(1).split(", ")]
+
+
+# --- item 1: real float32 values stay visible; noise still reads clean -------------------------
+
+@pytest.mark.parametrize("line, expected", [
+    ("translate 100000 1 0.5", "T=(100000, 1, 0.5) R[xyz]=(0°, 0°, 0°) S=(1, 1, 1)"),
+    ("scale 1000 1000 0.01", "T=(0, 0, 0) R[xyz]=(0°, 0°, 0°) S=(1000, 1000, 0.01)"),
+    ("scale 100000 1 1", "T=(0, 0, 0) R[xyz]=(0°, 0°, 0°) S=(100000, 1, 1)"),
+    ("scale 1 1 1e-5", "T=(0, 0, 0) R[xyz]=(0°, 0°, 0°) S=(1, 1, 1e-05)"),
+])
+def test_float32_small_real_values_survive(glm_matrices, line, expected):
+    assert f32(glm_matrices, line).summary() == expected
+
+
+def test_float32_rotated_translation_noise_reads_clean(glm_matrices):
+    # rotate(90°, z) then translate(100, 0, 0): cos(pi/2) in float leaves 100 * -4.4e-8 in x
+    flat = glm_one(glm_matrices, "f rotate 90 0 0 1 translate 100 0 0")
+    assert flat[12] != 0.0  # the noise is really there
+    assert decompose(flat, dtype="float32").summary() == \
+        "T=(0, 100, 0) R[xyz]=(0°, 0°, 90°) S=(1, 1, 1)"
+
+
+def test_double_of_a_float_matrix_reads_at_float32(glm_matrices):
+    # glm::dmat4(m) of a float chain: every number is exactly a float32
+    result = decompose(glm_one(glm_matrices, "fd " + WORLD), dtype="float64")
+    assert result.summary() == WORLD_SUMMARY
+    assert result.dtype == "float64" and result.read_as == "float32"
+    assert "read as:     float32" in report(result)
+    assert result.as_dict()["read_as"] == "float32"
+    # the same chain computed in double is float64 data and reads at float64
+    exact = decompose(glm_one(glm_matrices, "d " + WORLD), dtype="float64")
+    assert exact.read_as == "float64" and exact.summary() == WORLD_SUMMARY
+
+
+def test_random_float32_chains_show_every_real_component(glm_matrices):
+    """glm float32 translate . rotate(z) . rotate(y) . rotate(x) . scale, translations up to
+    1e5 and scales 1e-4..1e4 per axis: no noise flag, every part that is larger than float32
+    rounding shown, each within float32's digits of what glm was given."""
+    generator = random.Random(20261214)
+    cases = []
+    for _ in range(300):
+        translation = [generator.choice([0.0, 1.0, -1.0]) * 10 ** generator.uniform(-3, 5)
+                       for _ in range(3)]
+        angles = [generator.choice([0.0, 1.0]) * generator.uniform(-179.0, 179.0),
+                  generator.choice([0.0, 1.0]) * generator.uniform(-85.0, 85.0),
+                  generator.choice([0.0, 1.0]) * generator.uniform(-179.0, 179.0)]
+        scale = [10 ** generator.uniform(-4, 4) for _ in range(3)]
+        cases.append((translation, angles, scale))
+    lines = ["f translate %r %r %r rotate %r 0 0 1 rotate %r 0 1 0 rotate %r 1 0 0 scale %r %r %r"
+             % (tuple(t) + (a[2], a[1], a[0]) + tuple(s)) for t, a, s in cases]
+    for (translation, angles, scale), flat in zip(cases, glm_matrices(lines)):
+        text = decompose(flat, dtype="float32").summary()
+        assert not re.search("mirrored|shear|gimbal|degenerate", text), text
+        length = math.sqrt(sum(float32(v) ** 2 for v in translation))
+        for name, given, relative, absolute in (("T", translation, 1e-5, 8 * U32 * length),
+                                                ("S", scale, 1e-5, 0.0),
+                                                ("R[xyz]", angles, 0.0, 1e-3)):
+            shown = summary_numbers(text, name)
+            for got, want in zip(shown, (float32(v) for v in given)):
+                if abs(want) > absolute:  # larger than the data's rounding
+                    assert got != 0.0, (text, given)
+                assert abs(got - want) <= relative * abs(want) + absolute, (text, given)
+
+
+# --- item 2: far planes float32 still encodes are finite ------------------------------------
+
+@pytest.mark.parametrize("line, depth, far", [
+    ("perspectiveRH_ZO 60 1.5 0.1 20000", "d3d", 20000.0),
+    ("perspective 60 1.5 0.1 30000", "gl", 30000.0),
+    ("perspective 60 1.5 0.1 100000", "gl", 100000.0),
+    ("perspective 60 1.5 0.1 1000", "gl", 1000.0),
+])
+def test_float32_far_planes_stay_finite_and_plain(glm_matrices, line, depth, far):
+    result = f32(glm_matrices, line, depth=depth)
+    params = result.projection
+    assert params["infinite_far"] is False and abs(params["far"] - far) <= 0.1 * far
+    printed = re.search(r"far=(\S+)", result.summary()).group(1)
+    assert "e" not in printed and printed != "inf"
+    # what is printed is the true far plane to the digits it shows
+    digits = len(printed.strip("0").replace(".", "")) or 1
+    assert abs(float(printed) - far) <= 0.5 * 10 ** (math.floor(math.log10(far)) - digits + 1)
+
+
+def test_float32_infinite_far_plane_stays_infinite(glm_matrices):
+    result = f32(glm_matrices, "infinitePerspective 45 1.7777 0.5")
+    assert result.projection["infinite_far"] is True and "far=inf" in result.summary()
+
+
+# --- item 3: angles stay in their documented ranges -----------------------------------------
+
+@pytest.mark.parametrize("order", sorted(CONVENTIONS))
+def test_float32_half_turns_read_in_range(glm_matrices, order):
+    lines = ["f rotate 180 %s" % axis for axis in ("1 0 0", "0 1 0", "0 0 1")]
+    proper = order[0].lower() == order[2].lower()
+    for flat in glm_matrices(lines):
+        result = decompose(flat, dtype="float32", order=order)
+        first, middle, third = result.rotation
+        assert -180.0 < first <= 180.0 and -180.0 < third <= 180.0, result.rotation
+        assert (0.0 <= middle <= 180.0) if proper else (-90.0 <= middle <= 90.0)
+        assert "-180" not in result.summary()
+
+
+def test_float32_rotate_180_about_z_reads_180(glm_matrices):
+    assert f32(glm_matrices, "rotate 180 0 0 1").summary() == \
+        "T=(0, 0, 0) R[xyz]=(0°, 0°, 180°) S=(1, 1, 1)"
+
+
+# --- item 4: inside the gimbal-lock band the angles still recompose the matrix --------------
+
+@pytest.mark.parametrize("distance", [0.0, 1e-7, 3e-7, 1e-6, 3.9e-6, 1e-5])
+def test_near_the_pole_float32_angles_recompose_within_rounding(glm_matrices, distance):
+    middle = 90.0 - math.degrees(distance)
+    result = f32(glm_matrices, "rotate 20 0 0 1 rotate %r 0 1 0 rotate 10 1 0 0" % middle)
+    assert result.residual <= 4 * U32, (result.rotation, result.gimbal_lock)
+
+
+def test_float32_close_to_but_not_at_the_pole_is_not_locked(glm_matrices):
+    # issue 13 item 6: a lock tolerance loosened to 1e-3 would call cos(89.95°) = 8.7e-4 locked
+    result = f32(glm_matrices, "rotate 20 0 0 1 rotate 89.95 0 1 0 rotate 10 1 0 0")
+    assert result.gimbal_lock is False
+    assert result.summary() == "T=(0, 0, 0) R[xyz]=(10°, 89.95°, 20°) S=(1, 1, 1)"
+
+
+def test_float32_at_the_pole_is_locked(glm_matrices):
+    result = f32(glm_matrices, "rotate 20 0 0 1 rotate 90 0 1 0 rotate 10 1 0 0")
+    assert result.gimbal_lock and result.rotation[0] == 0.0
+    assert result.summary() == "T=(0, 0, 0) R[xyz]=(0°, 90°, 10°) S=(1, 1, 1) gimbal-lock"
+
+
+# --- item 5 and issue 12 item 4: any finite input ---------------------------------------------
+
+def _finite_samples(count, seed):
+    generator = random.Random(seed)
+    for _ in range(count):
+        yield [generator.choice([0.0, 1.0, -1.0]) * 10 ** generator.uniform(-300, 308)
+               for _ in range(16)]
+        # affine ones, which take the Gram--Schmidt path
+        flat = [generator.choice([1.0, -1.0]) * 10 ** generator.uniform(-300, 308)
+                for _ in range(16)]
+        flat[3] = flat[7] = flat[11] = 0.0
+        flat[15] = 1.0
+        yield flat
+
+
+def test_no_exception_for_any_finite_numbers():
+    for flat in _finite_samples(400, 8):
+        for layout in ("column-major", "row-major"):
+            result = decompose(flat, layout=layout)
+            result.summary()
+            json.dumps(result.as_dict(), allow_nan=False)
+            report(result)
+            residual = result.residual
+            if result.is_affine and all(math.isfinite(s) for s in result.scale):
+                assert residual < 1e-9 or result.warnings, (flat, residual)
+
+
+def test_the_cli_report_near_1e170():
+    from matrix_decompose.cli import main
+    numbers = "1e170 1e170 0 0 -1e170 1e170 0 0 0 0 1 0 1 2 3 1".split()
+    for option in ("--report", "--json", None):
+        assert main(numbers + ([option] if option else [])) == 0
+
+
+@pytest.mark.parametrize("magnitude", [1e100, 1e200, 1e300, 1e-300])
+def test_mirror_and_scale_survive_any_magnitude(magnitude):
+    rotation = euler_rotation("xyz", (10.0, 20.0, 30.0))
+    scale = (magnitude, 2.0 * magnitude, -3.0 * magnitude)
+    result = decompose(column_major(affine((1.0, 2.0, 3.0), rotation, scale)))
+    assert result.kind == AFFINE and result.mirrored
+    assert math.copysign(1.0, result.determinant) < 0.0  # 1e-300 cubed underflows to -0
+    for got, want in zip(result.scale, scale):
+        assert abs(got - want) <= 1e-12 * abs(want)
+    for got, want in zip(result.rotation, (10.0, 20.0, 30.0)):
+        assert abs(got - want) < 1e-9
+
+
+def test_columns_longer_than_the_largest_double_are_not_degenerate():
+    rows = affine((1.0, 2.0, 3.0), rotation_about("z", 45.0), (1.0, 1.0, 1.0))
+    for row in rows[:3]:
+        row[0] = row[0] * 1.5e308 * math.sqrt(2.0)  # |column x| = 2.1e308, entries 1.5e308
+    result = decompose(column_major(rows))
+    assert result.kind == AFFINE
+    assert result.scale[0] == math.inf and result.scale[1:] == (1.0, 1.0)
+    assert abs(result.rotation[2] - 45.0) < 1e-9
+    assert "degenerate" not in result.summary() and result.warnings
+
+
+def test_bottom_row_just_off_one_is_not_called_equal_to_one():
+    flat = column_major(affine((1.0, 2.0, 3.0)))
+    flat[15] = 1.0 + 1e-12
+    text = decompose(flat).summary()
+    assert "(0, 0, 0, 1), not (0, 0, 0, 1)" not in text
+    assert text.endswith(" w=1.000000000001")
+
+
+@pytest.mark.parametrize("dtype", ["float32", "float64"])
+def test_bottom_row_one_part_in_ten_thousand_off_is_flagged(dtype):
+    # issue 13 item 6: a bottom-row tolerance loosened to 1e-3 would pass this as affine
+    flat = column_major(affine((1.0, 2.0, 3.0)))
+    flat[15] = float32(1.0 + 1e-4)
+    result = decompose(flat, dtype=dtype)
+    assert result.projection == {"type": "homogeneous", "w": flat[15]}
+    assert "w=1.0001" in result.summary()
+
+
+def test_minus_tiny_angle_prints_as_zero():
+    # issue 13 item 6: without the angle zero threshold -1e-20° would print as -1e-20°
+    flat = column_major(affine(rotation=rotation_about("x", -1e-20)))
+    assert decompose(flat).rotation[0] != 0.0
+    assert decompose(flat).summary() == "T=(0, 0, 0) R[xyz]=(0°, 0°, 0°) S=(1, 1, 1)"
+
+
+# --- item 6: projection kinds -------------------------------------------------------------------
+
+def assert_window(params, left, right, bottom, top, near, far, tolerance=1e-9):
+    for key, want in (("left", left), ("right", right), ("bottom", bottom), ("top", top),
+                      ("near", near), ("far", far)):
+        assert abs(params[key] - want) <= tolerance * max(1.0, abs(want)), (key, params)
+
+
+@pytest.mark.parametrize("line, depth", [("frustum", "gl"), ("frustumRH_ZO", "d3d")])
+def test_off_centre_frustums(glm_matrices, line, depth):
+    # a VR eye: asymmetric left/right, symmetric bottom/top
+    flat = glm_one(glm_matrices, "d %s -0.12 0.05 -0.08 0.08 0.1 100" % line)
+    result = decompose(flat, depth=depth)
+    assert result.kind == PROJECTIVE
+    params = result.projection
+    assert params["type"] == "perspective" and params["depth"] == depth
+    assert_window(params, -0.12, 0.05, -0.08, 0.08, 0.1, 100.0)
+    assert abs(params["fovy"] - math.degrees(2 * math.atan(0.08 / 0.1))) < 1e-9
+    assert params["handedness"] == ("left" if "LH" in line else "right")
+    text = result.summary()
+    assert "left=-0.12 right=0.05 bottom=-0.08 top=0.08 near=0.1 far=100" in text
+    assert "fovy=77.3196°" in text
+    assert result.residual < 1e-12
+    back = json.loads(json.dumps(result.as_dict(), allow_nan=False))["projection"]
+    assert back["left"] == params["left"]
+
+
+def test_glm_frustum_lh_reads_its_geometric_window(glm_matrices):
+    # glm 0.9.9's frustumLH_* keep RH's +(r+l)/(r-l) in m02 although w = +z: at z = n the
+    # matrix maps x = -l to +1 and x = -r to -1, so its window is [-r, -l] (mirrored)
+    result = decompose(glm_one(glm_matrices, "d frustumLH_ZO -0.12 0.05 -0.08 0.08 0.1 100"),
+                       depth="d3d")
+    assert_window(result.projection, -0.05, 0.12, -0.08, 0.08, 0.1, 100.0)
+    assert result.projection["handedness"] == "left" and result.residual < 1e-12
+
+
+def test_d3dx_perspective_off_center_lh():
+    # D3DXMatrixPerspectiveOffCenterLH (Microsoft's documented formula, row vectors):
+    #   2zn/(r-l) 0 0 0 / 0 2zn/(t-b) 0 0 / (l+r)/(l-r) (t+b)/(b-t) zf/(zf-zn) 1 /
+    #   0 0 zn*zf/(zn-zf) 0 ; stored row by row, i.e. column-major memory of our M
+    left, right, bottom, top, near, far = -0.3, 0.5, -0.2, 0.4, 0.5, 50.0
+    d3dx = [[2 * near / (right - left), 0, 0, 0], [0, 2 * near / (top - bottom), 0, 0],
+            [(left + right) / (left - right), (top + bottom) / (bottom - top),
+             far / (far - near), 1], [0, 0, near * far / (near - far), 0]]
+    result = decompose(row_major(d3dx), depth="d3d")
+    params = result.projection
+    assert_window(params, left, right, bottom, top, near, far)
+    assert params["handedness"] == "left" and params["fovy"] is None
+
+
+def test_vulkan_y_flip_is_decoded_and_flagged(glm_matrices):
+    result = decompose(glm_one(glm_matrices, "d perspectiveRH_ZO 60 1.5 0.1 100 flipy"),
+                       depth="d3d")
+    params = result.projection
+    assert params["y_flipped"] is True and abs(params["fovy"] - 60.0) < 1e-9
+    assert abs(params["aspect"] - 1.5) < 1e-12 and abs(params["far"] - 100.0) < 1e-9
+    assert "y-flipped" in result.summary() and result.residual < 1e-12
+
+
+@pytest.mark.parametrize("depth", ["gl", "d3d"])
+def test_reversed_z_d3d_is_decoded_whatever_the_depth_setting(glm_matrices, depth):
+    # perspectiveRH_ZO(60°, 1.5, far, near): the d3d reversed-Z idiom; its gl reading has
+    # near < 0, so it is the only valid reading and nothing is "assumed"
+    result = decompose(glm_one(glm_matrices, "d perspectiveRH_ZO 60 1.5 100 0.1"), depth=depth)
+    params = result.projection
+    assert params["depth"] == "d3d" and params["reversed_z"] and not params["depth_assumed"]
+    assert abs(params["near"] - 0.1) < 1e-12 and abs(params["far"] - 100.0) < 1e-9
+    assert "assumed" not in result.summary() and "reversed-z" in result.summary()
+
+
+def test_both_valid_readings_say_assumed(glm_matrices):
+    result = decompose(glm_one(glm_matrices, "d perspective 60 1.5 0.1 100"), depth="d3d")
+    assert result.projection["depth_assumed"] is True
+    assert "Direct3D/Vulkan depth [0, 1] assumed" in result.summary()
+
+
+def test_homogeneous_scale_is_divided_out():
+    rows = affine((1.0, 2.0, 3.0), rotation_about("z", 30.0), (2.0, 3.0, 4.0))
+    flat = [2.0 * value for value in column_major(rows)]  # the same point, w = 2
+    result = decompose(flat)
+    assert result.is_affine and result.projection == {"type": "homogeneous", "w": 2.0}
+    assert result.summary() == "T=(1, 2, 3) R[xyz]=(0°, 0°, 30°) S=(2, 3, 4) w=2"
+    assert result.residual < 1e-15
+
+
+def test_zero_matrix():
+    result = decompose([0.0] * 16)
+    assert result.summary() == "zero matrix"
+    assert "projective" not in result.summary()
+    json.dumps(result.as_dict(), allow_nan=False)
+    assert result.kind != AFFINE and result.kind != DEGENERATE
