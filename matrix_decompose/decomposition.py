@@ -179,7 +179,7 @@ class Decomposition(namedtuple("Decomposition", _FIELDS)):
             scale = [s * w for s, w in zip(scale, weights)]
         rebuilt = canonical_rows(compose(self.translation, self.rotation, scale, self.order,
                                          self.shear, COLUMN_MAJOR), COLUMN_MAJOR)
-        w = params["w"] if params is not None else 1.0
+        w = params["w"] if params is not None and params["type"] == "homogeneous" else 1.0
         rebuilt = [[value * w for value in row] for row in rebuilt]
         matrix = [[value * weight for value, weight in zip(row, weights)] for row in matrix]
         return _relative_difference(matrix, rebuilt)
@@ -379,9 +379,15 @@ def decompose(values, layout=COLUMN_MAJOR, order="xyz", dtype=None, depth="gl"):
     if a < _NEAR_MINUS_PI or c < _NEAR_MINUS_PI:
         a, c = _into_range(a, tolerance), _into_range(c, tolerance)
     rotation = (a * _DEGREES, b * _DEGREES, c * _DEGREES)
+    projected = None
+    if m22 < 0.0 and m01 == 0.0 and m02 == 0.0 and m10 == 0.0 and m12 == 0.0 and m20 == 0.0 \
+            and m21 == 0.0 and m00 > 0.0 and count == 16 and not m00 == abs(m11) == -m22 == 1.0:
+        # a right-handed orthographic projection (glm::ortho): diagonal, z flipped
+        projected = projection.decode_orthographic(canonical_rows(flat, layout), "right", depth,
+                                                   precision.roundoff)
     return _new(Decomposition, (kind, (m03, m13, m23), scale, rotation, order,
                                 (shear_xy, shear_xz, shear_yz), mirrored, locked, determinant,
-                                None, warnings, stored, layout, shape, flat,
+                                projected, warnings, stored, layout, shape, flat,
                                 rotation_matrix, None, read_as))
 
 
@@ -431,7 +437,10 @@ def _huge_columns(flat, layout, order, depth, precision, stored, read_as):
     if overflowing:
         warnings += ("scale on axis %s is beyond the largest double (shown as inf)"
                      % " and ".join(overflowing),)
-    return part._replace(scale=scale, determinant=determinant, warnings=warnings,
+    params = part.projection
+    if params is not None and params["type"] == "orthographic":
+        params = projection.decode_orthographic(rows, "right", depth, precision.roundoff)
+    return part._replace(scale=scale, determinant=determinant, warnings=warnings, projection=params,
                          values=flat, layout=layout, read_as=read_as, dtype=stored,
                          shape=(4, 4) if len(flat) == 16 else ((3, 4) if len(flat) == 12 else
                                                                 (3, 3)))

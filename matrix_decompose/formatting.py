@@ -77,6 +77,8 @@ def summary(result, precision=6, ascii=False):
         return "non-finite: %s at [%d] (row %d, column %d)" % (value, index, row, column)
     if result.kind == _decomposition.PROJECTIVE:
         return _projective_summary(result, digits, degree)
+    if result.projection is not None and result.projection["type"] == "orthographic":
+        return _orthographic_summary(result.projection, digits)
     zero_translation, zero_scale, zero_angle = display_tolerances(result)
     # one format operation for the nine numbers: this line is printed for
     # every element of a 10 000-matrix vector; 0.0 also turns -0.0 into 0
@@ -159,6 +161,19 @@ def _projective_summary(result, digits, degree):
         return "zero matrix"
     return "perspective %s (%s)" % (_perspective_parameters(params, digits, degree),
                                     ", ".join(_conventions(params)))
+
+
+def _orthographic_summary(params, digits):
+    return "orthographic %s (%s-handed, %s assumed)" % (
+        _window(params, digits), params["handedness"], DEPTH_RANGES[params["depth"]])
+
+
+def _window(params, digits):
+    return "left=%s right=%s bottom=%s top=%s near=%s far=%s" % (
+        plain(params["left"], digits), plain(params["right"], digits),
+        plain(params["bottom"], digits), plain(params["top"], digits),
+        plain(params["near"], min(digits, params["near_digits"])),
+        plain(params["far"], min(digits, params["far_digits"])))
 
 
 def _conventions(params):
@@ -276,6 +291,8 @@ def report(result, precision=6, ascii=False):
     found = flags(result, digits)
     lines.append("  flags:       " + (", ".join(found) if found else "none"))
     params = result.projection
+    if params is not None and params["type"] == "orthographic":
+        lines.append("  orthographic: " + _orthographic_summary(params, digits)[13:])
     if params is not None and params["type"] == "perspective":
         lines.append("  perspective: " + _perspective_parameters(params, digits, degree))
         conventions = _conventions(params)

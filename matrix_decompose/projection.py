@@ -196,3 +196,26 @@ def rebuild(params):
     return frustum_rows(params["left"], params["right"], params["bottom"], params["top"],
                         params["near"], params["far"], params["handedness"], params["depth"],
                         params["reversed_z"], params["y_flipped"])
+
+
+def decode_orthographic(rows, handedness, depth, roundoff=2.0 ** -53):
+    """The parameters of an orthographic matrix (glm's ``ortho*``, ``D3DXMatrixOrtho*``):
+    diagonal linear part, m00 = 2/(r-l), m03 = -(r+l)/(r-l), m11 = 2/(t-b), m13 likewise, and
+    in depth ``gl`` m22 = -+2/(f-n), m23 = -(f+n)/(f-n); in ``d3d`` m22 = -+1/(f-n),
+    m23 = -n/(f-n) (minus right-handed).  Returns the dict, ``type`` "orthographic", with
+    ``near_digits``/``far_digits`` as ``decode`` gives them."""
+    (m00, _, _, m03), (_, m11, _, m13), (_, _, m22, m23), _ = rows
+    depth_span = (2.0 if depth == "gl" else 1.0) / abs(m22)  # f - n
+    if depth == "gl":
+        near = depth_span * (-m23 - 1.0) / 2.0
+        conditions = (abs(m23) / max(abs(m23 + 1.0), 1e-300),
+                      abs(m23) / max(abs(m23 - 1.0), 1e-300))
+    else:
+        near = -m23 * depth_span
+        conditions = (1.0, (abs(near) + depth_span) / max(abs(near + depth_span), 1e-300))
+    near_digits, far_digits = (max(1, min(17, int(-math.log10(roundoff * (2.0 + condition)))))
+                               for condition in conditions)
+    return {"type": "orthographic", "near_digits": near_digits, "far_digits": far_digits, "left": (-m03 - 1.0) / m00, "right": (1.0 - m03) / m00,
+            "bottom": (-m13 - 1.0) / m11, "top": (1.0 - m13) / m11, "near": near,
+            "far": near + depth_span, "handedness": handedness, "depth": depth,
+            "depth_assumed": True}

@@ -335,3 +335,44 @@ def test_zero_matrix():
     assert "projective" not in result.summary()
     json.dumps(result.as_dict(), allow_nan=False)
     assert result.kind != AFFINE and result.kind != DEGENERATE
+
+
+@pytest.mark.parametrize("kind, line, depth, window", [
+    ("f", "ortho -10 10 -5 5 0.1 100", "gl", (-10, 10, -5, 5, 0.1, 100)),
+    ("d", "ortho 0 1920 1080 0 -1 1", "gl", (0, 1920, 1080, 0, -1, 1)),  # y-down UI
+    ("d", "ortho -2 3 -1 4 -50 50", "gl", (-2, 3, -1, 4, -50, 50)),
+])
+def test_orthographic_projections(glm_matrices, kind, line, depth, window):
+    flat = glm_one(glm_matrices, "%s %s" % (kind, line))
+    result = decompose(flat, dtype="float32" if kind == "f" else "float64", depth=depth)
+    params = result.projection
+    assert params["type"] == "orthographic" and params["handedness"] == "right"
+    for key, want in zip(("left", "right", "bottom", "top", "near", "far"), window):
+        assert abs(params[key] - want) <= 1e-5 * max(1.0, abs(want)), (key, params)
+    text = result.summary()
+    assert text.startswith("orthographic left=%s right=%s bottom=%s top=%s near=%s far=%s "
+                           % tuple("%g" % v for v in window)), text
+    assert "mirrored" not in text and "R[" not in text
+    assert result.as_dict()["translation"] is not None  # the T/R/S parts stay in as_dict
+
+
+def test_d3dx_ortho_off_center_rh_reads_orthographic():
+    # D3DXMatrixOrthoOffCenterRH (Microsoft's documented formula, row vectors):
+    #   2/(r-l) 0 0 0 / 0 2/(t-b) 0 0 / 0 0 1/(zn-zf) 0 / (l+r)/(l-r) (t+b)/(b-t) zn/(zn-zf) 1
+    left, right, bottom, top, near, far = -4.0, 6.0, -3.0, 2.0, 1.0, 21.0
+    d3dx = [[2 / (right - left), 0, 0, 0], [0, 2 / (top - bottom), 0, 0],
+            [0, 0, 1 / (near - far), 0],
+            [(left + right) / (left - right), (top + bottom) / (bottom - top),
+             near / (near - far), 1]]
+    result = decompose(row_major(d3dx), depth="d3d")
+    for key, want in zip(("left", "right", "bottom", "top", "near", "far"),
+                         (left, right, bottom, top, near, far)):
+        assert abs(result.projection[key] - want) < 1e-12, key
+
+
+def test_unit_mirrors_and_half_turns_stay_transforms():
+    # glm::scale(1, 1, -1) and diag(1, -1, -1) are model matrices, not projections
+    assert decompose([1, 0, 0, 0, 0, 1, 0, 0, 0, 0, -1, 0, 0, 0, 0, 1]).summary() == \
+        "T=(0, 0, 0) R[xyz]=(0°, 0°, 0°) S=(1, 1, -1) mirrored"
+    assert decompose([1, 0, 0, 0, 0, -1, 0, 0, 0, 0, -1, 0, 0, 0, 0, 1]).summary() == \
+        "T=(0, 0, 0) R[xyz]=(180°, 0°, 0°) S=(1, 1, 1)"
