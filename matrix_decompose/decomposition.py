@@ -169,7 +169,14 @@ class Decomposition(namedtuple("Decomposition", _FIELDS)):
                 return None
             if params["type"] == "zero":
                 return 0.0
-            return _relative_difference(matrix, projection.rebuild(params))
+            if params["type"] == "view-times-projection":
+                return None
+            rebuilt = projection.rebuild(params)
+            if params["type"] == "view-projection":
+                view = params["view"]
+                rebuilt = [[sum(row[k] * view[k][c] for k in range(4)) for c in range(4)]
+                           for row in rebuilt]
+            return _relative_difference(matrix, rebuilt)
         scale = self.scale
         weights = [1.0, 1.0, 1.0, 1.0]
         if not all(-math.inf < s < math.inf for s in scale):
@@ -468,6 +475,16 @@ def _not_affine(flat, layout, order, depth, precision, shape, stored, read_as):
                        determinant=0.0, projection={"type": "zero"},
                        warnings=("every number is 0",))
     params = projection.decode(rows, depth, tolerance, precision.roundoff)
+    if params is None:
+        params = projection.decode_view_projection(rows, depth, tolerance, precision.roundoff)
+    if params is None and abs(m30) <= tolerance and abs(m31) <= tolerance and \
+            abs(abs(m32) - 1.0) <= tolerance and abs(m33) <= tolerance:
+        params = projection.decode_swapped_product(rows, tolerance)
+        if params is not None:
+            return _result(PROJECTIVE, order, stored, layout, shape, flat, read_as,
+                           determinant=_determinant4(rows), projection=params,
+                           warnings=("looks like view . projection: projection . view is the "
+                                     "product that maps world to clip space",))
     if params is None:
         warnings = ("bottom row is not (0, 0, 0, 1): not an affine transform",)
     elif params["depth_assumed"]:

@@ -159,8 +159,16 @@ def _projective_summary(result, digits, degree):
         return "projective: bottom row " + text + ", not (0, 0, 0, 1)"
     if params["type"] == "zero":
         return "zero matrix"
-    return "perspective %s (%s)" % (_perspective_parameters(params, digits, degree),
+    if params["type"] == "view-times-projection":
+        return "view x projection (swapped? projection x view is usual) fovy=%s%s aspect=%s" % (
+            number(params["fovy"], digits), degree, number(params["aspect"], digits))
+    text = "perspective %s (%s)" % (_perspective_parameters(params, digits, degree),
                                     ", ".join(_conventions(params)))
+    if params["type"] == "view-projection":
+        text = "view-projection eye=%s forward=%s %s" % (
+            triple(params["eye"], digits, 4.0 * result.precision.roundoff * hypot(*params["eye"])),
+            triple(params["forward"], digits, result.precision.tolerance), text)
+    return text
 
 
 def _orthographic_summary(params, digits):
@@ -293,7 +301,12 @@ def report(result, precision=6, ascii=False):
     params = result.projection
     if params is not None and params["type"] == "orthographic":
         lines.append("  orthographic: " + _orthographic_summary(params, digits)[13:])
-    if params is not None and params["type"] == "perspective":
+    if params is not None and params["type"] == "view-projection":
+        lines.append("  camera:      eye=%s forward=%s up=%s" % (
+            triple(params["eye"], digits), triple(params["forward"], digits,
+                                                  result.precision.tolerance),
+            triple(params["up"], digits, result.precision.tolerance)))
+    if params is not None and params["type"] in ("perspective", "view-projection"):
         lines.append("  perspective: " + _perspective_parameters(params, digits, degree))
         conventions = _conventions(params)
         conventions.insert(-1, "infinite far plane" if params["infinite_far"]

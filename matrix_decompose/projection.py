@@ -219,3 +219,85 @@ def decode_orthographic(rows, handedness, depth, roundoff=2.0 ** -53):
             "bottom": (-m13 - 1.0) / m11, "top": (1.0 - m13) / m11, "near": near,
             "far": near + depth_span, "handedness": handedness, "depth": depth,
             "depth_assumed": True}
+
+
+def _dot(a, b):
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+
+
+def _length(a):
+    return math.sqrt(_dot(a, a))
+
+
+def decode_view_projection(rows, depth="gl", tolerance=1e-9, roundoff=2.0 ** -53):
+    """M = P . V with P a frustum (as ``decode`` reads) and V a rigid view matrix [R | t]:
+    the dict of P's parameters with ``type`` "view-projection" and the camera's ``eye``
+    (-R^T t), ``forward`` (where it looks, world space) and ``up`` -- or None.
+
+    P . V has bottom row h (R's third row, t_z) with |R's third row| = 1, rows 0 and 1
+    sx R0 + ox R2 and sy R1 + oy R2, row 2 A R2 (+ B in the corner).
+    """
+    bottom = rows[3]
+    for h in (-1.0, 1.0):
+        third = [value / h for value in bottom[:3]]
+        if abs(_length(third) - 1.0) > 8.0 * tolerance:
+            return None
+        parts = []
+        for index in (0, 1):
+            row = rows[index][:3]
+            offset = _dot(row, third)
+            rest = [a - offset * b for a, b in zip(row, third)]
+            size = _length(rest)
+            if size == 0.0:
+                return None
+            parts.append((offset, size, [v / size for v in rest]))
+        (ox, sx, first), (oy, sy, second) = parts
+        depth_row = rows[2][:3]
+        a = _dot(depth_row, third)
+        scale = max(abs(a), 1.0)
+        if abs(_dot(first, second)) > 8.0 * tolerance or any(
+                abs(value - a * axis) > 8.0 * tolerance * scale
+                for value, axis in zip(depth_row, third)):
+            return None
+        cross = (first[1] * second[2] - first[2] * second[1],
+                 first[2] * second[0] - first[0] * second[2],
+                 first[0] * second[1] - first[1] * second[0])
+        if _dot(cross, third) < 0.0:
+            continue  # the other handedness makes R proper
+        t_z = bottom[3] / h
+        t_x = (rows[0][3] - ox * t_z) / sx
+        t_y = (rows[1][3] - oy * t_z) / sy
+        b = rows[2][3] - a * t_z
+        if b == 0.0:
+            return None
+        # A and B are sums of products of stored numbers: their rounding grows with the
+        # cancellation in B = m23 - A t_z (and a few units for the products)
+        derived = 4.0 * roundoff * max(1.0, (abs(rows[2][3]) + abs(a * t_z)) / abs(b))
+        params = decode([[sx, 0.0, ox, 0.0], [0.0, sy, oy, 0.0], [0.0, 0.0, a, b],
+                         [0.0, 0.0, h, 0.0]], depth, tolerance, derived)
+        if params is None:
+            return None
+        eye = tuple(-(first[i] * t_x + second[i] * t_y + third[i] * t_z) for i in range(3))
+        forward = tuple(h * value for value in third)  # -R2 right-handed, +R2 left-handed
+        params.update(type="view-projection", eye=eye, forward=forward, up=tuple(second),
+                      view=[first + [t_x], second + [t_y], third + [t_z], [0.0, 0.0, 0.0, 1.0]])
+        return params
+    return None
+
+
+def decode_swapped_product(rows, tolerance=1e-9):
+    """M = V . P (the order swapped: projection applied first): bottom row (0, 0, +-1, 0),
+    columns 0, 1 and 3 of the upper 3x4 mutually orthogonal (sx R0, sy R1, B R2).  Returns
+    {"type": "view-times-projection", "fovy", "aspect"} (near and far mix with V's
+    translation and are not recovered) or None."""
+    columns = [[rows[r][c] for r in range(3)] for c in range(4)]
+    c0, c1, c3 = columns[0], columns[1], columns[3]
+    sx, sy = _length(c0), _length(c1)
+    if sx == 0.0 or sy == 0.0 or _length(c3) == 0.0:
+        return None
+    limit = 8.0 * tolerance
+    if abs(_dot(c0, c1)) > limit * sx * sy or abs(_dot(c0, c3)) > limit * sx * _length(c3) \
+            or abs(_dot(c1, c3)) > limit * sy * _length(c3):
+        return None
+    return {"type": "view-times-projection", "fovy": math.degrees(2.0 * math.atan(1.0 / sy)),
+            "aspect": sy / sx}

@@ -109,8 +109,14 @@ def test_glm_issue_1422_perspective_times_translate_is_not_affine():
     result = decompose(column_major(rows))
     assert result.kind == PROJECTIVE
     assert not result.is_affine
-    assert result.rotation is None and result.scale is None and result.projection is None
-    assert result.summary().startswith("projective")
+    assert result.rotation is None and result.scale is None
+    # P . V with V = translate(0, 0, -5): a camera at (0, 0, 5) looking down -z (issue 8 item 6)
+    params = result.projection
+    assert params["type"] == "view-projection"
+    assert max(abs(a - b) for a, b in zip(params["eye"], (0.0, 0.0, 5.0))) < 1e-12
+    assert params["forward"] == (0.0, 0.0, -1.0) and abs(params["fovy"] - 45.0) < 1e-9
+    assert result.summary().startswith("view-projection eye=(0, 0, 5) forward=(0, 0, -1) "
+                                       "perspective fovy=45° aspect=1 near=0.1 far=100 ")
 
 
 @pytest.mark.parametrize("bottom", [(0.1, 0.0, 0.0, 1.0), (0.0, 0.0, 1e-6, 1.0)])

@@ -376,3 +376,43 @@ def test_unit_mirrors_and_half_turns_stay_transforms():
         "T=(0, 0, 0) R[xyz]=(0°, 0°, 0°) S=(1, 1, -1) mirrored"
     assert decompose([1, 0, 0, 0, 0, -1, 0, 0, 0, 0, -1, 0, 0, 0, 0, 1]).summary() == \
         "T=(0, 0, 0) R[xyz]=(180°, 0°, 0°) S=(1, 1, 1)"
+
+
+@pytest.mark.parametrize("kind, line, depth, handedness", [
+    ("d", "perspective 60 1.5 0.1 100", "gl", "right"),
+    ("f", "perspective 60 1.5 0.1 100", "gl", "right"),
+    ("d", "perspectiveLH_ZO 60 1.5 0.1 100", "d3d", "left"),
+])
+def test_view_projection_products_decode_the_camera(glm_matrices, kind, line, depth,
+                                                     handedness):
+    # P . V, V = rotate(20°, x) . rotate(30°, y) . translate(-1, -2, -5): the eye is (1, 2, 5);
+    # the camera looks along V's inverse applied to -z (right-handed) or +z (left-handed)
+    view = "rotate 20 1 0 0 rotate 30 0 1 0 translate -1 -2 -5"
+    flat = glm_one(glm_matrices, "%s %s %s" % (kind, line, view))
+    result = decompose(flat, dtype="float32" if kind == "f" else None, depth=depth)
+    params = result.projection
+    assert params["type"] == "view-projection" and params["handedness"] == handedness
+    rotation = [list(row) for row in euler_rotation("XYZ", (20.0, 30.0, 0.0))]  # Rx . Ry
+    sign = -1.0 if handedness == "right" else 1.0
+    forward = [sign * rotation[2][i] for i in range(3)]  # R^T e_z = R's third row
+    tolerance = 1e-5 if kind == "f" else 1e-12
+    assert max(abs(a - b) for a, b in zip(params["eye"], (1.0, 2.0, 5.0))) < tolerance * 10
+    assert max(abs(a - b) for a, b in zip(params["forward"], forward)) < tolerance
+    assert max(abs(a - b) for a, b in zip(params["up"], rotation[1])) < tolerance
+    assert abs(params["fovy"] - 60.0) < tolerance and abs(params["near"] - 0.1) < tolerance
+    text = result.summary()
+    assert text.startswith("view-projection eye=(1, 2, 5) ") and "fovy=60° " in text
+    assert "near=0.1 far=100 " in text
+    assert "camera:      eye=(1, 2, 5)" in report(result)
+    assert result.residual < (1e-6 if kind == "f" else 1e-14)
+
+
+def test_view_times_projection_is_flagged(glm_matrices):
+    # the frequent mistake: V . P instead of P . V
+    view = "rotate 20 1 0 0 rotate 30 0 1 0 translate -1 -2 -5"
+    lines = ["d " + view + " perspective 60 1.5 0.1 100"]
+    result = decompose(glm_matrices(lines)[0])
+    assert result.projection["type"] == "view-times-projection"
+    assert abs(result.projection["fovy"] - 60.0) < 1e-9
+    assert result.summary().startswith("view x projection (swapped?")
+    assert any("projection . view" in warning for warning in result.warnings)
