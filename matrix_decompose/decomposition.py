@@ -89,6 +89,7 @@ _FLOAT32_MAX = 3.4028234663852886e38
 _FLOAT32_SPLIT = 2.0 ** 29 + 1.0  # Veltkamp: keeps the top 24 of a double's 53 bits
 # columns beyond this may overflow in products; scaled by powers of two first
 _HUGE = 2.0 ** 500
+assert _FLOAT32_SPLIT == 536870913.0 and _HUGE == 3.273390607896142e+150  # inlined in decompose
 
 
 def is_float32_exact(values):
@@ -289,9 +290,10 @@ def decompose(values, layout=COLUMN_MAJOR, order="xyz", dtype=None, depth="gl"):
             return _result(NON_FINITE, order, precision.name, layout, shape, flat,
                            precision.name, bad_element=bad)
     read_as = stored = precision.name
-    # a float matrix converted to double (its first number is the quick reject)
-    split = m00 * _FLOAT32_SPLIT
-    if read_as == "float64" and split - (split - m00) == m00 and is_float32_exact(flat):
+    # a float matrix converted to double (its first number is the quick reject; the
+    # literals in this function are module constants inlined: it is the measured hot path)
+    split = m00 * 536870913.0  # _FLOAT32_SPLIT
+    if split - (split - m00) == m00 and read_as == "float64" and is_float32_exact(flat):
         read_as = "float32"
         precision = _FLOAT32
     if depth != "gl":
@@ -304,7 +306,7 @@ def decompose(values, layout=COLUMN_MAJOR, order="xyz", dtype=None, depth="gl"):
     norm_x = hypot(m00, m10, m20)
     norm_y = hypot(m01, m11, m21)
     norm_z = hypot(m02, m12, m22)
-    if not (norm_x < _HUGE and norm_y < _HUGE and norm_z < _HUGE):
+    if not norm_x + norm_y + norm_z < 3.273390607896142e+150:  # _HUGE
         return _huge_columns(flat, layout, order, depth, precision, stored, read_as)
     warnings = ()
     # Modified Gram--Schmidt, x then y then z: columns = Q . U with U = H . S.
@@ -325,7 +327,8 @@ def decompose(values, layout=COLUMN_MAJOR, order="xyz", dtype=None, depth="gl"):
         again = x0 * y0 + x1 * y1 + x2 * y2
         y0, y1, y2, u_xy = y0 - again * x0, y1 - again * x1, y2 - again * x2, u_xy + again
         scale_y = hypot(y0, y1, y2)
-    has_y = scale_y > tolerance * norm_y
+    limit_y = tolerance * norm_y
+    has_y = scale_y > limit_y
     if has_y:
         y0, y1, y2 = y0 / scale_y, y1 / scale_y, y2 / scale_y
         u_yz = y0 * z0 + y1 * z1 + y2 * z2
@@ -341,16 +344,17 @@ def decompose(values, layout=COLUMN_MAJOR, order="xyz", dtype=None, depth="gl"):
             again = y0 * z0 + y1 * z1 + y2 * z2
             z0, z1, z2, u_yz = z0 - again * y0, z1 - again * y1, z2 - again * y2, u_yz + again
         scale_z = hypot(z0, z1, z2)
-    has_z = scale_z > tolerance * norm_z
+    limit_z = tolerance * norm_z
+    has_z = scale_z > limit_z
     if has_z:
         z0, z1, z2 = z0 / scale_z, z1 / scale_z, z2 / scale_z
     else:
         scale_z = u_xz = u_yz = 0.0
 
     # a shear factor u / s is zero within rounding of its column: |u| <= tol * |column|
-    shear_xy = u_xy / scale_y if -tolerance * norm_y > u_xy or u_xy > tolerance * norm_y else 0.0
-    shear_xz = u_xz / scale_z if -tolerance * norm_z > u_xz or u_xz > tolerance * norm_z else 0.0
-    shear_yz = u_yz / scale_z if -tolerance * norm_z > u_yz or u_yz > tolerance * norm_z else 0.0
+    shear_xy = u_xy / scale_y if u_xy > limit_y or u_xy < -limit_y else 0.0
+    shear_xz = u_xz / scale_z if u_xz > limit_z or u_xz < -limit_z else 0.0
+    shear_yz = u_yz / scale_z if u_yz > limit_z or u_yz < -limit_z else 0.0
 
     mirrored = False
     if has_x and has_y and has_z:
@@ -383,7 +387,7 @@ def decompose(values, layout=COLUMN_MAJOR, order="xyz", dtype=None, depth="gl"):
     rotation_matrix = ((x0, y0, z0), (x1, y1, z1), (x2, y2, z2))
     (a, b, c), locked = _angles_from_matrix(rotation_matrix, order, precision.lock_tolerance)
     # the range (-180, 180] after rounding: an outer angle within rounding of -180 reads 180
-    if a < _NEAR_MINUS_PI or c < _NEAR_MINUS_PI:
+    if a < -3.141591653589793 or c < -3.141591653589793:  # within 1e-6 of -pi
         a, c = _into_range(a, tolerance), _into_range(c, tolerance)
     rotation = (a * _DEGREES, b * _DEGREES, c * _DEGREES)
     projected = None
@@ -396,9 +400,6 @@ def decompose(values, layout=COLUMN_MAJOR, order="xyz", dtype=None, depth="gl"):
                                 (shear_xy, shear_xz, shear_yz), mirrored, locked, determinant,
                                 projected, warnings, stored, layout, shape, flat,
                                 rotation_matrix, None, read_as))
-
-
-_NEAR_MINUS_PI = -math.pi + 1e-6
 
 
 def _into_range(angle, tolerance):
