@@ -173,6 +173,8 @@ class Decomposition(namedtuple("Decomposition", _FIELDS)):
             if params["type"] == "view-times-projection":
                 return None
             rebuilt = projection.rebuild(params)
+            if params["type"] == "inverse-perspective":
+                rebuilt = projection.invert(rebuilt)
             if params["type"] == "view-projection":
                 view = params["view"]
                 rebuilt = [[sum(row[k] * view[k][c] for k in range(4)) for c in range(4)]
@@ -478,6 +480,8 @@ def _not_affine(flat, layout, order, depth, precision, shape, stored, read_as):
     params = projection.decode(rows, depth, tolerance, precision.roundoff)
     if params is None:
         params = projection.decode_view_projection(rows, depth, tolerance, precision.roundoff)
+    if params is None:
+        params = projection.decode_inverse(rows, depth, tolerance, precision.roundoff)
     if params is None and abs(m30) <= tolerance and abs(m31) <= tolerance and \
             abs(abs(m32) - 1.0) <= tolerance and abs(m33) <= tolerance:
         params = projection.decode_swapped_product(rows, tolerance)

@@ -164,6 +164,8 @@ def _projective_summary(result, digits, degree):
             number(params["fovy"], digits), degree, number(params["aspect"], digits))
     text = "perspective %s (%s)" % (_perspective_parameters(params, digits, degree),
                                     ", ".join(_conventions(params)))
+    if params["type"] == "inverse-perspective":
+        text = "inverse of " + text
     if params["type"] == "view-projection":
         text = "view-projection eye=%s forward=%s %s" % (
             triple(params["eye"], digits, 4.0 * result.precision.roundoff * hypot(*params["eye"])),
@@ -306,7 +308,8 @@ def report(result, precision=6, ascii=False):
             triple(params["eye"], digits), triple(params["forward"], digits,
                                                   result.precision.tolerance),
             triple(params["up"], digits, result.precision.tolerance)))
-    if params is not None and params["type"] in ("perspective", "view-projection"):
+    if params is not None and params["type"] in ("perspective", "view-projection",
+                                                 "inverse-perspective"):
         lines.append("  perspective: " + _perspective_parameters(params, digits, degree))
         conventions = _conventions(params)
         conventions.insert(-1, "infinite far plane" if params["infinite_far"]

@@ -301,3 +301,38 @@ def decode_swapped_product(rows, tolerance=1e-9):
         return None
     return {"type": "view-times-projection", "fovy": math.degrees(2.0 * math.atan(1.0 / sy)),
             "aspect": sy / sx}
+
+
+def invert(rows):
+    """The inverse of a 4x4 (Gauss--Jordan, partial pivoting), or None if it is singular."""
+    work = [list(map(float, row)) + [1.0 if r == c else 0.0 for c in range(4)]
+            for r, row in enumerate(rows)]
+    for column in range(4):
+        pivot = max(range(column, 4), key=lambda r: abs(work[r][column]))
+        if work[pivot][column] == 0.0:
+            return None
+        work[column], work[pivot] = work[pivot], work[column]
+        lead = work[column][column]
+        work[column] = [value / lead for value in work[column]]
+        for r in range(4):
+            if r != column and work[r][column] != 0.0:
+                factor = work[r][column]
+                work[r] = [a - factor * b for a, b in zip(work[r], work[column])]
+    return [row[4:] for row in work]
+
+
+def decode_inverse(rows, depth="gl", tolerance=1e-9, roundoff=2.0 ** -53):
+    """inverse(P), as used to unproject: its third row is (0, 0, 0, 1/h) with h = +-1 (view z
+    depends on clip w alone).  The dict of P's parameters with ``type`` "inverse-perspective",
+    or None."""
+    (m20, m21, m22, m23) = rows[2]
+    if max(abs(m20), abs(m21), abs(m22)) > tolerance or abs(abs(m23) - 1.0) > tolerance:
+        return None
+    inverse = invert(rows)
+    if inverse is None:
+        return None
+    # the inverse's own rounding: a few units of the stored numbers' per operation
+    params = decode(inverse, depth, 16.0 * tolerance, 8.0 * roundoff)
+    if params is not None:
+        params["type"] = "inverse-perspective"
+    return params

@@ -416,3 +416,22 @@ def test_view_times_projection_is_flagged(glm_matrices):
     assert abs(result.projection["fovy"] - 60.0) < 1e-9
     assert result.summary().startswith("view x projection (swapped?")
     assert any("projection . view" in warning for warning in result.warnings)
+
+
+@pytest.mark.parametrize("kind, dtype", [("d", None), ("f", "float32")])
+def test_inverse_of_a_perspective_is_recognised(kind, dtype):
+    # glm::inverse(glm::perspective(60°, 1.5, 0.1, 100)); the inverse written out from the
+    # perspective's formulas (builders.glm_perspective): rows (1/sx, 0, 0, 0), (0, 1/sy, 0, 0),
+    # (0, 0, 0, 1/h), (0, 0, 1/B, -A/(B h))
+    from builders import glm_perspective
+    (sx, _, _, _), (_, sy, _, _), (_, _, a, b), (_, _, h, _) = glm_perspective(60, 1.5, 0.1, 100)
+    inverse = [[1 / sx, 0, 0, 0], [0, 1 / sy, 0, 0], [0, 0, 0, 1 / h], [0, 0, 1 / b, -a / (b * h)]]
+    flat = column_major(inverse)
+    if dtype:
+        flat = [float32(v) for v in flat]
+    result = decompose(flat, dtype=dtype)
+    params = result.projection
+    assert params["type"] == "inverse-perspective"
+    assert abs(params["fovy"] - 60.0) < 1e-4 and abs(params["near"] - 0.1) < 1e-6
+    assert result.summary().startswith("inverse of perspective fovy=60° aspect=1.5 near=0.1 ")
+    assert result.residual < (1e-6 if dtype else 1e-14)
