@@ -23,10 +23,11 @@ it -- never of the largest number in the matrix:
   column's own length (so S=(1000, 1000, 0.01) and T=(100000, 1, 0.5) keep
   every component, and only truly dependent columns are ``degenerate``);
 * a shear factor: relative to its column's length over its scale;
-* a translation component: within 4 u of the length of the translation
-  (what rotating a stored translation in that precision can leave; a
-  translation that is stored as given is exact, so its smaller components
-  show down to that limit);
+* a translation component: within 2 u of the length of the translation
+  (rotating a stored translation by a quarter or half turn leaves up to
+  1.5 u: cos(pi/2) and sin(pi) are not 0 in float -- about one step of the
+  numbers at that length, so a real one-step component cannot be told from
+  it; two steps and more show);
 * an angle: ``tolerance`` radians; the bottom row: ``tolerance`` absolute.
 
 Float64 data whose every number is exactly a float32 (a float matrix

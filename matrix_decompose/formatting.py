@@ -49,14 +49,14 @@ def degree_sign(ascii):
 def display_tolerances(result):
     """(translation, scale, angle in degrees) thresholds below which a part prints as 0.
 
-    A translation component is 0 within 4 units of rounding of the translation's length;
+    A translation component is 0 within 2 units of rounding of the translation's length;
     a scale only when it is 0 (zero scale is decided by the decomposition, per column); an
     angle within ``tolerance`` radians.
     """
     precision = result.precision
     translation = result.translation
     length = hypot(*translation) if translation is not None else 0.0
-    return 4.0 * precision.roundoff * length, 0.0, precision.tolerance * _DEGREES_PER_RADIAN
+    return 2.0 * precision.roundoff * length, 0.0, precision.tolerance * _DEGREES_PER_RADIAN
 
 
 _DEGREES_PER_RADIAN = 180.0 / math.pi
@@ -168,7 +168,7 @@ def _projective_summary(result, digits, degree):
         text = "inverse of " + text
     if params["type"] == "view-projection":
         text = "view-projection eye=%s forward=%s %s" % (
-            triple(params["eye"], digits, 4.0 * result.precision.roundoff * hypot(*params["eye"])),
+            triple(params["eye"], digits, 2.0 * result.precision.roundoff * hypot(*params["eye"])),
             triple(params["forward"], digits, result.precision.tolerance), text)
     return text
 

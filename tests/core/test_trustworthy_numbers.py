@@ -435,3 +435,13 @@ def test_inverse_of_a_perspective_is_recognised(kind, dtype):
     assert abs(params["fovy"] - 60.0) < 1e-4 and abs(params["near"] - 0.1) < 1e-6
     assert result.summary().startswith("inverse of perspective fovy=60° aspect=1.5 near=0.1 ")
     assert result.residual < (1e-6 if dtype else 1e-14)
+
+
+@pytest.mark.parametrize("line, expected", [
+    # a half turn: sin(pi) in float is -8.7e-8, 1.5 u of the translation's length
+    ("rotate 180 0 0 1 translate 100000 0 0", "T=(-100000, 0, 0) R[xyz]=(0°, 0°, 180°) S=(1, 1, 1)"),
+    # two float32 steps of 1e5 (2 x 0.0078125) beside it are a real component
+    ("translate 100000 0.015625 0", "T=(100000, 0.015625, 0) R[xyz]=(0°, 0°, 0°) S=(1, 1, 1)"),
+])
+def test_float32_translation_noise_and_one_step(glm_matrices, line, expected):
+    assert f32(glm_matrices, line).summary() == expected
