@@ -80,8 +80,9 @@ PRECISIONS = {
     # 1e-12 round trip; rounding noise of float64 data is ~1e-16, far below either
     "float64": Precision("float64", 1e-13, 16 * 2.0 ** -53, 17, 2.0 ** -53),
     # glm float chains (translate . rotate . scale, rotate . translate) measured here: shear
-    # and Gram--Schmidt noise <= 3 u; lock at 4 u (a pole stored as cos(pi/2) is 0.73 u)
-    "float32": Precision("float32", 16 * 2.0 ** -24, 4 * 2.0 ** -24, 6, 2.0 ** -24),
+    # and Gram--Schmidt noise <= 3 u; lock at 2 u (a pole stored as cos(pi/2) is 0.73 u), so
+    # pinning the first angle moves the matrix by < 2 u: residuals near poles stay < 3 u
+    "float32": Precision("float32", 16 * 2.0 ** -24, 2 * 2.0 ** -24, 6, 2.0 ** -24),
 }
 _FLOAT64 = PRECISIONS["float64"]
 _FLOAT32 = PRECISIONS["float32"]

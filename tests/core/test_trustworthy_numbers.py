@@ -145,7 +145,7 @@ def test_float32_rotate_180_about_z_reads_180(glm_matrices):
 def test_near_the_pole_float32_angles_recompose_within_rounding(glm_matrices, distance):
     middle = 90.0 - math.degrees(distance)
     result = f32(glm_matrices, "rotate 20 0 0 1 rotate %r 0 1 0 rotate 10 1 0 0" % middle)
-    assert result.residual <= 4 * U32, (result.rotation, result.gimbal_lock)
+    assert result.residual <= 3 * U32, (result.rotation, result.gimbal_lock)
 
 
 def test_float32_close_to_but_not_at_the_pole_is_not_locked(glm_matrices):
@@ -445,3 +445,19 @@ def test_inverse_of_a_perspective_is_recognised(kind, dtype):
 ])
 def test_float32_translation_noise_and_one_step(glm_matrices, line, expected):
     assert f32(glm_matrices, line).summary() == expected
+
+
+@pytest.mark.parametrize("order", sorted(CONVENTIONS))
+def test_near_the_pole_every_order_recomposes_within_rounding(order):
+    # rotations written from their definition (builders.euler_rotation), rounded to float32,
+    # at 1e-8 .. 1e-4 rad from either pole
+    generator = random.Random(order)
+    proper = order[0].lower() == order[2].lower()
+    for _ in range(20):
+        distance = math.degrees(10 ** generator.uniform(-8, -4))
+        pole = generator.choice((0.0, 180.0) if proper else (-90.0, 90.0))
+        middle = pole + (distance if pole in (0.0, -90.0) else -distance)
+        angles = (generator.uniform(-170, 170), middle, generator.uniform(-170, 170))
+        flat = [float32(v) for v in column_major(affine(rotation=euler_rotation(order, angles)))]
+        result = decompose(flat, dtype="float32", order=order)
+        assert result.residual <= 3 * U32, (order, angles, result.rotation)
