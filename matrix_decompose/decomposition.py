@@ -327,7 +327,7 @@ def decompose(values, layout=COLUMN_MAJOR, order="xyz", dtype=None, depth="gl"):
         x0 = x1 = x2 = 0.0
         y0, y1, y2, z0, z1, z2 = m01, m11, m21, m02, m12, m22
     scale_y = hypot(y0, y1, y2)
-    if scale_y < 1e-3 * norm_y and has_x:  # cancellation: project again ("twice is enough")
+    if scale_y < 1e-3 * norm_y:  # cancellation: project again ("twice is enough"; x may be 0)
         again = x0 * y0 + x1 * y1 + x2 * y2
         y0, y1, y2, u_xy = y0 - again * x0, y1 - again * x1, y2 - again * x2, u_xy + again
         scale_y = hypot(y0, y1, y2)
@@ -341,9 +341,8 @@ def decompose(values, layout=COLUMN_MAJOR, order="xyz", dtype=None, depth="gl"):
         scale_y = u_xy = u_yz = 0.0
     scale_z = hypot(z0, z1, z2)
     if scale_z < 1e-3 * norm_z:
-        if has_x:
-            again = x0 * z0 + x1 * z1 + x2 * z2
-            z0, z1, z2, u_xz = z0 - again * x0, z1 - again * x1, z2 - again * x2, u_xz + again
+        again = x0 * z0 + x1 * z1 + x2 * z2  # 0 when there is no x axis
+        z0, z1, z2, u_xz = z0 - again * x0, z1 - again * x1, z2 - again * x2, u_xz + again
         if has_y:
             again = y0 * z0 + y1 * z1 + y2 * z2
             z0, z1, z2, u_yz = z0 - again * y0, z1 - again * y1, z2 - again * y2, u_yz + again
@@ -396,7 +395,8 @@ def decompose(values, layout=COLUMN_MAJOR, order="xyz", dtype=None, depth="gl"):
     rotation = (a * _DEGREES, b * _DEGREES, c * _DEGREES)
     projected = None
     if m22 < 0.0 and m01 == 0.0 and m02 == 0.0 and m10 == 0.0 and m12 == 0.0 and m20 == 0.0 \
-            and m21 == 0.0 and m00 > 0.0 and count == 16 and not m00 == abs(m11) == -m22 == 1.0:
+            and m21 == 0.0 and m00 > 0.0 and m11 != 0.0 and count == 16 \
+            and not m00 == abs(m11) == -m22 == 1.0:
         # a right-handed orthographic projection (glm::ortho): diagonal, z flipped
         projected = projection.decode_orthographic(canonical_rows(flat, layout), "right", depth,
                                                    precision.roundoff)

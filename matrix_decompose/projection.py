@@ -151,7 +151,8 @@ def _plane_digits(a_rh, depth, roundoff):
             digits.append(17)  # an infinite plane, snapped exactly
             continue
         relative_error = roundoff * (2.0 + abs(a_rh) / abs(denominator))
-        digits.append(max(1, min(17, int(-math.log10(relative_error)))))
+        digits.append(max(1, min(17, int(-math.log10(relative_error))))
+                      if relative_error < math.inf else 1)
     return tuple(digits)
 
 
@@ -268,7 +269,7 @@ def decode_view_projection(rows, depth="gl", tolerance=1e-9, roundoff=2.0 ** -53
         t_x = (rows[0][3] - ox * t_z) / sx
         t_y = (rows[1][3] - oy * t_z) / sy
         b = rows[2][3] - a * t_z
-        if b == 0.0:
+        if b == 0.0 or not all(-math.inf < v < math.inf for v in (a, b, t_x, t_y, t_z, sx, sy)):
             return None
         # A and B are sums of products of stored numbers: their rounding grows with the
         # cancellation in B = m23 - A t_z (and a few units for the products)

@@ -174,10 +174,17 @@ def _finite_samples(count, seed):
         flat[3] = flat[7] = flat[11] = 0.0
         flat[15] = 1.0
         yield flat
+        # few distinct magnitudes, many zeros: exact cancellations, zero columns, huge products
+        flat = [generator.choice([0.0, 1.0, -1.0, 2.5, 1e-7]) *
+                generator.choice([1.0, 1e300, 1e-300, 1e170, 1e-307]) for _ in range(16)]
+        if generator.random() < 0.6:
+            flat[3] = flat[7] = flat[11] = 0.0
+            flat[15] = 1.0
+        yield flat
 
 
 def test_no_exception_for_any_finite_numbers():
-    for flat in _finite_samples(400, 8):
+    for flat in _finite_samples(1500, 12):
         for layout in ("column-major", "row-major"):
             result = decompose(flat, layout=layout)
             result.summary()
@@ -461,3 +468,8 @@ def test_near_the_pole_every_order_recomposes_within_rounding(order):
         flat = [float32(v) for v in column_major(affine(rotation=euler_rotation(order, angles)))]
         result = decompose(flat, dtype="float32", order=order)
         assert result.residual <= 3 * U32, (order, angles, result.rotation)
+
+
+def test_diagonal_with_zero_y_scale_is_degenerate_not_orthographic():
+    result = decompose([2.0, 0, 0, 0, 0, 0, 0, 0, 0, 0, -1.5, 0, 0, 1, 2, 1])
+    assert result.kind == DEGENERATE and result.projection is None
