@@ -92,6 +92,7 @@ _FLOAT32_SPLIT = 2.0 ** 29 + 1.0  # Veltkamp: keeps the top 24 of a double's 53 
 # columns beyond this may overflow in products; scaled by powers of two first
 _HUGE = 2.0 ** 500
 assert _FLOAT32_SPLIT == 536870913.0 and _HUGE == 3.273390607896142e+150  # inlined in decompose
+assert _DEGREES == 57.29577951308232
 
 
 def is_float32_exact(values):
@@ -392,7 +393,7 @@ def decompose(values, layout=COLUMN_MAJOR, order="xyz", dtype=None, depth="gl"):
     # the range (-180, 180] after rounding: an outer angle within rounding of -180 reads 180
     if a < -3.141591653589793 or c < -3.141591653589793:  # within 1e-6 of -pi
         a, c = _into_range(a, tolerance), _into_range(c, tolerance)
-    rotation = (a * _DEGREES, b * _DEGREES, c * _DEGREES)
+    rotation = (a * 57.29577951308232, b * 57.29577951308232, c * 57.29577951308232)  # _DEGREES
     projected = None
     if m22 < 0.0 and m01 == 0.0 and m02 == 0.0 and m10 == 0.0 and m12 == 0.0 and m20 == 0.0 \
             and m21 == 0.0 and m00 > 0.0 and m11 != 0.0 and count == 16 \
