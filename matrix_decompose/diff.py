@@ -18,6 +18,29 @@ def _multiply(left, right):
             for r in range(4)]
 
 
+# an entry of a product carries the rounding of the stored numbers that entered it,
+# sum_k |left[r][k]| |right[k][c]| times a few units: a change smaller than that is noise
+_PRODUCT_ROUNDING_UNITS = 16
+
+
+def _change(left, right, roundoff):
+    """left . right, with entries within their inputs' rounding of the identity set to it.
+
+    The product of A^-1 with a B equal to A up to float32 rounding is the identity
+    plus noise of the size of A's entries' rounding; decomposing that noise would
+    show a change that is not there.
+    """
+    product = _multiply(left, right)
+    for r in range(4):
+        for c in range(4):
+            identity = 1.0 if r == c else 0.0
+            bound = _PRODUCT_ROUNDING_UNITS * roundoff * sum(
+                abs(left[r][k] * right[k][c]) for k in range(4))
+            if abs(product[r][c] - identity) <= bound:
+                product[r][c] = identity
+    return product
+
+
 def _inverse(rows):
     """The inverse of a 4x4 (rows) by Gauss--Jordan with partial pivoting; None if singular."""
     work = [list(row) + [1.0 if r == c else 0.0 for c in range(4)]
@@ -74,9 +97,9 @@ def diff_report(a, b, names=("A", "B"), precision=6, ascii=False, order="xyz", d
     else:
         degree = degree_sign(ascii)
         for label, rows in (("%s*%s^-1 (parent frame)" % (name_b, name_a),
-                             _multiply(rows_b, inverse)),
+                             _change(rows_b, inverse, PRECISIONS[dtype].roundoff)),
                             ("%s^-1*%s (%s's frame)" % (name_a, name_b, name_a),
-                             _multiply(inverse, rows_b))):
+                             _change(inverse, rows_b, PRECISIONS[dtype].roundoff))):
             if _canonical_shape(a) == "3x3":
                 values = [rows[r][c] for c in range(3) for r in range(3)]
             else:
