@@ -9,7 +9,7 @@ one-line message, never a traceback.
 import gdb
 
 from matrix_decompose import adapter
-from matrix_decompose.catalog import ARRAY_MODES
+from matrix_decompose.catalog import ARRAY_MODES, FAMILIES
 from matrix_decompose.projection import DEPTH_RANGES
 from matrix_decompose.settings import SETTING_DOCS, SETTINGS
 
@@ -21,7 +21,7 @@ _PARAMETER_KINDS = {
     "precision": (gdb.PARAM_ZUINTEGER, None),
     "ascii": (gdb.PARAM_BOOLEAN, None),
     "arrays": (gdb.PARAM_ENUM, list(ARRAY_MODES)),
-    "depth": (gdb.PARAM_ENUM, list(DEPTH_RANGES)),
+    "depth": (gdb.PARAM_ENUM, ["auto"] + list(DEPTH_RANGES)),
 }
 
 CHILDREN_DOC = ("Whether matrices expand into translation, rotation, scale, quaternion and "
@@ -44,7 +44,7 @@ def help_text():
         "  e.g. break update if $matrix_finite(world) == 0",
         "",
         "print/r M shows GDB's raw output; disable pretty-printer global matrix;glm",
-        "turns one family (glm eigen directx unreal qt arrays user) off.",
+        "turns one family (%s) off." % " ".join(FAMILIES),
     ])
 
 

@@ -252,10 +252,12 @@ class MatrixCollection(gdb.printing.PrettyPrinter):
         matrix_type = self._named(value_type, code)
         if matrix_type is None:
             return None
-        if code == gdb.TYPE_CODE_TYPEDEF:
+        if code == gdb.TYPE_CODE_TYPEDEF and matrix_type.family == "arrays":
             stripped = value_type.strip_typedefs()
             if stripped.code == gdb.TYPE_CODE_ARRAY:
                 return self._array(value, stripped)
+        if matrix_type.layout is None:  # std::array: a plain array in a struct
+            return self._checked(value, matrix_type)
         return self._printer(value, matrix_type)
 
     def _named(self, value_type, code):
@@ -277,7 +279,10 @@ class MatrixCollection(gdb.printing.PrettyPrinter):
     def _array(self, value, array_type):
         if value_type_is_text_candidate(array_type):
             return _text_child(value, array_type)
-        matrix_type = array_matrix_type(array_type)
+        return self._checked(value, array_matrix_type(array_type))
+
+    def _checked(self, value, matrix_type):
+        """A plain array's printer, only when its numbers form a transform."""
         if matrix_type is None or not self._families["arrays"].enabled or \
                 SETTINGS.arrays == "off":
             return None
@@ -314,6 +319,10 @@ def value_type_is_text_candidate(array_type):
 def _classify(value_type):
     """The core's verdict on a struct, union or typedef type."""
     stripped = value_type.strip_typedefs().unqualified()
+    if value_type.code == gdb.TYPE_CODE_TYPEDEF:
+        found = catalog.classify_typedef(value_type.name, stripped.sizeof)
+        if found is not None:
+            return found
     if stripped.code == gdb.TYPE_CODE_ARRAY:
         return array_matrix_type(stripped)
     if stripped.code not in _STRUCT_CODES:
@@ -321,7 +330,27 @@ def _classify(value_type):
     name = stripped.tag or stripped.name
     if not name:
         return None
-    return catalog.classify(name, stripped.sizeof)
+    found = catalog.classify(name, stripped.sizeof)
+    if found is not None and found.members is not None:
+        found = catalog.resolve(found, lambda path: catalog.member_offset(stripped, path, _field))
+    return found
+
+
+def _field(struct_type, name):
+    """(byte offset, type) of member ``name``, through base classes and anonymous members."""
+    struct_type = struct_type.strip_typedefs()
+    if struct_type.code not in _STRUCT_CODES:
+        return None
+    for field in struct_type.fields():
+        if not hasattr(field, "bitpos"):  # a static member
+            continue
+        if field.name == name:
+            return field.bitpos // 8, field.type
+        if field.is_base_class or not field.name:
+            inner = _field(field.type, name)
+            if inner is not None:
+                return field.bitpos // 8 + inner[0], inner[1]
+    return None
 
 
 def array_matrix_type(array_type):
@@ -369,7 +398,4 @@ def lookup_matrix(value):
         value = value.referenced_value()
     elif value_type.code == gdb.TYPE_CODE_PTR:
         value = value.dereference()
-    value_type = value.type.strip_typedefs().unqualified()
-    if value_type.code == gdb.TYPE_CODE_ARRAY:
-        return value, array_matrix_type(value_type)
-    return value, _classify(value_type)
+    return value, _classify(value.type.unqualified())

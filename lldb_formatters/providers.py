@@ -37,9 +37,18 @@ def array_matrix_type(sbtype):
 
 
 def matrix_type_of(sbtype):
-    """The MatrixType of an LLDB type (cv-qualifiers and typedefs see through), or None."""
+    """The MatrixType of an LLDB type (cv-qualifiers and typedefs see through), or None.
+
+    A catalog type whose body the debug info lacks (clang's default
+    -fno-standalone-debug drops some library classes) gets the kind
+    ``incomplete``: its summary says so instead of reading garbage.
+    """
     unqualified = sbtype.GetUnqualifiedType()
     canonical = unqualified.GetCanonicalType()
+    if unqualified.IsTypedefType():
+        found = catalog.classify_typedef(unqualified.GetName(), canonical.GetByteSize())
+        if found is not None:
+            return found
     if canonical.IsArrayType():
         return array_matrix_type(canonical)
     size = canonical.GetByteSize()
@@ -47,7 +56,32 @@ def matrix_type_of(sbtype):
     if found is None and unqualified.IsTypedefType():
         # a user type registered by its typedef name
         found = catalog.classify(unqualified.GetName(), size)
+    if found is None and not size and not canonical.IsTypeComplete():
+        known = catalog.classify(canonical.GetName(), None)
+        return catalog.incomplete(known) if known is not None else None
+    if found is not None and found.members is not None:
+        found = catalog.resolve(found, lambda path: catalog.member_offset(canonical, path, _field))
     return found
+
+
+def _field(sbtype, name):
+    """(byte offset, type) of member ``name``, through base classes and anonymous members."""
+    sbtype = sbtype.GetCanonicalType()
+    for index in range(sbtype.GetNumberOfFields()):
+        field = sbtype.GetFieldAtIndex(index)
+        field_name = field.GetName()
+        if field_name == name:
+            return field.GetOffsetInBytes(), field.GetType()
+        if not field_name:
+            inner = _field(field.GetType(), name)
+            if inner is not None:
+                return field.GetOffsetInBytes() + inner[0], inner[1]
+    for index in range(sbtype.GetNumberOfDirectBaseClasses()):
+        base = sbtype.GetDirectBaseClassAtIndex(index)
+        inner = _field(base.GetType(), name)
+        if inner is not None:
+            return base.GetOffsetInBytes() + inner[0], inner[1]
+    return None
 
 
 # (type name, byte size) -> (MatrixType or None, reached through a pointer or reference):
@@ -113,6 +147,8 @@ def matrix_summary(valobj, internal_dict=None, options=None):
         value, matrix_type, followed = matrix_value(valobj)
         if matrix_type is None:
             return ""
+        if matrix_type.kind == catalog.INCOMPLETE:
+            return adapter.marker(adapter.INCOMPLETE_MESSAGE)
         data = read_matrix(value, matrix_type, followed)
         if isinstance(data, str):
             return data

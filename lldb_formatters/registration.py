@@ -15,7 +15,10 @@ CATEGORY = "matrix"
 
 # Plain arrays get a summary only, and keep their own children; the summary
 # function returns "" when the numbers are no transform.
-ARRAY_PATTERNS = (r"^(float|double) ?\[16\]$", r"^(float|double) ?\[4\]\[4\]$")
+ARRAY_PATTERNS = (r"^(float|double) ?\[16\]$", r"^(float|double) ?\[4\]\[4\]$",
+                  # a 2-D array whose element is a typedef (osg's value_type _mat[4][4]):
+                  # the summary looks at the canonical element type
+                  r"^[A-Za-z_][A-Za-z_0-9:]* ?\[4\]\[4\]$") + catalog.ARRAY_CLASS_PATTERNS
 
 # what `type summary add` does by default: cascade through typedefs, and
 # show the summary alone on the command line (IDEs expand the children)
@@ -60,7 +63,7 @@ def register_all(debugger, module_name):
     _, errors = adapter.load_registrations()
     for error in errors:  # a bad line is reported, never raised
         print("matrix: " + error)
-    for pattern in catalog.BUILTIN_PATTERNS:
+    for pattern in catalog.BUILTIN_PATTERNS + catalog.TYPEDEF_PATTERNS:
         add_matrix_pattern(debugger, pattern)
     for user in reversed(catalog.user_types()):
         add_matrix_pattern(debugger, user.pattern)

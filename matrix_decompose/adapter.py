@@ -8,13 +8,17 @@ raises into a debugger: the ``*_or_marker`` functions return a one-line
 ``<matrix: ...>`` marker instead.
 """
 
+import math
 import os
 import re
 import shlex
 import struct
 
+from . import catalog
 from .catalog import array_layout, register_user_type
-from .decomposition import decompose
+from .decomposition import Decomposition, decompose
+from .planar import decompose_planar
+from .quaternion import read_quaternion, read_rotator, read_trs
 from .formatting import degree_sign, display_tolerances, report, summary, triple
 from .layout import normalize_layout
 from .projection import normalize_depth
@@ -41,19 +45,38 @@ def _hex(address):
 
 
 def unpack(matrix_type, data):
-    """The numbers of ``matrix_type`` in ``data`` (bytes from the start of the value)."""
+    """The numbers of ``matrix_type`` in ``data`` (bytes from the start of the value).
+
+    Scattered elements (strides, members) come from one unpack of the whole
+    range they span, then picked in the kind's order.
+    """
     try:
-        layout, end = _unpackers[matrix_type]
+        layout, end, picks = _unpackers[matrix_type]
     except KeyError:
-        layout = struct.Struct(matrix_type.struct_format)
-        end = matrix_type.offset + layout.size
-        _unpackers[matrix_type] = layout, end
+        layout, end, picks = _unpackers[matrix_type] = _unpacker(matrix_type)
     if len(data) < end:
         raise ValueError("%d bytes where %d are needed" % (len(data), end))
-    return layout.unpack_from(data, matrix_type.offset)
+    values = layout.unpack_from(data, matrix_type.offset)
+    if picks is None:
+        return values
+    return tuple([values[index] for index in picks])
 
 
-_unpackers = {}  # MatrixType -> (struct.Struct, bytes needed)
+def _unpacker(matrix_type):
+    code = "f" if matrix_type.scalar == "float" else "d"
+    if matrix_type.elements is None:
+        layout = struct.Struct("=%d%s" % (matrix_type.count, code))
+        return layout, matrix_type.offset + layout.size, None
+    size = catalog.SCALAR_SIZES[matrix_type.scalar]
+    start = matrix_type.offset
+    if any((element - start) % size or element < start for element in matrix_type.elements):
+        raise ValueError("elements not on %d-byte steps from offset %d" % (size, start))
+    layout = struct.Struct("=%d%s" % ((max(matrix_type.elements) - start) // size + 1, code))
+    return (layout, start + layout.size,
+            tuple((element - start) // size for element in matrix_type.elements))
+
+
+_unpackers = {}  # MatrixType -> (struct.Struct, bytes needed, indices picked or None)
 
 
 def _layout(matrix_type, values, settings):
@@ -69,13 +92,46 @@ def is_transform(matrix_type, data, settings=SETTINGS):
 
 
 def decompose_data(matrix_type, data, settings=SETTINGS, order=None, layout=None, depth=None):
-    """The Decomposition of the matrix in ``data``, or None for an array that is no transform."""
+    """The reading of the transform in ``data``, or None for an array that is no transform.
+
+    A Decomposition for matrices; a QuaternionReading, PlanarDecomposition or
+    RotatorReading for the other kinds.  ``depth`` (else the setting) "auto"
+    is the family's own (catalog.DEFAULT_DEPTH).
+    """
     values = unpack(matrix_type, data)
+    kind = matrix_type.kind
+    if kind != catalog.MATRIX:
+        return _read_kind(kind, values, order or settings.order, matrix_type.dtype)
     layout = layout or _layout(matrix_type, values, settings)
     if layout is None:
         return None
+    depth = depth or settings.depth
+    if depth == "auto":
+        depth = matrix_type.depth
     return decompose(values, layout=layout, order=order or settings.order,
-                     dtype=matrix_type.dtype, depth=depth or settings.depth)
+                     dtype=matrix_type.dtype, depth=depth)
+
+
+def _read_kind(kind, values, order, dtype):
+    if kind == catalog.QUATERNION:
+        return read_quaternion(values, order, dtype)
+    if kind == catalog.TRS:
+        return read_trs(values, order, dtype)
+    if kind == catalog.PLANAR:
+        return decompose_planar(values, dtype)
+    if kind == catalog.ROTATOR:
+        return read_rotator(values, dtype)
+    raise ValueError(INCOMPLETE_MESSAGE if kind == catalog.INCOMPLETE else
+                     "unknown kind %r" % (kind,))
+
+
+INCOMPLETE_MESSAGE = "incomplete type: build with -fstandalone-debug"
+
+
+def _summary(result, settings):
+    if type(result) is Decomposition:
+        return summary(result, settings.precision, settings.ascii)
+    return result.summary(settings.precision, settings.ascii)
 
 
 def summary_or_marker(matrix_type, data, settings=SETTINGS):
@@ -95,6 +151,8 @@ def children(result):
     as float32, which rounds 1.9999999730 to 2.  Projective and non-finite
     matrices have only their rows.
     """
+    if type(result) is not Decomposition:
+        return _kind_children(result)
     found = []
     if result.is_affine:
         zero_translation, zero_scale, zero_angle = display_tolerances(result)
@@ -105,6 +163,32 @@ def children(result):
                   ("scale", _cleaned(result.scale, zero_scale, noise)),
                   ("quaternion", _cleaned(result.quaternion, result.precision.tolerance, noise))]
     found += [("row%d" % index, row) for index, row in enumerate(result.matrix)]
+    return found
+
+
+def _kind_children(result):
+    """The parts of a quaternion, TRS struct, rotator or 2D transform."""
+    kind = type(result).__name__
+    if kind == "RotatorReading":
+        return [("rotation", result.values)]
+    if kind == "PlanarDecomposition":
+        found = []
+        if result.is_affine:
+            found = [("translation", result.translation), ("rotation", result.rotation),
+                     ("scale", result.scale), ("shear", result.shear)]
+        return found + [("row%d" % index, row) for index, row in enumerate(result.matrix)]
+    found = []
+    if result.translation is not None:
+        found.append(("translation", result.translation))
+    if result.quaternion is not None:
+        axis, angle = result.axis_angle
+        found += [("rotation", _cleaned(result.rotation, math.degrees(result.precision.tolerance),
+                                        0.0)),
+                  ("quaternion", result.quaternion), ("axis", axis), ("angle", (angle,))]
+    if result.scale is not None:
+        found.append(("scale", result.scale))
+    if result.norm is not None:
+        found.append(("norm", (result.norm,)))
     return found
 
 
@@ -133,8 +217,7 @@ def summary_and_children(matrix_type, data, settings=SETTINGS, with_children=Tru
         result = decompose_data(matrix_type, data, settings)
         if result is None:
             return None, []
-        return (summary(result, settings.precision, settings.ascii),
-                children(result) if with_children else [])
+        return (_summary(result, settings), children(result) if with_children else [])
     except Exception as error:  # the debugger must never see a traceback
         return marker(str(error) or type(error).__name__), []
 
@@ -166,15 +249,17 @@ def quantity(matrix_type, data, name, index=0, settings=SETTINGS):
         result = decompose_data(matrix_type, data, settings)
     except Exception:
         return float("nan")
-    part = None if result is None else getattr(result, name)
+    part = None if result is None else getattr(result, name, None)
     if part is None:
         return float("nan")
-    return float(part if name == "determinant" else part[index])
+    if name == "determinant":
+        return float(part)
+    return float(part[index]) if index < len(part) else float("nan")
 
 
 def child_text(name, numbers, settings=SETTINGS):
     """A child's value as text, for views that show text only: "(1, 2, 3)"."""
-    unit = degree_sign(settings.ascii) if name == "rotation" else ""
+    unit = degree_sign(settings.ascii) if name in ("rotation", "angle") else ""
     return triple(numbers, settings.precision, 0.0, unit)
 
 
@@ -219,6 +304,8 @@ def report_or_marker(matrix_type, data, settings=SETTINGS, order=None, layout=No
             # the command reports any plain array, transform or not
             layout = _layout(matrix_type, unpack(matrix_type, data), settings) or "column-major"
         result = decompose_data(matrix_type, data, settings, order, layout, depth)
+        if type(result) is not Decomposition:
+            return result.report(settings.precision, settings.ascii)
         return report(result, settings.precision, settings.ascii)
     except Exception as error:
         return marker(str(error) or type(error).__name__)

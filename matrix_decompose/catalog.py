@@ -1,15 +1,36 @@
-"""The catalog of matrix types: which type names hold a transform, and where.
+"""The catalog of transform types: which type names hold a transform, and where.
 
 Debugger-neutral: both the GDB printers and the LLDB formatters ask it about
 a type *name* (unqualified, typedefs stripped) and get back a MatrixType --
-family, scalar type, shape, memory layout and byte offset of the scalars --
-or None.  Row-vector libraries (Direct3D, DirectXMath, Unreal) store their
-matrices row by row, which is the memory image of our ``column-major``
-layout (translation at indices 12, 13, 14).
+family, scalar type, kind, shape, memory layout and where the scalars are --
+or None.  Row-vector libraries (Direct3D, DirectXMath, Unreal, OpenSceneGraph,
+Irrlicht) store their matrices row by row, which is the memory image of our
+``column-major`` layout (translation at indices 12, 13, 14).
 
-Families name the sub-printers a user can disable: glm, eigen, directx,
-unreal, qt, arrays, user.  Lookups are cached by name, so asking about every
-value a debugger prints stays a dictionary hit.
+Where the scalars are (the model): contiguous from ``offset`` when
+``elements`` is None (the common case, 16/12/9 scalars in ``layout``);
+otherwise ``elements`` lists the byte offset of every scalar the kind needs,
+in its order -- element (r, c) of a strided matrix lives at
+O + r * row_stride + c * column_stride (glm's aligned mat3: 16-byte columns;
+Bullet: rows of four scalars of which three are used), a missing bottom row
+is implied, and a basis + origin pair is a 3x4 matrix whose last column lies
+elsewhere.  ``members`` names members instead (("w", 0), ...: member path,
+bytes after it), for layouts that only the debug info knows; an adapter
+turns them into ``elements`` with ``resolve`` and the member offsets of its
+debugger.  Kinds and their element order:
+
+``matrix``     the 16/12/9 numbers of M in ``layout`` memory order;
+``quaternion`` w, x, y, z (each library's storage order is in ``elements``);
+``trs``        translation x, y, z; rotation quaternion w, x, y, z; scale x, y, z;
+``2d``         a 2D affine: m00, m10, m01, m11, m02, m12 (cairo's order), and
+               optionally the bottom row m20, m21, m22; or x, y, sin, cos (Box2D);
+``rotator``    Unreal's FRotator: pitch, yaw, roll in degrees;
+``incomplete`` a type the debugger knows by name only (no body in the debug info).
+
+Families name the sub-printers a user can disable.  Each has a default
+clip-space depth for projections (DEFAULT_DEPTH): Direct3D, DirectXMath,
+Unreal and Irrlicht build [0, 1]-depth projections.  Lookups are cached by
+name, so asking about every value a debugger prints stays a dictionary hit.
 """
 
 import re
@@ -17,27 +38,51 @@ from collections import namedtuple
 
 from .layout import COLUMN_MAJOR, ROW_MAJOR, normalize_layout
 
-FAMILIES = ("glm", "eigen", "directx", "unreal", "qt", "arrays", "user")
+FAMILIES = ("glm", "eigen", "directx", "unreal", "qt", "assimp", "bullet", "osg", "ogre",
+            "irrlicht", "opencv", "sfml", "cglm", "cairo", "box2d", "vulkan", "arrays", "user")
 SCALAR_SIZES = {"float": 4, "double": 8}
 SHAPE_COUNTS = {(4, 4): 16, (3, 4): 12, (3, 3): 9}
+MATRIX, QUATERNION, TRS, PLANAR, ROTATOR, INCOMPLETE = (
+    "matrix", "quaternion", "trs", "2d", "rotator", "incomplete")
+KINDS = (MATRIX, QUATERNION, TRS, PLANAR, ROTATOR)
+# clip-space depth of the projections each family's own builders write
+DEFAULT_DEPTH = {"directx": "d3d", "unreal": "d3d", "irrlicht": "d3d"}
 
 
-class MatrixType(namedtuple("MatrixType", "family scalar shape layout offset")):
-    """Where a matrix's numbers are: ``layout`` None means "decide from the numbers" (arrays)."""
+class MatrixType(namedtuple("MatrixType", "family scalar shape layout offset kind elements members",
+                            defaults=(MATRIX, None, None))):
+    """Where a transform's numbers are: ``layout`` None means "decide from the numbers" (arrays).
+
+    ``elements``: byte offsets of the scalars (None: contiguous from ``offset``);
+    ``members``: (member path, bytes after it) per scalar, still to be resolved.
+    """
 
     __slots__ = ()
 
     @property
     def count(self):
+        if self.elements is not None:
+            return len(self.elements)
+        if self.members is not None:
+            return len(self.members)
         return SHAPE_COUNTS[self.shape]
 
     @property
     def byte_size(self):
-        return self.count * SCALAR_SIZES[self.scalar]
+        """Bytes from ``offset`` to the end of the last scalar."""
+        size = SCALAR_SIZES[self.scalar]
+        if self.elements is not None:
+            return max(self.elements) + size - self.offset
+        return self.count * size
 
     @property
     def struct_format(self):
         return "=%d%s" % (self.count, "f" if self.scalar == "float" else "d")
+
+    @property
+    def depth(self):
+        """The depth range this family's projections use ("gl" or "d3d")."""
+        return DEFAULT_DEPTH.get(self.family, "gl")
 
     @property
     def dtype(self):
@@ -79,13 +124,45 @@ def _integer(argument):
     return int(match.group(1)) if match else None
 
 
+def grid(rows, columns, layout, row_stride, column_stride, start=0):
+    """Byte offsets of a rows x columns matrix's elements in ``layout`` memory order.
+
+    Element (r, c) lives at start + r * row_stride + c * column_stride.
+    """
+    if layout == COLUMN_MAJOR:
+        return tuple(start + r * row_stride + c * column_stride
+                     for c in range(columns) for r in range(rows))
+    return tuple(start + r * row_stride + c * column_stride
+                 for r in range(rows) for c in range(columns))
+
+
+def _strided(family, scalar, shape, layout, row_stride, column_stride, start=0):
+    """A matrix whose rows or columns are padded; contiguous ones keep ``elements`` None."""
+    rows, columns = shape
+    size = SCALAR_SIZES[scalar]
+    packed = (row_stride, column_stride) == ((size, rows * size) if layout == COLUMN_MAJOR
+                                             else (columns * size, size))
+    elements = None if packed else grid(rows, columns, layout, row_stride, column_stride, start)
+    return MatrixType(family, scalar, shape, layout, start, MATRIX, elements)
+
+
 def _glm_mat(arguments, size):
     if len(arguments) < 3:
         return None
     columns, rows, scalar = _integer(arguments[0]), _integer(arguments[1]), _scalar(arguments[2])
-    if scalar is None or (columns, rows) not in ((4, 4), (3, 3)):
+    if scalar is None or (columns, rows) not in ((4, 4), (3, 3), (4, 3), (3, 4)):
         return None
-    return MatrixType("glm", scalar, (rows, columns), COLUMN_MAJOR, 0)
+    element = SCALAR_SIZES[scalar]
+    # aligned types (GLM_FORCE_DEFAULT_ALIGNED_GENTYPES) pad each column: the size tells
+    column_stride = size // columns if size else rows * element
+    if column_stride < rows * element or column_stride % element:
+        return None
+    if (columns, rows) == (3, 4):
+        # mat3x4: three columns of four, each a row of the 3x4 affine (GLSL's transposed
+        # packing of an affine transform); the bottom row (0, 0, 0, 1) is implied
+        return _strided("glm", scalar, (3, 4), ROW_MAJOR, column_stride, element)
+    # mat4x3: four columns of three, the 3x4 affine with its bottom row implied
+    return _strided("glm", scalar, (rows, columns), COLUMN_MAJOR, element, column_stride)
 
 
 def _glm_tmat(shape):
@@ -139,6 +216,171 @@ def _unreal_tmatrix(arguments, size):
     return MatrixType("unreal", scalar, (4, 4), COLUMN_MAJOR, 0) if scalar else None
 
 
+def _by_size(sizes):
+    """The scalar a type's size tells (btScalar, Ogre::Real, Unreal's FReal), or None."""
+    def scalar(size):
+        return sizes.get(size)
+    return scalar
+
+
+def _matrix_at(family, shape, layout, scalars, start=0):
+    """A contiguous matrix whose scalar is told by the size (``scalars``: size -> scalar)."""
+    def classify(arguments, size):
+        scalar = scalars.get(size) if size else scalars.get(None)
+        return MatrixType(family, scalar, shape, layout, start) if scalar else None
+    return classify
+
+
+def _templated_matrix(family, shape, layout):
+    """``Name<T>``: a contiguous matrix of T."""
+    def classify(arguments, size):
+        scalar = _scalar(arguments[0]) if arguments else None
+        return MatrixType(family, scalar, shape, layout, 0) if scalar else None
+    return classify
+
+
+def quaternion_elements(order, scalar, start=0):
+    """Byte offsets of (w, x, y, z) for components stored in ``order`` ("xyzw" or "wxyz")."""
+    size = SCALAR_SIZES[scalar]
+    return tuple(start + order.index(axis) * size for axis in "wxyz")
+
+
+def _quaternion(family, order, scalars):
+    def classify(arguments, size):
+        scalar = scalars.get(size) if size else None
+        if scalar is None and arguments:
+            scalar = _scalar(arguments[0])
+        if scalar is None:
+            return None
+        return MatrixType(family, scalar, None, COLUMN_MAJOR, 0, QUATERNION,
+                          quaternion_elements(order, scalar))
+    return classify
+
+
+def _named_quaternion(family, names):
+    """A quaternion found by its members' names ``names`` (w, x, y, z): glm stores xyzw, or
+    wxyz under GLM_FORCE_QUAT_DATA_WXYZ -- the debug info says which."""
+    def classify(arguments, size):
+        scalar = _scalar(arguments[0]) if arguments else None
+        if scalar is None:
+            return None
+        return MatrixType(family, scalar, None, COLUMN_MAJOR, 0, QUATERNION, None,
+                          tuple((name, 0) for name in names))
+    return classify
+
+
+def _eigen_quaternion(arguments, size):
+    scalar = _scalar(arguments[0]) if arguments else None
+    if scalar is None:
+        return None
+    return MatrixType("eigen", scalar, None, COLUMN_MAJOR, 0, QUATERNION,
+                      quaternion_elements("xyzw", scalar))
+
+
+def _bullet_matrix3x3(arguments, size):
+    scalar = {48: "float", 96: "double"}.get(size)
+    if scalar is None:
+        return None
+    element = SCALAR_SIZES[scalar]
+    return _strided("bullet", scalar, (3, 3), ROW_MAJOR, 4 * element, element)
+
+
+def _bullet_transform(arguments, size):
+    """btTransform: btMatrix3x3 m_basis (rows of four scalars, three used), btVector3 m_origin."""
+    scalar = {64: "float", 128: "double"}.get(size)
+    if scalar is None:
+        return None
+    element = SCALAR_SIZES[scalar]
+    origin = 12 * element
+    elements = tuple(r * 4 * element + c * element if c < 3 else origin + r * element
+                     for r in range(3) for c in range(4))
+    return MatrixType("bullet", scalar, (3, 4), ROW_MAJOR, 0, MATRIX, elements)
+
+
+def _opencv_matx(arguments, size):
+    if len(arguments) < 3:
+        return None
+    scalar, rows, columns = _scalar(arguments[0]), _integer(arguments[1]), _integer(arguments[2])
+    if scalar is None or (rows, columns) not in SHAPE_COUNTS:
+        return None
+    return MatrixType("opencv", scalar, (rows, columns), ROW_MAJOR, 0)
+
+
+def _qt_generic(arguments, size):
+    """QGenericMatrix<N columns, M rows, T>: m[N][M], column-major."""
+    if len(arguments) < 3:
+        return None
+    columns, rows, scalar = _integer(arguments[0]), _integer(arguments[1]), _scalar(arguments[2])
+    if scalar is None or (rows, columns) not in SHAPE_COUNTS:
+        return None
+    return MatrixType("qt", scalar, (rows, columns), COLUMN_MAJOR, 0)
+
+
+def _planar(family, scalar, elements):
+    def classify(arguments, size):
+        return MatrixType(family, scalar, None, COLUMN_MAJOR, 0, PLANAR, elements)
+    return classify
+
+
+# sf::Transform: a float[16] column-major 4x4 embedding of the 2D 3x3
+_SFML_PLANAR = tuple(4 * index for index in (0, 1, 4, 5, 12, 13, 3, 7, 15))
+# QTransform: _m11 _m12 _m21 _m22 _dx _dy (row vectors: the transposed 2D affine), m_13 m_23 m_33
+_QT_PLANAR = tuple(8 * index for index in range(9))
+_CAIRO_PLANAR = tuple(8 * index for index in range(6))
+_BOX2D_PLANAR = (0, 4, 8, 12)  # b2Vec2 p (x, y); b2Rot q (s, c)
+
+
+def _unreal_scalar(float_size):
+    """UE4 stores float, UE5 double: the size tells."""
+    return {float_size: "float", 2 * float_size: "double"}
+
+
+def _unreal_quaternion(arguments, size):
+    scalar = _unreal_scalar(16).get(size) or (_scalar(arguments[0]) if arguments else None)
+    if scalar is None:
+        return None
+    return MatrixType("unreal", scalar, None, COLUMN_MAJOR, 0, QUATERNION, None,
+                      tuple((name, 0) for name in ("W", "X", "Y", "Z")))
+
+
+def _unreal_transform(arguments, size):
+    """FTransform: Rotation (x, y, z, w), Translation and Scale3D, each a vector member."""
+    scalar = _unreal_scalar(48).get(size) or (_scalar(arguments[0]) if arguments else None)
+    if scalar is None:
+        return None
+    element = SCALAR_SIZES[scalar]
+    members = tuple(("Translation", i * element) for i in range(3)) + \
+        tuple(("Rotation", i * element) for i in (3, 0, 1, 2)) + \
+        tuple(("Scale3D", i * element) for i in range(3))
+    return MatrixType("unreal", scalar, None, COLUMN_MAJOR, 0, TRS, None, members)
+
+
+def _unreal_rotator(arguments, size):
+    scalar = _unreal_scalar(12).get(size) or (_scalar(arguments[0]) if arguments else None)
+    if scalar is None:
+        return None
+    return MatrixType("unreal", scalar, None, COLUMN_MAJOR, 0, ROTATOR, None,
+                      tuple((name, 0) for name in ("Pitch", "Yaw", "Roll")))
+
+
+def _std_array(arguments, size):
+    """std::array<float, 16> and std::array<std::array<float, 4>, 4>: like plain arrays."""
+    if len(arguments) != 2:
+        return None
+    count = _integer(arguments[1])
+    inner = _template_arguments(arguments[0]) if arguments[0].startswith("std::") else []
+    if inner and base_name(arguments[0]).endswith("array") and len(inner) == 2:
+        scalar, inner_count = _scalar(inner[0]), _integer(inner[1])
+        return array_type(scalar, 16) if (count, inner_count) == (4, 4) else None
+    return array_type(_scalar(arguments[0]), count)
+
+
+_FLOAT_OR_DOUBLE = {4: "float", 8: "double"}
+_REAL_MATRIX4 = {64: "float", 128: "double"}
+_REAL_MATRIX3 = {36: "float", 72: "double"}
+_REAL_QUATERNION = {16: "float", 32: "double"}
+
+
 # base name (before any "<") -> classifier(template arguments, byte size)
 BUILTIN = {
     "glm::mat": _glm_mat,
@@ -162,11 +404,62 @@ BUILTIN = {
     "FMatrix44d": _fixed("unreal", "double"),
     "UE::Math::TMatrix": _unreal_tmatrix,
     "QMatrix4x4": _fixed("qt", "float"),
+    "glm::qua": _named_quaternion("glm", ("w", "x", "y", "z")),
+    "glm::tquat": _named_quaternion("glm", ("w", "x", "y", "z")),
+    "Eigen::Quaternion": _eigen_quaternion,
+    "QQuaternion": _quaternion("qt", "wxyz", {16: "float"}),
+    "QGenericMatrix": _qt_generic,
+    "QTransform": _planar("qt", "double", _QT_PLANAR),
+    "aiMatrix4x4t": _templated_matrix("assimp", (4, 4), ROW_MAJOR),
+    "aiMatrix3x3t": _templated_matrix("assimp", (3, 3), ROW_MAJOR),
+    "aiQuaterniont": _quaternion("assimp", "wxyz", {}),
+    "btMatrix3x3": _bullet_matrix3x3,
+    "btTransform": _bullet_transform,
+    "btQuaternion": _quaternion("bullet", "xyzw", _REAL_QUATERNION),
+    "osg::Matrixd": _fixed("osg", "double"),
+    "osg::Matrixf": _fixed("osg", "float"),
+    "osg::Quat": _quaternion("osg", "xyzw", {32: "double"}),
+    "Ogre::Matrix4": _matrix_at("ogre", (4, 4), ROW_MAJOR, _REAL_MATRIX4),
+    "Ogre::Affine3": _matrix_at("ogre", (4, 4), ROW_MAJOR, _REAL_MATRIX4),
+    "Ogre::Matrix3": _matrix_at("ogre", (3, 3), ROW_MAJOR, _REAL_MATRIX3),
+    "Ogre::Quaternion": _quaternion("ogre", "wxyz", _REAL_QUATERNION),
+    "irr::core::CMatrix4": _templated_matrix("irrlicht", (4, 4), COLUMN_MAJOR),
+    "irr::core::quaternion": _quaternion("irrlicht", "xyzw", {16: "float"}),
+    "cv::Matx": _opencv_matx,
+    "cv::Affine3": _templated_matrix("opencv", (4, 4), ROW_MAJOR),
+    "sf::Transform": _planar("sfml", "float", _SFML_PLANAR),
+    "_cairo_matrix": _planar("cairo", "double", _CAIRO_PLANAR),
+    "cairo_matrix_t": _planar("cairo", "double", _CAIRO_PLANAR),
+    "b2Transform": _planar("box2d", "float", _BOX2D_PLANAR),
+    "VkTransformMatrixKHR": _fixed("vulkan", "float", (3, 4)),  # float matrix[3][4]
+    "FQuat": _unreal_quaternion,
+    "UE::Math::TQuat": _unreal_quaternion,
+    "FTransform": _unreal_transform,
+    "UE::Math::TTransform": _unreal_transform,
+    "FRotator": _unreal_rotator,
+    "UE::Math::TRotator": _unreal_rotator,
+    "std::array": _std_array,
+    "std::__1::array": _std_array,
+}
+
+# typedef names that say more than the array they stand for (cglm: mat3 is float[3][3],
+# versor is float[4]); asked only about typedefs, with the array's size
+TYPEDEFS = {
+    "versor": lambda size: MatrixType("cglm", "float", None, COLUMN_MAJOR, 0, QUATERNION,
+                                      quaternion_elements("xyzw", "float"))
+    if size == 16 else None,
+    "mat3": lambda size: MatrixType("cglm", "float", (3, 3), COLUMN_MAJOR, 0)
+    if size == 36 else None,
 }
 
 # anchored regular expressions on the whole name that match every name
-# BUILTIN knows; LLDB registers its formatters with these
-BUILTIN_PATTERNS = tuple("^" + re.escape(base) + "(<.+>)?$" for base in BUILTIN)
+# BUILTIN knows; LLDB registers its formatters with these (std::array among
+# them with the plain arrays' options: most std::arrays are no matrix)
+ARRAY_BASES = ("std::array", "std::__1::array")
+BUILTIN_PATTERNS = tuple("^" + re.escape(base) + "(<.+>)?$" for base in BUILTIN
+                         if base not in ARRAY_BASES)
+ARRAY_CLASS_PATTERNS = tuple("^" + re.escape(base) + "<.+>$" for base in ARRAY_BASES)
+TYPEDEF_PATTERNS = tuple("^" + re.escape(name) + "$" for name in TYPEDEFS)
 
 
 class UserType(namedtuple("UserType", "pattern regex matrix_type")):
@@ -211,6 +504,54 @@ def classify(name, size=None):
                     found = None
     _cache[key] = found
     return found
+
+
+def classify_typedef(name, size):
+    """The MatrixType a typedef's own name tells (cglm's ``versor``, ``mat3``), or None."""
+    classifier = TYPEDEFS.get(name)
+    return classifier(size) if classifier is not None else None
+
+
+def resolve(matrix_type, member_offset):
+    """``matrix_type`` with its ``members`` turned into ``elements``; None if one is missing.
+
+    ``member_offset(path)`` is the adapter's: the byte offset of the member
+    ``path`` ("a.b"; base classes and anonymous unions looked through) from
+    the value's start, or None.  Types without members come back unchanged.
+    """
+    if matrix_type is None or matrix_type.members is None:
+        return matrix_type
+    offsets, elements = {}, []
+    for path, extra in matrix_type.members:
+        if path not in offsets:
+            offsets[path] = member_offset(path)
+        if offsets[path] is None:
+            return None
+        elements.append(offsets[path] + extra)
+    return matrix_type._replace(elements=tuple(elements), members=None)
+
+
+def member_offset(root, path, field):
+    """Byte offset of the member ``path`` ("a.b") from the start of type ``root``, or None.
+
+    ``field(type, name)`` is the adapter's: (offset, member type) of the
+    member ``name`` of ``type`` (looking through base classes and anonymous
+    members), or None.
+    """
+    offset = 0
+    for name in path.split("."):
+        found = field(root, name)
+        if found is None:
+            return None
+        offset += found[0]
+        root = found[1]
+    return offset
+
+
+def incomplete(matrix_type):
+    """The marker type for a catalog type whose body the debug info lacks."""
+    return MatrixType(matrix_type.family, matrix_type.scalar or "float", None, COLUMN_MAJOR, 0,
+                      INCOMPLETE)
 
 
 def register_user_type(pattern, layout=COLUMN_MAJOR, scalar="float", offset=0, shape=(4, 4)):

@@ -230,3 +230,134 @@ def report(result, precision=6, ascii=False):
     for warning in result.warnings:
         lines.append("  note:        " + warning)
     return "\n".join(lines)
+
+
+# -- quaternions, TRS structs, rotators and 2D transforms (quaternion.py, planar.py) --
+
+def _quaternion_rotation(result, digits, degree):
+    """``R[xyz]=(...)`` of a quaternion reading, or its zero marker."""
+    if result.quaternion is None:
+        return "zero quaternion: no rotation" if result.translation is None else "R=zero quaternion"
+    zero_angle = result.precision.tolerance * _DEGREES_PER_RADIAN
+    return "R[%s]=%s" % (result.order, triple(result.rotation, digits, zero_angle, degree))
+
+
+def _parts_tolerances(result, translation, scale):
+    """(translation, scale) thresholds below which a TRS or 2D part prints as 0."""
+    tolerance = result.precision.tolerance
+    scale_reference = max(abs(value) for value in scale) if scale else 0.0
+    translation_reference = max([scale_reference] + [abs(value) for value in translation])
+    return tolerance * translation_reference, tolerance * scale_reference
+
+
+def quaternion_summary(result, precision=6, ascii=False):
+    """``R[xyz]=(10°, 20°, 30°)`` (``T=(…) R[…]=(…) S=(…)`` for a TRS struct), then flags."""
+    digits = min(int(precision), result.precision.digits)
+    if result.kind == "non-finite":
+        name, value = result.bad_component
+        return "non-finite: %s in %s" % (value, name)
+    text = _quaternion_rotation(result, digits, degree_sign(ascii))
+    if result.translation is not None:
+        zero_translation, zero_scale = _parts_tolerances(result, result.translation, result.scale)
+        text = "T=%s %s S=%s" % (triple(result.translation, digits, zero_translation), text,
+                                 triple(result.scale, digits, zero_scale))
+    found = quaternion_flags(result, digits)
+    return text + (" " + " ".join(found) if found else "")
+
+
+def quaternion_flags(result, digits=6):
+    found = []
+    if result.mirrored:
+        found.append("mirrored")
+    if result.gimbal_lock:
+        found.append("gimbal-lock")
+    if result.quaternion is not None and not result.is_unit:
+        found.append("norm=" + number(result.norm, digits))
+    return found
+
+
+def quaternion_report(result, precision=6, ascii=False):
+    """The ``matrix`` command's report of a quaternion or TRS struct."""
+    digits = min(int(precision), result.precision.digits)
+    degree = degree_sign(ascii)
+    trs = result.translation is not None
+    stored = result.values[3:7] if trs else result.values
+    lines = ["%s (%s)" % ("translation, rotation, scale" if trs else "quaternion", result.dtype)]
+    if trs:
+        lines.append("  translation: " + triple(result.values[:3], digits))
+    lines.append("  stored:      w=%s x=%s y=%s z=%s" % tuple(number(v, digits) for v in stored))
+    if trs:
+        lines.append("  scale:       " + triple(result.values[7:], digits))
+    lines.append("  summary:     " + quaternion_summary(result, precision, ascii))
+    if result.quaternion is not None:
+        zero_angle = result.precision.tolerance * _DEGREES_PER_RADIAN
+        axis, angle = result.axis_angle
+        lines += [
+            "  rotation:    " + result.order + " " + triple(result.rotation, digits, zero_angle,
+                                                           degree),
+            "  unit:        w=%s x=%s y=%s z=%s" % tuple(
+                number(q, digits, result.precision.tolerance) for q in result.quaternion),
+            "  axis-angle:  %s%s about %s" % (number(angle, digits, zero_angle), degree,
+                                             triple(axis, digits, result.precision.tolerance)),
+        ]
+    if result.norm is not None:
+        lines.append("  norm:        %s%s" % (number(result.norm, digits),
+                                              "" if result.is_unit else " (not unit: normalised)"))
+    found = quaternion_flags(result, digits)
+    lines.append("  flags:       " + (", ".join(found) if found else "none"))
+    return "\n".join(lines)
+
+
+def rotator_summary(result, precision=6, ascii=False):
+    """Euler angles stored in degrees, in the library's own order: ``R[pitch,yaw,roll]=(…)``."""
+    digits = min(int(precision), 6 if result.dtype == "float32" else 17)
+    if not all(value - value == 0.0 for value in result.values):
+        bad = next(index for index, value in enumerate(result.values) if value - value != 0.0)
+        return "non-finite: %s in %s" % (result.values[bad], result.NAMES[bad])
+    return "R[%s]=%s" % (",".join(result.NAMES), triple(result.values, digits, 0.0,
+                                                         degree_sign(ascii)))
+
+
+def planar_summary(result, precision=6, ascii=False):
+    """``T=(x, y) R=θ° S=(sx, sy)`` then ``mirrored``, ``shear=h``, ``degenerate``."""
+    digits = min(int(precision), result.precision.digits)
+    if result.kind == "non-finite":
+        for row, values in enumerate(result.matrix):
+            for column, value in enumerate(values):
+                if value - value != 0.0:
+                    return "non-finite: %s at row %d, column %d" % (value, row, column)
+    if result.kind == "projective":
+        return "projective 2D: bottom row %s, not (0, 0, 1)" % triple(result.matrix[2], digits)
+    zero_translation, zero_scale = _parts_tolerances(result, result.translation, result.scale)
+    zero_angle = result.precision.tolerance * _DEGREES_PER_RADIAN
+    text = "T=%s R=%s S=%s" % (triple(result.translation, digits, zero_translation),
+                               number(result.rotation[0], digits, zero_angle)
+                               + degree_sign(ascii),
+                               triple(result.scale, digits, zero_scale))
+    found = planar_flags(result, digits)
+    return text + (" " + " ".join(found) if found else "")
+
+
+def planar_flags(result, digits=6):
+    found = []
+    if result.mirrored:
+        found.append("mirrored")
+    if result.shear is not None and result.shear[0]:
+        found.append("shear=" + number(result.shear[0], digits))
+    if result.kind == "degenerate":
+        found.append("degenerate")
+    return found
+
+
+def planar_report(result, precision=6, ascii=False):
+    """The ``matrix`` command's report of a 2D transform."""
+    digits = min(int(precision), result.precision.digits)
+    lines = ["2D transform (%s)" % result.dtype, "  M (rows, acting on column vectors):"]
+    for row in result.matrix:
+        lines.append("    " + "  ".join("%12s" % number(v, digits) for v in row))
+    lines.append("  summary:     " + planar_summary(result, precision, ascii))
+    if result.is_affine:
+        lines.append("  determinant: " + number(result.determinant, digits))
+    found = planar_flags(result, digits)
+    lines.append("  flags:       " + (", ".join(found) if found else "none"))
+    return "\n".join(lines)

@@ -18,8 +18,9 @@ SETTING_DOCS = {
     "arrays": ("auto", "Plain float[16]/double[16]/float[4][4]/double[4][4] arrays: auto (only "
                        "when the numbers form a transform), on, off, column-major or row-major "
                        "(always, in that layout)."),
-    "depth": ("gl", "Clip-space depth range assumed for perspective matrices: gl ([-1, 1]) or "
-                    "d3d ([0, 1], also Vulkan)."),
+    "depth": ("auto", "Clip-space depth range assumed for perspective matrices: auto (by type: "
+                      "d3d for Direct3D, DirectXMath, Unreal and Irrlicht, else gl), gl "
+                      "([-1, 1]) or d3d ([0, 1], also Vulkan)."),
 }
 
 
@@ -59,8 +60,15 @@ def _arrays(value):
     return layout
 
 
+def _depth(value):
+    """auto (the type's own depth range, see catalog.DEFAULT_DEPTH), gl or d3d."""
+    if str(value).strip().lower() == "auto":
+        return "auto"
+    return projection.normalize_depth(value)
+
+
 _PARSERS = {"order": _order, "precision": _precision, "ascii": _boolean, "arrays": _arrays,
-            "depth": projection.normalize_depth}
+            "depth": _depth}
 
 
 def _check_name(name):

@@ -25,22 +25,24 @@ def expectations(source="matrices.cpp"):
         return [match.groups() for match in map(_EXPECT.search, handle) if match]
 
 
-def build(source="matrices.cpp", compiler="g++", flags=("-g", "-O0"), output=None):
+def build(source="matrices.cpp", compiler="g++", flags=("-g", "-O0"), output=None,
+          libraries=()):
     """Compile tests/fixtures/SOURCE with COMPILER and FLAGS; return the program's path.
 
-    Builds are cached by source path and contents, compiler and flags.
+    ``libraries`` (e.g. "-lcairo") come after the source.  Builds are cached
+    by source path and contents, compiler, flags and libraries.
     """
     path = os.path.join(FIXTURES, source)
     with open(path, "rb") as handle:
         # the path too: debug info names the source file, which DAP breakpoints match
-        digest = hashlib.sha1(handle.read() + repr((path, compiler, flags)).encode()).hexdigest()[:12]
+        digest = hashlib.sha1(handle.read() + repr((path, compiler, flags, libraries)).encode()).hexdigest()[:12]
     os.makedirs(BUILD, exist_ok=True)
     name = os.path.basename(os.path.splitext(source)[0])
     program = output or os.path.join(BUILD, "%s-%s-%s" % (name,
                                                           os.path.basename(compiler), digest))
     if not os.path.exists(program):
         command = [compiler, *flags, "-std=c++17", "-I/usr/include/eigen3", "-o",
-                   program + ".tmp", path]
+                   program + ".tmp", path, *libraries]
         subprocess.run(command, check=True, capture_output=True, text=True)
         os.replace(program + ".tmp", program)
     return program

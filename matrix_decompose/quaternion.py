@@ -1,0 +1,158 @@
+"""Reading rotations stored as quaternions, and rigid transforms stored as parts.
+
+A quaternion q = (w, x, y, z) -- in whatever order a library stores it; the
+catalog hands the components over as w, x, y, z -- is a rotation once
+normalised.  Its reading is the rotation in the current Euler order (the
+same angles a matrix with that rotation reads), the unit quaternion with
+w >= 0 and the axis-angle.  A quaternion whose norm differs from 1 by more
+than its data's rounding (relative 1e-5 for float32, 1e-13 for float64) is
+flagged ``norm=N``, its rotation still shown, normalised; the zero
+quaternion has no rotation and says so.
+
+A TRS struct (translation, rotation quaternion, scale as separate members:
+Unreal's FTransform, glTF-style nodes) reads straight from its parts,
+M = T . R(q) . S: nothing is recomputed from a product.  FRotator-style
+structs store Euler angles in degrees already (Unreal: pitch about Y,
+yaw about Z, roll about X, applied roll, pitch, yaw).
+"""
+
+import math
+from collections import namedtuple
+
+from . import euler
+from .decomposition import PRECISIONS
+
+ROTATION, ZERO, NON_FINITE = "rotation", "zero quaternion", "non-finite"
+_DEGREES = 180.0 / math.pi
+
+
+class QuaternionReading(namedtuple("QuaternionReading",
+                                   "kind values quaternion norm rotation order gimbal_lock "
+                                   "dtype translation scale")):
+    """One quaternion (or TRS struct) read.
+
+    ``values``: the numbers as given (w, x, y, z; for TRS, T then q then S);
+    ``quaternion``: unit, w >= 0 (None for the zero or a non-finite one);
+    ``norm``: the stored quaternion's length; ``rotation``: degrees in
+    ``order``; ``translation``/``scale``: a TRS struct's parts, else None.
+    """
+
+    __slots__ = ()
+
+    @property
+    def precision(self):
+        return PRECISIONS[self.dtype]
+
+    @property
+    def is_unit(self):
+        return self.norm is not None and abs(self.norm - 1.0) <= self.precision.tolerance
+
+    @property
+    def axis_angle(self):
+        """((x, y, z), angle in degrees in [0, 180]); None without a rotation."""
+        if self.quaternion is None:
+            return None
+        axis, angle = euler.axis_angle_from_quaternion(self.quaternion)
+        return axis, angle * _DEGREES
+
+    @property
+    def mirrored(self):
+        return self.scale is not None and self.scale[0] * self.scale[1] * self.scale[2] < 0.0
+
+    @property
+    def determinant(self):
+        if self.scale is None:
+            return None
+        return self.scale[0] * self.scale[1] * self.scale[2]
+
+    @property
+    def bad_component(self):
+        """The name of the first non-finite number, or None."""
+        names = ("w", "x", "y", "z") if self.translation is None else \
+            ("translation.x", "translation.y", "translation.z", "rotation.w", "rotation.x",
+             "rotation.y", "rotation.z", "scale.x", "scale.y", "scale.z")
+        for name, value in zip(names, self.values):
+            if value - value != 0.0:
+                return name, value
+        return None
+
+    def summary(self, precision=6, ascii=False):
+        from .formatting import quaternion_summary
+        return quaternion_summary(self, precision, ascii)
+
+    def report(self, precision=6, ascii=False):
+        from .formatting import quaternion_report
+        return quaternion_report(self, precision, ascii)
+
+
+def rotation_matrix(quaternion):
+    """The 3x3 rotation (rows, column vectors) of a unit quaternion (w, x, y, z)."""
+    w, x, y, z = quaternion
+    return ((1.0 - 2.0 * (y * y + z * z), 2.0 * (x * y - w * z), 2.0 * (x * z + w * y)),
+            (2.0 * (x * y + w * z), 1.0 - 2.0 * (x * x + z * z), 2.0 * (y * z - w * x)),
+            (2.0 * (x * z - w * y), 2.0 * (y * z + w * x), 1.0 - 2.0 * (x * x + y * y)))
+
+
+def _finite(values):
+    total = sum(values)
+    return total - total == 0.0 or all(value - value == 0.0 for value in values)
+
+
+def read_quaternion(values, order="xyz", dtype="float64", translation=None, scale=None):
+    """Read ``values`` = (w, x, y, z) as a rotation in Euler ``order``."""
+    if order not in euler.CONVENTIONS:
+        euler.convention(order)  # raises with the reason
+    precision = PRECISIONS[dtype]
+    values = tuple(float(value) for value in values)
+    stored = values if translation is None else tuple(translation) + values + tuple(scale)
+    if not _finite(stored):
+        return QuaternionReading(NON_FINITE, stored, None, None, None, order, False, dtype,
+                                 translation, scale)
+    w, x, y, z = values
+    largest = max(abs(w), abs(x), abs(y), abs(z))
+    if largest == 0.0:
+        return QuaternionReading(ZERO, stored, None, 0.0, None, order, False, dtype,
+                                 translation, scale)
+    # scaled first: no overflow or underflow for any finite components
+    w, x, y, z = w / largest, x / largest, y / largest, z / largest
+    length = math.sqrt(w * w + x * x + y * y + z * z)
+    w, x, y, z = w / length, x / length, y / length, z / length
+    if w < 0.0:
+        w, x, y, z = -w, -x, -y, -z
+    unit = (w, x, y, z)
+    (a, b, c), locked = euler.angles_from_matrix(rotation_matrix(unit), order,
+                                                 precision.lock_tolerance)
+    return QuaternionReading(ROTATION, stored, unit, length * largest,
+                             (a * _DEGREES, b * _DEGREES, c * _DEGREES), order, locked, dtype,
+                             translation, scale)
+
+
+def read_trs(values, order="xyz", dtype="float64"):
+    """Read ``values`` = translation x, y, z, quaternion w, x, y, z, scale x, y, z."""
+    values = tuple(float(value) for value in values)
+    return read_quaternion(values[3:7], order, dtype, values[:3], values[7:10])
+
+
+def read_rotator(values, dtype="float64"):
+    """Unreal's FRotator: (pitch, yaw, roll) in degrees, as stored."""
+    return RotatorReading(tuple(float(value) for value in values), dtype)
+
+
+class RotatorReading(namedtuple("RotatorReading", "values dtype")):
+    """Euler angles stored in degrees: shown as they are, in the library's own order."""
+
+    __slots__ = ()
+    kind = "rotator"
+    translation = scale = determinant = None
+    NAMES = ("pitch", "yaw", "roll")
+
+    @property
+    def rotation(self):
+        return self.values
+
+    def summary(self, precision=6, ascii=False):
+        from .formatting import rotator_summary
+        return rotator_summary(self, precision, ascii)
+
+    def report(self, precision=6, ascii=False):
+        return "rotator (%s)\n  summary:     %s" % (self.dtype, self.summary(precision, ascii))
