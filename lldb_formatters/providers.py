@@ -45,20 +45,20 @@ def matrix_type_of(sbtype):
     """
     unqualified = sbtype.GetUnqualifiedType()
     canonical = unqualified.GetCanonicalType()
-    if unqualified.IsTypedefType():
-        found = catalog.classify_typedef(unqualified.GetName(), canonical.GetByteSize())
+    if sbtype.IsTypedefType():  # (GetUnqualifiedType() strips a typedef of an array)
+        found = catalog.classify_typedef(sbtype.GetName(), canonical.GetByteSize())
         if found is not None:
             return found
     if canonical.IsArrayType():
         return array_matrix_type(canonical)
     size = canonical.GetByteSize()
+    if not size or not canonical.IsTypeComplete():
+        known = catalog.classify(canonical.GetName(), None)
+        return catalog.incomplete(known) if known is not None else None
     found = catalog.classify(canonical.GetName(), size)
     if found is None and unqualified.IsTypedefType():
         # a user type registered by its typedef name
         found = catalog.classify(unqualified.GetName(), size)
-    if found is None and not size and not canonical.IsTypeComplete():
-        known = catalog.classify(canonical.GetName(), None)
-        return catalog.incomplete(known) if known is not None else None
     if found is not None and found.members is not None:
         found = catalog.resolve(found, lambda path: catalog.member_offset(canonical, path, _field))
     return found

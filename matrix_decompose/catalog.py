@@ -431,7 +431,7 @@ BUILTIN = {
     "_cairo_matrix": _planar("cairo", "double", _CAIRO_PLANAR),
     "cairo_matrix_t": _planar("cairo", "double", _CAIRO_PLANAR),
     "b2Transform": _planar("box2d", "float", _BOX2D_PLANAR),
-    "VkTransformMatrixKHR": _fixed("vulkan", "float", (3, 4)),  # float matrix[3][4]
+    "VkTransformMatrixKHR": _matrix_at("vulkan", (3, 4), ROW_MAJOR, {48: "float", None: "float"}),
     "FQuat": _unreal_quaternion,
     "UE::Math::TQuat": _unreal_quaternion,
     "FTransform": _unreal_transform,

@@ -73,7 +73,7 @@ def canonical_rows(flat, layout):
         if layout == COLUMN_MAJOR:
             rows = [[flat[c * 3 + r] for c in range(3)] + [0.0] for r in range(3)]
         else:
-            rows = [flat[r * 3:r * 3 + 3] + [0.0] for r in range(3)]
+            rows = [list(flat[r * 3:r * 3 + 3]) + [0.0] for r in range(3)]
         return rows + [[0.0, 0.0, 0.0, 1.0]]
     raise ValueError("expected 9, 12 or 16 numbers, got %d" % count)
 

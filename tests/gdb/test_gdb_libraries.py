@@ -1,0 +1,39 @@
+"""Every library's own types, from its real headers, in both GDBs: `print` of each value,
+inside a struct, through a pointer and in a std::vector."""
+
+import pytest
+
+from gdb_harness import NO_TRACEBACK, printed
+
+import libraries  # noqa: E402 (gdb_harness puts tests/ on sys.path)
+
+
+@pytest.fixture(scope="module", params=sorted(libraries.LIBRARIES))
+def library(request):
+    name = request.param
+    absent = libraries.missing(name)
+    if absent:
+        pytest.skip("%s headers not installed (apt-get install %s)" % (name, " ".join(absent)))
+    return name, libraries.build(name, "g++")
+
+
+def test_every_value_prints_its_summary(gdb, library):
+    name, program = library
+    expected = libraries.expectations(name)
+    names = [variable for variable, _ in expected]
+    shown, errors, _ = printed(gdb, program, names)
+    assert list(zip(names, shown)) == expected
+    assert not NO_TRACEBACK.search(errors)
+
+
+def test_inside_a_struct_through_a_pointer_and_in_a_vector(gdb, library):
+    name, program = library
+    first = libraries.expectations(name)[0][1]
+    expressions = ["inside", "*through"]
+    wanted = ["{value = %s, id = 7}" % first, first]
+    if libraries.has_variable(name, "listed"):
+        expressions.append("listed")
+        wanted.append("std::vector of length 2, capacity 2 = {%s, %s}" % (first, first))
+    shown, errors, _ = printed(gdb, program, expressions)
+    assert shown == wanted
+    assert not NO_TRACEBACK.search(errors)

@@ -1,0 +1,64 @@
+"""The per-library fixtures (tests/fixtures/lib_*.cpp): how to build each, and what it shows.
+
+Each fixture builds its transforms through its library's own functions from
+the library's real headers (Debian packages; scripts/install-deps.sh installs
+them).  A library whose headers are missing is skipped with the package to
+install, never passed.  Every fixture also holds ``inside`` (a struct
+``Holder { T value; int id; }`` around its first value), ``through`` (a
+pointer to it) and, where the type can live in one, ``listed`` (a
+``std::vector`` of two copies): what those show is derived from the first
+expectation.
+"""
+
+import os
+
+import support
+
+QT = ("-I/usr/include/x86_64-linux-gnu/qt5", "-fPIC")
+
+# name -> (source, extra compiler flags, libraries to link, {header under /usr/include: package})
+LIBRARIES = {
+    "glm": ("lib_glm.cpp", (), (), {"glm/glm.hpp": "libglm-dev"}),
+    "glm-wxyz": ("lib_glm.cpp", ("-DGLM_FORCE_QUAT_DATA_WXYZ",), (), {"glm/glm.hpp": "libglm-dev"}),
+    "eigen": ("lib_eigen.cpp", (), (), {"eigen3/Eigen/Geometry": "libeigen3-dev"}),
+    "qt": ("lib_qt.cpp", QT, ("-lQt5Gui", "-lQt5Core"),
+           {"x86_64-linux-gnu/qt5/QtGui/QTransform": "qtbase5-dev"}),
+    "assimp": ("lib_assimp.cpp", (), (), {"assimp/types.h": "libassimp-dev"}),
+    "bullet": ("lib_bullet.cpp", ("-I/usr/include/bullet",), (),
+               {"bullet/LinearMath/btTransform.h": "libbullet-dev"}),
+    "bullet-double": ("lib_bullet.cpp", ("-I/usr/include/bullet", "-DBT_USE_DOUBLE_PRECISION"), (),
+                      {"bullet/LinearMath/btTransform.h": "libbullet-dev"}),
+    "osg": ("lib_osg.cpp", (), ("-losg",), {"osg/Matrixd": "libopenscenegraph-dev"}),
+    "ogre": ("lib_ogre.cpp", ("-I/usr/include/OGRE",), ("-lOgreMain",),
+             {"OGRE/OgreMatrix4.h": "libogre-1.12-dev"}),
+    "irrlicht": ("lib_irrlicht.cpp", (), (), {"irrlicht/matrix4.h": "libirrlicht-dev"}),
+    "opencv": ("lib_opencv.cpp", ("-I/usr/include/opencv4",), ("-lopencv_core",),
+               {"opencv4/opencv2/core/affine.hpp": "libopencv-core-dev"}),
+    "2d": ("lib_2d.cpp", (), ("-lsfml-graphics", "-lcairo", "-lbox2d"),
+           {"SFML/Graphics/Transform.hpp": "libsfml-dev", "cairo/cairo.h": "libcairo2-dev",
+            "box2d/box2d.h": "libbox2d-dev"}),
+    "cglm": ("lib_cglm.cpp", (), (), {"cglm/cglm.h": "libcglm-dev"}),
+    "layouts": ("lib_layouts.cpp", (), (), {"glm/glm.hpp": "libglm-dev"}),
+}
+
+
+def missing(name):
+    """The packages whose headers library ``name`` needs and this machine lacks."""
+    headers = LIBRARIES[name][3]
+    return sorted({package for header, package in headers.items()
+                   if not os.path.exists(os.path.join("/usr/include", header))})
+
+
+def build(name, compiler, flags=("-g", "-O0")):
+    """The compiled fixture of library ``name``."""
+    source, extra, libraries, _ = LIBRARIES[name]
+    return support.build(source, compiler, tuple(flags) + tuple(extra), libraries=libraries)
+
+
+def expectations(name):
+    return support.expectations(LIBRARIES[name][0])
+
+
+def has_variable(name, variable):
+    with open(os.path.join(support.FIXTURES, LIBRARIES[name][0]), encoding="utf-8") as handle:
+        return (" %s = " % variable) in handle.read()

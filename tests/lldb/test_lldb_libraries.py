@@ -1,0 +1,76 @@
+"""Every library's own types, from its real headers, in LLDB 16: `frame variable` of each
+value, inside a struct, through a pointer and in a std::vector; and the marker for a type
+whose body clang's default debug info leaves out."""
+
+import pytest
+
+import lldb_harness
+from lldb_harness import support, value_line
+
+import libraries  # noqa: E402 (lldb_harness puts tests/ on sys.path)
+
+# clang drops the bodies of classes whose key function lives in the library unless told
+# not to (measured: osg::Matrixf, sf::Transform, QMatrix3x3)
+STANDALONE = ("-g", "-O0", "-fstandalone-debug")
+
+
+def _library(name, flags=STANDALONE):
+    absent = libraries.missing(name)
+    if absent:
+        pytest.skip("%s headers not installed (apt-get install %s)" % (name, " ".join(absent)))
+    if not support.have("clang++"):
+        pytest.skip("clang++ not installed")
+    return libraries.build(name, "clang++", flags)
+
+
+@pytest.fixture(scope="module", params=sorted(libraries.LIBRARIES))
+def library(request):
+    return request.param, _library(request.param)
+
+
+def _shown(line):
+    """``name = summary`` of a value line; arrays (cglm's mat4, std::array) keep their own
+    children after the summary, as plain float[16] do, so their line ends in " {"."""
+    text = value_line(line)
+    array = line.startswith(("(mat4)", "(std::array<")) or line.split(")")[0].endswith("]")
+    return text[:-2] if array and text.endswith(" {") else text
+
+
+def test_every_value_shows_its_summary(library):
+    name, program = library
+    expected = libraries.expectations(name)
+    commands = ["frame variable " + variable for variable, _ in expected]
+    run = lldb_harness.run(program, commands)
+    run.assert_clean()
+    shown = [_shown(run.first(command)) for command in commands]
+    assert shown == ["%s = %s" % pair for pair in expected]
+
+
+def test_inside_a_struct_through_a_pointer_and_in_a_vector(library):
+    name, program = library
+    variable, first = libraries.expectations(name)[0]
+    commands = ["frame variable inside", "frame variable *through"]
+    listed = libraries.has_variable(name, "listed")
+    if listed:
+        commands.append("frame variable listed")
+    run = lldb_harness.run(program, commands)
+    run.assert_clean()
+    inside = run.output("frame variable inside")
+    assert inside[1] in ("  value = " + first, "  value = %s {" % first)  # an array: " {"
+    assert inside[-2:] == ["  id = 7", "}"]
+    assert _shown(run.first("frame variable *through")) == "*through = " + first
+    if listed:
+        assert run.output("frame variable listed")[1:3] == ["  [0] = " + first,
+                                                            "  [1] = " + first]
+
+
+INCOMPLETE = "<matrix: incomplete type: build with -fstandalone-debug>"
+
+
+@pytest.mark.parametrize("name, variable", [("osg", "fworld"), ("2d", "sprite")])
+def test_a_type_without_its_body_says_so(name, variable):
+    program = _library(name, ("-g", "-O0"))
+    run = lldb_harness.run(program, ["frame variable " + variable])
+    run.assert_clean()
+    assert value_line(run.first("frame variable " + variable)) == "%s = %s" % (variable,
+                                                                              INCOMPLETE)
