@@ -3,7 +3,7 @@ inside a struct, through a pointer and in a std::vector."""
 
 import pytest
 
-from gdb_harness import NO_TRACEBACK, printed
+from gdb_harness import NO_TRACEBACK, STOP, printed, run
 
 import libraries  # noqa: E402 (gdb_harness puts tests/ on sys.path)
 
@@ -37,3 +37,17 @@ def test_inside_a_struct_through_a_pointer_and_in_a_vector(gdb, library):
     shown, errors, _ = printed(gdb, program, expressions)
     assert shown == wanted
     assert not NO_TRACEBACK.search(errors)
+
+
+def test_the_depth_setting_overrides_the_family_default(gdb):
+    if libraries.missing("layouts"):
+        pytest.skip("glm headers not installed (apt-get install libglm-dev)")
+    program = libraries.build("layouts", "g++")
+    shown, errors, _ = printed(gdb, program, ["d3d_projection", "d3d_projection"],
+                               prelude=["set matrix depth gl"])
+    assert shown[0].endswith("(left-handed, OpenGL depth [-1, 1] assumed)")
+    assert "near=0.1 " not in shown[0]  # read as GL depth, the numbers say something else
+    for options, wanted, unwanted in (("--depth gl", "OpenGL depth", "Direct3D/Vulkan depth"),
+                                      ("", "Direct3D/Vulkan depth", "OpenGL depth")):
+        report = "\n".join(run(gdb, program, STOP + ["matrix d3d_projection " + options])[0])
+        assert wanted in report and unwanted not in report

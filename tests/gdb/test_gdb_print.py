@@ -3,6 +3,8 @@
 import os
 import shutil
 
+from matrix_decompose import catalog
+
 from gdb_harness import LOAD, NO_TRACEBACK, ROOT, STOP, USER_TYPE, history, printed, run, support
 
 EXPECTED = support.expectations("matrices.cpp")
@@ -69,9 +71,11 @@ def test_loading_twice_is_harmless_and_lists_the_families(gdb, matrices):
     lines, errors = run(gdb, matrices, ["source " + LOAD, "python import gdb_printers; "
                                         "gdb_printers.register()", "info pretty-printer"]
                         + STOP + ["print world"])
-    listing = lines[lines.index("  matrix"):lines.index("  matrix") + 8]
-    assert listing == ["  matrix", "    arrays", "    directx", "    eigen", "    glm", "    qt",
-                       "    unreal", "    user"]
+    families = sorted(catalog.FAMILIES)
+    listing = lines[lines.index("  matrix"):lines.index("  matrix") + 1 + len(families)]
+    assert listing == ["  matrix"] + ["    " + family for family in families]
+    assert {"arrays", "directx", "eigen", "glm", "qt", "unreal", "user", "assimp", "bullet", "osg",
+            "ogre", "irrlicht", "opencv", "sfml", "cglm", "cairo", "box2d"} <= set(families)
     assert lines.count("  matrix") == 1
     assert history(lines)[1] == WORLD
     assert not errors.strip() or not NO_TRACEBACK.search(errors)
@@ -138,7 +142,7 @@ def test_settings(gdb, matrices):
 def test_show_matrix_lists_every_setting(gdb, matrices):
     lines, _ = run(gdb, matrices, ["set matrix precision 4", "show matrix"])
     assert lines == ["matrix order is xyz.", "matrix precision is 4.", "matrix ascii is off.",
-                     "matrix arrays is auto.", "matrix depth is gl.", "matrix children is auto."]
+                     "matrix arrays is auto.", "matrix depth is auto.", "matrix children is auto."]
     # the same form as one setting's show
     assert run(gdb, matrices, ["show matrix precision"])[0] == ["matrix precision is 6."]
 

@@ -1,0 +1,229 @@
+"""The catalog's model beyond 16 contiguous scalars, and the readings of the new kinds.
+
+Strided and scattered elements, implicit bottom rows, member lookup, quaternions
+(scipy as the oracle), TRS structs, 2D transforms (against their own
+construction), and the depth range each family's projections use.
+"""
+
+import math
+import struct
+
+import numpy
+import pytest
+from scipy.spatial.transform import Rotation
+
+from builders import glm_perspective
+from matrix_decompose import adapter, catalog, decompose
+from matrix_decompose.planar import decompose_planar
+from matrix_decompose.quaternion import read_quaternion, read_trs
+from matrix_decompose.settings import Settings
+
+NAN = float("nan")
+GLM_ALIGNED_MAT3 = "glm::mat<3, 3, float, (glm::qualifier)3>"
+
+
+def _padded_columns(columns, pad, scalar="f"):
+    """Columns of three scalars, each followed by ``pad`` (what aligned glm stores)."""
+    return b"".join(struct.pack("=3" + scalar, *column) + struct.pack("=" + scalar, pad)
+                    for column in columns)
+
+
+def test_a_padded_mat3_reads_its_columns_not_the_padding():
+    matrix_type = catalog.classify(GLM_ALIGNED_MAT3, 48)
+    assert matrix_type.elements == (0, 4, 8, 16, 20, 24, 32, 36, 40)
+    # R = rotate(90 deg about z) * scale(2, 3, 4); padding holds NaN, which must not leak in
+    data = _padded_columns([(0, 2, 0), (-3, 0, 0), (0, 0, 4)], NAN)
+    assert adapter.summary_or_marker(matrix_type, data) == "R[xyz]=(0°, 0°, 90°) S=(2, 3, 4)"
+    assert adapter.unpack(matrix_type, data) == (0, 2, 0, -3, 0, 0, 0, 0, 4)
+
+
+def test_a_packed_mat3_stays_contiguous():
+    assert catalog.classify("glm::mat<3, 3, float, (glm::qualifier)0>", 36).elements is None
+
+
+def test_grid_places_element_r_c_at_offset_plus_strides():
+    assert catalog.grid(2, 2, "row-major", 16, 4, start=8) == (8, 12, 24, 28)
+    assert catalog.grid(2, 2, "column-major", 16, 4, start=8) == (8, 24, 12, 28)
+
+
+def test_bullet_transform_reads_basis_rows_and_the_origin_apart():
+    matrix_type = catalog.classify("btTransform", 64)
+    # rows of four floats (the fourth unused), then the origin
+    rows = [(0, -1, 0, NAN), (1, 0, 0, NAN), (0, 0, 1, NAN)]
+    data = b"".join(struct.pack("=4f", *row) for row in rows) + struct.pack("=4f", 5, 6, 7, NAN)
+    assert adapter.summary_or_marker(matrix_type, data) == \
+        "T=(5, 6, 7) R[xyz]=(0°, 0°, 90°) S=(1, 1, 1)"
+    assert catalog.classify("btTransform", 128).scalar == "double"
+
+
+def test_a_row_major_3x3_given_as_a_tuple():
+    assert decompose((2, 0, 0, 0, 3, 0, 0, 0, 4), layout="row-major").summary() == \
+        "R[xyz]=(0°, 0°, 0°) S=(2, 3, 4)"
+
+
+def test_members_resolve_to_offsets_and_a_missing_one_means_no_type():
+    glm_quat = catalog.classify("glm::qua<float, (glm::qualifier)0>", 16)
+    xyzw = {"x": 0, "y": 4, "z": 8, "w": 12}
+    resolved = catalog.resolve(glm_quat, xyzw.get)
+    assert resolved.elements == (12, 0, 4, 8)  # w, x, y, z
+    wxyz = {"w": 0, "x": 4, "y": 8, "z": 12}
+    assert catalog.resolve(glm_quat, wxyz.get).elements == (0, 4, 8, 12)
+    assert catalog.resolve(glm_quat, {"x": 0}.get) is None
+
+
+def test_member_offset_walks_a_path():
+    fields = {("T", "a"): (8, "A"), ("A", "b"): (4, "float")}
+    assert catalog.member_offset("T", "a.b", lambda t, n: fields.get((t, n))) == 12
+    assert catalog.member_offset("T", "a.c", lambda t, n: fields.get((t, n))) is None
+
+
+@pytest.mark.parametrize("index", range(40))
+def test_quaternion_rotation_agrees_with_scipy(index):
+    rotation = Rotation.random(random_state=index)
+    x, y, z, w = rotation.as_quat()
+    for order in ("xyz", "ZYX", "zxy"):
+        reading = read_quaternion((w, x, y, z), order)
+        rebuilt = Rotation.from_euler(order, reading.rotation, degrees=True)
+        assert numpy.allclose(rebuilt.as_matrix(), rotation.as_matrix(), atol=1e-9)
+        assert reading.is_unit
+        assert "norm" not in reading.summary()
+
+
+def test_a_non_unit_quaternion_is_flagged_and_still_read_normalised():
+    w, x, y, z = math.cos(math.radians(15)), 0.0, 0.0, math.sin(math.radians(15))
+    reading = read_quaternion((3 * w, 3 * x, 3 * y, 3 * z), "xyz", "float32")
+    assert reading.summary() == "R[xyz]=(0°, 0°, 30°) norm=3"
+    assert reading.quaternion == pytest.approx((w, x, y, z))
+
+
+def test_the_zero_and_non_finite_quaternions_say_so():
+    assert read_quaternion((0, 0, 0, 0)).summary() == "zero quaternion: no rotation"
+    assert read_quaternion((1, NAN, 0, 0)).summary() == "non-finite: nan in x"
+    assert read_quaternion((1e300, 1e300, 0, 0)).summary() == "R[xyz]=(90°, 0°, 0°) norm=1.41421e+300"
+
+
+def test_quaternion_children_and_report():
+    matrix_type = catalog.classify("Ogre::Quaternion", 16)
+    half = math.sqrt(0.5)
+    data = struct.pack("=4f", half, 0, half, 0)  # w, x, y, z: 90 degrees about y
+    summary, parts = adapter.summary_and_children(matrix_type, data)
+    assert summary == "R[xyz]=(0°, 90°, 0°) gimbal-lock"
+    assert [name for name, _ in parts] == ["rotation", "quaternion", "axis", "angle", "norm"]
+    assert dict(parts)["angle"] == pytest.approx((90.0,))
+    report = adapter.report_or_marker(matrix_type, data)
+    assert "axis-angle:  90° about (0, 1, 0)" in report
+
+
+def test_trs_reads_straight_from_its_parts():
+    q = Rotation.from_euler("xyz", (10, 20, 30), degrees=True).as_quat()
+    reading = read_trs((1, 2, 3, q[3], q[0], q[1], q[2], 2, 3, -4))
+    assert reading.summary() == "T=(1, 2, 3) R[xyz]=(10°, 20°, 30°) S=(2, 3, -4) mirrored"
+
+
+def test_unreal_transform_members():
+    matrix_type = catalog.classify("FTransform", 96)
+    assert matrix_type.scalar == "double" and matrix_type.kind == catalog.TRS
+    offsets = {"Rotation": 0, "Translation": 32, "Scale3D": 64}
+    resolved = catalog.resolve(matrix_type, offsets.get)
+    assert resolved.elements == (32, 40, 48, 24, 0, 8, 16, 64, 72, 80)
+
+
+def planar_values(tx, ty, degrees, sx, sy, shear=0.0):
+    """m00, m10, m01, m11, m02, m12 of T . R . H . S with H = [[1, shear], [0, 1]]."""
+    c, s = math.cos(math.radians(degrees)), math.sin(math.radians(degrees))
+    col0 = (c * sx, s * sx)
+    col1 = (c * shear * sy - s * sy, s * shear * sy + c * sy)
+    return col0 + col1 + (tx, ty)
+
+
+@pytest.mark.parametrize("parts", [(5, 6, 30, 2, 3, 0), (-1, 0, -120, 0.5, 4, 0.25),
+                                   (0, 0, 179, 1, 1, 0), (0, 0, 10, 1, -2, 0)])
+def test_planar_decomposition_recovers_its_construction(parts):
+    tx, ty, degrees, sx, sy, shear = parts
+    result = decompose_planar(planar_values(*parts))
+    assert result.translation == pytest.approx((tx, ty))
+    assert result.rotation[0] == pytest.approx(degrees)
+    assert result.scale == pytest.approx((sx, sy))
+    assert result.shear[0] == pytest.approx(shear, abs=1e-12)
+    assert result.mirrored == (sx * sy < 0)
+
+
+def test_planar_mirror_goes_where_the_turn_is_smallest():
+    assert decompose_planar((-1, 0, 0, 1, 0, 0)).summary() == "T=(0, 0) R=0° S=(-1, 1) mirrored"
+    assert decompose_planar((1, 0, 0, -1, 0, 0)).summary() == "T=(0, 0) R=0° S=(1, -1) mirrored"
+
+
+def test_planar_box2d_projective_and_bad_forms():
+    s, c = math.sin(math.radians(30)), math.cos(math.radians(30))
+    assert decompose_planar((5, 6, s, c)).summary() == "T=(5, 6) R=30° S=(1, 1)"
+    assert decompose_planar((1, 0, 0, 1, 0, 0, 0.5, 0, 1)).summary() == \
+        "projective 2D: bottom row (0.5, 0, 1), not (0, 0, 1)"
+    assert decompose_planar((1, 0, NAN, 1, 0, 0)).summary() == "non-finite: nan at row 0, column 1"
+    assert decompose_planar((1, 0, 2, 0, 0, 0)).summary() == "T=(0, 0) R=0° S=(1, 0) degenerate"
+
+
+def test_sfml_transform_reads_the_3x3_inside_its_4x4():
+    matrix_type = catalog.classify("sf::Transform", 64)
+    values = [0.0] * 16
+    m00, m10, m01, m11, m02, m12 = planar_values(5, 6, 30, 2, 3)
+    for index, value in zip((0, 1, 4, 5, 12, 13, 15, 10), (m00, m10, m01, m11, m02, m12, 1, 1)):
+        values[index] = value
+    data = struct.pack("=16f", *values)
+    assert adapter.summary_or_marker(matrix_type, data) == "T=(5, 6) R=30° S=(2, 3)"
+
+
+def _projection_bytes(depth):
+    rows = glm_perspective(60, 1.5, 0.1, 100, handedness="left", depth=depth)
+    return struct.pack("=16f", *[rows[r][c] for c in range(4) for r in range(4)])
+
+
+@pytest.mark.parametrize("name, depth", [("D3DMATRIX", "d3d"), ("FMatrix", "d3d"),
+                                         ("irr::core::CMatrix4<float>", "d3d"),
+                                         ("QMatrix4x4", "gl"), ("osg::Matrixf", "gl")])
+def test_each_family_reads_projections_with_its_own_depth(name, depth):
+    matrix_type = catalog.classify(name, 64)
+    assert matrix_type.depth == depth
+    summary = adapter.summary_or_marker(matrix_type, _projection_bytes(depth))
+    assert "near=0.1 far=100" in summary
+    assert ("Direct3D/Vulkan" if depth == "d3d" else "OpenGL") in summary
+
+
+def test_the_depth_setting_and_option_override_the_family():
+    matrix_type = catalog.classify("D3DMATRIX", 64)
+    data = _projection_bytes("gl")
+    settings = Settings()
+    assert settings.depth == "auto"
+    settings.set("depth", "gl")
+    assert "near=0.1 far=100 (left-handed, OpenGL" in adapter.summary_or_marker(
+        matrix_type, data, settings)
+    assert "OpenGL depth" in adapter.report_or_marker(matrix_type, data, Settings(), depth="gl")
+    settings.set("depth", "auto")
+    assert settings.show("depth") == "auto"
+
+
+def test_elements_off_the_scalar_grid_give_a_marker():
+    matrix_type = catalog.MatrixType("user", "float", None, "column-major", 0,
+                                     catalog.QUATERNION, (0, 4, 8, 14))
+    assert adapter.summary_or_marker(matrix_type, bytes(32)).startswith("<matrix: elements")
+
+
+def test_typedef_names_and_std_array():
+    assert catalog.classify_typedef("versor", 16).kind == catalog.QUATERNION
+    assert catalog.classify_typedef("versor", 32) is None
+    assert catalog.classify_typedef("mat3", 36).shape == (3, 3)
+    assert catalog.classify("std::array<double, 16>", 128).layout is None  # decided by numbers
+    assert catalog.classify("std::array<int, 16>", 64) is None
+    assert catalog.classify("std::array<std::array<float, 4>, 4>", 64).scalar == "float"
+
+
+def test_quantities_of_the_new_kinds():
+    quaternion = catalog.classify("Ogre::Quaternion", 16)
+    half = math.sqrt(0.5)
+    data = struct.pack("=4f", half, 0, 0, half)
+    assert adapter.quantity(quaternion, data, "rotation", 2) == pytest.approx(90.0)
+    assert math.isnan(adapter.quantity(quaternion, data, "translation", 0))
+    planar = catalog.classify("_cairo_matrix", 48)
+    data = struct.pack("=6d", *planar_values(5, 6, 30, 2, 3))
+    assert adapter.quantity(planar, data, "rotation", 0) == pytest.approx(30.0)
+    assert math.isnan(adapter.quantity(planar, data, "rotation", 2))
+    assert adapter.quantity(planar, data, "finite") == 1.0
