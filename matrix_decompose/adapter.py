@@ -181,10 +181,13 @@ def _kind_children(result):
     if result.translation is not None:
         found.append(("translation", result.translation))
     if result.quaternion is not None:
+        # angles come through trigonometry: clean them to the data's precision, as the
+        # summary does (LLDB shows float32 children with nine digits: 9.99999809)
+        zero_angle, noise = math.degrees(result.precision.tolerance), 16 * result.precision.roundoff
         axis, angle = result.axis_angle
-        found += [("rotation", _cleaned(result.rotation, math.degrees(result.precision.tolerance),
-                                        0.0)),
-                  ("quaternion", result.quaternion), ("axis", axis), ("angle", (angle,))]
+        found += [("rotation", _cleaned(result.rotation, zero_angle, noise)),
+                  ("quaternion", result.quaternion), ("axis", axis),
+                  ("angle", _cleaned((angle,), zero_angle, noise))]
     if result.scale is not None:
         found.append(("scale", result.scale))
     if result.norm is not None:

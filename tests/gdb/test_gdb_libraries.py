@@ -51,3 +51,16 @@ def test_the_depth_setting_overrides_the_family_default(gdb):
                                       ("", "Direct3D/Vulkan depth", "OpenGL depth")):
         report = "\n".join(run(gdb, program, STOP + ["matrix d3d_projection " + options])[0])
         assert wanted in report and unwanted not in report
+
+
+def test_the_matrix_command_reports_a_quaternion_and_a_2d_transform(gdb):
+    if libraries.missing("2d") or libraries.missing("eigen"):
+        pytest.skip("SFML, cairo, Box2D or Eigen headers not installed (apt-get install "
+                    "libsfml-dev libcairo2-dev libbox2d-dev libeigen3-dev)")
+    lines, errors = run(gdb, libraries.build("eigen", "g++"), STOP + ["matrix doubled"])
+    assert "quaternion (float64)" in lines
+    assert "  norm:        3 (not unit: normalised)" in lines
+    lines, errors = run(gdb, libraries.build("2d", "g++"), STOP + ["matrix user"])
+    assert "2D transform (float64)" in lines
+    assert "  summary:     T=(5, 6) R=30° S=(2, 3)" in lines
+    assert not NO_TRACEBACK.search(errors)

@@ -74,3 +74,22 @@ def test_a_type_without_its_body_says_so(name, variable):
     run.assert_clean()
     assert value_line(run.first("frame variable " + variable)) == "%s = %s" % (variable,
                                                                               INCOMPLETE)
+
+
+CHILDREN = ("script v = lldb.frame.FindVariable('turn'); print([(v.GetChildAtIndex(i).GetName(), "
+            "[v.GetChildAtIndex(i).GetChildAtIndex(j).GetValue() for j in "
+            "range(v.GetChildAtIndex(i).GetNumChildren())]) for i in range(v.GetNumChildren())])")
+
+
+def test_a_quaternion_expands_into_its_parts_and_has_a_report():
+    program = _library("bullet")
+    run = lldb_harness.run(program, [CHILDREN, "matrix turn"])
+    run.assert_clean()
+    parts = dict(eval(run.first(CHILDREN)))  # a Python literal LLDB's script printed
+    assert parts["rotation"] == ["10", "20", "30"]
+    assert parts["norm"] == ["1"]
+    assert [float(v) for v in parts["quaternion"]] == pytest.approx(
+        [0.951549, 0.0381346, 0.189308, 0.239298], abs=1e-6)
+    report = run.output("matrix turn")
+    assert report[0] == "quaternion (float32)"
+    assert "  summary:     R[xyz]=(10°, 20°, 30°)" in report
