@@ -314,7 +314,12 @@ def report_or_marker(matrix_type, data, settings=SETTINGS, order=None, layout=No
         return marker(str(error) or type(error).__name__)
 
 
-REGISTER_USAGE = "usage: matrix register REGEX [--layout L] [--scalar float|double] [--offset N]"
+REGISTER_USAGE = ("usage: matrix register REGEX [--layout L] [--scalar float|double] "
+                  "[--offset N] [--shape 4x4|3x4|3x3] [--stride BYTES] "
+                  "[--kind matrix|basis-origin|quaternion|trs|2d] [--components xyzw|wxyz] "
+                  "[--MEMBER NAME]")
+# options that name members (--basis m_basis) and the kinds they belong to
+_MEMBER_OPTIONS = ("basis", "origin", "w", "x", "y", "z", "translation", "rotation", "scale")
 
 
 def parse_register_command(text):
@@ -332,7 +337,10 @@ def parse_register_command(text):
         words = words[1:]
     if not words:
         raise UsageError(REGISTER_USAGE)
-    pattern, options = words[0], {"layout": "column-major", "scalar": "float", "offset": "0"}
+    pattern, options = words[0], {"layout": "column-major", "scalar": "float", "offset": "0",
+                                  "shape": "4x4", "stride": None, "kind": "matrix",
+                                  "components": "xyzw"}
+    options.update((name, None) for name in _MEMBER_OPTIONS)
     rest = words[1:]
     while rest:
         word = rest.pop(0)
@@ -345,8 +353,12 @@ def parse_register_command(text):
             value = rest.pop(0)
         options[name] = value
     try:
+        shape = tuple(int(side) for side in options["shape"].lower().split("x"))
+        members = {name: options[name] for name in _MEMBER_OPTIONS if options[name] is not None}
+        stride = None if options["stride"] is None else int(options["stride"], 0)
         return register_user_type(pattern, options["layout"], options["scalar"],
-                                  int(options["offset"], 0))
+                                  int(options["offset"], 0), shape, options["kind"], stride,
+                                  options["components"], members)
     except (ValueError, re.error) as error:
         raise UsageError(str(error)) from None
 

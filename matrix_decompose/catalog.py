@@ -554,22 +554,94 @@ def incomplete(matrix_type):
                       INCOMPLETE)
 
 
-def register_user_type(pattern, layout=COLUMN_MAJOR, scalar="float", offset=0, shape=(4, 4)):
+def register_user_type(pattern, layout=COLUMN_MAJOR, scalar="float", offset=0, shape=(4, 4),
+                       kind=MATRIX, stride=None, components="xyzw", members=None):
     """Register a user type: every type name ``pattern`` (a regex, search semantics) matches.
 
-    Registering the same pattern again replaces it.  Returns the MatrixType.
+    ``kind`` is matrix (``shape`` 4x4, 3x4 or 3x3 in ``layout``, ``stride``
+    bytes from one column -- column-major -- or row -- row-major -- to the
+    next), basis-origin (``members`` {"basis", "origin"}: a 3x3 of rows
+    ``stride`` bytes apart and a 3-vector), quaternion (four scalars in
+    ``components`` order, or ``members`` {"w", "x", "y", "z"}), trs
+    (``members`` {"translation", "rotation", "scale"}, the rotation in
+    ``components`` order) or 2d (six scalars m00, m10, m01, m11, m02, m12;
+    with ``shape`` 3x3, the whole 3x3 in ``layout``).  Registering the same
+    pattern again replaces it.  Returns the MatrixType; raises ValueError.
     """
     regex = re.compile(pattern)
+    matrix_type = user_matrix_type(layout, scalar, offset, shape, kind, stride, components,
+                                   members or {})
+    _user_types[:] = [user for user in _user_types if user.pattern != pattern]
+    _user_types.insert(0, UserType(pattern, regex, matrix_type))
+    _cache.clear()
+    return matrix_type
+
+
+REGISTER_KINDS = (MATRIX, "basis-origin", QUATERNION, TRS, PLANAR)
+# the 2D kind's element order: (row, column) of m00, m10, m01, m11, m02, m12, m20, m21, m22
+_PLANAR_ORDER = ((0, 0), (1, 0), (0, 1), (1, 1), (0, 2), (1, 2), (2, 0), (2, 1), (2, 2))
+_KIND_MEMBERS = {MATRIX: (), "basis-origin": ("basis", "origin"), QUATERNION: ("w", "x", "y", "z"),
+                 TRS: ("translation", "rotation", "scale"), PLANAR: ()}
+
+
+def user_matrix_type(layout, scalar, offset, shape, kind, stride, components, members):
+    """The MatrixType a ``matrix register`` line describes (see register_user_type)."""
     if scalar not in SCALAR_SIZES:
         raise ValueError("unknown scalar %r (expected float or double)" % (scalar,))
     offset = int(offset)
     if offset < 0:
         raise ValueError("offset must be >= 0, got %d" % offset)
-    matrix_type = MatrixType("user", scalar, tuple(shape), normalize_layout(layout), offset)
-    _user_types[:] = [user for user in _user_types if user.pattern != pattern]
-    _user_types.insert(0, UserType(pattern, regex, matrix_type))
-    _cache.clear()
-    return matrix_type
+    if kind not in REGISTER_KINDS:
+        raise ValueError("unknown kind %r (one of %s)" % (kind, ", ".join(REGISTER_KINDS)))
+    if components not in ("xyzw", "wxyz"):
+        raise ValueError("components must be xyzw or wxyz, got %r" % (components,))
+    shape = tuple(shape)
+    if kind == PLANAR and shape == (4, 4):  # the option's default: the 2D affine's six
+        shape = (2, 3)
+    if shape not in ((2, 3), (3, 3)) if kind == PLANAR else shape not in SHAPE_COUNTS:
+        raise ValueError("unknown shape %s (expected %s)" % (
+            "x".join(map(str, shape)), "2x3 or 3x3" if kind == PLANAR else "4x4, 3x4 or 3x3"))
+    unknown = sorted(set(members) - set(_KIND_MEMBERS[kind]))
+    if unknown:
+        raise ValueError("kind %s has no member %s" % (kind, unknown[0]))
+    layout = normalize_layout(layout)
+    size = SCALAR_SIZES[scalar]
+    if stride is not None and (int(stride) < size or int(stride) % size):
+        raise ValueError("stride must be a positive multiple of %d bytes, got %s" % (size, stride))
+    if kind == MATRIX:
+        if stride is None:
+            return MatrixType("user", scalar, shape, layout, offset)
+        rows, columns = shape
+        steps = (size, int(stride)) if layout == COLUMN_MAJOR else (int(stride), size)
+        return _strided("user", scalar, shape, layout, steps[0], steps[1], offset)
+    if kind == PLANAR:
+        # (2, 3): six scalars, the bottom row (0, 0, 1) implied; (3, 3): all nine
+        rows = shape[0]
+        stored = [(r, c) for c in range(3) for r in range(rows)] if layout == COLUMN_MAJOR \
+            else [(r, c) for r in range(rows) for c in range(3)]
+        wanted = _PLANAR_ORDER[:6 if rows == 2 else 9]
+        return MatrixType("user", scalar, None, COLUMN_MAJOR, offset, PLANAR,
+                          tuple(offset + stored.index(place) * size for place in wanted))
+    if kind == QUATERNION and not members:
+        return MatrixType("user", scalar, None, COLUMN_MAJOR, offset, QUATERNION,
+                          quaternion_elements(components, scalar, offset))
+    missing = [name for name in _KIND_MEMBERS[kind] if name not in members]
+    if missing:
+        raise ValueError("kind %s needs --%s NAME" % (kind, missing[0]))
+    if kind == QUATERNION:
+        found = tuple((members[name], 0) for name in "wxyz")
+        return MatrixType("user", scalar, None, COLUMN_MAJOR, 0, QUATERNION, None, found)
+    if kind == TRS:
+        rotation = quaternion_elements(components, scalar)
+        found = tuple((members["translation"], i * size) for i in range(3)) + \
+            tuple((members["rotation"], extra) for extra in rotation) + \
+            tuple((members["scale"], i * size) for i in range(3))
+        return MatrixType("user", scalar, None, COLUMN_MAJOR, 0, TRS, None, found)
+    # basis-origin: a 3x4 row-major matrix, basis rows ``stride`` apart, the origin elsewhere
+    row_stride = int(stride) if stride is not None else 3 * size
+    found = tuple((members["basis"], r * row_stride + c * size) if c < 3
+                  else (members["origin"], r * size) for r in range(3) for c in range(4))
+    return MatrixType("user", scalar, (3, 4), ROW_MAJOR, 0, MATRIX, None, found)
 
 
 def user_types():

@@ -62,3 +62,16 @@ def expectations(name):
 def has_variable(name, variable):
     with open(os.path.join(support.FIXTURES, LIBRARIES[name][0]), encoding="utf-8") as handle:
         return (" %s = " % variable) in handle.read()
+
+
+# `matrix register` lines for tests/fixtures/user_kinds.cpp, one per kind the command expresses
+USER_KINDS = (
+    "matrix register ^PaddedBasis$ --shape 3x3 --stride 16",
+    "matrix register ^Orientation$ --kind quaternion --x qx --y qy --z qz --w qw",
+    "matrix register ^Frame$ --kind basis-origin --basis basis --origin origin --stride 32 "
+    "--scalar double",
+    "matrix register ^Node$ --kind trs --translation translation --rotation rotation "
+    "--scale scale",
+    "matrix register ^Affine2$ --kind 2d --scalar double",
+    'matrix register "^Grid<3, 3, float>$" --shape 3x3',
+)

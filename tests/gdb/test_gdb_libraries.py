@@ -64,3 +64,14 @@ def test_the_matrix_command_reports_a_quaternion_and_a_2d_transform(gdb):
     assert "2D transform (float64)" in lines
     assert "  summary:     T=(5, 6) R=30° S=(2, 3)" in lines
     assert not NO_TRACEBACK.search(errors)
+
+
+def test_registered_user_types_of_every_kind(gdb):
+    if libraries.missing("layouts"):
+        pytest.skip("glm headers not installed (apt-get install libglm-dev)")
+    program = libraries.support.build("user_kinds.cpp")
+    expected = libraries.support.expectations("user_kinds.cpp")
+    shown, errors, _ = printed(gdb, program, [name for name, _ in expected],
+                               before=libraries.USER_KINDS)
+    assert list(zip([name for name, _ in expected], shown)) == expected
+    assert not NO_TRACEBACK.search(errors)

@@ -93,3 +93,15 @@ def test_a_quaternion_expands_into_its_parts_and_has_a_report():
     report = run.output("matrix turn")
     assert report[0] == "quaternion (float32)"
     assert "  summary:     R[xyz]=(10°, 20°, 30°)" in report
+
+
+def test_registered_user_types_of_every_kind():
+    if libraries.missing("layouts"):
+        pytest.skip("glm headers not installed (apt-get install libglm-dev)")
+    program = support.build("user_kinds.cpp", "clang++")
+    expected = support.expectations("user_kinds.cpp")
+    commands = ["frame variable " + name for name, _ in expected]
+    run = lldb_harness.run(program, commands, before=libraries.USER_KINDS)
+    run.assert_clean()
+    assert [value_line(run.first(command)) for command in commands] == \
+        ["%s = %s" % pair for pair in expected]
