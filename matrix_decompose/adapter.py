@@ -416,7 +416,12 @@ matrix EXPR [--order O] [--layout L] [--depth gl|d3d]
     4x4, translation, rotation, scale, quaternion, axis-angle, shear,
     determinant, residual, flags and perspective parameters.
 matrix register REGEX [--layout column-major|row-major] [--scalar float|double] [--offset N]
+                [--shape 4x4|3x4|3x3] [--stride BYTES] [--components xyzw|wxyz]
+                [--kind matrix|basis-origin|quaternion|trs|2d] [--MEMBER NAME]
     Show every type whose name REGEX matches (search semantics: anchor it
-    with ^...$) as a matrix of 16 scalars starting N bytes into the value.
+    with ^...$; quote it when it has spaces) as a matrix of 16 scalars
+    starting N bytes into the value -- or as the shape, stride and kind
+    given; members by name: --w/--x/--y/--z (quaternion), --basis/--origin,
+    --translation/--rotation/--scale (trs).
     A file .matrix-types in the current directory (or the file named by
     $MATRIX_TYPES_FILE) holding such lines is read when the printers load."""

@@ -68,6 +68,7 @@ def has_variable(name, variable):
 USER_KINDS = (
     "matrix register ^PaddedBasis$ --shape 3x3 --stride 16",
     "matrix register ^Orientation$ --kind quaternion --x qx --y qy --z qz --w qw",
+    "matrix register ^MyQuat$ --kind quaternion --components wxyz --scalar double",
     "matrix register ^Frame$ --kind basis-origin --basis basis --origin origin --stride 32 "
     "--scalar double",
     "matrix register ^Node$ --kind trs --translation translation --rotation rotation "
