@@ -5,6 +5,9 @@ set -euo pipefail
 
 packages=(gdb g++ clang libglm-dev libeigen3-dev lldb-16 python3-lldb-16 liblldb-16-dev
           libc++-16-dev libc++abi-16-dev)
+# the libraries whose real headers the per-library fixtures (tests/fixtures/lib_*.cpp) build on
+packages+=(qtbase5-dev libassimp-dev libbullet-dev libopenscenegraph-dev libogre-1.12-dev
+           libirrlicht-dev libopencv-core-dev libsfml-dev libcglm-dev libcairo2-dev libbox2d-dev)
 missing=()
 for package in "${packages[@]}"; do
     dpkg -s "$package" >/dev/null 2>&1 || missing+=("$package")
