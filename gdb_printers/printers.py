@@ -120,8 +120,18 @@ def value_bytes(value, count):
 
 
 def matrix_bytes(value, matrix_type):
-    """The bytes the core unpacks: from the value's start to its last scalar."""
+    """The bytes the core unpacks: from the value's start to its last scalar.
+
+    For a type whose scalars live behind a pointer member (Eigen::Map), from
+    the address that member holds: one read there.
+    """
     needed = matrix_type.offset + matrix_type.byte_size
+    if matrix_type.pointer is not None:
+        try:
+            target = value[matrix_type.pointer].dereference()
+        except gdb.error as error:
+            raise Unreadable(adapter.marker(str(error) or "value not readable")) from None
+        return value_bytes(target, needed)
     return value_bytes(value, min(needed, max(value.type.sizeof, 0)))
 
 

@@ -124,6 +124,13 @@ def read_matrix(value, matrix_type, followed=None):
     whose value is the address to name when the memory cannot be read.
     """
     needed = matrix_type.offset + matrix_type.byte_size
+    if matrix_type.pointer is not None:  # the scalars live where a member points (Eigen::Map)
+        address = value.GetChildMemberWithName(matrix_type.pointer).GetValueAsUnsigned(0)
+        error = lldb.SBError()
+        raw = value.GetProcess().ReadMemory(address, needed, error) if address else None
+        if raw is not None and error.Success() and len(raw) >= needed:
+            return raw
+        return adapter.unreadable(needed, address)
     # a dereferenced null pointer has data (zeros) and an error: look at the error
     if followed is None or value.GetError().Success():
         error = lldb.SBError()

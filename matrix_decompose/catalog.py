@@ -49,12 +49,15 @@ KINDS = (MATRIX, QUATERNION, TRS, PLANAR, ROTATOR)
 DEFAULT_DEPTH = {"directx": "d3d", "unreal": "d3d", "irrlicht": "d3d"}
 
 
-class MatrixType(namedtuple("MatrixType", "family scalar shape layout offset kind elements members",
-                            defaults=(MATRIX, None, None))):
+class MatrixType(namedtuple("MatrixType",
+                            "family scalar shape layout offset kind elements members pointer",
+                            defaults=(MATRIX, None, None, None))):
     """Where a transform's numbers are: ``layout`` None means "decide from the numbers" (arrays).
 
     ``elements``: byte offsets of the scalars (None: contiguous from ``offset``);
-    ``members``: (member path, bytes after it) per scalar, still to be resolved.
+    ``members``: (member path, bytes after it) per scalar, still to be resolved;
+    ``pointer``: the member holding the address the scalars live at (Eigen::Map's
+    m_data), read there in one read, else None (the scalars are in the value).
     """
 
     __slots__ = ()
@@ -277,6 +280,20 @@ def _eigen_quaternion(arguments, size):
                       quaternion_elements("xyzw", scalar))
 
 
+def _eigen_map(arguments, size):
+    """Eigen::Map<Matrix4f> (and the other fixed matrices): the numbers are at m_data.
+
+    Only with the default stride (inner and outer 0: the matrix's own packing).
+    """
+    mapped = arguments[0].replace("const ", "").replace(" const", "").strip() if arguments else ""
+    if base_name(mapped) != "Eigen::Matrix":
+        return None
+    if len(arguments) > 2 and _template_arguments(arguments[2]) not in ([], ["0", "0"]):
+        return None
+    plain = _eigen_matrix(_template_arguments(mapped), None)
+    return plain._replace(pointer="m_data") if plain is not None else None
+
+
 def _bullet_matrix3x3(arguments, size):
     scalar = {48: "float", 96: "double"}.get(size)
     if scalar is None:
@@ -407,6 +424,7 @@ BUILTIN = {
     "glm::qua": _named_quaternion("glm", ("w", "x", "y", "z")),
     "glm::tquat": _named_quaternion("glm", ("w", "x", "y", "z")),
     "Eigen::Quaternion": _eigen_quaternion,
+    "Eigen::Map": _eigen_map,
     "QQuaternion": _quaternion("qt", "wxyz", {16: "float"}),
     "QGenericMatrix": _qt_generic,
     "QTransform": _planar("qt", "double", _QT_PLANAR),

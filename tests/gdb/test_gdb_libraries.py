@@ -75,3 +75,17 @@ def test_registered_user_types_of_every_kind(gdb):
                                before=libraries.USER_KINDS)
     assert list(zip([name for name, _ in expected], shown)) == expected
     assert not NO_TRACEBACK.search(errors)
+
+
+def test_quaternions_and_2d_transforms_expand_where_children_show(gdb):
+    if libraries.missing("qt"):
+        pytest.skip("Qt headers not installed (apt-get install qtbase5-dev)")
+    shown, errors, _ = printed(gdb, libraries.build("qt", "g++"), ["rotation", "planar"],
+                               prelude=["set matrix children on"])
+    assert shown == [
+        "R[xyz]=(10°, 20°, 30°) = {rotation = (10°, 20°, 30°), quaternion = (0.951549, "
+        "0.0381346, 0.189308, 0.239298), axis = (0.124015, 0.615638, 0.77821), "
+        "angle = (35.8171°), norm = (1)}",
+        "T=(5, 6) R=30° S=(2, 3) = {translation = (5, 6), rotation = (30°), scale = (2, 3), "
+        "shear = (0), row0 = (1.73205, -1.5, 5), row1 = (1, 2.59808, 6), row2 = (0, 0, 1)}"]
+    assert not NO_TRACEBACK.search(errors)
