@@ -227,3 +227,50 @@ def test_quantities_of_the_new_kinds():
     assert adapter.quantity(planar, data, "rotation", 0) == pytest.approx(30.0)
     assert math.isnan(adapter.quantity(planar, data, "rotation", 2))
     assert adapter.quantity(planar, data, "finite") == 1.0
+
+
+@pytest.fixture
+def clean_registrations():
+    yield
+    catalog.clear_user_types()
+
+
+def test_register_options_build_each_kind(clean_registrations):
+    strided = adapter.parse_register_command("^PaddedBasis$ --shape 3x3 --stride 16")
+    assert strided.elements == (0, 4, 8, 16, 20, 24, 32, 36, 40)
+    rows = adapter.parse_register_command("^Rows$ --shape 3x4 --layout row-major --stride 48 "
+                                          "--scalar double")
+    assert rows.elements[:5] == (0, 8, 16, 24, 48)
+    quaternion = adapter.parse_register_command("^Q$ --kind quaternion --components wxyz "
+                                                "--offset 4")
+    assert quaternion.elements == (4, 8, 12, 16)
+    named = adapter.parse_register_command("^N$ --kind quaternion --w qw --x qx --y qy --z qz")
+    assert named.members == (("qw", 0), ("qx", 0), ("qy", 0), ("qz", 0))
+    planar = adapter.parse_register_command("^P$ --kind 2d --shape 3x3 --layout row-major")
+    assert planar.elements == (0, 12, 4, 16, 8, 20, 24, 28, 32)  # m00 m10 m01 m11 m02 m12 ...
+    spaced = adapter.parse_register_command('"^Grid<3, 3, float>$" --shape 3x3')
+    assert catalog.classify("Grid<3, 3, float>") == spaced
+
+
+@pytest.mark.parametrize("line, message", [
+    ("^X$ --kind blob", "unknown kind 'blob'"),
+    ("^X$ --kind trs --translation t", "kind trs needs --rotation NAME"),
+    ("^X$ --stride 3", "stride must be a positive multiple of 4 bytes"),
+    ("^X$ --kind quaternion --components zyx", "components must be xyzw or wxyz"),
+    ("^X$ --kind 2d --shape 3x4", "unknown shape 3x4 (expected 2x3 or 3x3)"),
+    ("^X$ --shape 2x2", "unknown shape 2x2"),
+    ("^X$ --basis b", "kind matrix has no member basis"),
+])
+def test_register_refuses_what_it_cannot_read(line, message, clean_registrations):
+    with pytest.raises(adapter.UsageError) as error:
+        adapter.parse_register_command(line)
+    assert message in str(error.value)
+    assert catalog.user_types() == []
+
+
+def test_a_registered_quaternion_reads_from_bytes(clean_registrations):
+    matrix_type = adapter.parse_register_command("^Q$ --kind quaternion --components wxyz "
+                                                 "--scalar double --offset 8")
+    half = math.sqrt(0.5)
+    data = struct.pack("=q4d", 7, half, 0, 0, half)
+    assert adapter.summary_or_marker(matrix_type, data) == "R[xyz]=(0°, 0°, 90°)"
