@@ -61,6 +61,10 @@ def matrix_type_of(sbtype):
         found = catalog.classify(unqualified.GetName(), size)
     if found is not None and found.members is not None:
         found = catalog.resolve(found, lambda path: catalog.member_offset(canonical, path, _field))
+    if found is not None and isinstance(found.pointer, str):
+        # read the pointer from the value's own bytes: its member's byte offset
+        offset = catalog.member_offset(canonical, found.pointer, _field)
+        found = found._replace(pointer=offset) if offset is not None else None
     return found
 
 
@@ -125,12 +129,7 @@ def read_matrix(value, matrix_type, followed=None):
     """
     needed = matrix_type.offset + matrix_type.byte_size
     if matrix_type.pointer is not None:  # the scalars live where a member points (Eigen::Map)
-        address = value.GetChildMemberWithName(matrix_type.pointer).GetValueAsUnsigned(0)
-        error = lldb.SBError()
-        raw = value.GetProcess().ReadMemory(address, needed, error) if address else None
-        if raw is not None and error.Success() and len(raw) >= needed:
-            return raw
-        return adapter.unreadable(needed, address)
+        return _read_pointed(value, matrix_type.pointer, needed)
     # a dereferenced null pointer has data (zeros) and an error: look at the error
     if followed is None or value.GetError().Success():
         error = lldb.SBError()
@@ -141,6 +140,22 @@ def read_matrix(value, matrix_type, followed=None):
     address = followed.GetValueAsUnsigned() if followed is not None else value.GetLoadAddress()
     if address == lldb.LLDB_INVALID_ADDRESS:  # optimized out, in registers, ...
         return adapter.marker(error.GetCString() or "value not available")
+    return adapter.unreadable(needed, address)
+
+
+def _read_pointed(value, offset, needed):
+    """``needed`` bytes where the pointer ``offset`` bytes into ``value`` points."""
+    target = value.GetTarget()
+    size = target.GetAddressByteSize()
+    error = lldb.SBError()
+    raw = value.GetData().ReadRawData(error, 0, offset + size)
+    if raw is None or not error.Success() or len(raw) < offset + size:
+        return adapter.marker(value.GetError().GetCString() or "value not available")
+    order = "little" if target.GetByteOrder() == lldb.eByteOrderLittle else "big"
+    address = int.from_bytes(raw[offset:offset + size], order)
+    raw = value.GetProcess().ReadMemory(address, needed, error) if address else None
+    if raw is not None and error.Success() and len(raw) >= needed:
+        return raw
     return adapter.unreadable(needed, address)
 
 

@@ -57,7 +57,8 @@ class MatrixType(namedtuple("MatrixType",
     ``elements``: byte offsets of the scalars (None: contiguous from ``offset``);
     ``members``: (member path, bytes after it) per scalar, still to be resolved;
     ``pointer``: the member holding the address the scalars live at (Eigen::Map's
-    m_data), read there in one read, else None (the scalars are in the value).
+    m_data; an adapter may replace the name by the member's byte offset), read
+    there in one read, else None (the scalars are in the value).
     """
 
     __slots__ = ()
