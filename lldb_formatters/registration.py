@@ -17,8 +17,12 @@ CATEGORY = "matrix"
 # function returns "" when the numbers are no transform.
 ARRAY_PATTERNS = (r"^(float|double) ?\[16\]$", r"^(float|double) ?\[4\]\[4\]$",
                   # a 2-D array whose element is a typedef (osg's value_type _mat[4][4]):
-                  # the summary looks at the canonical element type
-                  r"^[A-Za-z_][A-Za-z_0-9:]* ?\[4\]\[4\]$") + catalog.ARRAY_CLASS_PATTERNS
+                  # the summary looks at the canonical element type.  Qualified names and
+                  # the usual scalar typedefs only: a summary, even "", changes how LLDB
+                  # lays out char[4][4]
+                  r"^([A-Za-z_][A-Za-z_0-9]*::)+[A-Za-z_][A-Za-z_0-9]* ?\[4\]\[4\]$",
+                  r"^(GLfloat|GLdouble|real|Real|Scalar|scalar|value_type) ?\[4\]\[4\]$") + \
+    catalog.ARRAY_CLASS_PATTERNS
 
 # what `type summary add` does by default: cascade through typedefs, and
 # show the summary alone on the command line (IDEs expand the children)

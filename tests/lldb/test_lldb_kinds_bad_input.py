@@ -30,3 +30,14 @@ def test_unreadable_and_garbage():
 def test_optimized_out_quaternion():
     run = lldb_harness.run(_build(("-g", "-O2")), ["continue", "up", "matrix gone"], up=False)
     assert run.output("matrix gone") == ["<matrix: no location, value may have been optimized out>"]
+
+
+def test_values_near_the_new_patterns_keep_lldbs_output():
+    program = _build(("-g", "-O0"))
+    command = "frame variable names triple counting"
+    loaded, bare = lldb_harness.run(program, [command]), lldb_harness.run(program, [command],
+                                                                          load=False)
+    loaded.assert_clean()
+    assert loaded.output(command) == bare.output(command)
+    assert loaded.output(command)[0] == '(char[4][4]) names = ([0] = "ab", [1] = "cd", ' \
+        '[2] = "ef", [3] = "gh")'

@@ -105,3 +105,12 @@ def test_registered_user_types_of_every_kind():
     run.assert_clean()
     assert [value_line(run.first(command)) for command in commands] == \
         ["%s = %s" % pair for pair in expected]
+
+
+def test_a_2d_array_of_a_typedef_reads_as_an_array():
+    program = _library("osg")
+    run = lldb_harness.run(program, ["frame variable world._mat"])
+    run.assert_clean()
+    first = dict(libraries.expectations("osg"))["world"]
+    assert run.first("frame variable world._mat") == \
+        "(osg::Matrixd::value_type[4][4]) world._mat = %s {" % first
