@@ -364,7 +364,7 @@ def _field(struct_type, name):
 
 
 def array_matrix_type(array_type):
-    """float[16], double[16], float[4][4], double[4][4] -> the core's MatrixType, else None."""
+    """float or double [16], [4][4], [3][4], [3][3] -> the core's MatrixType, else None."""
     dimensions = []
     element = array_type
     while element.code == gdb.TYPE_CODE_ARRAY and len(dimensions) < 3:
@@ -373,9 +373,9 @@ def array_matrix_type(array_type):
             return None
         dimensions.append(element.sizeof // element_size)
         element = element.target().strip_typedefs()
-    if element.code != gdb.TYPE_CODE_FLT or dimensions not in ([16], [4, 4]):
+    if element.code != gdb.TYPE_CODE_FLT:
         return None
-    return catalog.array_type(_SCALARS.get(element.sizeof), 16)
+    return catalog.array_type(_SCALARS.get(element.sizeof), tuple(dimensions))
 
 
 _collection = []

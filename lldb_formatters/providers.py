@@ -16,12 +16,10 @@ from matrix_decompose.settings import SETTINGS
 
 _SCALAR_OF_BASIC_TYPE = {lldb.eBasicTypeFloat: "float", lldb.eBasicTypeDouble: "double"}
 _BASIC_TYPE_OF_SCALAR = {"float": lldb.eBasicTypeFloat, "double": lldb.eBasicTypeDouble}
-# the plain array shapes that may hold a matrix: float[16], double[4][4], ...
-_ARRAY_SHAPES = ((16,), (4, 4))
 
 
 def array_matrix_type(sbtype):
-    """The MatrixType of a float[16]/double[16]/float[4][4]/double[4][4] type, or None."""
+    """The MatrixType of a float or double [16], [4][4], [3][4] or [3][3] array type, or None."""
     dimensions = []
     while sbtype.IsArrayType():
         element = sbtype.GetArrayElementType()
@@ -31,9 +29,9 @@ def array_matrix_type(sbtype):
         dimensions.append(sbtype.GetByteSize() // element_size)
         sbtype = element.GetCanonicalType()
     scalar = _SCALAR_OF_BASIC_TYPE.get(sbtype.GetBasicType())
-    if scalar is None or tuple(dimensions) not in _ARRAY_SHAPES:
+    if scalar is None:
         return None
-    return catalog.array_type(scalar, 16)
+    return catalog.array_type(scalar, tuple(dimensions))
 
 
 def matrix_type_of(sbtype):

@@ -16,6 +16,7 @@ CATEGORY = "matrix"
 # Plain arrays get a summary only, and keep their own children; the summary
 # function returns "" when the numbers are no transform.
 ARRAY_PATTERNS = (r"^(float|double) ?\[16\]$", r"^(float|double) ?\[4\]\[4\]$",
+                  r"^(float|double) ?\[3\]\[4\]$", r"^(float|double) ?\[3\]\[3\]$",
                   # a 2-D array whose element is a typedef (osg's value_type _mat[4][4]):
                   # the summary looks at the canonical element type.  Qualified names and
                   # the usual scalar typedefs only: a summary, even "", changes how LLDB

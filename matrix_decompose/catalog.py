@@ -33,6 +33,7 @@ Unreal and Irrlicht build [0, 1]-depth projections.  Lookups are cached by
 name, so asking about every value a debugger prints stays a dictionary hit.
 """
 
+import math
 import re
 from collections import namedtuple
 
@@ -389,8 +390,8 @@ def _std_array(arguments, size):
     inner = _template_arguments(arguments[0]) if arguments[0].startswith("std::") else []
     if inner and base_name(arguments[0]).endswith("array") and len(inner) == 2:
         scalar, inner_count = _scalar(inner[0]), _integer(inner[1])
-        return array_type(scalar, 16) if (count, inner_count) == (4, 4) else None
-    return array_type(_scalar(arguments[0]), count)
+        return array_type(scalar, (count, inner_count)) if count == 4 else None
+    return array_type(_scalar(arguments[0]), (count,)) if count == 16 else None
 
 
 _FLOAT_OR_DOUBLE = {4: "float", 8: "double"}
@@ -673,33 +674,81 @@ def clear_user_types():
     _cache.clear()
 
 
-def array_type(scalar, element_count):
-    """The MatrixType for a plain C array of ``element_count`` float or double, or None."""
-    if scalar not in SCALAR_SIZES or element_count != 16:
+# plain C array dimensions that may hold a transform -> its shape: float[3][4] is the 3x4
+# affine stored row by row (Vulkan's VkTransformMatrixKHR), float[3][3] a 3x3
+ARRAY_SHAPES = {(16,): (4, 4), (4, 4): (4, 4), (3, 4): (3, 4), (3, 3): (3, 3)}
+
+
+def array_type(scalar, dimensions):
+    """The MatrixType for a plain C array of float or double, or None.
+
+    ``dimensions``: the array's, e.g. (4, 4) or (16,) (16 alone means (16,)).
+    """
+    if dimensions == 16:
+        dimensions = (16,)
+    shape = ARRAY_SHAPES.get(tuple(dimensions))
+    if scalar not in SCALAR_SIZES or shape is None:
         return None
-    return MatrixType("arrays", scalar, (4, 4), None, 0)
+    return MatrixType("arrays", scalar, shape, None, 0)
 
 
 ARRAY_MODES = ("auto", "on", "off", COLUMN_MAJOR, ROW_MAJOR)
 
 
 def array_layout(values, mode="auto", tolerance=1e-5):
-    """The layout in which the 16 ``values`` of a plain array read as a transform, or None.
+    """The layout in which the ``values`` of a plain array read as a transform, or None.
 
-    ``auto``: only when the numbers are one -- bottom row (0, 0, 0, 1), or a
-    perspective bottom row (0, 0, +-1, 0), in either layout (column-major
-    wins a tie); ``on``: always, column-major unless only row-major fits;
-    ``off``: never; a layout name: always that layout.
+    16 numbers, ``auto``: only when the numbers are one -- bottom row
+    (0, 0, 0, 1), or a perspective bottom row (0, 0, +-1, 0), in either
+    layout (column-major wins a tie); ``on``: always, column-major unless
+    only row-major fits; ``off``: never; a layout name: always that layout.
+    A 3x4 or 3x3 array has no bottom row to tell: ``auto`` takes it when its
+    3x3 columns are orthogonal and none is zero (a rotation and a scale,
+    without shear) -- the 3x4 row by row; the 3x3 in the one layout that
+    fits, and when both do (a rotation with a uniform scale, whose two
+    readings are inverses) only if it is symmetric; ``on`` takes it always.
     """
     if mode == "off":
         return None
     if mode in (COLUMN_MAJOR, ROW_MAJOR):
         return mode
+    if len(values) == 12:
+        rows = (values[0:3], values[4:7], values[8:11])
+        fits = _orthogonal_columns([[row[c] for row in rows] for c in range(3)], tolerance)
+        return ROW_MAJOR if fits or mode == "on" else None
+    if len(values) == 9:
+        as_columns = _orthogonal_columns((values[0:3], values[3:6], values[6:9]), tolerance)
+        as_rows = _orthogonal_columns((values[0::3], values[1::3], values[2::3]), tolerance)
+        if as_columns and as_rows:
+            # a rotation times a uniform scale fits both, and the readings are each other's
+            # inverse: only a symmetric one (the same either way) is shown unasked
+            symmetric = all(abs(values[3 * r + c] - values[3 * c + r]) <= tolerance * (
+                abs(values[3 * r + c]) + abs(values[3 * c + r]) + tolerance)
+                for r, c in ((0, 1), (0, 2), (1, 2)))
+            return COLUMN_MAJOR if symmetric or mode == "on" else None
+        if as_columns or as_rows:
+            return COLUMN_MAJOR if as_columns else ROW_MAJOR
+        return COLUMN_MAJOR if mode == "on" else None
     for layout, bottom in ((COLUMN_MAJOR, (values[3], values[7], values[11], values[15])),
                            (ROW_MAJOR, tuple(values[12:16]))):
         if _is_transform_bottom_row(bottom, tolerance):
             return layout
     return COLUMN_MAJOR if mode == "on" else None
+
+
+def _orthogonal_columns(columns, tolerance):
+    """True when the three columns are finite, none is zero, and each pair is orthogonal."""
+    norms = []
+    for column in columns:
+        norm = math.sqrt(sum(value * value for value in column))
+        if not norm or norm - norm != 0.0:
+            return False
+        norms.append(norm)
+    for i, j in ((0, 1), (0, 2), (1, 2)):
+        dot = sum(a * b for a, b in zip(columns[i], columns[j]))
+        if not abs(dot) <= tolerance * norms[i] * norms[j]:
+            return False
+    return True
 
 
 def _is_transform_bottom_row(bottom, tolerance):

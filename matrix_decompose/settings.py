@@ -15,7 +15,7 @@ SETTING_DOCS = {
                      "lowercase extrinsic, uppercase intrinsic, all 24."),
     "precision": (6, "Significant digits in summaries, 1 to 17 (float32 data prints at most 6)."),
     "ascii": (False, "Write 'deg' instead of the degree sign."),
-    "arrays": ("auto", "Plain float[16]/double[16]/float[4][4]/double[4][4] arrays: auto (only "
+    "arrays": ("auto", "Plain float/double [16], [4][4], [3][4] and [3][3] arrays: auto (only "
                        "when the numbers form a transform), on, off, column-major or row-major "
                        "(always, in that layout)."),
     "depth": ("auto", "Clip-space depth range assumed for perspective matrices: auto (by type: "

@@ -89,3 +89,13 @@ def test_quaternions_and_2d_transforms_expand_where_children_show(gdb):
         "T=(5, 6) R=30° S=(2, 3) = {translation = (5, 6), rotation = (30°), scale = (2, 3), "
         "shear = (0), row0 = (1.73205, -1.5, 5), row1 = (1, 2.59808, 6), row2 = (0, 0, 1)}"]
     assert not NO_TRACEBACK.search(errors)
+
+
+def test_a_3x3_array_whose_two_readings_differ_keeps_gdbs_output(gdb):
+    if libraries.missing("layouts"):
+        pytest.skip("glm headers not installed (apt-get install libglm-dev)")
+    program = libraries.build("layouts", "g++")
+    loaded, _, _ = printed(gdb, program, ["ambiguous", "counting"])
+    bare, _, _ = printed(gdb, program, ["ambiguous", "counting"], load=False)
+    assert loaded == bare
+    assert loaded[0].startswith("{{0.813797")
