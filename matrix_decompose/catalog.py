@@ -221,13 +221,6 @@ def _unreal_tmatrix(arguments, size):
     return MatrixType("unreal", scalar, (4, 4), COLUMN_MAJOR, 0) if scalar else None
 
 
-def _by_size(sizes):
-    """The scalar a type's size tells (btScalar, Ogre::Real, Unreal's FReal), or None."""
-    def scalar(size):
-        return sizes.get(size)
-    return scalar
-
-
 def _matrix_at(family, shape, layout, scalars, start=0):
     """A contiguous matrix whose scalar is told by the size (``scalars``: size -> scalar)."""
     def classify(arguments, size):
@@ -394,7 +387,6 @@ def _std_array(arguments, size):
     return array_type(_scalar(arguments[0]), (count,)) if count == 16 else None
 
 
-_FLOAT_OR_DOUBLE = {4: "float", 8: "double"}
 _REAL_MATRIX4 = {64: "float", 128: "double"}
 _REAL_MATRIX3 = {36: "float", 72: "double"}
 _REAL_QUATERNION = {16: "float", 32: "double"}
