@@ -99,3 +99,12 @@ def test_a_3x3_array_whose_two_readings_differ_keeps_gdbs_output(gdb):
     bare, _, _ = printed(gdb, program, ["ambiguous", "counting"], load=False)
     assert loaded == bare
     assert loaded[0].startswith("{{0.813797")
+
+
+def test_a_quaternion_reads_in_the_order_set(gdb):
+    if libraries.missing("qt"):
+        pytest.skip("Qt headers not installed (apt-get install qtbase5-dev)")
+    # QQuaternion::fromEulerAngles(pitch 10, yaw 20, roll 30) turns about z, x, then y
+    shown, errors, _ = printed(gdb, libraries.build("qt", "g++"), ["euler"],
+                               prelude=["set matrix order YXZ"])
+    assert shown == ["R[YXZ]=(20°, 10°, 30°)"]

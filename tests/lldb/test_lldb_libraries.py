@@ -114,3 +114,11 @@ def test_a_2d_array_of_a_typedef_reads_as_an_array():
     first = dict(libraries.expectations("osg"))["world"]
     assert run.first("frame variable world._mat") == \
         "(osg::Matrixd::value_type[4][4]) world._mat = %s {" % first
+
+
+def test_a_quaternion_reads_in_the_order_set():
+    program = _library("qt")
+    # QQuaternion::fromEulerAngles(pitch 10, yaw 20, roll 30) turns about z, x, then y
+    run = lldb_harness.run(program, ["matrix set order YXZ", "frame variable euler"])
+    run.assert_clean()
+    assert value_line(run.first("frame variable euler")) == "euler = R[YXZ]=(20°, 10°, 30°)"
