@@ -182,7 +182,7 @@ def _eigen_matrix(arguments, size):
         return None
     scalar, rows, columns = _scalar(arguments[0]), _integer(arguments[1]), _integer(arguments[2])
     options = _integer(arguments[3]) if len(arguments) > 3 else 0
-    if scalar is None or (rows, columns) not in ((4, 4), (3, 3)) or options is None:
+    if scalar is None or (rows, columns) not in SHAPE_COUNTS or options is None:
         return None
     return MatrixType("eigen", scalar, (rows, columns), ROW_MAJOR if options & 1 else COLUMN_MAJOR,
                       0)

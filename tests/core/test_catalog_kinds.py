@@ -274,3 +274,13 @@ def test_a_registered_quaternion_reads_from_bytes(clean_registrations):
     half = math.sqrt(0.5)
     data = struct.pack("=q4d", 7, half, 0, 0, half)
     assert adapter.summary_or_marker(matrix_type, data) == "R[xyz]=(0°, 0°, 90°)"
+
+
+def test_eigen_3x4_matrix_is_the_affine_with_its_bottom_row_implied():
+    matrix_type = catalog.classify("Eigen::Matrix<float, 3, 4, 0, 3, 4>", 48)
+    assert (matrix_type.shape, matrix_type.layout) == ((3, 4), "column-major")
+    columns = [(0, 2, 0), (-3, 0, 0), (0, 0, 4), (1, 2, 3)]  # R(90 about z) * S(2, 3, 4), T
+    data = struct.pack("=12f", *[value for column in columns for value in column])
+    assert adapter.summary_or_marker(matrix_type, data) == \
+        "T=(1, 2, 3) R[xyz]=(0°, 0°, 90°) S=(2, 3, 4)"
+    assert catalog.classify("Eigen::Matrix<float, 3, 4, 1, 3, 4>", 48).layout == "row-major"
