@@ -284,3 +284,17 @@ def test_eigen_3x4_matrix_is_the_affine_with_its_bottom_row_implied():
     assert adapter.summary_or_marker(matrix_type, data) == \
         "T=(1, 2, 3) R[xyz]=(0°, 0°, 90°) S=(2, 3, 4)"
     assert catalog.classify("Eigen::Matrix<float, 3, 4, 1, 3, 4>", 48).layout == "row-major"
+
+
+def test_trs_and_rotator_markers():
+    assert read_trs((1, 2, 3, 1, 0, 0, 0, 1, NAN, 1)).summary() == "non-finite: nan in scale.y"
+    assert read_trs((1, 2, 3, 0, 0, 0, 0, 1, 1, 1)).summary() == \
+        "T=(1, 2, 3) R=zero quaternion S=(1, 1, 1)"
+    rotator = catalog.classify("FRotator", 24)
+    offsets = {"Pitch": 0, "Yaw": 8, "Roll": 16}
+    resolved = catalog.resolve(rotator, offsets.get)
+    assert adapter.summary_or_marker(resolved, struct.pack("=3d", 10, NAN, 30)) == \
+        "non-finite: nan in yaw"
+    assert adapter.summary_or_marker(resolved, struct.pack("=3d", 10, 20, 30)) == \
+        "R[pitch,yaw,roll]=(10°, 20°, 30°)"
+    assert adapter.summary_or_marker(resolved, b"\0" * 8).startswith("<matrix: 8 bytes where")
