@@ -125,6 +125,8 @@ def matrix_bytes(value, matrix_type):
     For a type whose scalars live behind a pointer member (Eigen::Map), from
     the address that member holds: one read there.
     """
+    if matrix_type.kind == catalog.INCOMPLETE:
+        raise Unreadable(adapter.marker(adapter.INCOMPLETE_MESSAGE))
     needed = matrix_type.offset + matrix_type.byte_size
     if matrix_type.pointer is not None:
         try:
@@ -340,6 +342,9 @@ def _classify(value_type):
     name = stripped.tag or stripped.name
     if not name:
         return None
+    if not stripped.sizeof:  # a declaration only (clang's -fno-standalone-debug)
+        known = catalog.classify(name, None)
+        return catalog.incomplete(known) if known is not None else None
     found = catalog.classify(name, stripped.sizeof)
     if found is not None and found.members is not None:
         found = catalog.resolve(found, lambda path: catalog.member_offset(stripped, path, _field))

@@ -125,6 +125,8 @@ def read_matrix(value, matrix_type, followed=None):
     ``followed``: the pointer or reference ``value`` was reached through,
     whose value is the address to name when the memory cannot be read.
     """
+    if matrix_type.kind == catalog.INCOMPLETE:
+        return adapter.marker(adapter.INCOMPLETE_MESSAGE)
     needed = matrix_type.offset + matrix_type.byte_size
     if matrix_type.pointer is not None:  # the scalars live where a member points (Eigen::Map)
         return _read_pointed(value, matrix_type.pointer, needed)
@@ -167,8 +169,6 @@ def matrix_summary(valobj, internal_dict=None, options=None):
         value, matrix_type, followed = matrix_value(valobj)
         if matrix_type is None:
             return ""
-        if matrix_type.kind == catalog.INCOMPLETE:
-            return adapter.marker(adapter.INCOMPLETE_MESSAGE)
         data = read_matrix(value, matrix_type, followed)
         if isinstance(data, str):
             return data

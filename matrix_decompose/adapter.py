@@ -53,6 +53,8 @@ def unpack(matrix_type, data):
     try:
         layout, end, picks = _unpackers[matrix_type]
     except KeyError:
+        if matrix_type.kind == catalog.INCOMPLETE:
+            raise ValueError(INCOMPLETE_MESSAGE) from None
         layout, end, picks = _unpackers[matrix_type] = _unpacker(matrix_type)
     if len(data) < end:
         raise ValueError("%d bytes where %d are needed" % (len(data), end))

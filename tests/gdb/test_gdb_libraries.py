@@ -3,7 +3,7 @@ inside a struct, through a pointer and in a std::vector."""
 
 import pytest
 
-from gdb_harness import NO_TRACEBACK, STOP, printed, run
+from gdb_harness import NO_TRACEBACK, STOP, history, printed, run
 
 import libraries  # noqa: E402 (gdb_harness puts tests/ on sys.path)
 
@@ -108,3 +108,18 @@ def test_a_quaternion_reads_in_the_order_set(gdb):
     shown, errors, _ = printed(gdb, libraries.build("qt", "g++"), ["euler"],
                                prelude=["set matrix order YXZ"])
     assert shown == ["R[YXZ]=(20°, 10°, 30°)"]
+
+
+def test_a_type_without_its_body_says_so(gdb):
+    """clang's default debug info declares some library classes without their body."""
+    if libraries.missing("osg"):
+        pytest.skip("OpenSceneGraph headers not installed (apt-get install libopenscenegraph-dev)")
+    if not libraries.support.have("clang++"):
+        pytest.skip("clang++ not installed")
+    program = libraries.build("osg", "clang++")
+    lines, errors = run(gdb, program, STOP + ["print fworld", "matrix fworld",
+                                              "print $matrix_finite(fworld)"])
+    marker = "<matrix: incomplete type: build with -fstandalone-debug>"
+    assert history(lines) == {1: marker, 2: "0"}
+    assert marker in lines
+    assert not NO_TRACEBACK.search(errors)
