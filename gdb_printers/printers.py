@@ -130,7 +130,10 @@ def matrix_bytes(value, matrix_type):
     needed = matrix_type.offset + matrix_type.byte_size
     if matrix_type.pointer is not None:
         try:
-            target = value[matrix_type.pointer].dereference()
+            target = value
+            for name in matrix_type.pointer.split("."):
+                target = target[name]
+            target = target.dereference()
         except gdb.error as error:
             raise Unreadable(adapter.marker(str(error) or "value not readable")) from None
         return value_bytes(target, needed)

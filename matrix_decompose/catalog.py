@@ -276,11 +276,15 @@ def _eigen_quaternion(arguments, size):
 
 
 def _eigen_map(arguments, size):
-    """Eigen::Map<Matrix4f> (and the other fixed matrices): the numbers are at m_data.
+    """Eigen::Map<Matrix4f> (and the other fixed matrices), Map<Quaternionf>: the numbers
+    are where m_data points (a quaternion's: m_coeffs.m_data).
 
     Only with the default stride (inner and outer 0: the matrix's own packing).
     """
     mapped = arguments[0].replace("const ", "").replace(" const", "").strip() if arguments else ""
+    if base_name(mapped) == "Eigen::Quaternion":
+        quaternion = _eigen_quaternion(_template_arguments(mapped), None)
+        return quaternion._replace(pointer="m_coeffs.m_data") if quaternion is not None else None
     if base_name(mapped) != "Eigen::Matrix":
         return None
     if len(arguments) > 2 and _template_arguments(arguments[2]) not in ([], ["0", "0"]):
