@@ -298,3 +298,16 @@ def test_trs_and_rotator_markers():
     assert adapter.summary_or_marker(resolved, struct.pack("=3d", 10, 20, 30)) == \
         "R[pitch,yaw,roll]=(10°, 20°, 30°)"
     assert adapter.summary_or_marker(resolved, b"\0" * 8).startswith("<matrix: 8 bytes where")
+
+
+def test_eigen_maps_read_where_their_pointer_points():
+    mapped = catalog.classify("Eigen::Map<Eigen::Matrix<float, 4, 4, 0, 4, 4>, 0, "
+                              "Eigen::Stride<0, 0> >", 24)
+    assert (mapped.pointer, mapped.shape) == ("m_data", (4, 4))
+    quaternion = catalog.classify("Eigen::Map<Eigen::Quaternion<double, 0>, 0>", 24)
+    assert (quaternion.pointer, quaternion.kind, quaternion.scalar) == \
+        ("m_coeffs.m_data", catalog.QUATERNION, "double")
+    assert catalog.classify("Eigen::Map<Eigen::Matrix<float, 4, 4, 0, 4, 4>, 0, "
+                            "Eigen::Stride<4, 2> >", 24) is None  # strided: not read
+    assert catalog.classify("Eigen::Map<Eigen::Matrix<float, -1, 1, 0, -1, 1>, 0, "
+                            "Eigen::Stride<0, 0> >", 24) is None
