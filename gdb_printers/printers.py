@@ -120,8 +120,23 @@ def value_bytes(value, count):
 
 
 def matrix_bytes(value, matrix_type):
-    """The bytes the core unpacks: from the value's start to its last scalar."""
+    """The bytes the core unpacks: from the value's start to its last scalar.
+
+    For a type whose scalars live behind a pointer member (Eigen::Map), from
+    the address that member holds: one read there.
+    """
+    if matrix_type.kind == catalog.INCOMPLETE:
+        raise Unreadable(adapter.marker(adapter.INCOMPLETE_MESSAGE))
     needed = matrix_type.offset + matrix_type.byte_size
+    if matrix_type.pointer is not None:
+        try:
+            target = value
+            for name in matrix_type.pointer.split("."):
+                target = target[name]
+            target = target.dereference()
+        except gdb.error as error:
+            raise Unreadable(adapter.marker(str(error) or "value not readable")) from None
+        return value_bytes(target, needed)
     return value_bytes(value, min(needed, max(value.type.sizeof, 0)))
 
 
@@ -252,10 +267,12 @@ class MatrixCollection(gdb.printing.PrettyPrinter):
         matrix_type = self._named(value_type, code)
         if matrix_type is None:
             return None
-        if code == gdb.TYPE_CODE_TYPEDEF:
+        if code == gdb.TYPE_CODE_TYPEDEF and matrix_type.family == "arrays":
             stripped = value_type.strip_typedefs()
             if stripped.code == gdb.TYPE_CODE_ARRAY:
                 return self._array(value, stripped)
+        if matrix_type.layout is None:  # std::array: a plain array in a struct
+            return self._checked(value, matrix_type)
         return self._printer(value, matrix_type)
 
     def _named(self, value_type, code):
@@ -277,7 +294,10 @@ class MatrixCollection(gdb.printing.PrettyPrinter):
     def _array(self, value, array_type):
         if value_type_is_text_candidate(array_type):
             return _text_child(value, array_type)
-        matrix_type = array_matrix_type(array_type)
+        return self._checked(value, array_matrix_type(array_type))
+
+    def _checked(self, value, matrix_type):
+        """A plain array's printer, only when its numbers form a transform."""
         if matrix_type is None or not self._families["arrays"].enabled or \
                 SETTINGS.arrays == "off":
             return None
@@ -314,6 +334,10 @@ def value_type_is_text_candidate(array_type):
 def _classify(value_type):
     """The core's verdict on a struct, union or typedef type."""
     stripped = value_type.strip_typedefs().unqualified()
+    if value_type.code == gdb.TYPE_CODE_TYPEDEF:
+        found = catalog.classify_typedef(value_type.name, stripped.sizeof)
+        if found is not None:
+            return found
     if stripped.code == gdb.TYPE_CODE_ARRAY:
         return array_matrix_type(stripped)
     if stripped.code not in _STRUCT_CODES:
@@ -321,11 +345,34 @@ def _classify(value_type):
     name = stripped.tag or stripped.name
     if not name:
         return None
-    return catalog.classify(name, stripped.sizeof)
+    if not stripped.sizeof:  # a declaration only (clang's -fno-standalone-debug)
+        known = catalog.classify(name, None)
+        return catalog.incomplete(known) if known is not None else None
+    found = catalog.classify(name, stripped.sizeof)
+    if found is not None and found.members is not None:
+        found = catalog.resolve(found, lambda path: catalog.member_offset(stripped, path, _field))
+    return found
+
+
+def _field(struct_type, name):
+    """(byte offset, type) of member ``name``, through base classes and anonymous members."""
+    struct_type = struct_type.strip_typedefs()
+    if struct_type.code not in _STRUCT_CODES:
+        return None
+    for field in struct_type.fields():
+        if not hasattr(field, "bitpos"):  # a static member
+            continue
+        if field.name == name:
+            return field.bitpos // 8, field.type
+        if field.is_base_class or not field.name:
+            inner = _field(field.type, name)
+            if inner is not None:
+                return field.bitpos // 8 + inner[0], inner[1]
+    return None
 
 
 def array_matrix_type(array_type):
-    """float[16], double[16], float[4][4], double[4][4] -> the core's MatrixType, else None."""
+    """float or double [16], [4][4], [3][4], [3][3] -> the core's MatrixType, else None."""
     dimensions = []
     element = array_type
     while element.code == gdb.TYPE_CODE_ARRAY and len(dimensions) < 3:
@@ -334,9 +381,9 @@ def array_matrix_type(array_type):
             return None
         dimensions.append(element.sizeof // element_size)
         element = element.target().strip_typedefs()
-    if element.code != gdb.TYPE_CODE_FLT or dimensions not in ([16], [4, 4]):
+    if element.code != gdb.TYPE_CODE_FLT:
         return None
-    return catalog.array_type(_SCALARS.get(element.sizeof), 16)
+    return catalog.array_type(_SCALARS.get(element.sizeof), tuple(dimensions))
 
 
 _collection = []
@@ -369,7 +416,4 @@ def lookup_matrix(value):
         value = value.referenced_value()
     elif value_type.code == gdb.TYPE_CODE_PTR:
         value = value.dereference()
-    value_type = value.type.strip_typedefs().unqualified()
-    if value_type.code == gdb.TYPE_CODE_ARRAY:
-        return value, array_matrix_type(value_type)
-    return value, _classify(value_type)
+    return value, _classify(value.type.unqualified())

@@ -16,12 +16,10 @@ from matrix_decompose.settings import SETTINGS
 
 _SCALAR_OF_BASIC_TYPE = {lldb.eBasicTypeFloat: "float", lldb.eBasicTypeDouble: "double"}
 _BASIC_TYPE_OF_SCALAR = {"float": lldb.eBasicTypeFloat, "double": lldb.eBasicTypeDouble}
-# the plain array shapes that may hold a matrix: float[16], double[4][4], ...
-_ARRAY_SHAPES = ((16,), (4, 4))
 
 
 def array_matrix_type(sbtype):
-    """The MatrixType of a float[16]/double[16]/float[4][4]/double[4][4] type, or None."""
+    """The MatrixType of a float or double [16], [4][4], [3][4] or [3][3] array type, or None."""
     dimensions = []
     while sbtype.IsArrayType():
         element = sbtype.GetArrayElementType()
@@ -31,23 +29,61 @@ def array_matrix_type(sbtype):
         dimensions.append(sbtype.GetByteSize() // element_size)
         sbtype = element.GetCanonicalType()
     scalar = _SCALAR_OF_BASIC_TYPE.get(sbtype.GetBasicType())
-    if scalar is None or tuple(dimensions) not in _ARRAY_SHAPES:
+    if scalar is None:
         return None
-    return catalog.array_type(scalar, 16)
+    return catalog.array_type(scalar, tuple(dimensions))
 
 
 def matrix_type_of(sbtype):
-    """The MatrixType of an LLDB type (cv-qualifiers and typedefs see through), or None."""
+    """The MatrixType of an LLDB type (cv-qualifiers and typedefs see through), or None.
+
+    A catalog type whose body the debug info lacks (clang's default
+    -fno-standalone-debug drops some library classes) gets the kind
+    ``incomplete``: its summary says so instead of reading garbage.
+    """
     unqualified = sbtype.GetUnqualifiedType()
     canonical = unqualified.GetCanonicalType()
+    if sbtype.IsTypedefType():  # (GetUnqualifiedType() strips a typedef of an array)
+        found = catalog.classify_typedef(sbtype.GetName(), canonical.GetByteSize())
+        if found is not None:
+            return found
     if canonical.IsArrayType():
         return array_matrix_type(canonical)
     size = canonical.GetByteSize()
+    if not size or not canonical.IsTypeComplete():
+        known = catalog.classify(canonical.GetName(), None)
+        return catalog.incomplete(known) if known is not None else None
     found = catalog.classify(canonical.GetName(), size)
     if found is None and unqualified.IsTypedefType():
         # a user type registered by its typedef name
         found = catalog.classify(unqualified.GetName(), size)
+    if found is not None and found.members is not None:
+        found = catalog.resolve(found, lambda path: catalog.member_offset(canonical, path, _field))
+    if found is not None and isinstance(found.pointer, str):
+        # read the pointer from the value's own bytes: its member's byte offset
+        offset = catalog.member_offset(canonical, found.pointer, _field)
+        found = found._replace(pointer=offset) if offset is not None else None
     return found
+
+
+def _field(sbtype, name):
+    """(byte offset, type) of member ``name``, through base classes and anonymous members."""
+    sbtype = sbtype.GetCanonicalType()
+    for index in range(sbtype.GetNumberOfFields()):
+        field = sbtype.GetFieldAtIndex(index)
+        field_name = field.GetName()
+        if field_name == name:
+            return field.GetOffsetInBytes(), field.GetType()
+        if not field_name:
+            inner = _field(field.GetType(), name)
+            if inner is not None:
+                return field.GetOffsetInBytes() + inner[0], inner[1]
+    for index in range(sbtype.GetNumberOfDirectBaseClasses()):
+        base = sbtype.GetDirectBaseClassAtIndex(index)
+        inner = _field(base.GetType(), name)
+        if inner is not None:
+            return base.GetOffsetInBytes() + inner[0], inner[1]
+    return None
 
 
 # (type name, byte size) -> (MatrixType or None, reached through a pointer or reference):
@@ -89,7 +125,11 @@ def read_matrix(value, matrix_type, followed=None):
     ``followed``: the pointer or reference ``value`` was reached through,
     whose value is the address to name when the memory cannot be read.
     """
+    if matrix_type.kind == catalog.INCOMPLETE:
+        return adapter.marker(adapter.INCOMPLETE_MESSAGE)
     needed = matrix_type.offset + matrix_type.byte_size
+    if matrix_type.pointer is not None:  # the scalars live where a member points (Eigen::Map)
+        return _read_pointed(value, matrix_type.pointer, needed)
     # a dereferenced null pointer has data (zeros) and an error: look at the error
     if followed is None or value.GetError().Success():
         error = lldb.SBError()
@@ -100,6 +140,22 @@ def read_matrix(value, matrix_type, followed=None):
     address = followed.GetValueAsUnsigned() if followed is not None else value.GetLoadAddress()
     if address == lldb.LLDB_INVALID_ADDRESS:  # optimized out, in registers, ...
         return adapter.marker(error.GetCString() or "value not available")
+    return adapter.unreadable(needed, address)
+
+
+def _read_pointed(value, offset, needed):
+    """``needed`` bytes where the pointer ``offset`` bytes into ``value`` points."""
+    target = value.GetTarget()
+    size = target.GetAddressByteSize()
+    error = lldb.SBError()
+    raw = value.GetData().ReadRawData(error, 0, offset + size)
+    if raw is None or not error.Success() or len(raw) < offset + size:
+        return adapter.marker(value.GetError().GetCString() or "value not available")
+    order = "little" if target.GetByteOrder() == lldb.eByteOrderLittle else "big"
+    address = int.from_bytes(raw[offset:offset + size], order)
+    raw = value.GetProcess().ReadMemory(address, needed, error) if address else None
+    if raw is not None and error.Success() and len(raw) >= needed:
+        return raw
     return adapter.unreadable(needed, address)
 
 

@@ -8,13 +8,17 @@ raises into a debugger: the ``*_or_marker`` functions return a one-line
 ``<matrix: ...>`` marker instead.
 """
 
+import math
 import os
 import re
 import shlex
 import struct
 
+from . import catalog
 from .catalog import array_layout, register_user_type
-from .decomposition import decompose
+from .decomposition import Decomposition, decompose
+from .planar import decompose_planar
+from .quaternion import read_quaternion, read_rotator, read_trs
 from .formatting import degree_sign, display_tolerances, report, summary, triple
 from .layout import normalize_layout
 from .projection import normalize_depth
@@ -41,19 +45,40 @@ def _hex(address):
 
 
 def unpack(matrix_type, data):
-    """The numbers of ``matrix_type`` in ``data`` (bytes from the start of the value)."""
+    """The numbers of ``matrix_type`` in ``data`` (bytes from the start of the value).
+
+    Scattered elements (strides, members) come from one unpack of the whole
+    range they span, then picked in the kind's order.
+    """
     try:
-        layout, end = _unpackers[matrix_type]
+        layout, end, picks = _unpackers[matrix_type]
     except KeyError:
-        layout = struct.Struct(matrix_type.struct_format)
-        end = matrix_type.offset + layout.size
-        _unpackers[matrix_type] = layout, end
+        if matrix_type.kind == catalog.INCOMPLETE:
+            raise ValueError(INCOMPLETE_MESSAGE) from None
+        layout, end, picks = _unpackers[matrix_type] = _unpacker(matrix_type)
     if len(data) < end:
         raise ValueError("%d bytes where %d are needed" % (len(data), end))
-    return layout.unpack_from(data, matrix_type.offset)
+    values = layout.unpack_from(data, matrix_type.offset)
+    if picks is None:
+        return values
+    return tuple([values[index] for index in picks])
 
 
-_unpackers = {}  # MatrixType -> (struct.Struct, bytes needed)
+def _unpacker(matrix_type):
+    code = "f" if matrix_type.scalar == "float" else "d"
+    if matrix_type.elements is None:
+        layout = struct.Struct("=%d%s" % (matrix_type.count, code))
+        return layout, matrix_type.offset + layout.size, None
+    size = catalog.SCALAR_SIZES[matrix_type.scalar]
+    start = matrix_type.offset
+    if any((element - start) % size or element < start for element in matrix_type.elements):
+        raise ValueError("elements not on %d-byte steps from offset %d" % (size, start))
+    layout = struct.Struct("=%d%s" % ((max(matrix_type.elements) - start) // size + 1, code))
+    return (layout, start + layout.size,
+            tuple((element - start) // size for element in matrix_type.elements))
+
+
+_unpackers = {}  # MatrixType -> (struct.Struct, bytes needed, indices picked or None)
 
 
 def _layout(matrix_type, values, settings):
@@ -69,13 +94,46 @@ def is_transform(matrix_type, data, settings=SETTINGS):
 
 
 def decompose_data(matrix_type, data, settings=SETTINGS, order=None, layout=None, depth=None):
-    """The Decomposition of the matrix in ``data``, or None for an array that is no transform."""
+    """The reading of the transform in ``data``, or None for an array that is no transform.
+
+    A Decomposition for matrices; a QuaternionReading, PlanarDecomposition or
+    RotatorReading for the other kinds.  ``depth`` (else the setting) "auto"
+    is the family's own (catalog.DEFAULT_DEPTH).
+    """
     values = unpack(matrix_type, data)
+    kind = matrix_type.kind
+    if kind != catalog.MATRIX:
+        return _read_kind(kind, values, order or settings.order, matrix_type.dtype)
     layout = layout or _layout(matrix_type, values, settings)
     if layout is None:
         return None
+    depth = depth or settings.depth
+    if depth == "auto":
+        depth = matrix_type.depth
     return decompose(values, layout=layout, order=order or settings.order,
-                     dtype=matrix_type.dtype, depth=depth or settings.depth)
+                     dtype=matrix_type.dtype, depth=depth)
+
+
+def _read_kind(kind, values, order, dtype):
+    if kind == catalog.QUATERNION:
+        return read_quaternion(values, order, dtype)
+    if kind == catalog.TRS:
+        return read_trs(values, order, dtype)
+    if kind == catalog.PLANAR:
+        return decompose_planar(values, dtype)
+    if kind == catalog.ROTATOR:
+        return read_rotator(values, dtype)
+    raise ValueError(INCOMPLETE_MESSAGE if kind == catalog.INCOMPLETE else
+                     "unknown kind %r" % (kind,))
+
+
+INCOMPLETE_MESSAGE = "incomplete type: build with -fstandalone-debug"
+
+
+def _summary(result, settings):
+    if type(result) is Decomposition:
+        return summary(result, settings.precision, settings.ascii)
+    return result.summary(settings.precision, settings.ascii)
 
 
 def summary_or_marker(matrix_type, data, settings=SETTINGS):
@@ -95,6 +153,8 @@ def children(result):
     as float32, which rounds 1.9999999730 to 2.  Projective and non-finite
     matrices have only their rows.
     """
+    if type(result) is not Decomposition:
+        return _kind_children(result)
     found = []
     if result.is_affine:
         zero_translation, zero_scale, zero_angle = display_tolerances(result)
@@ -105,6 +165,35 @@ def children(result):
                   ("scale", _cleaned(result.scale, zero_scale, noise)),
                   ("quaternion", _cleaned(result.quaternion, result.precision.tolerance, noise))]
     found += [("row%d" % index, row) for index, row in enumerate(result.matrix)]
+    return found
+
+
+def _kind_children(result):
+    """The parts of a quaternion, TRS struct, rotator or 2D transform."""
+    kind = type(result).__name__
+    if kind == "RotatorReading":
+        return [("rotation", result.values)]
+    if kind == "PlanarDecomposition":
+        found = []
+        if result.is_affine:
+            found = [("translation", result.translation), ("rotation", result.rotation),
+                     ("scale", result.scale), ("shear", result.shear)]
+        return found + [("row%d" % index, row) for index, row in enumerate(result.matrix)]
+    found = []
+    if result.translation is not None:
+        found.append(("translation", result.translation))
+    if result.quaternion is not None:
+        # angles come through trigonometry: clean them to the data's precision, as the
+        # summary does (LLDB shows float32 children with nine digits: 9.99999809)
+        zero_angle, noise = math.degrees(result.precision.tolerance), 16 * result.precision.roundoff
+        axis, angle = result.axis_angle
+        found += [("rotation", _cleaned(result.rotation, zero_angle, noise)),
+                  ("quaternion", result.quaternion), ("axis", axis),
+                  ("angle", _cleaned((angle,), zero_angle, noise))]
+    if result.scale is not None:
+        found.append(("scale", result.scale))
+    if result.norm is not None:
+        found.append(("norm", (result.norm,)))
     return found
 
 
@@ -133,8 +222,7 @@ def summary_and_children(matrix_type, data, settings=SETTINGS, with_children=Tru
         result = decompose_data(matrix_type, data, settings)
         if result is None:
             return None, []
-        return (summary(result, settings.precision, settings.ascii),
-                children(result) if with_children else [])
+        return (_summary(result, settings), children(result) if with_children else [])
     except Exception as error:  # the debugger must never see a traceback
         return marker(str(error) or type(error).__name__), []
 
@@ -166,15 +254,17 @@ def quantity(matrix_type, data, name, index=0, settings=SETTINGS):
         result = decompose_data(matrix_type, data, settings)
     except Exception:
         return float("nan")
-    part = None if result is None else getattr(result, name)
+    part = None if result is None else getattr(result, name, None)
     if part is None:
         return float("nan")
-    return float(part if name == "determinant" else part[index])
+    if name == "determinant":
+        return float(part)
+    return float(part[index]) if index < len(part) else float("nan")
 
 
 def child_text(name, numbers, settings=SETTINGS):
     """A child's value as text, for views that show text only: "(1, 2, 3)"."""
-    unit = degree_sign(settings.ascii) if name == "rotation" else ""
+    unit = degree_sign(settings.ascii) if name in ("rotation", "angle") else ""
     return triple(numbers, settings.precision, 0.0, unit)
 
 
@@ -219,12 +309,19 @@ def report_or_marker(matrix_type, data, settings=SETTINGS, order=None, layout=No
             # the command reports any plain array, transform or not
             layout = _layout(matrix_type, unpack(matrix_type, data), settings) or "column-major"
         result = decompose_data(matrix_type, data, settings, order, layout, depth)
+        if type(result) is not Decomposition:
+            return result.report(settings.precision, settings.ascii)
         return report(result, settings.precision, settings.ascii)
     except Exception as error:
         return marker(str(error) or type(error).__name__)
 
 
-REGISTER_USAGE = "usage: matrix register REGEX [--layout L] [--scalar float|double] [--offset N]"
+REGISTER_USAGE = ("usage: matrix register REGEX [--layout L] [--scalar float|double] "
+                  "[--offset N] [--shape 4x4|3x4|3x3] [--stride BYTES] "
+                  "[--kind matrix|basis-origin|quaternion|trs|2d] [--components xyzw|wxyz] "
+                  "[--MEMBER NAME]")
+# options that name members (--basis m_basis) and the kinds they belong to
+_MEMBER_OPTIONS = ("basis", "origin", "w", "x", "y", "z", "translation", "rotation", "scale")
 
 
 def parse_register_command(text):
@@ -242,7 +339,10 @@ def parse_register_command(text):
         words = words[1:]
     if not words:
         raise UsageError(REGISTER_USAGE)
-    pattern, options = words[0], {"layout": "column-major", "scalar": "float", "offset": "0"}
+    pattern, options = words[0], {"layout": "column-major", "scalar": "float", "offset": "0",
+                                  "shape": "4x4", "stride": None, "kind": "matrix",
+                                  "components": "xyzw"}
+    options.update((name, None) for name in _MEMBER_OPTIONS)
     rest = words[1:]
     while rest:
         word = rest.pop(0)
@@ -255,8 +355,12 @@ def parse_register_command(text):
             value = rest.pop(0)
         options[name] = value
     try:
+        shape = tuple(int(side) for side in options["shape"].lower().split("x"))
+        members = {name: options[name] for name in _MEMBER_OPTIONS if options[name] is not None}
+        stride = None if options["stride"] is None else int(options["stride"], 0)
         return register_user_type(pattern, options["layout"], options["scalar"],
-                                  int(options["offset"], 0))
+                                  int(options["offset"], 0), shape, options["kind"], stride,
+                                  options["components"], members)
     except (ValueError, re.error) as error:
         raise UsageError(str(error)) from None
 
@@ -314,8 +418,13 @@ matrix EXPR [--order O] [--layout L] [--depth gl|d3d]
     4x4, translation, rotation, scale, quaternion, axis-angle, shear,
     determinant, residual, flags and perspective parameters.
 matrix register REGEX [--layout column-major|row-major] [--scalar float|double] [--offset N]
+                [--shape 4x4|3x4|3x3] [--stride BYTES] [--components xyzw|wxyz]
+                [--kind matrix|basis-origin|quaternion|trs|2d] [--MEMBER NAME]
     Show every type whose name REGEX matches (search semantics: anchor it
-    with ^...$) as a matrix of 16 scalars starting N bytes into the value.
+    with ^...$; quote it when it has spaces) as a matrix of 16 scalars
+    starting N bytes into the value -- or as the shape, stride and kind
+    given; members by name: --w/--x/--y/--z (quaternion), --basis/--origin,
+    --translation/--rotation/--scale (trs).
     A file .matrix-types in the current directory (or the file named by
     $MATRIX_TYPES_FILE) holding such lines is read when the printers load.
 matrix scan EXPR [--field MEMBER] [--count N] [--list KIND] [--limit K]

@@ -1,0 +1,125 @@
+"""Every library's own types, from its real headers, in both GDBs: `print` of each value,
+inside a struct, through a pointer and in a std::vector."""
+
+import pytest
+
+from gdb_harness import NO_TRACEBACK, STOP, history, printed, run
+
+import libraries  # noqa: E402 (gdb_harness puts tests/ on sys.path)
+
+
+@pytest.fixture(scope="module", params=sorted(libraries.LIBRARIES))
+def library(request):
+    name = request.param
+    absent = libraries.missing(name)
+    if absent:
+        pytest.skip("%s headers not installed (apt-get install %s)" % (name, " ".join(absent)))
+    return name, libraries.build(name, "g++")
+
+
+def test_every_value_prints_its_summary(gdb, library):
+    name, program = library
+    expected = libraries.expectations(name)
+    names = [variable for variable, _ in expected]
+    shown, errors, _ = printed(gdb, program, names)
+    assert list(zip(names, shown)) == expected
+    assert not NO_TRACEBACK.search(errors)
+
+
+def test_inside_a_struct_through_a_pointer_and_in_a_vector(gdb, library):
+    name, program = library
+    first = libraries.expectations(name)[0][1]
+    expressions = ["inside", "*through"]
+    wanted = ["{value = %s, id = 7}" % first, first]
+    if libraries.has_variable(name, "listed"):
+        expressions.append("listed")
+        wanted.append("std::vector of length 2, capacity 2 = {%s, %s}" % (first, first))
+    shown, errors, _ = printed(gdb, program, expressions)
+    assert shown == wanted
+    assert not NO_TRACEBACK.search(errors)
+
+
+def test_the_depth_setting_overrides_the_family_default(gdb):
+    if libraries.missing("layouts"):
+        pytest.skip("glm headers not installed (apt-get install libglm-dev)")
+    program = libraries.build("layouts", "g++")
+    shown, errors, _ = printed(gdb, program, ["d3d_projection", "d3d_projection"],
+                               prelude=["set matrix depth gl"])
+    assert shown[0].endswith("(left-handed, OpenGL depth [-1, 1] assumed)")
+    assert "near=0.1 " not in shown[0]  # read as GL depth, the numbers say something else
+    for options, wanted, unwanted in (("--depth gl", "OpenGL depth", "Direct3D/Vulkan depth"),
+                                      ("", "Direct3D/Vulkan depth", "OpenGL depth")):
+        report = "\n".join(run(gdb, program, STOP + ["matrix d3d_projection " + options])[0])
+        assert wanted in report and unwanted not in report
+
+
+def test_the_matrix_command_reports_a_quaternion_and_a_2d_transform(gdb):
+    if libraries.missing("2d") or libraries.missing("eigen"):
+        pytest.skip("SFML, cairo, Box2D or Eigen headers not installed (apt-get install "
+                    "libsfml-dev libcairo2-dev libbox2d-dev libeigen3-dev)")
+    lines, errors = run(gdb, libraries.build("eigen", "g++"), STOP + ["matrix doubled"])
+    assert "quaternion (float64)" in lines
+    assert "  norm:        3 (not unit: normalised)" in lines
+    lines, errors = run(gdb, libraries.build("2d", "g++"), STOP + ["matrix user"])
+    assert "2D transform (float64)" in lines
+    assert "  summary:     T=(5, 6) R=30° S=(2, 3)" in lines
+    assert not NO_TRACEBACK.search(errors)
+
+
+def test_registered_user_types_of_every_kind(gdb):
+    if libraries.missing("layouts"):
+        pytest.skip("glm headers not installed (apt-get install libglm-dev)")
+    program = libraries.support.build("user_kinds.cpp")
+    expected = libraries.support.expectations("user_kinds.cpp")
+    shown, errors, _ = printed(gdb, program, [name for name, _ in expected],
+                               before=libraries.USER_KINDS)
+    assert list(zip([name for name, _ in expected], shown)) == expected
+    assert not NO_TRACEBACK.search(errors)
+
+
+def test_quaternions_and_2d_transforms_expand_where_children_show(gdb):
+    if libraries.missing("qt"):
+        pytest.skip("Qt headers not installed (apt-get install qtbase5-dev)")
+    shown, errors, _ = printed(gdb, libraries.build("qt", "g++"), ["rotation", "planar"],
+                               prelude=["set matrix children on"])
+    assert shown == [
+        "R[xyz]=(10°, 20°, 30°) = {rotation = (10°, 20°, 30°), quaternion = (0.951549, "
+        "0.0381346, 0.189308, 0.239298), axis = (0.124015, 0.615638, 0.77821), "
+        "angle = (35.8171°), norm = (1)}",
+        "T=(5, 6) R=30° S=(2, 3) = {translation = (5, 6), rotation = (30°), scale = (2, 3), "
+        "shear = (0), row0 = (1.73205, -1.5, 5), row1 = (1, 2.59808, 6), row2 = (0, 0, 1)}"]
+    assert not NO_TRACEBACK.search(errors)
+
+
+def test_a_3x3_array_whose_two_readings_differ_keeps_gdbs_output(gdb):
+    if libraries.missing("layouts"):
+        pytest.skip("glm headers not installed (apt-get install libglm-dev)")
+    program = libraries.build("layouts", "g++")
+    loaded, _, _ = printed(gdb, program, ["ambiguous", "counting"])
+    bare, _, _ = printed(gdb, program, ["ambiguous", "counting"], load=False)
+    assert loaded == bare
+    assert loaded[0].startswith("{{0.813797")
+
+
+def test_a_quaternion_reads_in_the_order_set(gdb):
+    if libraries.missing("qt"):
+        pytest.skip("Qt headers not installed (apt-get install qtbase5-dev)")
+    # QQuaternion::fromEulerAngles(pitch 10, yaw 20, roll 30) turns about z, x, then y
+    shown, errors, _ = printed(gdb, libraries.build("qt", "g++"), ["euler"],
+                               prelude=["set matrix order YXZ"])
+    assert shown == ["R[YXZ]=(20°, 10°, 30°)"]
+
+
+def test_a_type_without_its_body_says_so(gdb):
+    """clang's default debug info declares some library classes without their body."""
+    if libraries.missing("osg"):
+        pytest.skip("OpenSceneGraph headers not installed (apt-get install libopenscenegraph-dev)")
+    if not libraries.support.have("clang++"):
+        pytest.skip("clang++ not installed")
+    program = libraries.build("osg", "clang++")
+    lines, errors = run(gdb, program, STOP + ["print fworld", "matrix fworld",
+                                              "print $matrix_finite(fworld)"])
+    marker = "<matrix: incomplete type: build with -fstandalone-debug>"
+    assert history(lines) == {1: marker, 2: "0"}
+    assert marker in lines
+    assert not NO_TRACEBACK.search(errors)

@@ -1,0 +1,124 @@
+"""Every library's own types, from its real headers, in LLDB 16: `frame variable` of each
+value, inside a struct, through a pointer and in a std::vector; and the marker for a type
+whose body clang's default debug info leaves out."""
+
+import pytest
+
+import lldb_harness
+from lldb_harness import support, value_line
+
+import libraries  # noqa: E402 (lldb_harness puts tests/ on sys.path)
+
+# clang drops the bodies of classes whose key function lives in the library unless told
+# not to (measured: osg::Matrixf, sf::Transform, QMatrix3x3)
+STANDALONE = ("-g", "-O0", "-fstandalone-debug")
+
+
+def _library(name, flags=STANDALONE):
+    absent = libraries.missing(name)
+    if absent:
+        pytest.skip("%s headers not installed (apt-get install %s)" % (name, " ".join(absent)))
+    if not support.have("clang++"):
+        pytest.skip("clang++ not installed")
+    return libraries.build(name, "clang++", flags)
+
+
+@pytest.fixture(scope="module", params=sorted(libraries.LIBRARIES))
+def library(request):
+    return request.param, _library(request.param)
+
+
+def _shown(line):
+    """``name = summary`` of a value line; arrays (cglm's mat4, std::array) keep their own
+    children after the summary, as plain float[16] do, so their line ends in " {"."""
+    text = value_line(line)
+    array = line.startswith(("(mat4)", "(std::array<")) or line.split(")")[0].endswith("]")
+    return text[:-2] if array and text.endswith(" {") else text
+
+
+def test_every_value_shows_its_summary(library):
+    name, program = library
+    expected = libraries.expectations(name)
+    commands = ["frame variable " + variable for variable, _ in expected]
+    run = lldb_harness.run(program, commands)
+    run.assert_clean()
+    shown = [_shown(run.first(command)) for command in commands]
+    assert shown == ["%s = %s" % pair for pair in expected]
+
+
+def test_inside_a_struct_through_a_pointer_and_in_a_vector(library):
+    name, program = library
+    variable, first = libraries.expectations(name)[0]
+    commands = ["frame variable inside", "frame variable *through"]
+    listed = libraries.has_variable(name, "listed")
+    if listed:
+        commands.append("frame variable listed")
+    run = lldb_harness.run(program, commands)
+    run.assert_clean()
+    inside = run.output("frame variable inside")
+    assert inside[1] in ("  value = " + first, "  value = %s {" % first)  # an array: " {"
+    assert inside[-2:] == ["  id = 7", "}"]
+    assert _shown(run.first("frame variable *through")) == "*through = " + first
+    if listed:
+        assert run.output("frame variable listed")[1:3] == ["  [0] = " + first,
+                                                            "  [1] = " + first]
+
+
+INCOMPLETE = "<matrix: incomplete type: build with -fstandalone-debug>"
+
+
+@pytest.mark.parametrize("name, variable", [("osg", "fworld"), ("2d", "sprite")])
+def test_a_type_without_its_body_says_so(name, variable):
+    program = _library(name, ("-g", "-O0"))
+    run = lldb_harness.run(program, ["frame variable " + variable])
+    run.assert_clean()
+    assert value_line(run.first("frame variable " + variable)) == "%s = %s" % (variable,
+                                                                              INCOMPLETE)
+
+
+CHILDREN = ("script v = lldb.frame.FindVariable('turn'); print([(v.GetChildAtIndex(i).GetName(), "
+            "[v.GetChildAtIndex(i).GetChildAtIndex(j).GetValue() for j in "
+            "range(v.GetChildAtIndex(i).GetNumChildren())]) for i in range(v.GetNumChildren())])")
+
+
+def test_a_quaternion_expands_into_its_parts_and_has_a_report():
+    program = _library("bullet")
+    run = lldb_harness.run(program, [CHILDREN, "matrix turn"])
+    run.assert_clean()
+    parts = dict(eval(run.first(CHILDREN)))  # a Python literal LLDB's script printed
+    assert parts["rotation"] == ["10", "20", "30"]
+    assert parts["norm"] == ["1"]
+    assert [float(v) for v in parts["quaternion"]] == pytest.approx(
+        [0.951549, 0.0381346, 0.189308, 0.239298], abs=1e-6)
+    report = run.output("matrix turn")
+    assert report[0] == "quaternion (float32)"
+    assert "  summary:     R[xyz]=(10°, 20°, 30°)" in report
+
+
+def test_registered_user_types_of_every_kind():
+    if libraries.missing("layouts"):
+        pytest.skip("glm headers not installed (apt-get install libglm-dev)")
+    program = support.build("user_kinds.cpp", "clang++")
+    expected = support.expectations("user_kinds.cpp")
+    commands = ["frame variable " + name for name, _ in expected]
+    run = lldb_harness.run(program, commands, before=libraries.USER_KINDS)
+    run.assert_clean()
+    assert [value_line(run.first(command)) for command in commands] == \
+        ["%s = %s" % pair for pair in expected]
+
+
+def test_a_2d_array_of_a_typedef_reads_as_an_array():
+    program = _library("osg")
+    run = lldb_harness.run(program, ["frame variable world._mat"])
+    run.assert_clean()
+    first = dict(libraries.expectations("osg"))["world"]
+    assert run.first("frame variable world._mat") == \
+        "(osg::Matrixd::value_type[4][4]) world._mat = %s {" % first
+
+
+def test_a_quaternion_reads_in_the_order_set():
+    program = _library("qt")
+    # QQuaternion::fromEulerAngles(pitch 10, yaw 20, roll 30) turns about z, x, then y
+    run = lldb_harness.run(program, ["matrix set order YXZ", "frame variable euler"])
+    run.assert_clean()
+    assert value_line(run.first("frame variable euler")) == "euler = R[YXZ]=(20°, 10°, 30°)"
