@@ -194,8 +194,9 @@ def main(argv=None):
             rounded = _as_float32(numbers) if short else None
             if rounded is not None:
                 dtype, numbers = "float32", rounded  # the report's first line says float32
-        result = decompose(numbers, layout=layout, order=args.order, dtype=dtype,
-                           depth=args.depth)
+        # pasted numbers have no type, so "auto" (the type's family) is OpenGL's range
+        depth = "gl" if args.depth == "auto" else args.depth
+        result = decompose(numbers, layout=layout, order=args.order, dtype=dtype, depth=depth)
     except ValueError as error:
         print("matrix_decompose: %s" % error, file=sys.stderr)
         return 2

@@ -145,3 +145,17 @@ def test_malformed_input_is_one_line_on_stderr_and_exit_2(args, stdin):
     assert out == ""
     assert err.count("\n") == 1 and err.strip()
     assert "Traceback" not in err
+
+
+def test_depth_auto_reads_pasted_numbers_with_opengl_depth():
+    # glm::perspective(60°, 1.5, 0.1, 100), column-major; cited formula: glm's perspectiveRH_NO
+    import math
+    f = 1 / math.tan(math.radians(30))
+    near, far = 0.1, 100.0
+    numbers = [f / 1.5, 0, 0, 0, 0, f, 0, 0, 0, 0, -(far + near) / (far - near), -1,
+               0, 0, -2 * far * near / (far - near), 0]
+    run = subprocess.run([sys.executable, "-m", "matrix_decompose", "--depth", "auto"]
+                         + [repr(v) for v in numbers], capture_output=True, text=True,
+                         cwd=ROOT, timeout=60)
+    assert run.returncode == 0, run.stderr
+    assert "near=0.1 far=100" in run.stdout
