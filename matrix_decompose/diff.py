@@ -68,8 +68,12 @@ def _canonical_shape(result):
     return "3x3" if result.shape == (3, 3) else "4x4"
 
 
-def diff_report(a, b, names=("A", "B"), precision=6, ascii=False, order="xyz", depth="gl"):
-    """The text of ``matrix diff`` for the Decompositions ``a`` and ``b``."""
+def diff_report(a, b, names=("A", "B"), precision=6, ascii=False, order="xyz"):
+    """The text of ``matrix diff`` for the Decompositions ``a`` and ``b``.
+
+    Only affine A and B are multiplied, and products of affine matrices are
+    affine: no depth range applies to them.
+    """
     name_a, name_b = names
     if _canonical_shape(a) != _canonical_shape(b):
         return "<matrix: %s is %s and %s is %s: no diff between different shapes>" % (
@@ -104,7 +108,7 @@ def diff_report(a, b, names=("A", "B"), precision=6, ascii=False, order="xyz", d
                 values = [rows[r][c] for c in range(3) for r in range(3)]
             else:
                 values = memory_order(rows, COLUMN_MAJOR)
-            part = decompose(values, COLUMN_MAJOR, order, dtype, depth)
+            part = decompose(values, COLUMN_MAJOR, order, dtype)
             lines.append("  %-26s %s" % (label + ":", summary(part, precision, ascii)))
             if part.is_affine:
                 axis, angle = part.axis_angle
