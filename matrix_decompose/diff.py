@@ -8,7 +8,7 @@ two catalog types of the same shape (4x4 and Eigen's 3x4 AffineCompact both
 read as the canonical 4x4); the precision of the coarser one applies.
 """
 
-from .decomposition import PRECISIONS, decompose
+from .decomposition import PRECISIONS, Decomposition, decompose
 from .formatting import degree_sign, display_tolerances, number, summary, triple
 from .layout import COLUMN_MAJOR, memory_order
 
@@ -60,6 +60,10 @@ def _inverse(rows):
     return [row[4:] for row in work]
 
 
+_READING_NAMES = {"QuaternionReading": "quaternion", "RotatorReading": "rotator",
+                  "PlanarDecomposition": "2D transform"}
+
+
 def _coarser(first, second):
     return first if PRECISIONS[first].tolerance >= PRECISIONS[second].tolerance else second
 
@@ -75,6 +79,10 @@ def diff_report(a, b, names=("A", "B"), precision=6, ascii=False, order="xyz"):
     affine: no depth range applies to them.
     """
     name_a, name_b = names
+    for name, reading in ((name_a, a), (name_b, b)):
+        if not isinstance(reading, Decomposition):
+            return "<matrix: matrix diff takes two matrices: %s is a %s>" % (
+                name, _READING_NAMES.get(type(reading).__name__, "reading of another kind"))
     if _canonical_shape(a) != _canonical_shape(b):
         return "<matrix: %s is %s and %s is %s: no diff between different shapes>" % (
             name_a, _canonical_shape(a), name_b, _canonical_shape(b))

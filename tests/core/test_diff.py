@@ -64,3 +64,10 @@ def test_arguments():
     assert diff.parse_diff_command("bones[1] 'a + b'") == ("bones[1]", "a + b")
     with pytest.raises(UsageError):
         diff.parse_diff_command("only_one")
+
+
+def test_other_kinds_get_a_marker_not_an_exception():
+    from matrix_decompose.quaternion import read_quaternion
+    quaternion = read_quaternion((0.0, 0.0, 0.0, 1.0))
+    text = diff.diff_report(quaternion, _decomposed(builders.identity()), names=("q", "m"))
+    assert text == "<matrix: matrix diff takes two matrices: q is a quaternion>"
