@@ -121,12 +121,40 @@ def matrix_summary(valobj, internal_dict=None, options=None):
         return adapter.marker(str(error) or type(error).__name__)
 
 
+# the parts MatrixChildren makes (rows are row0, row1, ...)
+_PART_NAMES = frozenset(("translation", "rotation", "scale", "quaternion"))
+
+
+def part_summary(valobj, internal_dict=None, options=None):
+    """The text of a part MatrixChildren made, "(0°, 0°, 30°)"; "" for any other array.
+
+    Registered for the array types that LLDB shows as their type name in
+    IDE views (float[3], double[3], double[4]): a part made from data has no
+    address, which no array of the user's program lacks.
+    """
+    try:
+        name = valobj.GetName() or ""
+        if (name not in _PART_NAMES and not name.startswith("row")) or \
+                valobj.GetLoadAddress() != lldb.LLDB_INVALID_ADDRESS:
+            return ""
+        element = valobj.GetType().GetArrayElementType()
+        code = "f" if element.GetBasicType() == lldb.eBasicTypeFloat else "d"
+        count = valobj.GetByteSize() // element.GetByteSize()
+        error = lldb.SBError()
+        raw = valobj.GetData().ReadRawData(error, 0, valobj.GetByteSize())
+        if not error.Success() or raw is None:
+            return ""
+        return adapter.child_text(name, struct.unpack("=%d%s" % (count, code), raw), SETTINGS)
+    except Exception:  # never a traceback into the debugger
+        return ""
+
+
 class MatrixChildren:
     """``type synthetic add -l``: translation, rotation, scale, quaternion, row0..row3.
 
-    Each part is a plain float[N] (double[N] for double matrices) that LLDB
-    shows natively.  No summary gives them a text: it would have to match
-    every float[3] and float[4] in the user's program, one Python call each.
+    Each part is a plain float[N] (double[N] for double matrices) whose
+    children are its numbers; ``part_summary`` gives it its text, as GDB's
+    children show: "(1, 2, 3)", "(0°, 0°, 30°)".
 
     A value that is no matrix after all (a regex matched a name the catalog
     rejects) or cannot be read keeps its own children.

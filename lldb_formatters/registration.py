@@ -26,6 +26,12 @@ _SUMMARY_OPTIONS = lldb.eTypeOptionCascade | lldb.eTypeOptionHideChildren
 # values exactly as LLDB prints them without us.
 _ARRAY_SUMMARY_OPTIONS = lldb.eTypeOptionCascade
 _SYNTHETIC_OPTIONS = lldb.eTypeOptionCascade
+# The parts' types where LLDB has no one-line text of its own (its vector
+# category gives float[4] one): IDE views would show "float[3]".  The
+# summary returns "" for every array that is not a part; "one-liner" keeps
+# such arrays printed as LLDB prints them, ([0] = 1, [1] = 2, [2] = 3).
+PART_PATTERNS = (r"^(float|double) ?\[3\]$", r"^double ?\[4\]$")
+_PART_SUMMARY_OPTIONS = lldb.eTypeOptionCascade | lldb.eTypeOptionShowOneLiner
 
 _module = "lldb_formatters"
 
@@ -68,6 +74,9 @@ def register_all(debugger, module_name):
     for pattern in ARRAY_PATTERNS:
         matrix.AddTypeSummary(lldb.SBTypeNameSpecifier(pattern, True),
                               _summary("matrix_summary", _ARRAY_SUMMARY_OPTIONS))
+    for pattern in PART_PATTERNS:
+        matrix.AddTypeSummary(lldb.SBTypeNameSpecifier(pattern, True),
+                              _summary("part_summary", _PART_SUMMARY_OPTIONS))
     matrix.SetEnabled(True)
     from . import commands  # LLDB resolves the class by name: it must be imported
     result = _run(debugger, "command script add -o -c %s.commands.MatrixCommand matrix"

@@ -93,9 +93,9 @@ def test_codelldb_expands_a_matrix_into_its_parts(view):
     children = view["world"]["children"]
     assert [name for name, _, _ in children] == ["translation", "rotation", "scale",
                                                  "quaternion", "row0", "row1", "row2", "row3"]
-    assert children[:3] == [["translation", "{[0]:1, [1]:2, [2]:3}", 3],
-                            ["rotation", "{[0]:0, [1]:0, [2]:30}", 3],
-                            ["scale", "{[0]:2, [1]:3, [2]:4}", 3]]
+    # the texts GDB's children show
+    assert children[:3] == [["translation", "(1, 2, 3)", 3], ["rotation", "(0°, 0°, 30°)", 3],
+                            ["scale", "(2, 3, 4)", 3]]
 
 
 def test_codelldb_leaves_other_values_alone(view):

@@ -140,10 +140,10 @@ def test_children_follow_the_memory_and_the_settings(matrices):
         "frame variable world.rotation"])
     run.assert_clean()
     assert run.output("frame variable world.translation", 0) == [
-        "(float[3]) translation = ([0] = 1, [1] = 2, [2] = 3)"]
+        "(float[3]) translation = (1, 2, 3) ([0] = 1, [1] = 2, [2] = 3)"]
     assert run.output("frame variable world.translation", 1) == [
-        "(float[3]) translation = ([0] = 10, [1] = 2, [2] = 3)"]
+        "(float[3]) translation = (10, 2, 3) ([0] = 10, [1] = 2, [2] = 3)"]
     assert run.output("frame variable world") == [
         "(glm::mat4) world = T=(10, 2, 3) R[xyz]=(0°, 0°, 30°) S=(2, 3, 4)"]
     assert run.output("frame variable world.rotation") == [
-        "(float[3]) rotation = ([0] = 30, [1] = 0, [2] = 0)"]
+        "(float[3]) rotation = (30°, 0°, 0°) ([0] = 30, [1] = 0, [2] = 0)"]

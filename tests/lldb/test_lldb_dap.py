@@ -18,6 +18,8 @@ import dap_client
 
 WORLD = dict(support.expectations())["world"]
 PARTS = {"translation": ["1", "2", "3"], "rotation": ["0", "0", "30"], "scale": ["2", "3", "4"]}
+# what GDB's children show (tests/gdb/test_gdb_ide.py), from the same part numbers
+PART_TEXTS = {"translation": "(1, 2, 3)", "rotation": "(0°, 0°, 30°)", "scale": "(2, 3, 4)"}
 
 pytestmark = pytest.mark.skipif(shutil.which(lldb_harness.LLDB_VSCODE) is None,
                                 reason="lldb-vscode-16 not found (apt-get install lldb-16)")
@@ -77,12 +79,17 @@ def test_expanding_shows_the_parts_with_values(session):
     assert names == ["translation", "rotation", "scale", "quaternion", "row0", "row1", "row2",
                      "row3"]
     for child in children[:3]:
-        # a plain float[3]: lldb-vscode 16 writes its type as its value
-        assert child["value"] == "float[3]" and child["variablesReference"] > 0
+        # lldb-vscode 16 writes " " + summary for a value that has none of its own
+        assert child["value"] == " " + PART_TEXTS[child["name"]], child
+        assert child["variablesReference"] > 0
         numbers = client.request("variables", {
             "variablesReference": child["variablesReference"]})["variables"]
         assert [number["name"] for number in numbers] == ["[0]", "[1]", "[2]"]
         assert [number["value"] for number in numbers] == PARTS[child["name"]]
+    for child in children[3:]:
+        # float[4]: LLDB's own one-line text for it, its numbers in float precision
+        numbers = child["value"].strip()[1:-1].split(", ")
+        assert len(numbers) == 4 and all(float(number) == float(number) for number in numbers)
 
 
 def test_watch_and_hover_give_the_same_summary(session):

@@ -96,8 +96,10 @@ def test_expanding_shows_translation_rotation_scale_quaternion_and_rows(any_buil
     lines = listing(any_build).output("frame variable -P 1 world_ptr")
     assert lines[0].endswith(" " + WORLD + " {")
     assert lines[1:] == [
-        "  translation = ([0] = 1, [1] = 2, [2] = 3)", "  rotation = ([0] = 0, [1] = 0, [2] = 30)",
-        "  scale = ([0] = 2, [1] = 3, [2] = 4)",
+        # a part's text, then LLDB's own one-line form of its numbers
+        "  translation = (1, 2, 3) ([0] = 1, [1] = 2, [2] = 3)",
+        "  rotation = (0°, 0°, 30°) ([0] = 0, [1] = 0, [2] = 30)",
+        "  scale = (2, 3, 4) ([0] = 2, [1] = 3, [2] = 4)",
         # LLDB's own "vector types" summary writes a float[4] as a tuple
         "  quaternion = (0.965925812, 0, 0, 0.258819044)", "  row0 = (1.73205078, -1.5, 0, 1)",
         "  row1 = (1, 2.59807611, 0, 2)", "  row2 = (0, 0, 4, 3)", "  row3 = (0, 0, 0, 1)", "}"]
@@ -105,9 +107,10 @@ def test_expanding_shows_translation_rotation_scale_quaternion_and_rows(any_buil
 
 def test_the_parts_are_arrays_of_numbers(any_build):
     assert listing(any_build).output(EXTRA[-1]) == [
-        "(float[3]) translation = ([0] = 1, [1] = 2, [2] = 3)",
-        "(float[3]) rotation = ([0] = 0, [1] = 0, [2] = 30)",
-        "(float[3]) scale = ([0] = 2, [1] = 3, [2] = 4)", "(float) world.translation[2] = 3"]
+        "(float[3]) translation = (1, 2, 3) ([0] = 1, [1] = 2, [2] = 3)",
+        "(float[3]) rotation = (0°, 0°, 30°) ([0] = 0, [1] = 0, [2] = 30)",
+        "(float[3]) scale = (2, 3, 4) ([0] = 2, [1] = 3, [2] = 4)",
+        "(float) world.translation[2] = 3"]
 
 
 def test_without_the_formatters_lldb_shows_its_raw_form(matrices):
