@@ -134,6 +134,13 @@ def test_dap_variables_show_the_summary_and_expand(gdb18, matrices):
         assert [(child["name"], child["value"]) for child in children["variables"]] == \
             WORLD_CHILDREN
         assert variables["plain"]["variablesReference"] > 0
+        # a std::vector of matrices: libstdc++'s printer (the recipe's auto-load lines), then ours
+        many = variables["many"]
+        assert many["value"] == "std::vector of length 2, capacity 2", many
+        elements = session.request("variables",
+                                   {"variablesReference": many["variablesReference"]})
+        assert [(child["name"], child["value"]) for child in elements["variables"]] == \
+            [("[0]", WORLD), ("[1]", dict(EXPECTED)["mirror"])]
         assert not NO_TRACEBACK.search(session.output())
     finally:
         session.close()
