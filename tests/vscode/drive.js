@@ -85,9 +85,15 @@ async function rowElement(page, view, name, level) {
     return null;
 }
 
+// The page as a PNG; the Variables pictures show the side bar's top only.
 async function shot(page, name) {
     const file = path.join(job.shots, job.name + '-' + name + '.png');
-    await page.screenshot({ path: file });
+    let clip;
+    if (name === 'variables' || name === 'expanded') {
+        const pane = await (await page.$('.debug-variables')).boundingBox();
+        clip = { x: 0, y: 0, width: 900, height: pane.y + pane.height + 8 };
+    }
+    await page.screenshot({ path: file, clip });
     return file;
 }
 
@@ -188,15 +194,18 @@ async function hover(page, word) {
     return text;
 }
 
-async function addWatch(page, expression) {
-    const header = await until('the Watch view', async () => {
-        for (const handle of await page.$$('.pane-header')) {
-            if (await handle.evaluate((element) => /watch/i.test(element.textContent))) {
-                return handle;
-            }
+async function paneHeader(page, title) {
+    for (const handle of await page.$$('.pane-header')) {
+        if (await handle.evaluate((element, wanted) => new RegExp(wanted, 'i')
+            .test(element.textContent), title.source)) {
+            return handle;
         }
-        return null;
-    });
+    }
+    return null;
+}
+
+async function addWatch(page, expression) {
+    const header = await until('the Watch view', () => paneHeader(page, /watch/i));
     const expanded = await header.evaluate((element) =>
         element.getAttribute('aria-expanded') === 'true');
     if (!expanded) {
@@ -245,8 +254,8 @@ async function main() {
         userDataDir: job.profile,
         args: ['--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
                '--disable-background-networking', '--disable-component-update', '--disable-sync',
-               '--disable-dev-shm-usage', '--window-size=1400,1300'],
-        defaultViewport: { width: 1400, height: 1300 },
+               '--disable-dev-shm-usage', '--window-size=1400,1000'],
+        defaultViewport: { width: 1400, height: 1000 },
     });
     const page = await browser.newPage();
     try {
@@ -277,11 +286,6 @@ async function main() {
             if (row.level === level + 1) {
                 result.children.push([row.name, row.value]);
             }
-        }
-        // the expanded matrix at the top of the view, for the picture
-        const again = await rowElement(page, '.debug-variables', job.expand, level);
-        if (again) {
-            await again.hover();
         }
         result.screenshots.push(await shot(page, 'expanded'));
 

@@ -8,9 +8,9 @@ matrix in the editor, Watch expressions and the ``matrix`` command in the Debug 
 Sessions: GDB 18's DAP (the ``gdb-dap`` type the matrix-printers extension provides) and
 lldb-vscode-16 (registered by the test-only adapters extension, as the LLDB DAP extension
 would), each with only the extension loading the printers; and lldb-vscode-16 with the
-loading line in launch.json, which the extension must leave as it is.  Screenshots go to
-$MATRIX_SCREENSHOTS (the README's pictures: see "Pictures" in the README) or the test's
-temporary directory.
+loading line in launch.json, which the extension must leave as it is.  Screenshots of every
+view go to the test's temporary directory; with $MATRIX_SCREENSHOTS set, the Variables view
+collapsed and expanded under each adapter are copied there (the README's pictures).
 """
 
 import json
@@ -74,7 +74,7 @@ def _workspace(tmp_path, configuration, settings=None):
 
 
 def _session(code_server, tmp_path, name, configuration, console):
-    shots = SCREENSHOTS or str(tmp_path / "screenshots")
+    shots = str(tmp_path / "screenshots")
     os.makedirs(shots, exist_ok=True)
     folder = _workspace(tmp_path, configuration)
     result = vscode_harness.drive({
@@ -84,6 +84,16 @@ def _session(code_server, tmp_path, name, configuration, console):
         "console": console})
     assert "error" not in result, result.get("error")
     return result
+
+
+def _keep_pictures(result, name):
+    """The README's pictures, from a session whose views were all checked."""
+    if not SCREENSHOTS:
+        return
+    os.makedirs(SCREENSHOTS, exist_ok=True)
+    for view in ("variables", "expanded"):
+        source = [path for path in result["screenshots"] if path.endswith("-%s.png" % view)]
+        shutil.copyfile(source[0], os.path.join(SCREENSHOTS, "vscode-%s-%s.png" % (name, view)))
 
 
 def _gdb_expected(gdb, program):
@@ -138,6 +148,7 @@ def test_gdb_dap_shows_summaries_with_only_the_extension(code_server, scene, tmp
     assert result["watch"][1] == ["$matrix_rotation(raw, 2)", expected["rotation z"]]
     # a std::vector of nodes: libstdc++'s value text (the extension adds its printers)
     assert _locals(result)["nodes"] == "std::vector of length 4, capacity 4"
+    _keep_pictures(result, "gdb-dap")
 
 
 @pytest.fixture
@@ -154,6 +165,7 @@ def test_lldb_dap_shows_summaries_with_only_the_extension(code_server, scene, tm
         "name": "scene (lldb-dap)", "type": "lldb-dap", "request": "launch", "program": scene,
         "cwd": ROOT, "debugAdapterExecutable": lldb_vscode}, "`matrix raw")
     _check_view(result, _lldb_expected(scene))
+    _keep_pictures(result, "lldb-dap")
 
 
 def test_lldb_dap_with_the_loading_line_in_launch_json(code_server, scene, tmp_path,
