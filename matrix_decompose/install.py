@@ -4,6 +4,7 @@
     matrix-printers uninstall                  remove exactly those lines
     matrix-printers status                     what is installed, which debuggers, does it load
     matrix-printers vscode                     launch.json configurations for this machine
+                                               (or the VS Code extension: vscode/ in the repository)
 
 Without ``--gdb``/``--lldb``, install covers the debuggers found on PATH.
 The lines point at this installation's own files by absolute path, so
@@ -212,6 +213,9 @@ def main(argv=None):
         return 0
     if args.command == "vscode":
         print(json.dumps(vscode_configurations(args.program), indent=2))
+        print("matrix-printers: or install the VS Code extension, which adds these lines to every "
+              "session itself (no launch.json change): bash scripts/build-vscode-extension.sh, "
+              "then code --install-extension build/matrix-printers.vsix", file=sys.stderr)
         return 0
     chosen = [name for name in ("gdb", "lldb") if getattr(args, name)]
     if not chosen:
