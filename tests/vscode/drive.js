@@ -85,15 +85,9 @@ async function rowElement(page, view, name, level) {
     return null;
 }
 
-// The page as a PNG; the Variables pictures show the side bar's top only.
 async function shot(page, name) {
     const file = path.join(job.shots, job.name + '-' + name + '.png');
-    let clip;
-    if (name === 'variables' || name === 'expanded') {
-        const pane = await (await page.$('.debug-variables')).boundingBox();
-        clip = { x: 0, y: 0, width: 900, height: pane.y + pane.height + 8 };
-    }
-    await page.screenshot({ path: file, clip });
+    await page.screenshot({ path: file });
     return file;
 }
 
@@ -194,6 +188,29 @@ async function hover(page, word) {
     return text;
 }
 
+// For the pictures: drag the sash at the side bar's right edge (it answers after a hover).
+async function widenSideBar(page, by) {
+    const bar = await (await page.$('.part.sidebar')).boundingBox();
+    const sash = await page.$$eval('.monaco-sash.vertical', (found, x) => {
+        const boxes = found.map((element) => element.getBoundingClientRect())
+            .filter((box) => Math.abs(box.x + box.width / 2 - x) < 8 && box.height > 200);
+        return boxes.length ? { x: boxes[0].x + boxes[0].width / 2,
+                                y: boxes[0].y + boxes[0].height / 2 } : null;
+    }, bar.x + bar.width);
+    if (!sash) {
+        return;
+    }
+    await page.mouse.move(sash.x, sash.y);
+    await sleep(800);
+    await page.mouse.down();
+    for (let step = 1; step <= 12; ++step) {
+        await page.mouse.move(sash.x + by * step / 12, sash.y);
+        await sleep(30);
+    }
+    await page.mouse.up();
+    await sleep(800);
+}
+
 async function paneHeader(page, title) {
     for (const handle of await page.$$('.pane-header')) {
         if (await handle.evaluate((element, wanted) => new RegExp(wanted, 'i')
@@ -265,6 +282,7 @@ async function main() {
         await sleep(3000);
         await palette(page, 'Matrix Test: Start Debugging');
         await variablesOfMain(page);
+        await widenSideBar(page, 360);
         result.variables = (await allRows(page, '.debug-variables'))
             .map((row) => [row.level, row.name, row.value]);
         result.screenshots.push(await shot(page, 'variables'));
@@ -287,6 +305,10 @@ async function main() {
                 result.children.push([row.name, row.value]);
             }
         }
+        const list = await (await page.$('.debug-variables .monaco-list')).boundingBox();
+        await page.mouse.move(list.x + list.width / 2, list.y + list.height / 2);
+        await page.mouse.wheel({ deltaY: -100000 });
+        await sleep(800);
         result.screenshots.push(await shot(page, 'expanded'));
 
         result.hover = await hover(page, job.hover);
