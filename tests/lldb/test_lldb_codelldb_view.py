@@ -18,8 +18,10 @@ import pytest
 import lldb_harness
 from lldb_harness import support
 
-SYSTEM_PYTHON = "/usr/bin/python3"  # the Python liblldb-16 was built for
-DEBUGSERVER = "/usr/lib/llvm-16/bin/lldb-server"
+# the Python liblldb-16 was built for; an LLDB from a wheel (MATRIX_LLDB) has its own beside it
+SYSTEM_PYTHON = (os.path.join(os.path.dirname(lldb_harness.LLDB), "python3")
+                 if lldb_harness.debugserver() else "/usr/bin/python3")
+DEBUGSERVER = lldb_harness.debugserver() or "/usr/lib/llvm-16/bin/lldb-server"
 
 _VIEW = r"""
 import json, sys
@@ -67,10 +69,10 @@ print(json.dumps({"errors": errors, "view": view}))
 def view(matrices):
     if not os.access(SYSTEM_PYTHON, os.X_OK) or not shutil.which(lldb_harness.LLDB):
         pytest.skip("needs %s and lldb-16" % SYSTEM_PYTHON)
-    lldb_python = subprocess.run([lldb_harness.LLDB, "-P"], capture_output=True,
-                                 text=True).stdout.strip()
-    env = lldb_harness.environment({"PYTHONPATH": lldb_python,
-                                    "LLDB_DEBUGSERVER_PATH": DEBUGSERVER})
+    env = lldb_harness.environment({"LLDB_DEBUGSERVER_PATH": DEBUGSERVER})
+    if not lldb_harness.debugserver():  # a wheel's Python imports its lldb by itself
+        env["PYTHONPATH"] = subprocess.run([lldb_harness.LLDB, "-P"], capture_output=True,
+                                           text=True).stdout.strip()
     completed = subprocess.run(
         [SYSTEM_PYTHON, "-c", _VIEW, matrices, lldb_harness.IMPORT,
          "matrix register " + lldb_harness.USER_TYPE],

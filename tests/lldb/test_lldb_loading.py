@@ -6,8 +6,9 @@ import shutil
 import lldb_harness
 
 PROVIDERS = os.path.join(lldb_harness.ROOT, "lldb_formatters", "providers.py")
-SYS_PATH = ("script import sys; print('order', sys.path.index(%r) > "
-            "sys.path.index('/usr/lib/llvm-16/lib/python3.11/site-packages'))")
+# our directory comes after the one LLDB's own `lldb` module was imported from
+SYS_PATH = ("script import os, sys; print('order', sys.path.index(%r) > "
+            "sys.path.index(os.path.dirname(os.path.dirname(lldb.__file__))))")
 
 
 def test_loading_from_another_pythons_site_packages(matrices, tmp_path):

@@ -44,14 +44,16 @@ def test_every_catalog_type_shows_its_summary_on_one_line(any_build, name, expec
         assert [value_line(line) for line in lines] == ["%s = %s" % (name, expected)]
 
 
+# LLDB 16's `p` names its result $0, `expr` $1; from LLDB 17 `p` of a variable names none
 @pytest.mark.parametrize("command,expected", [
     ("v world", "(glm::mat4) world = " + WORLD),
-    ("p world", "(glm::mat4) $0 = " + WORLD),
-    ("expr world", "(glm::mat4) $1 = " + WORLD),
+    ("p world", ("(glm::mat4) $0 = " + WORLD, "(glm::mat4) " + WORLD)),
+    ("expr world", ("(glm::mat4) $1 = " + WORLD, "(glm::mat4) $0 = " + WORLD)),
     ("frame variable *world_ptr", "(glm::mat4) *world_ptr = " + WORLD),
 ])
 def test_v_p_expr_and_a_dereferenced_pointer(any_build, command, expected):
-    assert listing(any_build).output(command) == [expected]
+    shown = listing(any_build).output(command)
+    assert len(shown) == 1 and shown[0] in ((expected,) if isinstance(expected, str) else expected)
 
 
 def test_a_pointer_shows_its_address_then_the_summary(any_build):
@@ -63,7 +65,9 @@ def test_a_pointer_shows_its_address_then_the_summary(any_build):
 
 def test_a_reference_shows_the_summary(any_build):
     line = listing(any_build).first("frame variable world_ref")
-    assert line.startswith("(glm::mat4 &) world_ref = 0x") and line.endswith(" " + WORLD + ": {")
+    # LLDB 16 goes on with the referent's children (": {"), later LLDBs do not
+    assert line.startswith("(glm::mat4 &) world_ref = 0x")
+    assert line.endswith(" " + WORLD + ": {") or line.endswith(" " + WORLD)
 
 
 def test_arrays_of_matrices_and_std_vector(any_build):
@@ -72,7 +76,8 @@ def test_arrays_of_matrices_and_std_vector(any_build):
         "(glm::mat4[3]) several = {", "  [0] = " + WORLD, "  [1] = " + MIRROR,
         "  [2] = " + IDENTITY, "}"]
     lines = run.output("frame variable many")
-    assert lines[0].startswith("(std::vector<glm::mat<4, 4, float, glm::packed_highp>")
+    # LLDB 16 spells glm's default qualifier (glm::packed_highp), later LLDBs omit it
+    assert lines[0].startswith("(std::vector<glm::mat<4, 4, float")
     assert lines[0].endswith(" many = size=2 {")
     assert lines[1:] == ["  [0] = " + WORLD, "  [1] = " + MIRROR, "}"]
 
