@@ -60,7 +60,8 @@ def session(matrices):
 
 def test_a_matrix_local_shows_the_summary(session):
     _, _, variables = session
-    # lldb-vscode 16 writes value + " " + summary; a struct has no value
+    # lldb-vscode 16 writes value + " " + summary; a struct has no value (later lldb-dap
+    # releases write the summary alone; the VS Code extension drops the space: tests/vscode)
     assert variables["world"]["value"] == " " + WORLD
     assert variables["world"]["variablesReference"] > 0
 
