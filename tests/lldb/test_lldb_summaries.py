@@ -44,14 +44,16 @@ def test_every_catalog_type_shows_its_summary_on_one_line(any_build, name, expec
         assert [value_line(line) for line in lines] == ["%s = %s" % (name, expected)]
 
 
+# LLDB 16's `p` names its result $0, `expr` $1; from LLDB 17 `p` of a variable names none
 @pytest.mark.parametrize("command,expected", [
     ("v world", "(glm::mat4) world = " + WORLD),
-    ("p world", "(glm::mat4) $0 = " + WORLD),
-    ("expr world", "(glm::mat4) $1 = " + WORLD),
+    ("p world", ("(glm::mat4) $0 = " + WORLD, "(glm::mat4) " + WORLD)),
+    ("expr world", ("(glm::mat4) $1 = " + WORLD, "(glm::mat4) $0 = " + WORLD)),
     ("frame variable *world_ptr", "(glm::mat4) *world_ptr = " + WORLD),
 ])
 def test_v_p_expr_and_a_dereferenced_pointer(any_build, command, expected):
-    assert listing(any_build).output(command) == [expected]
+    shown = listing(any_build).output(command)
+    assert len(shown) == 1 and shown[0] in ((expected,) if isinstance(expected, str) else expected)
 
 
 def test_a_pointer_shows_its_address_then_the_summary(any_build):
@@ -63,7 +65,9 @@ def test_a_pointer_shows_its_address_then_the_summary(any_build):
 
 def test_a_reference_shows_the_summary(any_build):
     line = listing(any_build).first("frame variable world_ref")
-    assert line.startswith("(glm::mat4 &) world_ref = 0x") and line.endswith(" " + WORLD + ": {")
+    # LLDB 16 goes on with the referent's children (": {"), later LLDBs do not
+    assert line.startswith("(glm::mat4 &) world_ref = 0x")
+    assert line.endswith(" " + WORLD + ": {") or line.endswith(" " + WORLD)
 
 
 def test_arrays_of_matrices_and_std_vector(any_build):
@@ -72,7 +76,8 @@ def test_arrays_of_matrices_and_std_vector(any_build):
         "(glm::mat4[3]) several = {", "  [0] = " + WORLD, "  [1] = " + MIRROR,
         "  [2] = " + IDENTITY, "}"]
     lines = run.output("frame variable many")
-    assert lines[0].startswith("(std::vector<glm::mat<4, 4, float, glm::packed_highp>")
+    # LLDB 16 spells glm's default qualifier (glm::packed_highp), later LLDBs omit it
+    assert lines[0].startswith("(std::vector<glm::mat<4, 4, float")
     assert lines[0].endswith(" many = size=2 {")
     assert lines[1:] == ["  [0] = " + WORLD, "  [1] = " + MIRROR, "}"]
 
@@ -96,8 +101,10 @@ def test_expanding_shows_translation_rotation_scale_quaternion_and_rows(any_buil
     lines = listing(any_build).output("frame variable -P 1 world_ptr")
     assert lines[0].endswith(" " + WORLD + " {")
     assert lines[1:] == [
-        "  translation = ([0] = 1, [1] = 2, [2] = 3)", "  rotation = ([0] = 0, [1] = 0, [2] = 30)",
-        "  scale = ([0] = 2, [1] = 3, [2] = 4)",
+        # a part's text, then LLDB's own one-line form of its numbers
+        "  translation = (1, 2, 3) ([0] = 1, [1] = 2, [2] = 3)",
+        "  rotation = (0°, 0°, 30°) ([0] = 0, [1] = 0, [2] = 30)",
+        "  scale = (2, 3, 4) ([0] = 2, [1] = 3, [2] = 4)",
         # LLDB's own "vector types" summary writes a float[4] as a tuple
         "  quaternion = (0.965925812, 0, 0, 0.258819044)", "  row0 = (1.73205078, -1.5, 0, 1)",
         "  row1 = (1, 2.59807611, 0, 2)", "  row2 = (0, 0, 4, 3)", "  row3 = (0, 0, 0, 1)", "}"]
@@ -105,9 +112,10 @@ def test_expanding_shows_translation_rotation_scale_quaternion_and_rows(any_buil
 
 def test_the_parts_are_arrays_of_numbers(any_build):
     assert listing(any_build).output(EXTRA[-1]) == [
-        "(float[3]) translation = ([0] = 1, [1] = 2, [2] = 3)",
-        "(float[3]) rotation = ([0] = 0, [1] = 0, [2] = 30)",
-        "(float[3]) scale = ([0] = 2, [1] = 3, [2] = 4)", "(float) world.translation[2] = 3"]
+        "(float[3]) translation = (1, 2, 3) ([0] = 1, [1] = 2, [2] = 3)",
+        "(float[3]) rotation = (0°, 0°, 30°) ([0] = 0, [1] = 0, [2] = 30)",
+        "(float[3]) scale = (2, 3, 4) ([0] = 2, [1] = 3, [2] = 4)",
+        "(float) world.translation[2] = 3"]
 
 
 def test_without_the_formatters_lldb_shows_its_raw_form(matrices):
