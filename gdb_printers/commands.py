@@ -6,9 +6,12 @@ parse_register_command) and reports a bad argument as a gdb.GdbError -- a
 one-line message, never a traceback.
 """
 
+import fnmatch
+import os
+
 import gdb
 
-from matrix_decompose import adapter
+from matrix_decompose import adapter, catalog
 from matrix_decompose.catalog import ARRAY_MODES
 from matrix_decompose.projection import DEPTH_RANGES
 from matrix_decompose.settings import SETTING_DOCS, SETTINGS
@@ -63,7 +66,10 @@ class _ShowAll(_Prefix):
     """Show every matrix printer setting."""
 
     def invoke(self, argument, from_tty):
-        for name in list(SETTING_DOCS) + ["children"]:
+        names = list(SETTING_DOCS) + ["children"]
+        if argument.strip():  # GDB runs a known name's own show command, not this
+            raise _error("unknown setting %r (one of %s)" % (argument.strip(), ", ".join(names)))
+        for name in names:
             gdb.write("matrix %s is %s.\n" % (name, _current(name)))
 
 
@@ -156,6 +162,7 @@ class MatrixCommand(gdb.Command):
             raise
         except gdb.error as error:
             raise _error(str(error)) from None
+        printers.follow_charsets()
         gdb.write(adapter.report_or_marker(matrix_type, data, SETTINGS, **options) + "\n")
 
 
@@ -178,16 +185,83 @@ the file $MATRIX_TYPES_FILE names are read when the printers load."""
 def register_type(text):
     """``matrix register`` from Python: the same arguments, as one string."""
     try:
-        matrix_type = adapter.parse_register_command(text)
+        matrix_type = _check_size(adapter.parse_register_command(text))
     except adapter.UsageError as error:
         raise _error(str(error)) from None
     printers.collection().forget_types()
     return matrix_type
 
 
+def _check_size(matrix_type):
+    """Refuse (and drop) the newest registration when its type is one GDB knows, too small."""
+    user = catalog.newest_user_type()
+    name = catalog.literal_name(user.pattern)
+    if name is None:
+        return matrix_type
+    try:
+        size = gdb.lookup_type(name).strip_typedefs().sizeof
+    except (gdb.error, RuntimeError):
+        return matrix_type  # not a type GDB knows (yet): checked when a value is shown
+    problem = adapter.size_problem(size, matrix_type)
+    if problem:
+        catalog.unregister_user_type(user.pattern)
+        raise adapter.UsageError("%s: %s" % (name, problem))
+    return matrix_type
+
+
+class LoadCommand(gdb.Command):
+    """Read registrations from FILE: matrix load FILE
+
+FILE holds `matrix register` lines (as .matrix-types does); a file you
+name is trusted, wherever it is."""
+
+    def __init__(self):
+        super().__init__("matrix load", gdb.COMMAND_DATA, gdb.COMPLETE_FILENAME)
+
+    def invoke(self, argument, from_tty):
+        path = argument.strip()
+        if not path:
+            raise _error("usage: matrix load FILE")
+        count = load_registrations(os.path.expanduser(path))
+        gdb.write("matrix: %d registration%s read from %s\n" % (count, "" if count == 1 else "s",
+                                                                path))
+
+
+def trust_problem(directory):
+    """None when GDB's `auto-load safe-path` covers ``directory``, else how to trust it."""
+    safe_path = gdb.parameter("auto-load safe-path") or ""
+    substitutions = {"$debugdir": (gdb.parameter("debug-file-directory") or "").split(os.pathsep),
+                     "$datadir": [gdb.parameter("data-directory") or ""]}
+    for entry in safe_path.split(os.pathsep):
+        for variable, values in substitutions.items():
+            if entry.startswith(variable):
+                entries = [value + entry[len(variable):] for value in values if value]
+                break
+        else:
+            entries = [entry]
+        for each in entries:
+            if each and _covers(os.path.expanduser(each), directory):
+                return None
+    return ("%s is not in `auto-load safe-path`; trust it with `add-auto-load-safe-path %s` "
+            "before the printers load, or read the file with `matrix load FILE`"
+            % (directory, directory))
+
+
+def _covers(entry, directory):
+    """GDB's rule: ``directory`` is ``entry`` or below it (``entry`` may hold wildcards)."""
+    for candidate in {entry, os.path.realpath(entry)}:
+        candidate = candidate.rstrip("/") or "/"
+        if candidate == "/" or directory == candidate or \
+                directory.startswith(candidate + "/") or \
+                fnmatch.fnmatchcase(directory, candidate) or \
+                fnmatch.fnmatchcase(directory, candidate + "/*"):
+            return True
+    return False
+
+
 def load_registrations(path=None):
     """Read the team's registrations file; report its bad lines, never raise."""
-    count, errors = adapter.load_registrations(path)
+    count, errors = adapter.load_registrations(path, trusted=trust_problem, check=_check_size)
     for line in errors:
         gdb.write("matrix: %s\n" % line, gdb.STDERR)
     if count:
@@ -203,23 +277,54 @@ class _Quantity(gdb.Function):
         self.indexed = indexed
         super().__init__("matrix_" + quantity)
 
-    def invoke(self, value, index=None):
-        if self.indexed and index is None:
-            raise _error("$matrix_%s needs an index: $matrix_%s(M, 0|1|2)"
-                         % (self.quantity, self.quantity))
+    def invoke(self, *arguments):
+        name = "$matrix_" + self.quantity
+        usage = "%s(M, 0|1|2)" % name if self.indexed else "%s(M)" % name
+        if self.indexed and len(arguments) == 1:
+            raise _error("%s needs an index: %s" % (name, usage))
+        if len(arguments) != (2 if self.indexed else 1):
+            raise _error("%s takes %s: %s" % (name, "a matrix and an index" if self.indexed
+                                                else "one matrix", usage))
         try:
-            value, matrix_type = _matrix_of(value, "$matrix_" + self.quantity)
-            data = printers.matrix_bytes(value, matrix_type)
-        except printers.Unreadable:
-            data = b""  # the core answers 0 (finite) or NaN for what it cannot unpack
-        except gdb.error as error:
-            raise _error(str(error)) from None
-        try:
-            number = adapter.quantity(matrix_type, data, self.quantity,
-                                      int(index) if self.indexed else 0, SETTINGS)
-        except (ValueError, gdb.error) as error:
-            raise _error("$matrix_%s: %s" % (self.quantity, error)) from None
+            index = _index(arguments[1], name) if self.indexed else 0
+            value, matrix_type = _matrix_argument(arguments[0], name)
+            try:
+                data = printers.matrix_bytes(value, matrix_type)
+            except printers.Unreadable:
+                data = b""  # the core answers 0 (finite) or NaN for what it cannot unpack
+            number = adapter.quantity(matrix_type, data, self.quantity, index, SETTINGS)
+        except gdb.GdbError:
+            raise
+        except Exception as error:  # gdb.error, ValueError: one line, never a traceback
+            raise _error("%s: %s" % (name, str(error) or type(error).__name__)) from None
         return int(number) if self.quantity == "finite" else number
+
+
+def _index(value, name):
+    """An index argument: an integer 0, 1 or 2 (2.0 is 2; 1.5 and 7 are errors)."""
+    try:
+        number = float(value)
+    except (gdb.error, TypeError, ValueError):
+        raise _error("%s: the index must be a number 0, 1 or 2, got %s" % (name, value)) \
+            from None
+    if number not in (0.0, 1.0, 2.0):
+        raise _error("%s: index must be 0, 1 or 2, got %s" % (name, value))
+    return int(number)
+
+
+def _matrix_argument(value, name):
+    """(value, MatrixType) of a function's argument.
+
+    GDB passes a plain array to a convenience function as a pointer to its
+    first element (float[16] -> float *, double[4][4] -> double (*)[4]):
+    such a pointer is read as the 16 scalars it points at.
+    """
+    value_type = value.type.strip_typedefs()
+    if value_type.code == gdb.TYPE_CODE_PTR:
+        array = printers.decayed_array_type(value_type)
+        if array is not None:
+            return _matrix_of(value.cast(array.pointer()).dereference(), name)
+    return _matrix_of(value, name)
 
 
 _QUANTITY_DOCS = {
@@ -238,7 +343,8 @@ def install():
     if _installed:
         return
     MatrixCommand.__doc__ = help_text()
-    made = [MatrixCommand(), RegisterCommand(), _Prefix("set matrix"), _ShowAll("show matrix")]
+    made = [MatrixCommand(), RegisterCommand(), LoadCommand(), _Prefix("set matrix"),
+            _ShowAll("show matrix")]
     for name, (default, doc) in SETTING_DOCS.items():
         parameter_class, values = _PARAMETER_KINDS[name]
         made.append(_Setting(name, doc, parameter_class, values))

@@ -87,6 +87,28 @@ def expandable():
     return _INTERPRETER == "mi" and _MI_SHOWS_SUMMARY_WITH_CHILDREN
 
 
+_charsets = [None]
+
+
+def follow_charsets():
+    """Tell the core whether GDB's charsets can carry the degree sign.
+
+    GDB encodes a printer's string in the target charset and shows it in
+    the host charset; under the C locale both are ASCII, and a summary
+    holding a degree sign fails to encode (the whole value is lost).  GDB
+    has no event for `set host-charset`/`set target-charset`, so each
+    summary compares the charsets' names with the last ones seen.
+    """
+    try:
+        names = (gdb.host_charset(), gdb.target_charset())  # GDB 12+
+    except Exception:
+        import locale
+        names = (locale.getpreferredencoding(False),)
+    if names != _charsets[0]:
+        _charsets[0] = names
+        adapter.set_output_encoding(*names)
+
+
 class Unreadable(Exception):
     """The value's bytes are not there; the message is the marker to show."""
 
@@ -138,6 +160,7 @@ class MatrixPrinter:
     def _summary_and_children(self, with_children=True):
         if self._parts is None:
             try:
+                follow_charsets()
                 data = self._data
                 if data is None:
                     data = matrix_bytes(self._value, self._matrix_type)
@@ -339,6 +362,16 @@ def array_matrix_type(array_type):
     return catalog.array_type(_SCALARS.get(element.sizeof), 16)
 
 
+def decayed_array_type(pointer_type):
+    """float[16] for a float *, double[4][4] for a double (*)[4], ...; None for other pointers."""
+    target = pointer_type.target().strip_typedefs()
+    if target.code == gdb.TYPE_CODE_FLT:
+        return target.array(15)
+    if target.code == gdb.TYPE_CODE_ARRAY and array_matrix_type(target.array(3)) is not None:
+        return target.array(3)
+    return None
+
+
 _collection = []
 
 
@@ -352,6 +385,7 @@ def collection():
 def install():
     """Put the collection into gdb.pretty_printers once (loading twice changes nothing)."""
     printer = collection()
+    follow_charsets()
     if printer not in gdb.pretty_printers:
         gdb.printing.register_pretty_printer(None, printer, replace=True)
     return printer

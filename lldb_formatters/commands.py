@@ -3,10 +3,13 @@
     matrix EXPR [--order O] [--layout L] [--depth gl|d3d]
     matrix set NAME VALUE        matrix show [NAME]
     matrix register REGEX [--layout L] [--scalar float|double] [--offset N]
+    matrix load FILE
 
 The arguments are parsed, and the report written, by the core: the same
 text as GDB's ``matrix`` command.
 """
+
+import os
 
 import lldb
 
@@ -37,18 +40,28 @@ class MatrixCommand:
             elif verb == "show":
                 self.show(rest.strip(), result)
             elif verb == "register":
-                matrix_type = adapter.parse_register_command(rest)
-                pattern = catalog.user_types()[0].pattern  # the one just registered
-                registration.add_matrix_pattern(debugger, pattern)
+                matrix_type = registration.check_size(debugger,
+                                                      adapter.parse_register_command(rest))
+                pattern = catalog.newest_user_type().pattern  # the one just registered
+                registration.add_user_types(debugger, [pattern])
                 result.AppendMessage("registered %s: %d %s values, %s, at offset %d" % (
                     pattern, matrix_type.count, matrix_type.scalar, matrix_type.layout,
                     matrix_type.offset))
+            elif verb == "load":
+                self.load(debugger, rest.strip(), result)
             else:
                 self.report(command, exe_ctx, result)
         except adapter.UsageError as error:
             result.SetError(str(error))
         except Exception as error:  # a command may fail; it never shows a traceback
             result.SetError(adapter.marker(str(error) or type(error).__name__))
+
+    def load(self, debugger, path, result):
+        if not path:
+            raise adapter.UsageError("usage: matrix load FILE")
+        count = registration.load_registrations(debugger, os.path.expanduser(path))
+        result.AppendMessage("matrix: %d registration%s read from %s" % (
+            count, "" if count == 1 else "s", path))
 
     def set(self, text, result):
         parts = text.split(None, 1)

@@ -1,11 +1,14 @@
 """Registering the providers with LLDB: one category, ``matrix``, and the ``matrix`` command.
 
-Types are matched by anchored regular expressions on the type name -- the
-catalog's BUILTIN_PATTERNS and each user registration -- so ``type category
-disable matrix`` turns everything off at once.  Registering through the SB
+Catalog types are matched by anchored regular expressions on the type name
+(the catalog's BUILTIN_PATTERNS), user registrations by one Python
+recognizer that asks the catalog (LLDB 16+; a regex each before), all in one
+category, so ``type category disable matrix`` turns everything off at once.  Registering through the SB
 API (not ``type summary add`` command lines) keeps regexes free of shell-style
 quoting and prints nothing.
 """
+
+import locale
 
 import lldb
 
@@ -39,13 +42,42 @@ def category(debugger):
 
 def add_matrix_pattern(debugger, pattern):
     """Summary and synthetic children for every type whose name matches ``pattern``."""
+    _add_formatters(debugger, lldb.SBTypeNameSpecifier(pattern, True))
+
+
+def _add_formatters(debugger, specifier):
     from . import providers
     providers.forget_types()
     matrix = category(debugger)
-    matrix.AddTypeSummary(lldb.SBTypeNameSpecifier(pattern, True), _summary("matrix_summary"))
-    matrix.AddTypeSynthetic(lldb.SBTypeNameSpecifier(pattern, True), lldb.SBTypeSynthetic
-                            .CreateWithClassName(_module + ".providers.MatrixChildren",
-                                                 _SYNTHETIC_OPTIONS))
+    matrix.AddTypeSummary(specifier, _summary("matrix_summary"))
+    matrix.AddTypeSynthetic(specifier, lldb.SBTypeSynthetic.CreateWithClassName(
+        _module + ".providers.MatrixChildren", _SYNTHETIC_OPTIONS))
+
+
+# LLDB 16+ asks a Python recognizer whether a type is a registered one, once per type name
+# (its format cache keeps the answer): one formatter for every registration, where a regex
+# per registration makes adding each one cost as much as all before it (30 000 lines: minutes)
+_RECOGNIZER = getattr(lldb, "eFormatterMatchCallback", None)
+
+
+def add_user_types(debugger, patterns):
+    """Formatters for the user types just registered (``patterns``, anchored)."""
+    if _RECOGNIZER is None:
+        for pattern in patterns:
+            add_matrix_pattern(debugger, pattern)
+    elif patterns:  # adding it again also empties LLDB's format cache
+        _add_formatters(debugger, lldb.SBTypeNameSpecifier(
+            _module + ".registration.is_user_type", _RECOGNIZER))
+
+
+def is_user_type(sbtype, internal_dict=None):
+    """The recognizer: is ``sbtype`` a type the user registered (and no catalog type)?"""
+    try:
+        from . import providers
+        found = providers.matrix_type_of(sbtype)
+        return found is not None and found.family == "user"
+    except Exception:
+        return False
 
 
 def _summary(function, options=_SUMMARY_OPTIONS):
@@ -57,13 +89,11 @@ def register_all(debugger, module_name):
     """What ``__lldb_init_module`` does; safe to repeat."""
     global _module
     _module = module_name
-    _, errors = adapter.load_registrations()
-    for error in errors:  # a bad line is reported, never raised
-        print("matrix: " + error)
+    # LLDB writes what its locale says (ASCII under LC_ALL=C): no degree sign there
+    adapter.set_output_encoding(locale.getpreferredencoding(False))
     for pattern in catalog.BUILTIN_PATTERNS:
         add_matrix_pattern(debugger, pattern)
-    for user in reversed(catalog.user_types()):
-        add_matrix_pattern(debugger, user.pattern)
+    load_registrations(debugger)
     matrix = category(debugger)
     for pattern in ARRAY_PATTERNS:
         matrix.AddTypeSummary(lldb.SBTypeNameSpecifier(pattern, True),
@@ -73,6 +103,54 @@ def register_all(debugger, module_name):
     result = _run(debugger, "command script add -o -c %s.commands.MatrixCommand matrix"
                   % module_name)
     return result
+
+
+def load_registrations(debugger, path=None):
+    """Read a registrations file (the start directory's when trusted); report, never raise.
+
+    Returns the number of registrations read.
+    """
+    try:
+        count, errors = adapter.load_registrations(path, trusted=lambda directory: trust_problem(
+            debugger, directory), check=lambda matrix_type: check_size(debugger, matrix_type))
+    except Exception as error:  # the formatters load whatever the file holds
+        count, errors = 0, [adapter.marker(str(error) or type(error).__name__)]
+    for error in errors:  # a bad line is reported, never raised
+        print("matrix: " + error)
+    add_user_types(debugger, [user.pattern for user in catalog.user_types()[:count]])
+    return count
+
+
+def trust_problem(debugger, directory):
+    """None when LLDB trusts files in the start directory, else how to make it.
+
+    LLDB's own precedent: ``target.load-cwd-lldbinit`` says whether the
+    start directory's .lldbinit is read (default: warn, and do not read it).
+    """
+    values = lldb.SBDebugger.GetInternalVariableValue("target.load-cwd-lldbinit",
+                                                      debugger.GetInstanceName())
+    if values.GetSize() and values.GetStringAtIndex(0) == "true":
+        return None
+    return ("LLDB reads files from the start directory only with `settings set "
+            "target.load-cwd-lldbinit true` (set before the formatters load); or read the file "
+            "with `matrix load FILE`")
+
+
+def check_size(debugger, matrix_type):
+    """Refuse (and drop) the newest registration when its type is one LLDB knows, too small."""
+    user = catalog.newest_user_type()
+    name = catalog.literal_name(user.pattern)
+    target = debugger.GetSelectedTarget()
+    if name is None or not target.IsValid():
+        return matrix_type
+    found = target.FindFirstType(name)
+    if not found.IsValid() or not found.GetByteSize():
+        return matrix_type  # not a type LLDB knows (yet): checked when a value is shown
+    problem = adapter.size_problem(found.GetCanonicalType().GetByteSize(), matrix_type)
+    if problem:
+        catalog.unregister_user_type(user.pattern)
+        raise adapter.UsageError("%s: %s" % (name, problem))
+    return matrix_type
 
 
 def _run(debugger, line):

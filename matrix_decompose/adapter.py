@@ -11,6 +11,7 @@ raises into a debugger: the ``*_or_marker`` functions return a one-line
 import os
 import re
 import shlex
+import stat
 import struct
 
 from .catalog import array_layout, register_user_type
@@ -22,6 +23,29 @@ from .settings import SETTING_DOCS, SETTINGS
 
 REGISTRATIONS_FILE = ".matrix-types"
 REGISTRATIONS_ENV = "MATRIX_TYPES_FILE"
+
+
+# Whether the debugger's output can carry the degree sign; the adapters say
+# so (GDB's host charset, LLDB's locale).  Where it cannot, summaries write
+# "deg" as `ascii on` does, instead of failing to encode the whole value.
+_degree_encodable = [True]
+
+
+def set_output_encoding(*encodings):
+    """Tell the core the output's charsets; return whether all can encode the degree sign."""
+    encodable = bool(encodings)
+    for encoding in encodings:
+        try:
+            degree_sign(False).encode(encoding)
+        except (LookupError, UnicodeError, TypeError, ValueError):
+            encodable = False
+    _degree_encodable[0] = encodable
+    return encodable
+
+
+def ascii_output(settings=SETTINGS):
+    """True when summaries must write "deg": `ascii on`, or an output that cannot encode it."""
+    return settings.ascii or not _degree_encodable[0]
 
 
 def marker(message):
@@ -48,12 +72,19 @@ def unpack(matrix_type, data):
         layout = struct.Struct(matrix_type.struct_format)
         end = matrix_type.offset + layout.size
         _unpackers[matrix_type] = layout, end
-    if len(data) < end:
-        raise ValueError("%d bytes where %d are needed" % (len(data), end))
+    problem = size_problem(len(data), matrix_type)
+    if problem:
+        raise ValueError(problem)
     return layout.unpack_from(data, matrix_type.offset)
 
 
 _unpackers = {}  # MatrixType -> (struct.Struct, bytes needed)
+
+
+def size_problem(size, matrix_type):
+    """"68 bytes where 128 are needed" when ``size`` bytes cannot hold ``matrix_type``, else None."""
+    needed = matrix_type.offset + matrix_type.byte_size
+    return "%d bytes where %d are needed" % (size, needed) if size < needed else None
 
 
 def _layout(matrix_type, values, settings):
@@ -133,7 +164,7 @@ def summary_and_children(matrix_type, data, settings=SETTINGS, with_children=Tru
         result = decompose_data(matrix_type, data, settings)
         if result is None:
             return None, []
-        return (summary(result, settings.precision, settings.ascii),
+        return (summary(result, settings.precision, ascii_output(settings)),
                 children(result) if with_children else [])
     except Exception as error:  # the debugger must never see a traceback
         return marker(str(error) or type(error).__name__), []
@@ -174,7 +205,7 @@ def quantity(matrix_type, data, name, index=0, settings=SETTINGS):
 
 def child_text(name, numbers, settings=SETTINGS):
     """A child's value as text, for views that show text only: "(1, 2, 3)"."""
-    unit = degree_sign(settings.ascii) if name == "rotation" else ""
+    unit = degree_sign(ascii_output(settings)) if name == "rotation" else ""
     return triple(numbers, settings.precision, 0.0, unit)
 
 
@@ -219,7 +250,7 @@ def report_or_marker(matrix_type, data, settings=SETTINGS, order=None, layout=No
             # the command reports any plain array, transform or not
             layout = _layout(matrix_type, unpack(matrix_type, data), settings) or "column-major"
         result = decompose_data(matrix_type, data, settings, order, layout, depth)
-        return report(result, settings.precision, settings.ascii)
+        return report(result, settings.precision, ascii_output(settings))
     except Exception as error:
         return marker(str(error) or type(error).__name__)
 
@@ -233,9 +264,11 @@ def parse_register_command(text):
     Returns the MatrixType registered; raises UsageError with the reason.
     """
     try:
-        words = shlex.split(text)
+        words = split_words(text)
     except ValueError as error:
         raise UsageError("%s (%s)" % (REGISTER_USAGE, error)) from None
+    overrides = OVERRIDE_OPTION in words[1:]
+    words = [word for word in words if word != OVERRIDE_OPTION] if overrides else words
     if words and words[0] == "matrix":
         words = words[1:]
     if words and words[0] == "register":
@@ -256,9 +289,24 @@ def parse_register_command(text):
         options[name] = value
     try:
         return register_user_type(pattern, options["layout"], options["scalar"],
-                                  int(options["offset"], 0))
+                                  int(options["offset"], 0), overrides=overrides)
     except (ValueError, re.error) as error:
         raise UsageError(str(error)) from None
+
+
+OVERRIDE_OPTION = "--override-catalog"
+
+
+def split_words(text):
+    """Shell-style words where a backslash is itself (``^Hold\\w+$`` stays as typed); quotes group."""
+    lexer = shlex.shlex(text, posix=True)
+    lexer.whitespace_split = True
+    lexer.escape = ""
+    lexer.commenters = ""
+    return list(lexer)
+
+
+REGISTRATIONS_MAX_BYTES = 1 << 20
 
 
 def registrations_path(directory=None):
@@ -269,28 +317,87 @@ def registrations_path(directory=None):
     return os.path.join(directory or os.getcwd(), REGISTRATIONS_FILE)
 
 
-def load_registrations(path=None):
+def read_registrations_file(path):
+    """(lines as bytes, None), or (None, the one line saying why not), or (None, None): no file.
+
+    Only a regular file of at most REGISTRATIONS_MAX_BYTES is read (a
+    symlink to /dev/zero or /dev/stdin is refused, never read); opening
+    does not block on a FIFO.
+    """
+    flags = os.O_RDONLY | getattr(os, "O_NONBLOCK", 0) | getattr(os, "O_NOCTTY", 0)
+    try:
+        descriptor = os.open(path, flags)
+    except FileNotFoundError:
+        if os.path.lexists(path):
+            return None, "%s: a dangling symlink, not read" % path
+        return None, None
+    except OSError as error:
+        return None, "%s: cannot read: %s" % (path, error.strerror or error)
+    try:
+        if not stat.S_ISREG(os.fstat(descriptor).st_mode):
+            return None, "%s: not a regular file, not read" % path
+        chunks, size = [], 0
+        while size <= REGISTRATIONS_MAX_BYTES:
+            chunk = os.read(descriptor, REGISTRATIONS_MAX_BYTES + 1 - size)
+            if not chunk:
+                break
+            chunks.append(chunk)
+            size += len(chunk)
+        if size > REGISTRATIONS_MAX_BYTES:
+            return None, "%s: larger than %d bytes, not read" % (path, REGISTRATIONS_MAX_BYTES)
+        return b"".join(chunks).split(b"\n"), None
+    except OSError as error:
+        return None, "%s: cannot read: %s" % (path, error.strerror or error)
+    finally:
+        os.close(descriptor)
+
+
+def load_registrations(path=None, trusted=None, check=None):
     """Register every line of the registrations file, if there is one.
 
-    Lines are ``[matrix] register REGEX [options]``; ``#`` starts a comment.
+    ``path``, or $MATRIX_TYPES_FILE, is a file the user named: trusted.
+    Otherwise .matrix-types in the current directory is read only when
+    ``trusted(directory)`` returns None; what it returns instead (how to
+    trust the directory) is reported.  Lines are ``[matrix] register REGEX
+    [options]``; ``#`` starts a comment.  A bad line (not UTF-8, a refused
+    registration) is reported as ``FILE:N: reason`` and the others are kept.
     Returns (registered count, [error lines]); never raises.
     """
-    path = path or registrations_path()
-    try:
-        with open(path, encoding="utf-8") as handle:
-            lines = handle.read().splitlines()
-    except OSError:
-        return 0, []
+    explicit = path or os.environ.get(REGISTRATIONS_ENV)
+    path = explicit or os.path.join(os.getcwd(), REGISTRATIONS_FILE)
+    if not explicit:
+        if not os.path.lexists(path):
+            return 0, []
+        try:
+            refusal = trusted(os.path.dirname(os.path.realpath(path))) if trusted else \
+                "no trust check is available; name it with %s or `matrix load FILE`" % \
+                REGISTRATIONS_ENV
+        except Exception as error:  # a failing check trusts nothing
+            refusal = str(error) or type(error).__name__
+        if refusal:
+            return 0, ["%s: not loaded: %s" % (path, refusal)]
+    lines, error = read_registrations_file(path)
+    if lines is None:
+        if error is None and explicit:
+            error = "%s: no such file" % path
+        return 0, [error] if error else []
     count, errors = 0, []
-    for number_, line in enumerate(lines, 1):
-        text = line.strip()
+    for number_, raw in enumerate(lines, 1):
+        try:
+            text = raw.decode("utf-8").strip()
+        except UnicodeDecodeError as problem:
+            errors.append("%s:%d: not UTF-8 (byte 0x%02x at column %d), line skipped"
+                          % (path, number_, raw[problem.start], problem.start + 1))
+            continue
         if not text or text.startswith("#"):
             continue
         try:
-            parse_register_command(text)
+            matrix_type = parse_register_command(text)
+            if check is not None:
+                check(matrix_type)
             count += 1
-        except UsageError as error:
-            errors.append("%s:%d: %s" % (path, number_, error))
+        except UsageError as problem:
+            errors.append("%s:%d: %s" % (path, number_, problem))
     return count, errors
 
 

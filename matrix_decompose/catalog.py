@@ -13,6 +13,7 @@ value a debugger prints stays a dictionary hit.
 """
 
 import re
+import warnings
 from collections import namedtuple
 
 from .layout import COLUMN_MAJOR, ROW_MAJOR, normalize_layout
@@ -169,12 +170,20 @@ BUILTIN = {
 BUILTIN_PATTERNS = tuple("^" + re.escape(base) + "(<.+>)?$" for base in BUILTIN)
 
 
-class UserType(namedtuple("UserType", "pattern regex matrix_type")):
+class UserType(namedtuple("UserType", "pattern regex matrix_type overrides")):
+    """A registration: ``pattern`` anchored; ``overrides`` lets it shadow a catalog type."""
+
     __slots__ = ()
 
 
-_user_types = []
+_user_types = {}  # anchored pattern -> UserType, oldest first (a dict: registering is O(1))
 _cache = {}
+
+# A user pattern runs once per type name (the result is cached), on names up to this long:
+# with the limits check_pattern puts on a pattern, that bounds its cost.
+USER_NAME_LIMIT = 4096
+PATTERN_LIMIT = 1000
+UNBOUNDED_REPEATS_LIMIT = 2
 
 
 def base_name(name):
@@ -198,47 +207,186 @@ def classify(name, size=None):
         return None
     found = None
     if isinstance(name, str):
-        for user in _user_types:
-            if user.regex.search(name):
-                found = user.matrix_type
-                break
-        else:
-            classifier = BUILTIN.get(base_name(name).strip())
-            if classifier is not None:
-                try:
-                    found = classifier(_template_arguments(name), size)
-                except Exception:  # a name we cannot parse is not a matrix
-                    found = None
+        classifier = BUILTIN.get(base_name(name).strip())
+        if classifier is not None:
+            try:
+                found = classifier(_template_arguments(name), size)
+            except Exception:  # a name we cannot parse is not a matrix
+                found = None
+        if len(name) <= USER_NAME_LIMIT:
+            for user in reversed(_user_types.values()):
+                # a catalog type keeps its reading unless a registration says --override-catalog
+                if (found is None or user.overrides) and user.regex.fullmatch(name):
+                    found = user.matrix_type
+                    break
     _cache[key] = found
     return found
 
 
-def register_user_type(pattern, layout=COLUMN_MAJOR, scalar="float", offset=0, shape=(4, 4)):
-    """Register a user type: every type name ``pattern`` (a regex, search semantics) matches.
+def register_user_type(pattern, layout=COLUMN_MAJOR, scalar="float", offset=0, shape=(4, 4),
+                       overrides=False):
+    """Register a user type: every type name ``pattern`` (a regex on the whole name) matches.
 
-    Registering the same pattern again replaces it.  Returns the MatrixType.
+    The pattern is anchored (``^(...)$`` is added unless it is ``^...$``
+    already) and checked by check_pattern.  It never changes how a catalog
+    type reads unless ``overrides``.  Registering the same pattern again
+    replaces it.  Returns the MatrixType; raises ValueError with the reason.
     """
-    regex = re.compile(pattern)
+    pattern, items = _anchored(pattern)
+    _check_cost(items, pattern)
+    regex = _compile(pattern)
     if scalar not in SCALAR_SIZES:
         raise ValueError("unknown scalar %r (expected float or double)" % (scalar,))
     offset = int(offset)
     if offset < 0:
         raise ValueError("offset must be >= 0, got %d" % offset)
     matrix_type = MatrixType("user", scalar, tuple(shape), normalize_layout(layout), offset)
-    _user_types[:] = [user for user in _user_types if user.pattern != pattern]
-    _user_types.insert(0, UserType(pattern, regex, matrix_type))
+    _user_types.pop(pattern, None)
+    _user_types[pattern] = UserType(pattern, regex, matrix_type, bool(overrides))
     _cache.clear()
     return matrix_type
 
 
 def user_types():
     """The registered user types, newest first."""
-    return list(_user_types)
+    return list(reversed(_user_types.values()))
+
+
+def newest_user_type():
+    """The registration made last, or None."""
+    return next(reversed(_user_types.values()), None)
+
+
+def unregister_user_type(pattern):
+    """Drop the registration of ``pattern`` (as anchored), if there is one."""
+    _user_types.pop(pattern, None)
+    _cache.clear()
+
+
+_LITERAL_NAME = re.compile(r"\^((?:[\w:<>, *&]|\\[^\w])+)\$")
+
+
+def literal_name(pattern):
+    """The one type name an anchored ``pattern`` matches when it is a plain name, else None."""
+    if pattern.startswith("^(") and pattern.endswith(")$"):
+        pattern = "^" + pattern[2:-2] + "$"
+    match = _LITERAL_NAME.fullmatch(pattern)
+    return re.sub(r"\\(.)", r"\1", match.group(1)) if match else None
 
 
 def clear_user_types():
-    del _user_types[:]
+    _user_types.clear()
     _cache.clear()
+
+
+try:  # the regex parser: re._parser from 3.11 (importing sre_parse there warns)
+    from re import _constants as _sre, _parser as _sre_parse
+except ImportError:  # Python 3.8 to 3.10
+    import sre_constants as _sre
+    import sre_parse as _sre_parse
+
+_REPEATS = tuple(getattr(_sre, name) for name in ("MAX_REPEAT", "MIN_REPEAT", "POSSESSIVE_REPEAT")
+                 if hasattr(_sre, name))
+_SUBPATTERNS = tuple(getattr(_sre, name) for name in ("ATOMIC_GROUP",) if hasattr(_sre, name))
+_WIDE_REPEAT = 64  # a repeat bounded above this counts as unbounded
+
+
+def _parse(pattern):
+    return _without_warnings(_sre_parse.parse, pattern)
+
+
+def _without_warnings(step, pattern):
+    """``step(pattern)``; a regex error or warning becomes a ValueError, never console text.
+
+    Python warns (FutureWarning "possible nested set") on [[:alpha:]] and the like.
+    """
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        try:
+            return step(pattern)
+        except (re.error, FutureWarning, DeprecationWarning) as error:
+            raise ValueError("bad regex %s: %s" % (pattern, error)) from None
+
+
+def anchored(pattern):
+    """``pattern`` matching whole names: itself when it is ``^...$``, else ``^(pattern)$``.
+
+    The group is a plain one, which LLDB's POSIX regexes read the same way.
+    """
+    return _anchored(pattern)[0]
+
+
+def _anchored(pattern):
+    """(anchored pattern, the parsed items of ``pattern``)."""
+    if not isinstance(pattern, str) or not pattern:
+        raise ValueError("empty regex")
+    if len(pattern) > PATTERN_LIMIT:
+        raise ValueError("regex longer than %d characters" % PATTERN_LIMIT)
+    items = _parse(pattern)
+    if len(items) >= 2 and items[0] == (_sre.AT, _sre.AT_BEGINNING) and \
+            items[-1][0] == _sre.AT and items[-1][1] in (_sre.AT_END, _sre.AT_END_STRING):
+        return pattern, items  # a top-level alternation would parse as one BRANCH item
+    return "^(" + pattern + ")$", items
+
+
+def check_pattern(pattern):
+    """Refuse a regex whose matching cost could explode: raise ValueError saying why.
+
+    Python's regex engine backtracks: ``(\\w+)+`` takes exponential time on a
+    long name that almost matches.  Refused: a repeat inside a repeat, an
+    alternation inside an unbounded repeat, and more than
+    UNBOUNDED_REPEATS_LIMIT unbounded repeats (``*``, ``+``, ``{n,}``) in all.
+    """
+    _check_cost(_parse(pattern), pattern)
+
+
+def _check_cost(items, pattern):
+    unbounded = _check_items(items, pattern, None)
+    if unbounded > UNBOUNDED_REPEATS_LIMIT:
+        raise ValueError("regex %s has %d unbounded repeats (*, +, {n,}); at most %d are allowed, "
+                         "so that matching a long type name stays fast"
+                         % (pattern, unbounded, UNBOUNDED_REPEATS_LIMIT))
+
+
+def _check_items(items, pattern, enclosing):
+    """The number of unbounded repeats in ``items``; ``enclosing``: the repeat they are in."""
+    unbounded = 0
+    for op, argument in items:
+        if op in _REPEATS:
+            low, high, body = argument
+            wide = high == _sre.MAXREPEAT or high > _WIDE_REPEAT
+            if high > 1 and enclosing is not None:
+                raise ValueError("regex %s has a repeat inside a repeat (as in (\\w+)+), which can "
+                                 "take exponential time; write it without nesting" % pattern)
+            unbounded += wide
+            unbounded += _check_items(body, pattern, (op, wide) if high > 1 else enclosing)
+        elif op == _sre.BRANCH:
+            if enclosing is not None and enclosing[1]:
+                raise ValueError("regex %s has an alternation inside an unbounded repeat (as in "
+                                 "(a|ab)*), which can take exponential time" % pattern)
+            for branch in argument[1]:
+                unbounded += _check_items(branch, pattern, enclosing)
+        elif op == _sre.SUBPATTERN:
+            unbounded += _check_items(argument[-1], pattern, enclosing)
+        elif op in _SUBPATTERNS:
+            unbounded += _check_items(argument, pattern, enclosing)
+        elif op in (_sre.ASSERT, _sre.ASSERT_NOT):
+            unbounded += _check_items(argument[1], pattern, enclosing)
+        elif op == _sre.GROUPREF_EXISTS:
+            for branch in argument[1:]:
+                if branch is not None:
+                    unbounded += _check_items(branch, pattern, enclosing)
+    return unbounded
+
+
+def compile_pattern(pattern):
+    """The compiled regex of an anchored, checked ``pattern``; ValueError when refused."""
+    check_pattern(pattern)
+    return _compile(pattern)
+
+
+def _compile(pattern):
+    return _without_warnings(re.compile, pattern)
 
 
 def array_type(scalar, element_count):

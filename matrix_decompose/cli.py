@@ -9,6 +9,7 @@ Malformed input gets a one-line message and exit status 2.
 
 import argparse
 import json
+import os
 import re
 import sys
 
@@ -98,7 +99,8 @@ def main(argv=None):
     if extra:
         print("matrix_decompose: unknown option %s" % extra[0], file=sys.stderr)
         return 2
-    text = " ".join(args.numbers) if args.numbers else sys.stdin.read()
+    args.ascii = args.ascii or not _can_encode_degree(sys.stdout)
+    text = " ".join(args.numbers) if args.numbers else _read_stdin()
     try:
         numbers = parse_numbers(text)
         if len(numbers) not in (16, 12, 9):
@@ -115,3 +117,59 @@ def main(argv=None):
     else:
         print(result.summary(args.precision, args.ascii))
     return 0
+
+
+# A matrix pasted from a debugger is a few kilobytes; more is refused before it is all read.
+STDIN_LIMIT = 1 << 20
+
+
+def _read_stdin():
+    """Standard input as text, whatever its bytes (a bad byte is reported as "not a number")."""
+    stream = getattr(sys.stdin, "buffer", None)
+    if stream is None:  # a text stream put in place of stdin
+        data = sys.stdin.read(STDIN_LIMIT + 1)
+    else:
+        data = stream.read(STDIN_LIMIT + 1).decode("utf-8", "replace")
+    if len(data) > STDIN_LIMIT:
+        raise InputTooLarge("input larger than %d bytes: not a matrix" % STDIN_LIMIT)
+    return data
+
+
+class InputTooLarge(ValueError):
+    pass
+
+
+def _can_encode_degree(stream):
+    encoding = getattr(stream, "encoding", None)
+    if not encoding:  # a str buffer (io.StringIO) holds any text
+        return True
+    try:
+        "\N{DEGREE SIGN}".encode(encoding)
+        return True
+    except (LookupError, UnicodeError):
+        return False
+
+
+def run(argv=None):
+    """main() as the command runs it: a one-line message instead of any traceback.
+
+    A closed output pipe (``... | head -1``) ends it quietly with status 1.
+    """
+    try:
+        status = main(argv)
+        sys.stdout.flush()
+        return status
+    except InputTooLarge as error:
+        print("matrix_decompose: %s" % error, file=sys.stderr)
+        return 2
+    except BrokenPipeError:
+        # further writes (at exit) to the closed pipe must not raise again
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+        return 1
+    except KeyboardInterrupt:
+        return 130
+    except Exception as error:  # never a traceback: say what went wrong, in one line
+        print("matrix_decompose: internal error: %s: %s" % (type(error).__name__, error),
+              file=sys.stderr)
+        return 1

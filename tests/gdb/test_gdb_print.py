@@ -204,7 +204,10 @@ def test_register_at_the_prompt_from_python_and_from_a_file(gdb, matrices, tmp_p
         "python import gdb_printers; gdb_printers.register_type(%r)" % USER_TYPE])
     (tmp_path / ".matrix-types").write_text("# our types\nmatrix register %s\n"
                                             "register ^Broken$ --scalar int\n" % USER_TYPE)
-    from_file, file_errors, _ = printed(gdb, matrices, ["user"], cwd=str(tmp_path))
+    # the start directory's file is read once GDB's auto-load safe-path trusts the directory
+    from_file, file_errors, _ = printed(gdb, matrices, ["user"], cwd=str(tmp_path), load=False,
+                                        before=["add-auto-load-safe-path %s" % tmp_path,
+                                                "source " + LOAD])
     assert at_prompt == from_python == from_file == [user]
     assert "matrix: %s:3: unknown scalar 'int' (expected float or double)" % (
         tmp_path / ".matrix-types") in file_errors

@@ -5,6 +5,9 @@ import os
 import lldb_harness
 from lldb_harness import USER_TYPE
 
+# LLDB's precedent for files in the start directory (its .lldbinit): trusted when this is true
+TRUST_START_DIRECTORY = ["settings set target.load-cwd-lldbinit true", lldb_harness.IMPORT]
+
 WORLD = "T=(1, 2, 3) R[xyz]=(0°, 0°, 30°) S=(2, 3, 4)"
 USER = "T=(-4, 5.5, 0) R[xyz]=(10°, 20°, 30°) S=(1, 1, 1)"
 SETTINGS_SHOWN = ["order = xyz", "precision = 6", "ascii = off", "arrays = auto", "depth = gl"]
@@ -101,7 +104,8 @@ def test_a_bad_registration_is_refused(matrices):
 
 def test_the_registrations_file_is_read_on_load(matrices, tmp_path):
     (tmp_path / ".matrix-types").write_text("# the team's types\nmatrix register %s\n" % USER_TYPE)
-    in_directory = lldb_harness.run(matrices, ["frame variable user"], cwd=str(tmp_path))
+    in_directory = lldb_harness.run(matrices, ["frame variable user"], cwd=str(tmp_path),
+                                    load=False, before=TRUST_START_DIRECTORY)
     in_directory.assert_clean()
     assert in_directory.output("frame variable user") == ["(MyTransform) user = " + USER]
     named = tmp_path / "types.txt"
@@ -115,7 +119,8 @@ def test_the_registrations_file_is_read_on_load(matrices, tmp_path):
 def test_a_bad_line_in_the_registrations_file_is_reported_not_raised(matrices, tmp_path):
     types = tmp_path / ".matrix-types"
     types.write_text("register ^Broken$ --scalar half\nregister %s\n" % USER_TYPE)
-    run = lldb_harness.run(matrices, ["frame variable user"], cwd=str(tmp_path))
+    run = lldb_harness.run(matrices, ["frame variable user"], cwd=str(tmp_path), load=False,
+                           before=TRUST_START_DIRECTORY)
     assert run.stderr == ""
     assert run.output(lldb_harness.IMPORT) == [
         "matrix: %s:1: unknown scalar 'half' (expected float or double)" % os.path.join(
