@@ -7,16 +7,22 @@
 
 Without ``--gdb``/``--lldb``, install covers the debuggers found on PATH.
 The lines point at this installation's own files by absolute path, so
-they work whichever Python the package was installed into.  An existing
-init file is backed up once (``FILE.matrix-printers.bak``) before the first
-change.  Nothing but ``$HOME/.gdbinit``, ``$HOME/.lldbinit`` and their
-backups is touched.
+they work whichever Python the package was installed into.  Only the
+lines it wrote are removed: the mark, and under it a line of the shape it
+writes.  An existing init file is copied to a fresh
+``FILE.matrix-printers-YYYYmmdd-HHMMSS-micros.bak`` before every change; a file it
+must not edit (a directory, a dangling symlink, unreadable, not UTF-8,
+read-only) is refused with one line and exit status 1.  Nothing but
+``$HOME/.gdbinit``, ``$HOME/.lldbinit`` and their backups is touched.
 Runs from a checkout too: ``python3 -m matrix_decompose.install``.
 """
 
 import argparse
+import datetime
+import glob
 import json
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -59,28 +65,75 @@ def find_lldb():
     return _first_on_path(LLDB_NAMES)
 
 
+class InstallError(Exception):
+    """An init file we must not touch; the message is the one line to show."""
+
+
+# the shapes of the lines we write (their paths change from one installation to another)
+_OUR_LINES = {"gdb": re.compile(r"source (.*/)?gdb_printers/load\.py"),
+              "lldb": re.compile(r'command script import ("[^"]*/lldb_formatters"|\S*/lldb_formatters)')}
+
+
 def _read_lines(path):
+    """The init file's lines, or None when there is none; InstallError for one we must not edit."""
+    if os.path.islink(path) and not os.path.exists(path):
+        raise InstallError("%s is a dangling symlink; fix or remove it first" % path)
+    if os.path.isdir(path):
+        raise InstallError("%s is a directory, not an init file" % path)
     try:
-        with open(path, encoding="utf-8") as handle:
-            return handle.read().splitlines()
+        with open(path, "rb") as handle:
+            data = handle.read()
     except FileNotFoundError:
         return None
+    except OSError as error:
+        raise InstallError("cannot read %s: %s" % (path, error.strerror or error)) from None
+    try:
+        return data.decode("utf-8").splitlines()
+    except UnicodeDecodeError as error:
+        raise InstallError("%s is not UTF-8 (byte 0x%02x at offset %d); not changed"
+                           % (path, data[error.start], error.start)) from None
 
 
 def _write_lines(path, lines):
-    with open(path, "w", encoding="utf-8") as handle:
-        handle.write("\n".join(lines) + ("\n" if lines else ""))
+    try:
+        with open(path, "w", encoding="utf-8") as handle:
+            handle.write("\n".join(lines) + ("\n" if lines else ""))
+    except OSError as error:
+        raise InstallError("cannot write %s: %s" % (path, error.strerror or error)) from None
 
 
-def _without_ours(lines):
-    """``lines`` with our marked blocks (the mark and the line after it) removed."""
-    kept, skip = [], False
-    for line in lines:
-        if skip:
-            skip = False
+def _backup(path):
+    """A fresh copy of ``path`` beside it, named by the time: FILE.matrix-printers-STAMP.bak."""
+    for attempt in range(1000):
+        # microseconds too: names sort in the order they were made
+        stamp = datetime.datetime.now().strftime("%Y%m%d-%H%M%S-%f")
+        backup = "%s.matrix-printers-%s.bak" % (path, stamp)
+        try:
+            with open(path, "rb") as source, open(backup, "xb") as target:
+                shutil.copyfileobj(source, target)
+            return backup
+        except FileExistsError:
             continue
+        except OSError as error:
+            raise InstallError("cannot back up %s: %s" % (path, error.strerror or error)) from None
+    raise InstallError("cannot back up %s: too many backups named %s" % (path, backup))
+
+
+def _without_ours(lines, debugger):
+    """``lines`` without our marks and the line we wrote under each.
+
+    A line under a mark that is not of the shape we write (the user put their
+    own there) stays; only the mark goes.
+    """
+    ours = _OUR_LINES[debugger]
+    kept, after_mark = [], False
+    for line in lines:
+        if after_mark:
+            after_mark = False
+            if ours.fullmatch(line.strip()):
+                continue
         if line == MARK:
-            skip = True
+            after_mark = True
             continue
         kept.append(line)
     return kept
@@ -92,13 +145,11 @@ def install(debugger):
     lines = _read_lines(path)
     if lines is not None and line in lines:
         return "%s: already installed in %s" % (debugger, path)
-    if lines is not None:
-        backup = path + ".matrix-printers.bak"
-        if not os.path.exists(backup):
-            shutil.copy2(path, backup)
-    new = _without_ours(lines or []) + [MARK, line]
+    backup = _backup(path) if lines is not None else None
+    new = _without_ours(lines or [], debugger) + [MARK, line]
     _write_lines(path, new)
-    return "%s: added to %s: %s" % (debugger, path, line)
+    return "%s: added to %s: %s%s" % (debugger, path, line,
+                                      " (backup: %s)" % backup if backup else "")
 
 
 def uninstall(debugger):
@@ -106,12 +157,17 @@ def uninstall(debugger):
     lines = _read_lines(path)
     if lines is None or MARK not in lines:
         return "%s: nothing to remove in %s" % (debugger, path)
-    kept = _without_ours(lines)
-    if not any(line.strip() for line in kept) and not os.path.exists(path + ".matrix-printers.bak"):
-        os.remove(path)  # install created it
+    kept = _without_ours(lines, debugger)
+    created_by_install = not glob.glob(glob.escape(path) + ".matrix-printers*.bak")
+    backup = _backup(path)
+    if not any(line.strip() for line in kept) and created_by_install:
+        try:
+            os.remove(path)
+        except OSError as error:
+            raise InstallError("cannot remove %s: %s" % (path, error.strerror or error)) from None
     else:
         _write_lines(path, kept)
-    return "%s: removed from %s" % (debugger, path)
+    return "%s: removed from %s (backup: %s)" % (debugger, path, backup)
 
 
 def _run(command, timeout=60):
@@ -148,9 +204,11 @@ def probe_lldb(lldb):
 def status():
     lines = ["package: %s" % PACKAGE_ROOT]
     for debugger, (path, line) in init_files().items():
-        current = _read_lines(path) or []
-        lines.append("%s init file %s: %s" % (debugger, path,
-                                              "installed" if line in current else "not installed"))
+        try:
+            state = "installed" if line in (_read_lines(path) or []) else "not installed"
+        except InstallError as error:
+            state = "not readable: %s" % error
+        lines.append("%s init file %s: %s" % (debugger, path, state))
     for name, path, probe, what in (("gdb", find_gdb(), probe_gdb, "printers"),
                                     ("lldb", find_lldb(), probe_lldb, "formatters")):
         if path is None:
@@ -225,7 +283,11 @@ def main(argv=None):
                 return 2
     action = install if args.command == "install" else uninstall
     for debugger in chosen:
-        print(action(debugger))
+        try:
+            print(action(debugger))
+        except InstallError as error:
+            print("matrix-printers: %s" % error, file=sys.stderr)
+            return 1
     return 0
 
 

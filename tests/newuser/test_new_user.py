@@ -120,7 +120,8 @@ def test_install_keeps_a_users_own_lines_and_backs_the_file_up(installed, tmp_pa
     subprocess.run([tool, "install", "--gdb"], env=environment(tmp_path), check=True,
                    capture_output=True)
     assert (tmp_path / ".gdbinit").read_text().startswith("set print pretty on\n")
-    assert (tmp_path / ".gdbinit.matrix-printers.bak").read_text() == "set print pretty on\n"
+    backups = list(tmp_path.glob(".gdbinit.matrix-printers-*.bak"))
+    assert [backup.read_text() for backup in backups] == ["set print pretty on\n"]
     assert not (tmp_path / ".lldbinit").exists()  # --gdb only
     subprocess.run([tool, "uninstall"], env=environment(tmp_path), check=True,
                    capture_output=True)

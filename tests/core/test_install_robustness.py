@@ -1,0 +1,113 @@
+"""Issue 12 item 6: `matrix-printers install/uninstall` never loses a line.
+
+Only the lines it wrote are removed, a fresh timestamped backup precedes every change, and an
+init file it must not edit is refused in one line with exit status 1 -- never a traceback.
+"""
+
+import glob
+import os
+
+import pytest
+
+from matrix_decompose import install
+
+AS_ROOT = hasattr(os, "geteuid") and os.geteuid() == 0
+
+
+@pytest.fixture
+def home(tmp_path, monkeypatch):
+    monkeypatch.setenv("HOME", str(tmp_path))
+    return tmp_path
+
+
+def _main(capsys, *arguments):
+    status = install.main(list(arguments))
+    out, err = capsys.readouterr()
+    return status, out, err
+
+
+def _backups(path):
+    return sorted(glob.glob(str(path) + ".matrix-printers-*.bak"))
+
+
+def test_a_users_line_under_our_mark_is_never_removed(home, capsys):
+    init = home / ".gdbinit"
+    init.write_text("%s\nsource /home/me/my-printers.py\nset print pretty on\n" % install.MARK)
+    assert _main(capsys, "install", "--gdb")[0] == 0
+    lines = init.read_text().splitlines()
+    assert lines[:2] == ["source /home/me/my-printers.py", "set print pretty on"]
+    assert lines[2:] == [install.MARK, install.gdb_line()]
+    assert _main(capsys, "uninstall", "--gdb")[0] == 0
+    assert init.read_text() == "source /home/me/my-printers.py\nset print pretty on\n"
+
+
+def test_an_older_installations_line_is_replaced(home, capsys):
+    init = home / ".lldbinit"
+    init.write_text('%s\ncommand script import "/old place/lldb_formatters"\nsettings set a b\n'
+                    % install.MARK)
+    _main(capsys, "install", "--lldb")
+    assert init.read_text() == "settings set a b\n%s\n%s\n" % (install.MARK, install.lldb_line())
+
+
+def test_every_change_gets_a_fresh_backup_of_what_was_there(home, capsys):
+    init = home / ".gdbinit"
+    init.write_text("set print pretty on\n")
+    status, out, _ = _main(capsys, "install", "--gdb")
+    first = init.read_text()
+    init.write_text(first + "set pagination off\n")
+    _main(capsys, "uninstall", "--gdb")
+    backups = _backups(init)
+    assert status == 0 and len(backups) == 2 and "(backup: %s)" % backups[0] in out
+    assert [open(backup).read() for backup in backups] == [
+        "set print pretty on\n", first + "set pagination off\n"]
+    assert init.read_text() == "set print pretty on\nset pagination off\n"
+
+
+def test_a_file_install_created_is_removed_again(home, capsys):
+    _main(capsys, "install", "--gdb")
+    _main(capsys, "uninstall", "--gdb")
+    assert not (home / ".gdbinit").exists()
+
+
+def test_a_symlinked_init_file_is_edited_through_the_link(home, capsys, tmp_path):
+    real = tmp_path / "dotfiles-gdbinit"
+    real.write_text("set print pretty on\n")
+    os.symlink(str(real), str(home / ".gdbinit"))
+    _main(capsys, "install", "--gdb")
+    assert os.path.islink(str(home / ".gdbinit"))
+    assert real.read_text().endswith(install.gdb_line() + "\n")
+
+
+def _refused(capsys, home, *arguments):
+    status, out, err = _main(capsys, *arguments)
+    assert status == 1 and out == "", (out, err)
+    assert err.count("\n") == 1 and err.startswith("matrix-printers: "), err
+    return err
+
+
+def test_init_files_it_must_not_edit_are_refused_in_one_line(home, capsys):
+    init = home / ".gdbinit"
+    init.mkdir()
+    assert "is a directory" in _refused(capsys, home, "install", "--gdb")
+    assert "is a directory" in _refused(capsys, home, "uninstall", "--gdb")
+    init.rmdir()
+    os.symlink(str(home / "nowhere"), str(init))
+    assert "is a dangling symlink" in _refused(capsys, home, "install", "--gdb")
+    assert not (home / "nowhere").exists()
+    os.remove(str(init))
+    init.write_bytes(b"set print pretty on\n\xff\xfe\n" + install.MARK.encode() + b"\n")
+    assert "is not UTF-8 (byte 0xff at offset 20)" in _refused(capsys, home, "uninstall", "--gdb")
+    assert init.read_bytes().startswith(b"set print pretty on\n\xff\xfe\n")
+    assert _backups(init) == []
+
+
+@pytest.mark.skipif(AS_ROOT, reason="root reads and writes any file: no permission to refuse")
+def test_unreadable_and_read_only_init_files_are_refused(home, capsys):
+    init = home / ".gdbinit"
+    init.write_text("set print pretty on\n")
+    init.chmod(0o444)
+    assert "cannot write" in _refused(capsys, home, "install", "--gdb")
+    init.chmod(0o000)
+    assert "cannot read" in _refused(capsys, home, "install", "--gdb")
+    init.chmod(0o644)
+    assert init.read_text() == "set print pretty on\n"
