@@ -170,10 +170,13 @@ class RegisterCommand(gdb.Command):
     """Show a type of your own as a matrix.
 
 Usage: matrix register REGEX [--layout column-major|row-major] [--scalar float|double] [--offset N]
-Every type whose name (unqualified, typedefs stripped) REGEX matches -- search
-semantics, so anchor it with ^...$ -- is shown as 16 scalars starting N bytes
-into the value.  Lines like this in .matrix-types (current directory) or in
-the file $MATRIX_TYPES_FILE names are read when the printers load."""
+                       [--override-catalog]
+Every type whose whole name (unqualified, typedefs stripped) REGEX matches --
+^...$ is added where missing -- is shown as 16 scalars starting N bytes into
+the value; a catalog type keeps its reading unless --override-catalog.  Lines
+like this in .matrix-types (current directory, when auto-load safe-path
+covers it), in the file $MATRIX_TYPES_FILE names, or in a file given to
+`matrix load FILE` are read too."""
 
     def __init__(self):
         super().__init__("matrix register", gdb.COMMAND_DATA, gdb.COMPLETE_NONE)

@@ -421,7 +421,12 @@ matrix EXPR [--order O] [--layout L] [--depth gl|d3d]
     4x4, translation, rotation, scale, quaternion, axis-angle, shear,
     determinant, residual, flags and perspective parameters.
 matrix register REGEX [--layout column-major|row-major] [--scalar float|double] [--offset N]
-    Show every type whose name REGEX matches (search semantics: anchor it
-    with ^...$) as a matrix of 16 scalars starting N bytes into the value.
-    A file .matrix-types in the current directory (or the file named by
-    $MATRIX_TYPES_FILE) holding such lines is read when the printers load."""
+                [--override-catalog]
+    Show every type whose whole name REGEX matches (^...$ is added where
+    missing) as a matrix of 16 scalars starting N bytes into the value; a
+    catalog type keeps its reading unless --override-catalog.
+matrix load FILE
+    Read such lines from FILE.  A file .matrix-types in the current
+    directory is read when the printers load if the debugger trusts the
+    directory (GDB: auto-load safe-path; LLDB: target.load-cwd-lldbinit), as is
+    the file named by $MATRIX_TYPES_FILE."""
