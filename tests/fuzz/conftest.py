@@ -1,0 +1,28 @@
+"""The fuzz suite: random inputs from fixed seeds, so a run is repeatable and CI deterministic.
+
+$MATRIX_FUZZ_SEED picks another seed (a failing case names the seed it came from);
+$MATRIX_FUZZ_SCALE multiplies the number of cases (default 1: a few minutes in all).
+"""
+
+import os
+import sys
+
+import pytest
+
+TESTS = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+for directory in (TESTS, os.path.join(TESTS, "gdb"), os.path.join(TESTS, "lldb")):
+    if directory not in sys.path:
+        sys.path.insert(0, directory)
+
+
+def seed():
+    return int(os.environ.get("MATRIX_FUZZ_SEED", "20261214"))
+
+
+def scaled(count):
+    return max(1, int(count * float(os.environ.get("MATRIX_FUZZ_SCALE", "1"))))
+
+
+@pytest.fixture
+def fuzz_seed():
+    return seed()
