@@ -26,3 +26,16 @@ def scaled(count):
 @pytest.fixture
 def fuzz_seed():
     return seed()
+
+
+def _gdb_fixtures():
+    """tests/gdb's ``gdb`` (each GDB) and ``gdb18`` fixtures, shared rather than copied."""
+    import importlib.util
+    spec = importlib.util.spec_from_file_location("gdb_conftest",
+                                                  os.path.join(TESTS, "gdb", "conftest.py"))
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module.gdb, module.gdb18
+
+
+gdb, gdb18 = _gdb_fixtures()
