@@ -90,8 +90,9 @@ def read_matrix(value, matrix_type, followed=None):
     whose value is the address to name when the memory cannot be read.
     """
     needed = matrix_type.offset + matrix_type.byte_size
-    problem = adapter.size_problem(value.GetByteSize(), matrix_type)
-    if problem and value.GetByteSize():  # a type too small for the registration
+    size = value.GetByteSize()
+    problem = size and adapter.size_problem(size, matrix_type)
+    if problem:  # a type too small for the registration
         return adapter.marker(problem)
     # a dereferenced null pointer has data (zeros) and an error: look at the error
     if followed is None or value.GetError().Success():

@@ -2,10 +2,10 @@
 
 Catalog types are matched by anchored regular expressions on the type name
 (the catalog's BUILTIN_PATTERNS), user registrations by one Python
-recognizer that asks the catalog (LLDB 16+; a regex each before), all in one
-category, so ``type category disable matrix`` turns everything off at once.  Registering through the SB
-API (not ``type summary add`` command lines) keeps regexes free of shell-style
-quoting and prints nothing.
+recognizer that asks the catalog (LLDB 16+; a regex each before), all in
+one category, so ``type category disable matrix`` turns everything off at
+once.  Registering through the SB API (not ``type summary add`` command
+lines) keeps regexes free of shell-style quoting and prints nothing.
 """
 
 import locale

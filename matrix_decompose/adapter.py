@@ -72,9 +72,8 @@ def unpack(matrix_type, data):
         layout = struct.Struct(matrix_type.struct_format)
         end = matrix_type.offset + layout.size
         _unpackers[matrix_type] = layout, end
-    problem = size_problem(len(data), matrix_type)
-    if problem:
-        raise ValueError(problem)
+    if len(data) < end:
+        raise ValueError(size_problem(len(data), matrix_type))
     return layout.unpack_from(data, matrix_type.offset)
 
 
@@ -82,7 +81,7 @@ _unpackers = {}  # MatrixType -> (struct.Struct, bytes needed)
 
 
 def size_problem(size, matrix_type):
-    """"68 bytes where 128 are needed" when ``size`` bytes cannot hold ``matrix_type``, else None."""
+    """"68 bytes where 128 are needed" if ``size`` bytes can't hold ``matrix_type``; else None."""
     needed = matrix_type.offset + matrix_type.byte_size
     return "%d bytes where %d are needed" % (size, needed) if size < needed else None
 
@@ -298,7 +297,7 @@ OVERRIDE_OPTION = "--override-catalog"
 
 
 def split_words(text):
-    """Shell-style words where a backslash is itself (``^Hold\\w+$`` stays as typed); quotes group."""
+    """Shell-style words in which a backslash is itself (``^Hold\\w+$`` stays); quotes group."""
     lexer = shlex.shlex(text, posix=True)
     lexer.whitespace_split = True
     lexer.escape = ""
@@ -307,14 +306,6 @@ def split_words(text):
 
 
 REGISTRATIONS_MAX_BYTES = 1 << 20
-
-
-def registrations_path(directory=None):
-    """The registrations file to read: $MATRIX_TYPES_FILE, else .matrix-types in ``directory``."""
-    explicit = os.environ.get(REGISTRATIONS_ENV)
-    if explicit:
-        return explicit
-    return os.path.join(directory or os.getcwd(), REGISTRATIONS_FILE)
 
 
 def read_registrations_file(path):

@@ -70,8 +70,10 @@ class InstallError(Exception):
 
 
 # the shapes of the lines we write (their paths change from one installation to another)
-_OUR_LINES = {"gdb": re.compile(r"source (.*/)?gdb_printers/load\.py"),
-              "lldb": re.compile(r'command script import ("[^"]*/lldb_formatters"|\S*/lldb_formatters)')}
+_OUR_LINES = {
+    "gdb": re.compile(r"source (.*/)?gdb_printers/load\.py"),
+    "lldb": re.compile(r'command script import ("[^"]*/lldb_formatters"|\S*/lldb_formatters)'),
+}
 
 
 def _read_lines(path):

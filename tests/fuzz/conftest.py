@@ -1,7 +1,9 @@
 """The fuzz suite: random inputs from fixed seeds, so a run is repeatable and CI deterministic.
 
+The seed and case counts are fuzzing.py's.
+
 $MATRIX_FUZZ_SEED picks another seed (a failing case names the seed it came from);
-$MATRIX_FUZZ_SCALE multiplies the number of cases (default 1: a few minutes in all).
+$MATRIX_FUZZ_SCALE multiplies the number of cases (default 1: about a minute in all).
 """
 
 import os
@@ -13,19 +15,6 @@ TESTS = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 for directory in (TESTS, os.path.join(TESTS, "gdb"), os.path.join(TESTS, "lldb")):
     if directory not in sys.path:
         sys.path.insert(0, directory)
-
-
-def seed():
-    return int(os.environ.get("MATRIX_FUZZ_SEED", "20261214"))
-
-
-def scaled(count):
-    return max(1, int(count * float(os.environ.get("MATRIX_FUZZ_SCALE", "1"))))
-
-
-@pytest.fixture
-def fuzz_seed():
-    return seed()
 
 
 def _gdb_fixtures():

@@ -11,7 +11,7 @@ import math
 import random
 import struct
 
-from conftest import scaled, seed
+from fuzzing import scaled, seed
 
 from matrix_decompose.decomposition import compose, decompose
 from matrix_decompose.euler import CONVENTIONS

@@ -11,7 +11,7 @@ import shutil
 
 import pytest
 
-from conftest import scaled, seed
+from fuzzing import scaled, seed
 
 import dap_client
 import gdb_harness

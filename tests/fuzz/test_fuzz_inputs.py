@@ -11,7 +11,7 @@ import sys
 
 import pytest
 
-from conftest import scaled, seed
+from fuzzing import scaled, seed
 
 from matrix_decompose import adapter, catalog, cli
 

@@ -39,8 +39,9 @@ def test_a_utf8_locale_keeps_the_degree_sign(gdb, robustness):
 
 def test_convenience_function_argument_errors_are_one_line(gdb, robustness):
     lines, errors = run(gdb, robustness, STOP + ["print " + expression for expression in (
-        "$matrix_rotation(world, 1, 2)", "$matrix_finite(world, 1)", "$matrix_rotation(world, 1.5)",
-        "$matrix_rotation(world, -1)", "$matrix_rotation(world, 3)", "$matrix_rotation(world, world)",
+        "$matrix_rotation(world, 1, 2)", "$matrix_finite(world, 1)",
+        "$matrix_rotation(world, 1.5)", "$matrix_rotation(world, -1)", "$matrix_rotation(world, 3)",
+        "$matrix_rotation(world, world)",
         "$matrix_scale(1, 0)", "$matrix_rotation(world, 2.0)", "$matrix_translation(plain, 1)",
         "$matrix_translation(grid, 2)", "$matrix_finite(plain)")])
     assert errors.strip().splitlines() == [
