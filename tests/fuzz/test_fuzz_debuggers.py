@@ -11,7 +11,9 @@ import shutil
 
 import pytest
 
-from fuzzing import scaled, seed
+import random
+
+from fuzzing import registration_line, scaled, seed
 
 import dap_client
 import gdb_harness
@@ -180,3 +182,41 @@ def test_lldb_vscode_shows_every_kind(fuzz_program, run_seed):
         assert not lldb_harness.NO_TRACEBACK.search(client.output()), run_seed
     finally:
         client.close()
+
+
+def _random_registrations(tmp_path):
+    generator = random.Random(seed() + 3)
+    path = tmp_path / "types"
+    # without --override-catalog, nothing in the file may change how a catalog type reads
+    lines = [line for line in (registration_line(generator) for _ in range(scaled(300)))
+             if b"--override-catalog" not in line]
+    path.write_bytes(b"\n".join(lines + [REGISTER.encode()]))
+    return str(path)
+
+
+def test_gdb_with_a_random_registrations_file(gdb, fuzz_program, tmp_path):
+    expected = _gdb_values(gdb, fuzz_program, SEEDS[0])
+    lines, errors = gdb_harness.run(gdb, fuzz_program, [
+        "break stop_here", "run %d" % SEEDS[0], "up"] +
+        ["print " + name for name in MATRICES], env={
+            "MATRIX_TYPES_FILE": _random_registrations(tmp_path)}, timeout=120)
+    assert not gdb_harness.NO_TRACEBACK.search(errors), errors
+    assert all(line.startswith("matrix: ") for line in errors.splitlines()), errors
+    shown = gdb_harness.history(lines)
+    assert [shown.get(index + 1) for index in range(len(MATRICES))] == \
+        [expected[name] for name in MATRICES]
+
+
+def test_lldb_with_a_random_registrations_file(fuzz_program, tmp_path):
+    if not lldb_harness.have_lldb():
+        pytest.skip(lldb_harness.SKIP_REASON)
+    expected = _gdb_values(gdb_harness.gdb13(), fuzz_program, SEEDS[0])
+    run = lldb_harness.run(fuzz_program, ["frame variable " + name for name in MATRICES],
+                           before=["settings set target.run-args %d" % SEEDS[0]],
+                           env={"MATRIX_TYPES_FILE": _random_registrations(tmp_path)},
+                           timeout=120)
+    assert not lldb_harness.NO_TRACEBACK.search(run.stdout + run.stderr)
+    assert all(line.startswith("matrix: ") for line in run.output(lldb_harness.IMPORT))
+    for name in MATRICES:
+        assert lldb_harness.value_line(run.first("frame variable " + name)) == \
+            "%s = %s" % (name, expected[name])

@@ -11,7 +11,7 @@ import sys
 
 import pytest
 
-from fuzzing import scaled, seed
+from fuzzing import registration_line, scaled, seed
 
 from matrix_decompose import adapter, catalog, cli
 
@@ -83,23 +83,6 @@ def test_random_command_lines_as_a_process():
         assert b"Traceback" not in done.stderr, (where, done.stderr)
 
 
-FRAGMENTS = ["^", "$", "\\w", "\\d", "\\", ".", "*", "+", "?", "{2,}", "{1,3}", "(", ")", "(?:",
-             "|", "[", "]", "[[:alpha:]", "a", "Mat", "::", "<", ">", ".*", "\\$", "'", '"', " ",
-             "(\\w+)+", "(a|ab)*", "\u00e9", "\t"]
-OPTIONS = ["--offset", "8", "-1", "0x10", "--scalar", "double", "half", "--layout", "row-major",
-           "--override-catalog", "--bogus", "--offset=4"]
-
-
-def _registration_line(generator):
-    kind = generator.randrange(4)
-    if kind == 0:
-        return bytes(generator.randrange(256) for _ in range(generator.randrange(80)))
-    pattern = "".join(generator.choice(FRAGMENTS) for _ in range(generator.randrange(1, 12)))
-    words = [generator.choice(OPTIONS) for _ in range(generator.randrange(4))]
-    prefix = generator.choice(["register ", "matrix register ", "", "# ", "  register "])
-    return (prefix + " ".join([pattern] + words)).encode("utf-8")
-
-
 NAMES = ["glm::mat<4, 4, float, (glm::qualifier)0>", "Eigen::Transform<double, 3, 2, 0>",
          "MyTransform", "Mat4", "a" * 40 + "<int>", "ns::Matrix<" + "a" * 3000 + ">", ""]
 
@@ -109,7 +92,7 @@ def test_random_registration_files_load_and_patterns_stay_cheap(tmp_path):
     path = tmp_path / "types"
     for case in range(scaled(200)):
         catalog.clear_user_types()
-        path.write_bytes(b"\n".join(_registration_line(generator) for _ in range(30)))
+        path.write_bytes(b"\n".join(registration_line(generator) for _ in range(30)))
         count, errors = adapter.load_registrations(str(path))
         where = "seed %d case %d" % (seed(), case)
         assert all(error.startswith("%s:" % path) and "\n" not in error for error in errors), \
