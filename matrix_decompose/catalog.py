@@ -227,7 +227,7 @@ def register_user_type(pattern, layout=COLUMN_MAJOR, scalar="float", offset=0, s
                        overrides=False):
     """Register a user type: every type name ``pattern`` (a regex on the whole name) matches.
 
-    The pattern is anchored (``^(...)$`` is added unless it is ``^...$``
+    The pattern is anchored (``^(?:...)$`` is added unless it is ``^...$``
     already) and checked by check_pattern.  It never changes how a catalog
     type reads unless ``overrides``.  Registering the same pattern again
     replaces it.  Returns the MatrixType; raises ValueError with the reason.
@@ -268,8 +268,8 @@ _LITERAL_NAME = re.compile(r"\^((?:[\w:<>, *&]|\\[^\w])+)\$")
 
 def literal_name(pattern):
     """The one type name an anchored ``pattern`` matches when it is a plain name, else None."""
-    if pattern.startswith("^(") and pattern.endswith(")$"):
-        pattern = "^" + pattern[2:-2] + "$"
+    if pattern.startswith("^(?:") and pattern.endswith(")$"):
+        pattern = "^" + pattern[4:-2] + "$"
     match = _LITERAL_NAME.fullmatch(pattern)
     return re.sub(r"\\(.)", r"\1", match.group(1)) if match else None
 
@@ -309,9 +309,9 @@ def _without_warnings(step, pattern):
 
 
 def anchored(pattern):
-    """``pattern`` matching whole names: itself when it is ``^...$``, else ``^(pattern)$``.
+    """``pattern`` matching whole names: itself when it is ``^...$``, else ``^(?:pattern)$``.
 
-    The group is a plain one, which LLDB's POSIX regexes read the same way.
+    The group captures nothing, so the pattern's own groups keep their numbers.
     """
     return _anchored(pattern)[0]
 
@@ -326,7 +326,7 @@ def _anchored(pattern):
     if len(items) >= 2 and items[0] == (_sre.AT, _sre.AT_BEGINNING) and \
             items[-1][0] == _sre.AT and items[-1][1] in (_sre.AT_END, _sre.AT_END_STRING):
         return pattern, items  # a top-level alternation would parse as one BRANCH item
-    return "^(" + pattern + ")$", items
+    return "^(?:" + pattern + ")$", items
 
 
 def check_pattern(pattern):

@@ -26,7 +26,7 @@ def no_registrations(monkeypatch):
 
 def test_a_bare_word_is_anchored_and_never_shadows_the_catalog():
     catalog.register_user_type("Transform")
-    assert catalog.user_types()[0].pattern == "^(Transform)$"
+    assert catalog.user_types()[0].pattern == "^(?:Transform)$"
     assert catalog.classify("Transform").family == "user"
     assert catalog.classify("MyTransform") is None
     assert catalog.classify(EIGEN_AFFINE).family == "eigen"
@@ -41,9 +41,10 @@ def test_a_catalog_type_is_shadowed_only_when_the_line_says_so():
 
 
 def test_anchored_patterns_are_kept_and_others_wrapped():
+    assert catalog.compile_pattern(catalog.anchored(r"(a)\1")).fullmatch("aa")  # groups kept
     assert catalog.anchored("^Foo<.*>$") == "^Foo<.*>$"
-    assert catalog.anchored("^A$|^B$") == "^(^A$|^B$)$"  # a top-level alternation
-    assert catalog.anchored("ns::Matrix") == "^(ns::Matrix)$"
+    assert catalog.anchored("^A$|^B$") == "^(?:^A$|^B$)$"  # a top-level alternation
+    assert catalog.anchored("ns::Matrix") == "^(?:ns::Matrix)$"
 
 
 @pytest.mark.parametrize("pattern, reason", [
