@@ -12,6 +12,7 @@ unreal, qt, arrays, user.  Lookups are cached by name, so asking about every
 value a debugger prints stays a dictionary hit.
 """
 
+import itertools
 import re
 import warnings
 from collections import namedtuple
@@ -170,13 +171,19 @@ BUILTIN = {
 BUILTIN_PATTERNS = tuple("^" + re.escape(base) + "(<.+>)?$" for base in BUILTIN)
 
 
-class UserType(namedtuple("UserType", "pattern regex matrix_type overrides")):
-    """A registration: ``pattern`` anchored; ``overrides`` lets it shadow a catalog type."""
+class UserType(namedtuple("UserType", "pattern regex matrix_type overrides serial")):
+    """A registration: ``pattern`` anchored; ``overrides`` lets it shadow a catalog type;
+    ``serial`` orders registrations (the newest match wins)."""
 
     __slots__ = ()
 
 
-_user_types = {}  # anchored pattern -> UserType, oldest first (a dict: registering is O(1))
+# Dicts, so that registering is O(1).  A pattern that is one plain name ("^MyMatrix$") is
+# found by name; only the others are matched one by one.
+_user_types = {}  # anchored pattern -> UserType, oldest first
+_by_name = {}  # type name -> [UserType] of the plain-name patterns for it, oldest first
+_by_regex = {}  # anchored pattern -> UserType, the other patterns, oldest first
+_serials = itertools.count()
 _cache = {}
 
 # A user pattern runs once per type name (the result is cached), on names up to this long:
@@ -214,13 +221,23 @@ def classify(name, size=None):
             except Exception:  # a name we cannot parse is not a matrix
                 found = None
         if len(name) <= USER_NAME_LIMIT:
-            for user in reversed(_user_types.values()):
-                # a catalog type keeps its reading unless a registration says --override-catalog
-                if (found is None or user.overrides) and user.regex.fullmatch(name):
-                    found = user.matrix_type
-                    break
+            user = _user_match(name, found is not None)
+            if user is not None:
+                found = user.matrix_type
     _cache[key] = found
     return found
+
+
+def _user_match(name, in_catalog):
+    """The newest registration for ``name`` (for a catalog type: one with --override-catalog)."""
+    named = _by_name.get(name)
+    by_name = named[-1] if named and (named[-1].overrides or not in_catalog) else None
+    for user in reversed(_by_regex.values()):
+        if by_name is not None and user.serial < by_name.serial:
+            break
+        if (user.overrides or not in_catalog) and user.regex.fullmatch(name):
+            return user
+    return by_name
 
 
 def register_user_type(pattern, layout=COLUMN_MAJOR, scalar="float", offset=0, shape=(4, 4),
@@ -241,9 +258,14 @@ def register_user_type(pattern, layout=COLUMN_MAJOR, scalar="float", offset=0, s
     if offset < 0:
         raise ValueError("offset must be >= 0, got %d" % offset)
     matrix_type = MatrixType("user", scalar, tuple(shape), normalize_layout(layout), offset)
-    _user_types.pop(pattern, None)
-    _user_types[pattern] = UserType(pattern, regex, matrix_type, bool(overrides))
-    _cache.clear()
+    unregister_user_type(pattern)
+    user = _user_types[pattern] = UserType(pattern, regex, matrix_type, bool(overrides),
+                                           next(_serials))
+    name = literal_name(pattern)
+    if name is None:
+        _by_regex[pattern] = user
+    else:
+        _by_name.setdefault(name, []).append(user)
     return matrix_type
 
 
@@ -259,11 +281,19 @@ def newest_user_type():
 
 def unregister_user_type(pattern):
     """Drop the registration of ``pattern`` (as anchored), if there is one."""
-    _user_types.pop(pattern, None)
+    user = _user_types.pop(pattern, None)
     _cache.clear()
+    if user is None:
+        return
+    if _by_regex.pop(pattern, None) is None:
+        name = literal_name(pattern)
+        _by_name[name].remove(user)
+        if not _by_name[name]:
+            del _by_name[name]
 
 
-_LITERAL_NAME = re.compile(r"\^((?:[\w:<>, *&]|\\[^\w])+)\$")
+# a name: word characters, ::, <>, commas, spaces, & and escaped punctuation (\*, \.)
+_LITERAL_NAME = re.compile(r"\^((?:[\w:<>, &]|\\[^\w])+)\$")
 
 
 def literal_name(pattern):
@@ -275,8 +305,8 @@ def literal_name(pattern):
 
 
 def clear_user_types():
-    _user_types.clear()
-    _cache.clear()
+    for registrations in (_user_types, _by_name, _by_regex, _cache):
+        registrations.clear()
 
 
 try:  # the regex parser: re._parser from 3.11 (importing sre_parse there warns)

@@ -93,14 +93,27 @@ class _CountingRegex:
 
 
 def test_a_pattern_runs_once_per_type_name():
-    catalog.register_user_type("^MyMatrix$")
+    catalog.register_user_type("^My.*Matrix$")
     user = catalog.newest_user_type()
     counting = _CountingRegex(user.regex)
-    catalog._user_types[user.pattern] = user._replace(regex=counting)
+    catalog._by_regex[user.pattern] = user._replace(regex=counting)
     for _ in range(100):
         catalog.classify("MyMatrix", 64)
         catalog.classify("Other", 8)
     assert counting.calls == 2
+
+
+def test_plain_names_are_found_by_name_and_the_newest_registration_wins():
+    catalog.register_user_type("^Mine$", offset=4)
+    catalog.register_user_type("^Mi.e$", offset=8)
+    assert catalog.classify("Mine").offset == 8 and catalog.classify("Mice").offset == 8
+    catalog.register_user_type("Mine", offset=12)  # ^(?:Mine)$: the same name, newer
+    assert catalog.classify("Mine").offset == 12
+    catalog.unregister_user_type("^(?:Mine)$")
+    assert catalog.classify("Mine").offset == 8
+    catalog.unregister_user_type("^Mi.e$")
+    assert catalog.classify("Mine").offset == 4 and catalog.classify("Mice") is None
+    assert catalog.literal_name("^Foo*$") is None and catalog.literal_name(r"^Foo\*$") == "Foo*"
 
 
 def _traced_lines(function):
