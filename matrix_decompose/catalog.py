@@ -190,7 +190,6 @@ _cache = {}
 # with the limits check_pattern puts on a pattern, that bounds its cost.
 USER_NAME_LIMIT = 4096
 PATTERN_LIMIT = 1000
-UNBOUNDED_REPEATS_LIMIT = 2
 
 
 def base_name(name):
@@ -364,49 +363,59 @@ def check_pattern(pattern):
 
     Python's regex engine backtracks: ``(\\w+)+`` takes exponential time on a
     long name that almost matches.  Refused: a repeat inside a repeat, an
-    alternation inside an unbounded repeat, and more than
-    UNBOUNDED_REPEATS_LIMIT unbounded repeats (``*``, ``+``, ``{n,}``) in all.
+    alternation inside an unbounded repeat, and any pattern that could try
+    more than MATCH_WAYS_LIMIT ways through a name of USER_NAME_LIMIT
+    characters (an unbounded repeat ``*``, ``+``, ``{n,}`` counts as one way
+    per character; ``a?`` as two; ``(a|b|c)`` as three; a sequence multiplies).
     """
     _check_cost(_parse(pattern), pattern)
 
 
+MATCH_WAYS_LIMIT = 10 ** 8  # two unbounded repeats over 4096 characters, and some alternatives
+
+
 def _check_cost(items, pattern):
-    unbounded = _check_items(items, pattern, None)
-    if unbounded > UNBOUNDED_REPEATS_LIMIT:
-        raise ValueError("regex %s has %d unbounded repeats (*, +, {n,}); at most %d are allowed, "
-                         "so that matching a long type name stays fast"
-                         % (pattern, unbounded, UNBOUNDED_REPEATS_LIMIT))
+    ways = _ways(items, pattern, None)
+    if ways > MATCH_WAYS_LIMIT:
+        raise ValueError("regex %s could try about %.0e ways to match a long name (more than "
+                         "%.0e: too many repeats or alternatives); simplify it"
+                         % (pattern, ways, MATCH_WAYS_LIMIT))
 
 
-def _check_items(items, pattern, enclosing):
-    """The number of unbounded repeats in ``items``; ``enclosing``: the repeat they are in."""
-    unbounded = 0
+def _ways(items, pattern, enclosing):
+    """How many ways the sequence ``items`` may match, at most; ``enclosing``: the repeat it is in.
+
+    An over-estimate, capped so that it stays a small number.
+    """
+    ways = 1
     for op, argument in items:
         if op in _REPEATS:
             low, high, body = argument
             wide = high == _sre.MAXREPEAT or high > _WIDE_REPEAT
-            if high > 1 and enclosing is not None:
+            if low != high and enclosing is not None:  # (a?a?)+ is as bad as (a+)+
                 raise ValueError("regex %s has a repeat inside a repeat (as in (\\w+)+), which can "
                                  "take exponential time; write it without nesting" % pattern)
-            unbounded += wide
-            unbounded += _check_items(body, pattern, (op, wide) if high > 1 else enclosing)
+            inner = _ways(body, pattern, (op, wide) if high > 1 else enclosing)
+            if wide:
+                ways *= USER_NAME_LIMIT * inner
+            else:
+                ways *= (high - low + 1) * inner ** min(high, 64)
         elif op == _sre.BRANCH:
             if enclosing is not None and enclosing[1]:
                 raise ValueError("regex %s has an alternation inside an unbounded repeat (as in "
                                  "(a|ab)*), which can take exponential time" % pattern)
-            for branch in argument[1]:
-                unbounded += _check_items(branch, pattern, enclosing)
+            ways *= sum(_ways(branch, pattern, enclosing) for branch in argument[1])
         elif op == _sre.SUBPATTERN:
-            unbounded += _check_items(argument[-1], pattern, enclosing)
+            ways *= _ways(argument[-1], pattern, enclosing)
         elif op in _SUBPATTERNS:
-            unbounded += _check_items(argument, pattern, enclosing)
+            ways *= _ways(argument, pattern, enclosing)
         elif op in (_sre.ASSERT, _sre.ASSERT_NOT):
-            unbounded += _check_items(argument[1], pattern, enclosing)
+            ways *= _ways(argument[1], pattern, enclosing)
         elif op == _sre.GROUPREF_EXISTS:
-            for branch in argument[1:]:
-                if branch is not None:
-                    unbounded += _check_items(branch, pattern, enclosing)
-    return unbounded
+            ways *= sum(_ways(branch, pattern, enclosing) for branch in argument[1:]
+                        if branch is not None)
+        ways = min(ways, MATCH_WAYS_LIMIT * 1000)
+    return ways
 
 
 def compile_pattern(pattern):

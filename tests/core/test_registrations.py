@@ -50,13 +50,18 @@ def test_anchored_patterns_are_kept_and_others_wrapped():
 @pytest.mark.parametrize("pattern, reason", [
     (r"^(\w+)+$", "has a repeat inside a repeat"),
     (r"^(\w+::)*Matrix$", "has a repeat inside a repeat"),
+    (r"^(?:a?a?)+$", "has a repeat inside a repeat"),
     (r"^(a|ab)*$", "has an alternation inside an unbounded repeat"),
-    (r"^.*a.*b.*c$", "has 3 unbounded repeats"),
+    (r"^.*a.*b.*c$", "could try about 7e\\+10 ways"),
+    ("^" + "a?" * 30 + "a" * 30 + "$", "could try about 1e\\+09 ways"),
+    ("^" + "(a|a)" * 30 + "$", "could try about 1e\\+09 ways"),
     ("x" * 1001, "regex longer than 1000 characters"),
     ("", "empty regex"),
-], ids=["nested", "nested-group", "alternation", "three-unbounded", "too-long", "empty"])
+], ids=["nested", "nested-group", "nested-optional", "alternation", "three-unbounded",
+                       "optionals", "alternatives", "too-long", "empty"])
 def test_patterns_whose_matching_cost_could_explode_are_refused(pattern, reason):
-    with pytest.raises(ValueError, match=reason.replace("(", r"\(").replace(")", r"\)")):
+    with pytest.raises(ValueError, match=reason.replace("(", r"\(").replace(")", r"\)")
+                       if "ways" not in reason else reason):
         catalog.register_user_type(pattern)
     assert catalog.user_types() == []
 
