@@ -231,7 +231,11 @@ name is trusted, wherever it is."""
 
 
 def trust_problem(directory):
-    """None when GDB's `auto-load safe-path` covers ``directory``, else how to trust it."""
+    """None when GDB's `auto-load safe-path` covers ``directory``, else how to trust it.
+
+    As GDB does for its own files, the directory counts as given and with
+    symlinks resolved: either may be covered.
+    """
     safe_path = gdb.parameter("auto-load safe-path") or ""
     substitutions = {"$debugdir": (gdb.parameter("debug-file-directory") or "").split(os.pathsep),
                      "$datadir": [gdb.parameter("data-directory") or ""]}
@@ -243,7 +247,8 @@ def trust_problem(directory):
         else:
             entries = [entry]
         for each in entries:
-            if each and _covers(os.path.expanduser(each), directory):
+            if each and any(_covers(os.path.expanduser(each), candidate)
+                            for candidate in (directory, os.path.realpath(directory))):
                 return None
     return ("%s is not in `auto-load safe-path`; trust it with `add-auto-load-safe-path %s` "
             "before the printers load, or read the file with `matrix load FILE`"

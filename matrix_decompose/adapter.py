@@ -360,7 +360,7 @@ def load_registrations(path=None, trusted=None, check=None):
         if not os.path.lexists(path):
             return 0, []
         try:
-            refusal = trusted(os.path.dirname(os.path.realpath(path))) if trusted else \
+            refusal = trusted(os.path.dirname(os.path.abspath(path))) if trusted else \
                 "no trust check is available; name it with %s or `matrix load FILE`" % \
                 REGISTRATIONS_ENV
         except Exception as error:  # a failing check trusts nothing

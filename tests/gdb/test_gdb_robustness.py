@@ -145,3 +145,11 @@ def test_a_bare_word_never_shadows_a_catalog_type(gdb, tmp_path):
     types.write_text("register ^Eigen::Matrix<.*>$ --offset 4 --override-catalog\n")
     shown, _, _ = printed(gdb, matrices, ["eigen_world"], env={"MATRIX_TYPES_FILE": str(types)})
     assert shown != [expected["eigen_world"]]  # said explicitly: the registration reads it
+
+
+def test_a_trusted_directory_whose_file_is_a_device_starts_at_once(gdb, robustness, tmp_path):
+    os.symlink("/dev/stdin", str(tmp_path / ".matrix-types"))
+    shown, errors, _ = printed(gdb, robustness, ["world"], cwd=str(tmp_path), timeout=60,
+                               **_trusting(os.path.realpath(str(tmp_path))))
+    assert shown == [WORLD]
+    assert errors.strip() == "matrix: %s/.matrix-types: not a regular file, not read" % tmp_path
