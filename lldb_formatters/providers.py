@@ -130,6 +130,10 @@ def read_matrix(value, matrix_type, followed=None):
     needed = matrix_type.offset + matrix_type.byte_size
     if matrix_type.pointer is not None:  # the scalars live where a member points (Eigen::Map)
         return _read_pointed(value, matrix_type.pointer, needed)
+    size = value.GetByteSize()
+    problem = size and adapter.size_problem(size, matrix_type)
+    if problem:  # a type too small for the registration
+        return adapter.marker(problem)
     # a dereferenced null pointer has data (zeros) and an error: look at the error
     if followed is None or value.GetError().Success():
         error = lldb.SBError()

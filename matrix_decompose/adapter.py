@@ -12,6 +12,7 @@ import math
 import os
 import re
 import shlex
+import stat
 import struct
 
 from . import catalog
@@ -26,6 +27,29 @@ from .settings import SETTING_DOCS, SETTINGS
 
 REGISTRATIONS_FILE = ".matrix-types"
 REGISTRATIONS_ENV = "MATRIX_TYPES_FILE"
+
+
+# Whether the debugger's output can carry the degree sign; the adapters say
+# so (GDB's host charset, LLDB's locale).  Where it cannot, summaries write
+# "deg" as `ascii on` does, instead of failing to encode the whole value.
+_degree_encodable = [True]
+
+
+def set_output_encoding(*encodings):
+    """Tell the core the output's charsets; return whether all can encode the degree sign."""
+    encodable = bool(encodings)
+    for encoding in encodings:
+        try:
+            degree_sign(False).encode(encoding)
+        except (LookupError, UnicodeError, TypeError, ValueError):
+            encodable = False
+    _degree_encodable[0] = encodable
+    return encodable
+
+
+def ascii_output(settings=SETTINGS):
+    """True when summaries must write "deg": `ascii on`, or an output that cannot encode it."""
+    return settings.ascii or not _degree_encodable[0]
 
 
 def marker(message):
@@ -57,7 +81,7 @@ def unpack(matrix_type, data):
             raise ValueError(INCOMPLETE_MESSAGE) from None
         layout, end, picks = _unpackers[matrix_type] = _unpacker(matrix_type)
     if len(data) < end:
-        raise ValueError("%d bytes where %d are needed" % (len(data), end))
+        raise ValueError(size_problem(len(data), matrix_type))
     values = layout.unpack_from(data, matrix_type.offset)
     if picks is None:
         return values
@@ -79,6 +103,12 @@ def _unpacker(matrix_type):
 
 
 _unpackers = {}  # MatrixType -> (struct.Struct, bytes needed, indices picked or None)
+
+
+def size_problem(size, matrix_type):
+    """"68 bytes where 128 are needed" if ``size`` bytes can't hold ``matrix_type``; else None."""
+    needed = matrix_type.offset + matrix_type.byte_size
+    return "%d bytes where %d are needed" % (size, needed) if size < needed else None
 
 
 def _layout(matrix_type, values, settings):
@@ -132,8 +162,8 @@ INCOMPLETE_MESSAGE = "incomplete type: build with -fstandalone-debug"
 
 def _summary(result, settings):
     if type(result) is Decomposition:
-        return summary(result, settings.precision, settings.ascii)
-    return result.summary(settings.precision, settings.ascii)
+        return summary(result, settings.precision, ascii_output(settings))
+    return result.summary(settings.precision, ascii_output(settings))
 
 
 def summary_or_marker(matrix_type, data, settings=SETTINGS):
@@ -264,7 +294,7 @@ def quantity(matrix_type, data, name, index=0, settings=SETTINGS):
 
 def child_text(name, numbers, settings=SETTINGS):
     """A child's value as text, for views that show text only: "(1, 2, 3)"."""
-    unit = degree_sign(settings.ascii) if name in ("rotation", "angle") else ""
+    unit = degree_sign(ascii_output(settings)) if name in ("rotation", "angle") else ""
     return triple(numbers, settings.precision, 0.0, unit)
 
 
@@ -310,8 +340,8 @@ def report_or_marker(matrix_type, data, settings=SETTINGS, order=None, layout=No
             layout = _layout(matrix_type, unpack(matrix_type, data), settings) or "column-major"
         result = decompose_data(matrix_type, data, settings, order, layout, depth)
         if type(result) is not Decomposition:
-            return result.report(settings.precision, settings.ascii)
-        return report(result, settings.precision, settings.ascii)
+            return result.report(settings.precision, ascii_output(settings))
+        return report(result, settings.precision, ascii_output(settings))
     except Exception as error:
         return marker(str(error) or type(error).__name__)
 
@@ -319,7 +349,7 @@ def report_or_marker(matrix_type, data, settings=SETTINGS, order=None, layout=No
 REGISTER_USAGE = ("usage: matrix register REGEX [--layout L] [--scalar float|double] "
                   "[--offset N] [--shape 4x4|3x4|3x3] [--stride BYTES] "
                   "[--kind matrix|basis-origin|quaternion|trs|2d] [--components xyzw|wxyz] "
-                  "[--MEMBER NAME]")
+                  "[--MEMBER NAME] [--override-catalog]")
 # options that name members (--basis m_basis) and the kinds they belong to
 _MEMBER_OPTIONS = ("basis", "origin", "w", "x", "y", "z", "translation", "rotation", "scale")
 
@@ -330,9 +360,11 @@ def parse_register_command(text):
     Returns the MatrixType registered; raises UsageError with the reason.
     """
     try:
-        words = shlex.split(text)
+        words = split_words(text)
     except ValueError as error:
         raise UsageError("%s (%s)" % (REGISTER_USAGE, error)) from None
+    overrides = OVERRIDE_OPTION in words[1:]
+    words = [word for word in words if word != OVERRIDE_OPTION] if overrides else words
     if words and words[0] == "matrix":
         words = words[1:]
     if words and words[0] == "register":
@@ -360,41 +392,107 @@ def parse_register_command(text):
         stride = None if options["stride"] is None else int(options["stride"], 0)
         return register_user_type(pattern, options["layout"], options["scalar"],
                                   int(options["offset"], 0), shape, options["kind"], stride,
-                                  options["components"], members)
+                                  options["components"], members, overrides)
     except (ValueError, re.error) as error:
         raise UsageError(str(error)) from None
 
 
-def registrations_path(directory=None):
-    """The registrations file to read: $MATRIX_TYPES_FILE, else .matrix-types in ``directory``."""
-    explicit = os.environ.get(REGISTRATIONS_ENV)
-    if explicit:
-        return explicit
-    return os.path.join(directory or os.getcwd(), REGISTRATIONS_FILE)
+OVERRIDE_OPTION = "--override-catalog"
 
 
-def load_registrations(path=None):
+def split_words(text):
+    """Shell-style words in which a backslash is itself (``^Hold\\w+$`` stays); quotes group."""
+    lexer = shlex.shlex(text, posix=True)
+    lexer.whitespace_split = True
+    lexer.escape = ""
+    lexer.commenters = ""
+    return list(lexer)
+
+
+REGISTRATIONS_MAX_BYTES = 1 << 20
+
+
+def read_registrations_file(path):
+    """(lines as bytes, None), or (None, the one line saying why not), or (None, None): no file.
+
+    Only a regular file of at most REGISTRATIONS_MAX_BYTES is read (a
+    symlink to /dev/zero or /dev/stdin is refused, never read); opening
+    does not block on a FIFO.
+    """
+    flags = os.O_RDONLY | getattr(os, "O_NONBLOCK", 0) | getattr(os, "O_NOCTTY", 0)
+    try:
+        descriptor = os.open(path, flags)
+    except FileNotFoundError:
+        if os.path.lexists(path):
+            return None, "%s: a dangling symlink, not read" % path
+        return None, None
+    except OSError as error:
+        return None, "%s: cannot read: %s" % (path, error.strerror or error)
+    try:
+        if not stat.S_ISREG(os.fstat(descriptor).st_mode):
+            return None, "%s: not a regular file, not read" % path
+        chunks, size = [], 0
+        while size <= REGISTRATIONS_MAX_BYTES:
+            chunk = os.read(descriptor, REGISTRATIONS_MAX_BYTES + 1 - size)
+            if not chunk:
+                break
+            chunks.append(chunk)
+            size += len(chunk)
+        if size > REGISTRATIONS_MAX_BYTES:
+            return None, "%s: larger than %d bytes, not read" % (path, REGISTRATIONS_MAX_BYTES)
+        return b"".join(chunks).split(b"\n"), None
+    except OSError as error:
+        return None, "%s: cannot read: %s" % (path, error.strerror or error)
+    finally:
+        os.close(descriptor)
+
+
+def load_registrations(path=None, trusted=None, check=None):
     """Register every line of the registrations file, if there is one.
 
-    Lines are ``[matrix] register REGEX [options]``; ``#`` starts a comment.
+    ``path``, or $MATRIX_TYPES_FILE, is a file the user named: trusted.
+    Otherwise .matrix-types in the current directory is read only when
+    ``trusted(directory)`` returns None; what it returns instead (how to
+    trust the directory) is reported.  Lines are ``[matrix] register REGEX
+    [options]``; ``#`` starts a comment.  A bad line (not UTF-8, a refused
+    registration) is reported as ``FILE:N: reason`` and the others are kept.
     Returns (registered count, [error lines]); never raises.
     """
-    path = path or registrations_path()
-    try:
-        with open(path, encoding="utf-8") as handle:
-            lines = handle.read().splitlines()
-    except OSError:
-        return 0, []
+    explicit = path or os.environ.get(REGISTRATIONS_ENV)
+    path = explicit or os.path.join(os.getcwd(), REGISTRATIONS_FILE)
+    if not explicit:
+        if not os.path.lexists(path):
+            return 0, []
+        try:
+            refusal = trusted(os.path.dirname(os.path.abspath(path))) if trusted else \
+                "no trust check is available; name it with %s or `matrix load FILE`" % \
+                REGISTRATIONS_ENV
+        except Exception as error:  # a failing check trusts nothing
+            refusal = str(error) or type(error).__name__
+        if refusal:
+            return 0, ["%s: not loaded: %s" % (path, refusal)]
+    lines, error = read_registrations_file(path)
+    if lines is None:
+        if error is None and explicit:
+            error = "%s: no such file" % path
+        return 0, [error] if error else []
     count, errors = 0, []
-    for number_, line in enumerate(lines, 1):
-        text = line.strip()
+    for number_, raw in enumerate(lines, 1):
+        try:
+            text = raw.decode("utf-8").strip()
+        except UnicodeDecodeError as problem:
+            errors.append("%s:%d: not UTF-8 (byte 0x%02x at column %d), line skipped"
+                          % (path, number_, raw[problem.start], problem.start + 1))
+            continue
         if not text or text.startswith("#"):
             continue
         try:
-            parse_register_command(text)
+            matrix_type = parse_register_command(text)
+            if check is not None:
+                check(matrix_type)
             count += 1
-        except UsageError as error:
-            errors.append("%s:%d: %s" % (path, number_, error))
+        except UsageError as problem:
+            errors.append("%s:%d: %s" % (path, number_, problem))
     return count, errors
 
 
@@ -420,13 +518,18 @@ matrix EXPR [--order O] [--layout L] [--depth gl|d3d]
 matrix register REGEX [--layout column-major|row-major] [--scalar float|double] [--offset N]
                 [--shape 4x4|3x4|3x3] [--stride BYTES] [--components xyzw|wxyz]
                 [--kind matrix|basis-origin|quaternion|trs|2d] [--MEMBER NAME]
-    Show every type whose name REGEX matches (search semantics: anchor it
-    with ^...$; quote it when it has spaces) as a matrix of 16 scalars
-    starting N bytes into the value -- or as the shape, stride and kind
-    given; members by name: --w/--x/--y/--z (quaternion), --basis/--origin,
-    --translation/--rotation/--scale (trs).
-    A file .matrix-types in the current directory (or the file named by
-    $MATRIX_TYPES_FILE) holding such lines is read when the printers load.
+                [--override-catalog]
+    Show every type whose whole name REGEX matches (^...$ is added where
+    missing; quote it when it has spaces) as a matrix of 16 scalars starting
+    N bytes into the value -- or as the shape, stride and kind given; members
+    by name: --w/--x/--y/--z (quaternion), --basis/--origin,
+    --translation/--rotation/--scale (trs).  A catalog type keeps its
+    reading unless --override-catalog.
+matrix load FILE
+    Read such lines from FILE.  A file .matrix-types in the current
+    directory is read when the printers load if the debugger trusts the
+    directory (GDB: auto-load safe-path; LLDB: target.load-cwd-lldbinit), as is
+    the file named by $MATRIX_TYPES_FILE.
 matrix scan EXPR [--field MEMBER] [--count N] [--list KIND] [--limit K]
     Every matrix of an array, std::array, std::vector or pointer (--count N):
     counts per kind and flag, the first K of each anomaly, ranges; --list KIND

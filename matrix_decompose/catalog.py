@@ -33,8 +33,10 @@ Unreal and Irrlicht build [0, 1]-depth projections.  Lookups are cached by
 name, so asking about every value a debugger prints stays a dictionary hit.
 """
 
+import itertools
 import math
 import re
+import warnings
 from collections import namedtuple
 
 from .layout import COLUMN_MAJOR, ROW_MAJOR, normalize_layout
@@ -478,12 +480,25 @@ ARRAY_CLASS_PATTERNS = tuple("^" + re.escape(base) + "<.+>$" for base in ARRAY_B
 TYPEDEF_PATTERNS = tuple("^" + re.escape(name) + "$" for name in TYPEDEFS)
 
 
-class UserType(namedtuple("UserType", "pattern regex matrix_type")):
+class UserType(namedtuple("UserType", "pattern regex matrix_type overrides serial")):
+    """A registration: ``pattern`` anchored; ``overrides`` lets it shadow a catalog type;
+    ``serial`` orders registrations (the newest match wins)."""
+
     __slots__ = ()
 
 
-_user_types = []
+# Dicts, so that registering is O(1).  A pattern that is one plain name ("^MyMatrix$") is
+# found by name; only the others are matched one by one.
+_user_types = {}  # anchored pattern -> UserType, oldest first
+_by_name = {}  # type name -> [UserType] of the plain-name patterns for it, oldest first
+_by_regex = {}  # anchored pattern -> UserType, the other patterns, oldest first
+_serials = itertools.count()
 _cache = {}
+
+# A user pattern runs once per type name (the result is cached), on names up to this long:
+# with the limits check_pattern puts on a pattern, that bounds its cost.
+USER_NAME_LIMIT = 4096
+PATTERN_LIMIT = 1000
 
 
 def base_name(name):
@@ -507,17 +522,16 @@ def classify(name, size=None):
         return None
     found = None
     if isinstance(name, str):
-        for user in _user_types:
-            if user.regex.search(name):
+        classifier = BUILTIN.get(base_name(name).strip())
+        if classifier is not None:
+            try:
+                found = classifier(_template_arguments(name), size)
+            except Exception:  # a name we cannot parse is not a matrix
+                found = None
+        if len(name) <= USER_NAME_LIMIT:
+            user = _user_match(name, found is not None)
+            if user is not None:
                 found = user.matrix_type
-                break
-        else:
-            classifier = BUILTIN.get(base_name(name).strip())
-            if classifier is not None:
-                try:
-                    found = classifier(_template_arguments(name), size)
-                except Exception:  # a name we cannot parse is not a matrix
-                    found = None
     _cache[key] = found
     return found
 
@@ -570,9 +584,23 @@ def incomplete(matrix_type):
                       INCOMPLETE)
 
 
+def _user_match(name, in_catalog):
+    """The newest registration for ``name`` (for a catalog type: one with --override-catalog)."""
+    named = _by_name.get(name)
+    by_name = named[-1] if named and (named[-1].overrides or not in_catalog) else None
+    for user in reversed(_by_regex.values()):
+        if by_name is not None and user.serial < by_name.serial:
+            break
+        if (user.overrides or not in_catalog) and user.regex.fullmatch(name):
+            return user
+    return by_name
+
+
 def register_user_type(pattern, layout=COLUMN_MAJOR, scalar="float", offset=0, shape=(4, 4),
-                       kind=MATRIX, stride=None, components="xyzw", members=None):
-    """Register a user type: every type name ``pattern`` (a regex, search semantics) matches.
+                       kind=MATRIX, stride=None, components="xyzw", members=None,
+                       overrides=False):
+    """Register a user type: every type name ``pattern`` (a regex on the whole
+    name) matches.
 
     ``kind`` is matrix (``shape`` 4x4, 3x4 or 3x3 in ``layout``, ``stride``
     bytes from one column -- column-major -- or row -- row-major -- to the
@@ -581,15 +609,24 @@ def register_user_type(pattern, layout=COLUMN_MAJOR, scalar="float", offset=0, s
     ``components`` order, or ``members`` {"w", "x", "y", "z"}), trs
     (``members`` {"translation", "rotation", "scale"}, the rotation in
     ``components`` order) or 2d (six scalars m00, m10, m01, m11, m02, m12;
-    with ``shape`` 3x3, the whole 3x3 in ``layout``).  Registering the same
-    pattern again replaces it.  Returns the MatrixType; raises ValueError.
+    with ``shape`` 3x3, the whole 3x3 in ``layout``).  The pattern is anchored (``^(?:...)$`` is added unless it is
+    ``^...$`` already) and checked by check_pattern; it never changes how a
+    catalog type reads unless ``overrides``.  Registering the same pattern
+    again replaces it.  Returns the MatrixType; raises ValueError with the reason.
     """
-    regex = re.compile(pattern)
+    pattern, items = _anchored(pattern)
+    _check_cost(items, pattern)
+    regex = _compile(pattern)
     matrix_type = user_matrix_type(layout, scalar, offset, shape, kind, stride, components,
                                    members or {})
-    _user_types[:] = [user for user in _user_types if user.pattern != pattern]
-    _user_types.insert(0, UserType(pattern, regex, matrix_type))
-    _cache.clear()
+    unregister_user_type(pattern)
+    user = _user_types[pattern] = UserType(pattern, regex, matrix_type, bool(overrides),
+                                           next(_serials))
+    name = literal_name(pattern)
+    if name is None:
+        _by_regex[pattern] = user
+    else:
+        _by_name.setdefault(name, []).append(user)
     return matrix_type
 
 
@@ -662,12 +699,162 @@ def user_matrix_type(layout, scalar, offset, shape, kind, stride, components, me
 
 def user_types():
     """The registered user types, newest first."""
-    return list(_user_types)
+    return list(reversed(_user_types.values()))
+
+
+def newest_user_type():
+    """The registration made last, or None."""
+    return next(reversed(_user_types.values()), None)
+
+
+def unregister_user_type(pattern):
+    """Drop the registration of ``pattern`` (as anchored), if there is one."""
+    user = _user_types.pop(pattern, None)
+    _cache.clear()
+    if user is None:
+        return
+    if _by_regex.pop(pattern, None) is None:
+        name = literal_name(pattern)
+        _by_name[name].remove(user)
+        if not _by_name[name]:
+            del _by_name[name]
+
+
+# a name: word characters, ::, <>, commas, spaces, & and escaped punctuation (\*, \.)
+_LITERAL_NAME = re.compile(r"\^((?:[\w:<>, &]|\\[^\w])+)\$")
+
+
+def literal_name(pattern):
+    """The one type name an anchored ``pattern`` matches when it is a plain name, else None."""
+    if pattern.startswith("^(?:") and pattern.endswith(")$"):
+        pattern = "^" + pattern[4:-2] + "$"
+    match = _LITERAL_NAME.fullmatch(pattern)
+    return re.sub(r"\\(.)", r"\1", match.group(1)) if match else None
 
 
 def clear_user_types():
-    del _user_types[:]
-    _cache.clear()
+    for registrations in (_user_types, _by_name, _by_regex, _cache):
+        registrations.clear()
+
+
+try:  # the regex parser: re._parser from 3.11 (importing sre_parse there warns)
+    from re import _constants as _sre, _parser as _sre_parse
+except ImportError:  # Python 3.8 to 3.10
+    import sre_constants as _sre
+    import sre_parse as _sre_parse
+
+_REPEATS = tuple(getattr(_sre, name) for name in ("MAX_REPEAT", "MIN_REPEAT", "POSSESSIVE_REPEAT")
+                 if hasattr(_sre, name))
+_SUBPATTERNS = tuple(getattr(_sre, name) for name in ("ATOMIC_GROUP",) if hasattr(_sre, name))
+_WIDE_REPEAT = 64  # a repeat bounded above this counts as unbounded
+
+
+def _parse(pattern):
+    return _without_warnings(_sre_parse.parse, pattern)
+
+
+def _without_warnings(step, pattern):
+    """``step(pattern)``; a regex error or warning becomes a ValueError, never console text.
+
+    Python warns (FutureWarning "possible nested set") on [[:alpha:]] and the like.
+    """
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        try:
+            return step(pattern)
+        except (re.error, FutureWarning, DeprecationWarning) as error:
+            raise ValueError("bad regex %s: %s" % (pattern, error)) from None
+
+
+def anchored(pattern):
+    """``pattern`` matching whole names: itself when it is ``^...$``, else ``^(?:pattern)$``.
+
+    The group captures nothing, so the pattern's own groups keep their numbers.
+    """
+    return _anchored(pattern)[0]
+
+
+def _anchored(pattern):
+    """(anchored pattern, the parsed items of ``pattern``)."""
+    if not isinstance(pattern, str) or not pattern:
+        raise ValueError("empty regex")
+    if len(pattern) > PATTERN_LIMIT:
+        raise ValueError("regex longer than %d characters" % PATTERN_LIMIT)
+    items = _parse(pattern)
+    if len(items) >= 2 and items[0] == (_sre.AT, _sre.AT_BEGINNING) and \
+            items[-1][0] == _sre.AT and items[-1][1] in (_sre.AT_END, _sre.AT_END_STRING):
+        return pattern, items  # a top-level alternation would parse as one BRANCH item
+    return "^(?:" + pattern + ")$", items
+
+
+def check_pattern(pattern):
+    """Refuse a regex whose matching cost could explode: raise ValueError saying why.
+
+    Python's regex engine backtracks: ``(\\w+)+`` takes exponential time on a
+    long name that almost matches.  Refused: a repeat inside a repeat, an
+    alternation inside an unbounded repeat, and any pattern that could try
+    more than MATCH_WAYS_LIMIT ways through a name of USER_NAME_LIMIT
+    characters (an unbounded repeat ``*``, ``+``, ``{n,}`` counts as one way
+    per character; ``a?`` as two; ``(a|b|c)`` as three; a sequence multiplies).
+    """
+    _check_cost(_parse(pattern), pattern)
+
+
+MATCH_WAYS_LIMIT = 10 ** 8  # two unbounded repeats over 4096 characters, and some alternatives
+
+
+def _check_cost(items, pattern):
+    ways = _ways(items, pattern, None)
+    if ways > MATCH_WAYS_LIMIT:
+        raise ValueError("regex %s could try about %.0e ways to match a long name (more than "
+                         "%.0e: too many repeats or alternatives); simplify it"
+                         % (pattern, ways, MATCH_WAYS_LIMIT))
+
+
+def _ways(items, pattern, enclosing):
+    """How many ways the sequence ``items`` may match, at most; ``enclosing``: the repeat it is in.
+
+    An over-estimate, capped so that it stays a small number.
+    """
+    ways = 1
+    for op, argument in items:
+        if op in _REPEATS:
+            low, high, body = argument
+            wide = high == _sre.MAXREPEAT or high > _WIDE_REPEAT
+            if low != high and enclosing is not None:  # (a?a?)+ is as bad as (a+)+
+                raise ValueError("regex %s has a repeat inside a repeat (as in (\\w+)+), which can "
+                                 "take exponential time; write it without nesting" % pattern)
+            inner = _ways(body, pattern, (op, wide) if high > 1 else enclosing)
+            if wide:
+                ways *= USER_NAME_LIMIT * inner
+            else:
+                ways *= (high - low + 1) * inner ** min(high, 64)
+        elif op == _sre.BRANCH:
+            if enclosing is not None and enclosing[1]:
+                raise ValueError("regex %s has an alternation inside an unbounded repeat (as in "
+                                 "(a|ab)*), which can take exponential time" % pattern)
+            ways *= sum(_ways(branch, pattern, enclosing) for branch in argument[1])
+        elif op == _sre.SUBPATTERN:
+            ways *= _ways(argument[-1], pattern, enclosing)
+        elif op in _SUBPATTERNS:
+            ways *= _ways(argument, pattern, enclosing)
+        elif op in (_sre.ASSERT, _sre.ASSERT_NOT):
+            ways *= _ways(argument[1], pattern, enclosing)
+        elif op == _sre.GROUPREF_EXISTS:
+            ways *= sum(_ways(branch, pattern, enclosing) for branch in argument[1:]
+                        if branch is not None)
+        ways = min(ways, MATCH_WAYS_LIMIT * 1000)
+    return ways
+
+
+def compile_pattern(pattern):
+    """The compiled regex of an anchored, checked ``pattern``; ValueError when refused."""
+    check_pattern(pattern)
+    return _compile(pattern)
+
+
+def _compile(pattern):
+    return _without_warnings(re.compile, pattern)
 
 
 # plain C array dimensions that may hold a transform -> its shape: float[3][4] is the 3x4
