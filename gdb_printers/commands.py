@@ -306,7 +306,7 @@ class _Quantity(gdb.Function):
         except gdb.GdbError:
             raise
         except Exception as error:  # gdb.error, ValueError: one line, never a traceback
-            raise _error("%s: %s" % (name, str(error) or type(error).__name__)) from None
+            raise _error("%s: %s" % (name, adapter.error_text(error))) from None
         return int(number) if self.quantity == "finite" else number
 
 

@@ -8,7 +8,7 @@ the core's catalog; this module only asks it, by the unqualified,
 typedef-stripped type name after dereferencing references (libstdc++'s
 practice).
 
-GDB versions differ in what an IDE sees (measured, see docs/gdb.md):
+GDB versions differ in what an IDE sees (measured on 13.1, 16.3 and 18.1):
 GDB/MI before 16 shows a printer that has ``children`` as ``{...}`` and
 never calls ``to_string``, so there the printer has no ``children`` at
 all; GDB 16+ under MI and GDB's DAP show the summary and the children.
@@ -68,7 +68,7 @@ def _top_interpreter():
 
 
 _INTERPRETER = _top_interpreter()
-# GDB/MI shows to_string beside children from GDB 16 (measured on 16.3 and
+# GDB<16: GDB/MI shows to_string beside children from GDB 16 (measured on 16.3 and
 # 18.1; 13.1 shows "{...}"); a behaviour, not a feature, so a version test
 _MI_SHOWS_SUMMARY_WITH_CHILDREN = _gdb_major() >= 16
 
@@ -100,7 +100,7 @@ def follow_charsets():
     summary compares the charsets' names with the last ones seen.
     """
     try:
-        names = (gdb.host_charset(), gdb.target_charset())  # GDB 12+
+        names = (gdb.host_charset(), gdb.target_charset())  # GDB<12: no host_charset()
     except Exception:
         import locale
         names = (locale.getpreferredencoding(False),)
@@ -129,7 +129,7 @@ def value_bytes(value, count):
             raise Unreadable(adapter.unreadable(count, address)) from None
     # not in memory (a value returned in registers, a history value)
     try:
-        if hasattr(value, "bytes"):  # GDB 15+
+        if hasattr(value, "bytes"):  # GDB<15: no Value.bytes
             return bytes(value.bytes[:count])
         if not _unsigned_char:
             _unsigned_char.append(gdb.lookup_type("unsigned char"))
@@ -186,7 +186,7 @@ class MatrixPrinter:
             except Unreadable as error:
                 summary, parts = str(error), []
             except Exception as error:  # never a traceback into GDB
-                summary, parts = adapter.marker(str(error) or type(error).__name__), []
+                summary, parts = adapter.error_marker(error), []
             self._parts = (self._prefix + summary, parts)
         return self._parts
 

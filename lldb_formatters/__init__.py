@@ -49,5 +49,5 @@ _load_core_beside_us()
 
 
 def __lldb_init_module(debugger, internal_dict):
-    from . import registration
+    from . import commands, registration  # noqa: F401 (LLDB resolves the command class by name)
     registration.register_all(debugger, __name__)

@@ -62,7 +62,7 @@ class MatrixCommand:
         except adapter.UsageError as error:
             result.SetError(str(error))
         except Exception as error:  # a command may fail; it never shows a traceback
-            result.SetError(adapter.marker(str(error) or type(error).__name__))
+            result.SetError(adapter.error_marker(error))
 
     def load(self, debugger, path, result):
         if not path:

@@ -178,7 +178,7 @@ def matrix_summary(valobj, internal_dict=None, options=None):
             return data
         return adapter.summary_or_marker(matrix_type, data, SETTINGS) or ""
     except Exception as error:  # never a traceback into the debugger
-        return adapter.marker(str(error) or type(error).__name__)
+        return adapter.error_marker(error)
 
 
 # the parts MatrixChildren makes (rows are row0, row1, ...)

@@ -68,7 +68,7 @@ def _add_formatters(debugger, specifier):
         _module + ".providers.MatrixChildren", _SYNTHETIC_OPTIONS))
 
 
-# LLDB 16+ asks a Python recognizer whether a type is a registered one, once per type name
+# LLDB<16: a regex per registration.  LLDB 16+ asks a Python recognizer whether a type is a registered one, once per type name
 # (its format cache keeps the answer): one formatter for every registration, where a regex
 # per registration makes adding each one cost as much as all before it (30 000 lines: minutes)
 _RECOGNIZER = getattr(lldb, "eFormatterMatchCallback", None)
@@ -100,7 +100,11 @@ def _summary(function, options=_SUMMARY_OPTIONS):
 
 
 def register_all(debugger, module_name):
-    """What ``__lldb_init_module`` does; safe to repeat."""
+    """What ``__lldb_init_module`` does; safe to repeat.
+
+    ``module_name``.commands must be imported already: LLDB finds the
+    ``matrix`` command's class by that name.
+    """
     global _module
     _module = module_name
     # LLDB writes what its locale says (ASCII under LC_ALL=C): no degree sign there
@@ -116,7 +120,6 @@ def register_all(debugger, module_name):
         matrix.AddTypeSummary(lldb.SBTypeNameSpecifier(pattern, True),
                               _summary("part_summary", _PART_SUMMARY_OPTIONS))
     matrix.SetEnabled(True)
-    from . import commands  # LLDB resolves the class by name: it must be imported
     result = _run(debugger, "command script add -o -c %s.commands.MatrixCommand matrix"
                   % module_name)
     return result
@@ -131,7 +134,7 @@ def load_registrations(debugger, path=None):
         count, errors = adapter.load_registrations(path, trusted=lambda directory: trust_problem(
             debugger, directory), check=lambda matrix_type: check_size(debugger, matrix_type))
     except Exception as error:  # the formatters load whatever the file holds
-        count, errors = 0, [adapter.marker(str(error) or type(error).__name__)]
+        count, errors = 0, [adapter.error_marker(error)]
     for error in errors:  # a bad line is reported, never raised
         print("matrix: " + error)
     add_user_types(debugger, [user.pattern for user in catalog.user_types()[:count]])

@@ -57,6 +57,16 @@ def marker(message):
     return "<matrix: %s>" % message
 
 
+def error_text(error):
+    """What an exception says, or its class's name when it says nothing."""
+    return str(error) or type(error).__name__
+
+
+def error_marker(error):
+    """The marker for an exception caught at a debugger boundary."""
+    return marker(error_text(error))
+
+
 def unreadable(byte_count, address):
     return marker("cannot read %d bytes at %s" % (byte_count, _hex(address)))
 
@@ -254,7 +264,7 @@ def summary_and_children(matrix_type, data, settings=SETTINGS, with_children=Tru
             return None, []
         return (_summary(result, settings), children(result) if with_children else [])
     except Exception as error:  # the debugger must never see a traceback
-        return marker(str(error) or type(error).__name__), []
+        return error_marker(error), []
 
 
 QUANTITIES = ("finite", "translation", "rotation", "scale", "determinant")
@@ -343,7 +353,7 @@ def report_or_marker(matrix_type, data, settings=SETTINGS, order=None, layout=No
             return result.report(settings.precision, ascii_output(settings))
         return report(result, settings.precision, ascii_output(settings))
     except Exception as error:
-        return marker(str(error) or type(error).__name__)
+        return error_marker(error)
 
 
 REGISTER_USAGE = ("usage: matrix register REGEX [--layout L] [--scalar float|double] "
@@ -468,7 +478,7 @@ def load_registrations(path=None, trusted=None, check=None):
                 "no trust check is available; name it with %s or `matrix load FILE`" % \
                 REGISTRATIONS_ENV
         except Exception as error:  # a failing check trusts nothing
-            refusal = str(error) or type(error).__name__
+            refusal = error_text(error)
         if refusal:
             return 0, ["%s: not loaded: %s" % (path, refusal)]
     lines, error = read_registrations_file(path)

@@ -2,12 +2,12 @@
 
 The canonical matrix M acts on column vectors (p' = M . p).  Its parts:
 
-* T -- translation, the last column (the seed article's step one);
+* T -- translation, the last column ("Taking matrices apart"'s step one);
 * S -- scale, the lengths of the three basis columns.  If the determinant
   is negative exactly one scale is negative ("the determinant is your
   friend"); the minus goes on the axis that leaves the smallest rotation,
   so ``glm::scale(1, 1, -1)`` reads S=(1, 1, -1) with no rotation.  Ties go
-  to X, as the seed article does;
+  to X, as "Taking matrices apart" does;
 * H -- shear, unit upper triangular, found by Gram--Schmidt in x, y, z order
   (Graphics Gems II "unmatrix"); factors within rounding are exactly 0;
 * R -- a proper rotation, reported as Euler angles in any of the 24
@@ -53,14 +53,13 @@ from collections import namedtuple
 from math import hypot
 
 from . import euler, projection
-from .layout import COLUMN_MAJOR, canonical_rows, flatten, memory_index, memory_order, \
-    normalize_layout
+from .kinds import AFFINE, DEGENERATE, NON_FINITE, PROJECTIVE
+from .layout import COLUMN_MAJOR, canonical_rows, flatten, memory_order, normalize_layout
 
 _new = tuple.__new__
 _angles_from_matrix = euler.angles_from_matrix
 _DEGREES = 180.0 / math.pi
 
-AFFINE, DEGENERATE, PROJECTIVE, NON_FINITE = "affine", "degenerate", "projective", "non-finite"
 
 
 class Precision(namedtuple("Precision", "name tolerance lock_tolerance digits roundoff")):
@@ -585,15 +584,3 @@ def compose(translation, rotation, scale, order="xyz", shear=(0.0, 0.0, 0.0),
             + [float(translation[row])] for row in range(3)]
     rows.append([0.0, 0.0, 0.0, 1.0])
     return memory_order(rows, layout)
-
-
-def first_bad_element(result):
-    """(memory index, row, column, value) of the first non-finite number, or None."""
-    if result.bad_element is None:
-        return None
-    count = {(4, 4): 16, (3, 4): 12, (3, 3): 9}[result.shape]
-    for row in range(4):
-        for column in range(4):
-            if memory_index(row, column, result.layout, count) == result.bad_element:
-                return result.bad_element, row, column, result.matrix[row][column]
-    return None

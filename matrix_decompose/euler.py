@@ -5,7 +5,7 @@ about the fixed axes), uppercase intrinsic (about the rotating axes).  With
 angles (a, b, c):
 
 * extrinsic ``"xyz"`` is R = Rz(c) . Ry(b) . Rx(a): about X first, then Y,
-  then Z, all fixed -- the seed article's "XYZ order" (its row-vector product
+  then Z, all fixed -- "Taking matrices apart"'s "XYZ order" (its row-vector product
   Rx.Ry.Rz, transposed to our column vectors);
 * intrinsic ``"XYZ"`` is R = Rx(a) . Ry(b) . Rz(c), the same as extrinsic
   ``"zyx"`` with the angles reversed.
@@ -22,7 +22,7 @@ of every angle.
 Gimbal lock (Tait--Bryan middle angle at +-90 degrees, proper Euler middle
 angle at 0 or 180) leaves only the sum or difference of the outer angles
 defined.  The user's first angle is then pinned to 0 and the whole turn is
-carried by the third, as the seed article pins X.  The third angle is always
+carried by the third, as "Taking matrices apart" pins X.  The third angle is always
 computed from the matrix with the first angle already removed, so the three
 angles recompose the matrix to rounding error at, near and far from the
 poles; the lock test only decides when to pin, and its tolerance is a few

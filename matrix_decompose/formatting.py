@@ -20,7 +20,7 @@ written ``deg``.
 import math
 from math import hypot
 
-from . import decomposition as _decomposition
+from . import kinds as _kinds
 from .projection import DEPTH_RANGES
 
 
@@ -72,10 +72,10 @@ def summary(result, precision=6, ascii=False):
     if precision < digits:
         digits = int(precision)
     degree = degree_sign(ascii)
-    if result.kind == _decomposition.NON_FINITE:
-        index, row, column, value = _decomposition.first_bad_element(result)
+    if result.kind == _kinds.NON_FINITE:
+        index, row, column, value = _kinds.first_bad_element(result)
         return "non-finite: %s at [%d] (row %d, column %d)" % (value, index, row, column)
-    if result.kind == _decomposition.PROJECTIVE:
+    if result.kind == _kinds.PROJECTIVE:
         return _projective_summary(result, digits, degree)
     if result.projection is not None and result.projection["type"] == "orthographic":
         return _orthographic_summary(result.projection, digits)
@@ -103,7 +103,7 @@ def summary(result, precision=6, ascii=False):
             result.order) + numbers)
     shear_xy, shear_xz, shear_yz = result.shear
     if (result.mirrored or result.gimbal_lock or shear_xy or shear_xz or shear_yz
-            or result.kind == _decomposition.DEGENERATE or result.projection is not None):
+            or result.kind == _kinds.DEGENERATE or result.projection is not None):
         text += " " + " ".join(flags(result, digits))
     return text
 
@@ -117,7 +117,7 @@ def flags(result, digits=6):
         found.append("shear=" + triple(result.shear, digits))
     if result.gimbal_lock:
         found.append("gimbal-lock")
-    if result.kind == _decomposition.DEGENERATE:
+    if result.kind == _kinds.DEGENERATE:
         found.append("degenerate")
     if result.projection is not None and result.projection["type"] == "homogeneous":
         found.append("w=" + distinct(result.projection["w"], digits, 1.0))
@@ -232,7 +232,7 @@ def as_dict(result):
     if result.projection is not None:
         projection = {key: _json_number(value) if isinstance(value, float) else value
                       for key, value in result.projection.items()}
-    bad = _decomposition.first_bad_element(result)
+    bad = _kinds.first_bad_element(result)
     return {
         "kind": result.kind,
         "summary": summary(result),

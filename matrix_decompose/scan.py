@@ -26,7 +26,7 @@ import struct
 import time
 
 from . import euler
-from .adapter import decompose_data, marker
+from .adapter import decompose_data, error_text, marker
 from .decomposition import AFFINE, DEGENERATE, NON_FINITE, PRECISIONS, PROJECTIVE
 from .formatting import degree_sign, summary, triple
 from .layout import canonical_rows
@@ -494,7 +494,7 @@ def _chunk(result, matrix_type, state, settings, numpy, first, n, data, stride):
         try:
             decomposition = scalar(position)
         except Exception as error:  # a number decompose cannot take: say so, per element
-            message = str(error) or type(error).__name__
+            message = error_text(error)
             result.add(first + position, UNREADABLE, (), None, lambda: marker(message))
             return
         kind, flag_names = classify(decomposition)

@@ -43,7 +43,9 @@ def build(source="matrices.cpp", compiler="g++", flags=("-g", "-O0"), output=Non
     if not os.path.exists(program):
         command = [compiler, *flags, "-std=c++17", "-I/usr/include/eigen3", "-o",
                    program + ".tmp", path, *libraries]
-        subprocess.run(command, check=True, capture_output=True, text=True)
+        built = subprocess.run(command, capture_output=True, text=True)
+        if built.returncode != 0:  # the compiler's own words, not just its exit status
+            raise RuntimeError("%s failed:\n%s" % (" ".join(command), built.stderr[-4000:]))
         os.replace(program + ".tmp", program)
     return program
 

@@ -31,7 +31,7 @@ def recomposed_rows(result):
                                           result.order, result.shear))
 
 
-# --- translation from the layout (the seed article's step one) -------------------------------
+# --- translation from the layout ("Taking matrices apart"'s step one) -------------------------------
 
 def test_translation_column_major_reads_flat_indices_12_13_14():
     flat = column_major(affine((7.0, -8.0, 9.5), rotation_about("y", 40.0), (2.0, 3.0, 4.0)))

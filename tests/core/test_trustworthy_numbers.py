@@ -1,4 +1,5 @@
-"""Issue 8 (numbers you can trust) and issue 12 item 4 (magnitudes), on matrices glm builds
+"""Numbers you can trust -- float32 rounding, far planes, angle ranges, the lock band, any
+finite magnitude, every projection kind -- on matrices glm builds
 itself (tests/core/glm_matrices.cpp, compiled by the glm_matrices fixture) in float32 and
 float64, or written from cited formulas.  Nothing here takes an expected value from
 matrix_decompose."""
@@ -34,7 +35,7 @@ def summary_numbers(text, name):
     return [float(word.replace("°", "")) for word in match.group(1).split(", ")]
 
 
-# --- item 1: real float32 values stay visible; noise still reads clean -------------------------
+# --- real float32 values stay visible; noise still reads clean -------------------------
 
 @pytest.mark.parametrize("line, expected", [
     ("translate 100000 1 0.5", "T=(100000, 1, 0.5) R[xyz]=(0°, 0°, 0°) S=(1, 1, 1)"),
@@ -96,7 +97,7 @@ def test_random_float32_chains_show_every_real_component(glm_matrices):
                 assert abs(got - want) <= relative * abs(want) + absolute, (text, given)
 
 
-# --- item 2: far planes float32 still encodes are finite ------------------------------------
+# --- far planes float32 still encodes are finite ------------------------------------
 
 @pytest.mark.parametrize("line, depth, far", [
     ("perspectiveRH_ZO 60 1.5 0.1 20000", "d3d", 20000.0),
@@ -120,7 +121,7 @@ def test_float32_infinite_far_plane_stays_infinite(glm_matrices):
     assert result.projection["infinite_far"] is True and "far=inf" in result.summary()
 
 
-# --- item 3: angles stay in their documented ranges -----------------------------------------
+# --- angles stay in their documented ranges -----------------------------------------
 
 @pytest.mark.parametrize("order", sorted(CONVENTIONS))
 def test_float32_half_turns_read_in_range(glm_matrices, order):
@@ -139,7 +140,7 @@ def test_float32_rotate_180_about_z_reads_180(glm_matrices):
         "T=(0, 0, 0) R[xyz]=(0°, 0°, 180°) S=(1, 1, 1)"
 
 
-# --- item 4: inside the gimbal-lock band the angles still recompose the matrix --------------
+# --- inside the gimbal-lock band the angles still recompose the matrix --------------
 
 @pytest.mark.parametrize("distance", [0.0, 1e-7, 3e-7, 1e-6, 3.9e-6, 1e-5])
 def test_near_the_pole_float32_angles_recompose_within_rounding(glm_matrices, distance):
@@ -149,7 +150,7 @@ def test_near_the_pole_float32_angles_recompose_within_rounding(glm_matrices, di
 
 
 def test_float32_close_to_but_not_at_the_pole_is_not_locked(glm_matrices):
-    # issue 13 item 6: a lock tolerance loosened to 1e-3 would call cos(89.95°) = 8.7e-4 locked
+    # a mutation check: a lock tolerance loosened to 1e-3 would call cos(89.95°) = 8.7e-4 locked
     result = f32(glm_matrices, "rotate 20 0 0 1 rotate 89.95 0 1 0 rotate 10 1 0 0")
     assert result.gimbal_lock is False
     assert result.summary() == "T=(0, 0, 0) R[xyz]=(10°, 89.95°, 20°) S=(1, 1, 1)"
@@ -161,7 +162,7 @@ def test_float32_at_the_pole_is_locked(glm_matrices):
     assert result.summary() == "T=(0, 0, 0) R[xyz]=(0°, 90°, 10°) S=(1, 1, 1) gimbal-lock"
 
 
-# --- item 5 and issue 12 item 4: any finite input ---------------------------------------------
+# --- any finite input ---------------------------------------------
 
 def _finite_samples(count, seed):
     generator = random.Random(seed)
@@ -236,7 +237,7 @@ def test_bottom_row_just_off_one_is_not_called_equal_to_one():
 
 @pytest.mark.parametrize("dtype", ["float32", "float64"])
 def test_bottom_row_one_part_in_ten_thousand_off_is_flagged(dtype):
-    # issue 13 item 6: a bottom-row tolerance loosened to 1e-3 would pass this as affine
+    # a mutation check: a bottom-row tolerance loosened to 1e-3 would pass this as affine
     flat = column_major(affine((1.0, 2.0, 3.0)))
     flat[15] = float32(1.0 + 1e-4)
     result = decompose(flat, dtype=dtype)
@@ -245,13 +246,13 @@ def test_bottom_row_one_part_in_ten_thousand_off_is_flagged(dtype):
 
 
 def test_minus_tiny_angle_prints_as_zero():
-    # issue 13 item 6: without the angle zero threshold -1e-20° would print as -1e-20°
+    # a mutation check: without the angle zero threshold -1e-20° would print as -1e-20°
     flat = column_major(affine(rotation=rotation_about("x", -1e-20)))
     assert decompose(flat).rotation[0] != 0.0
     assert decompose(flat).summary() == "T=(0, 0, 0) R[xyz]=(0°, 0°, 0°) S=(1, 1, 1)"
 
 
-# --- item 6: projection kinds -------------------------------------------------------------------
+# --- projection kinds -------------------------------------------------------------------
 
 def assert_window(params, left, right, bottom, top, near, far, tolerance=1e-9):
     for key, want in (("left", left), ("right", right), ("bottom", bottom), ("top", top),

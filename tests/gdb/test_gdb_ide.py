@@ -14,7 +14,7 @@ WORLD_CHILDREN = [("translation", "(1, 2, 3)"), ("rotation", "(0°, 0°, 30°)")
                   ("scale", "(2, 3, 4)"), ("quaternion", "(0.965926, 0, 0, 0.258819)"),
                   ("row0", "(1.73205, -1.5, 0, 1)"), ("row1", "(1, 2.59808, 0, 2)"),
                   ("row2", "(0, 0, 4, 3)"), ("row3", "(0, 0, 0, 1)")]
-# the launch.json setupCommands docs/gdb.md gives; non-MI ones are wrapped as the extension does
+# the launch.json setupCommands the README gives; non-MI ones are wrapped as the extension does
 SETUP = ["-enable-pretty-printing"] + [
     '-interpreter-exec console "%s"' % command for command in
     list(SYSTEM_PRINTERS) + ["source " + LOAD, "matrix register " + USER_TYPE]]

@@ -26,11 +26,9 @@ def build(name, source="matrices.cpp"):
     compiler, flags = BUILDS[name]
     if not support.have(compiler):
         pytest.skip("%s not installed" % compiler)
-    try:
-        return support.build(source, compiler, flags)
-    except Exception as error:  # e.g. no libc++ headers: apt-get install libc++-16-dev
-        pytest.skip("cannot build %s with %s %s: %s" % (source, compiler, " ".join(flags),
-                                                         getattr(error, "stderr", error)))
+    # a build that fails is a failure (as on the GDB side), never a skip: the README's test
+    # command installs every compiler and library these builds need
+    return support.build(source, compiler, flags)
 
 
 @pytest.fixture(scope="session", params=sorted(BUILDS))

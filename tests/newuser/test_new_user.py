@@ -101,8 +101,8 @@ def test_status_install_twice_and_uninstall(installed):
     status = subprocess.run([tool, "status"], env=environment(home), capture_output=True,
                             text=True, check=True).stdout
     assert "printers load: yes" in status
-    if support.have(LLDB):
-        assert "formatters load: yes" in status
+    assert support.have(LLDB), "%s is missing: the README's test command installs it" % LLDB
+    assert "formatters load: yes" in status
     vscode = subprocess.run([tool, "vscode"], env=environment(home), capture_output=True,
                             text=True, check=True).stdout
     import json

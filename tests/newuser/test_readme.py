@@ -33,6 +33,8 @@ def table_after(heading_cells):
                     break
                 rows.append([cell.strip() for cell in
                              re.split(r"(?<!\\)\|", row.strip().strip("|"))])
+            # a loop over no rows would pass whatever the README says
+            assert rows, "the table headed %s in README.md has no rows" % heading_cells
             return rows
     raise AssertionError("no table headed %s in README.md" % heading_cells)
 

@@ -1,0 +1,85 @@
+"""No import cycles among our modules, function-level imports included.
+
+A cycle hidden by an import inside a function works until someone moves that
+import to the top; walking every import statement with ``ast`` finds it first.
+"""
+
+import ast
+import os
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+PACKAGES = ("matrix_decompose", "gdb_printers", "lldb_formatters")
+
+
+def _modules():
+    """{module name: path} of every module in our packages."""
+    found = {}
+    for package in PACKAGES:
+        for name in sorted(os.listdir(os.path.join(ROOT, package))):
+            if name.endswith(".py"):
+                module = package if name == "__init__.py" else package + "." + name[:-3]
+                found[module] = os.path.join(ROOT, package, name)
+    return found
+
+
+def _imported(module, path):
+    """Every module name an import statement of ``module`` may load (ours and others)."""
+    package = module if path.endswith("__init__.py") else module.rpartition(".")[0]
+    with open(path, encoding="utf-8") as handle:
+        tree = ast.parse(handle.read(), path)
+    names = set()
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Import):
+            names.update(alias.name for alias in node.names)
+        elif isinstance(node, ast.ImportFrom):
+            base = package if node.level else ""
+            target = ".".join(part for part in (base, node.module) if part)
+            names.add(target)
+            names.update(target + "." + alias.name for alias in node.names)
+    return names
+
+
+def import_graph():
+    """{module: the modules of ours it imports}; a module's own package is left out, since
+    Python runs a package's __init__ before any of its modules whatever they import."""
+    modules = _modules()
+    return {module: sorted(name for name in _imported(module, path)
+                           if name in modules and name != module
+                           and not module.startswith(name + "."))
+            for module, path in modules.items()}
+
+
+def cycles(graph):
+    """Each cycle found by a depth-first walk, as [a, b, ..., a]."""
+    found, state, stack = [], {}, []
+
+    def visit(module):
+        state[module] = "open"
+        stack.append(module)
+        for target in graph[module]:
+            if state.get(target) == "open":
+                found.append(stack[stack.index(target):] + [target])
+            elif target not in state:
+                visit(target)
+        stack.pop()
+        state[module] = "done"
+
+    for module in sorted(graph):
+        if module not in state:
+            visit(module)
+    return found
+
+
+def test_the_walk_finds_a_cycle():
+    assert cycles({"a": ["b"], "b": ["c"], "c": ["a"], "d": []}) == [["a", "b", "c", "a"]]
+    assert cycles({"a": ["b"], "b": []}) == []
+
+
+def test_the_graph_sees_function_level_imports():
+    graph = import_graph()
+    # decomposition imports formatting only inside its summary() and as_dict() methods
+    assert "matrix_decompose.formatting" in graph["matrix_decompose.decomposition"]
+
+
+def test_no_import_cycles():
+    assert cycles(import_graph()) == []
