@@ -25,6 +25,7 @@ _PARAMETER_KINDS = {
     "ascii": (gdb.PARAM_BOOLEAN, None),
     "arrays": (gdb.PARAM_ENUM, list(ARRAY_MODES)),
     "depth": (gdb.PARAM_ENUM, ["auto"] + list(DEPTH_RANGES)),
+    "debug": (gdb.PARAM_BOOLEAN, None),
 }
 
 CHILDREN_DOC = ("Whether matrices expand into translation, rotation, scale, quaternion and "
@@ -95,9 +96,11 @@ class _Setting(gdb.Parameter):
         self._last = self.value
 
     def _native(self, text):
-        if self.setting == "ascii":
+        """The core's text of the setting as the value of this parameter's kind."""
+        kind = _PARAMETER_KINDS[self.setting][0]
+        if kind == gdb.PARAM_BOOLEAN:
             return text == "on"
-        if self.setting == "precision":
+        if kind == gdb.PARAM_ZUINTEGER:
             return int(text)
         return text
 

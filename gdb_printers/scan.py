@@ -223,7 +223,7 @@ values ($1, $2), of any matrix types of the same shape."""
                 return
             results.append(result)
         gdb.write(diff.diff_report(results[0], results[1], names, SETTINGS.precision,
-                                   SETTINGS.ascii, SETTINGS.order) + "\n")
+                                   adapter.ascii_output(SETTINGS), SETTINGS.order) + "\n")
 
 
 class CountNonfinite(gdb.Function):

@@ -263,5 +263,5 @@ def diff_command(text, exe_ctx, evaluate):
             return "%s: %s" % (name, data)
         results.append(adapter.decompose_data(matrix_type, data, SETTINGS, layout=(
             None if matrix_type.layout is not None else "column-major")))
-    return diff.diff_report(results[0], results[1], names, SETTINGS.precision, SETTINGS.ascii,
-                            SETTINGS.order)
+    return diff.diff_report(results[0], results[1], names, SETTINGS.precision,
+                            adapter.ascii_output(SETTINGS), SETTINGS.order)

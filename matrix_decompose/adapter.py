@@ -14,6 +14,8 @@ import re
 import shlex
 import stat
 import struct
+import sys
+import traceback
 
 from . import catalog
 from .catalog import array_layout, register_user_type
@@ -62,8 +64,18 @@ def error_text(error):
     return str(error) or type(error).__name__
 
 
-def error_marker(error):
-    """The marker for an exception caught at a debugger boundary."""
+def error_marker(error, settings=SETTINGS):
+    """The marker for an exception caught at a debugger boundary.
+
+    With the ``debug`` setting on, the exception's traceback goes to stderr
+    too: silence for users, a trail for us.
+    """
+    if settings.debug:
+        try:
+            sys.stderr.write("matrix debug: " + "".join(traceback.format_exception(
+                type(error), error, error.__traceback__)))
+        except Exception:  # noqa: BLE001 -- the trail must not cost the marker
+            pass
     return marker(error_text(error))
 
 

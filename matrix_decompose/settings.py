@@ -21,6 +21,8 @@ SETTING_DOCS = {
     "depth": ("auto", "Clip-space depth range assumed for perspective matrices: auto (by type: "
                       "d3d for Direct3D, DirectXMath, Unreal and Irrlicht, else gl), gl "
                       "([-1, 1]) or d3d ([0, 1], also Vulkan)."),
+    "debug": (False, "Also write the traceback of every exception the printers catch to "
+                     "stderr (the marker stays one line)."),
 }
 
 
@@ -68,7 +70,7 @@ def _depth(value):
 
 
 _PARSERS = {"order": _order, "precision": _precision, "ascii": _boolean, "arrays": _arrays,
-            "depth": _depth}
+            "depth": _depth, "debug": _boolean}
 
 
 def _check_name(name):

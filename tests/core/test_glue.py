@@ -127,3 +127,21 @@ def test_error_markers_say_what_happened_or_what_it_was():
     assert adapter.error_marker(ValueError("68 bytes where 128 are needed")) == \
         "<matrix: 68 bytes where 128 are needed>"
     assert adapter.error_marker(ZeroDivisionError()) == "<matrix: ZeroDivisionError>"
+
+
+def test_debug_writes_the_swallowed_traceback_to_stderr(capsys):
+    settings = Settings()
+
+    def failing():
+        raise RuntimeError("a bug in the printers")
+
+    try:
+        failing()
+    except RuntimeError as error:
+        assert adapter.error_marker(error, settings) == "<matrix: a bug in the printers>"
+        assert capsys.readouterr().err == ""  # silence for users
+        settings.set("debug", "on")
+        assert adapter.error_marker(error, settings) == "<matrix: a bug in the printers>"
+    trail = capsys.readouterr().err
+    assert trail.startswith("matrix debug: Traceback")
+    assert "in failing" in trail and "RuntimeError: a bug in the printers" in trail

@@ -142,7 +142,8 @@ def test_settings(gdb, matrices):
 def test_show_matrix_lists_every_setting(gdb, matrices):
     lines, _ = run(gdb, matrices, ["set matrix precision 4", "show matrix"])
     assert lines == ["matrix order is xyz.", "matrix precision is 4.", "matrix ascii is off.",
-                     "matrix arrays is auto.", "matrix depth is auto.", "matrix children is auto."]
+                     "matrix arrays is auto.", "matrix depth is auto.", "matrix debug is off.",
+                     "matrix children is auto."]
     # the same form as one setting's show
     assert run(gdb, matrices, ["show matrix precision"])[0] == ["matrix precision is 6."]
 

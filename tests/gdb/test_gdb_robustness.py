@@ -63,7 +63,7 @@ def test_convenience_function_argument_errors_are_one_line(gdb, robustness):
 def test_show_matrix_rejects_an_unknown_name(gdb, robustness):
     lines, errors = run(gdb, robustness, ["show matrix bogus", "show matrix order"])
     assert errors.strip() == "unknown setting 'bogus' (one of order, precision, ascii, arrays, " \
-        "depth, children)"
+        "depth, debug, children)"
     assert lines == ["matrix order is xyz."]
 
 
@@ -73,7 +73,7 @@ def test_register_checks_the_offset_against_the_type(gdb, robustness):
         "matrix register ^Short68$ --offset 4"] + STOP + ["print short68"])
     assert errors.strip().splitlines() == [
         "Short68: 68 bytes where 128 are needed", "Short68: 68 bytes where 72 are needed"]
-    assert history(lines) == {1: "projective: bottom row (0, 0, 0, 0), not (0, 0, 0, 1)"}
+    assert history(lines) == {1: "zero matrix"}  # read from offset 4: all zeros
 
 
 def _trusting(directory):

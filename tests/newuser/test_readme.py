@@ -86,7 +86,7 @@ def lldb(*commands):
 def test_every_setting_exists_with_its_default():
     rows = table_after(["setting", "values", "default"])
     assert [code(row[0]) for row in rows] == ["order", "precision", "ascii", "arrays", "depth",
-                                              "children"]
+                                              "debug", "children"]
     for name_cell, values, default_cell in rows:
         name, default = code(name_cell), code(default_cell)
         assert "matrix %s is %s." % (name, default) in gdb("show matrix " + name).splitlines()
