@@ -43,18 +43,6 @@ def _read_memory(address, size):
     return memoryview(gdb.selected_inferior().read_memory(address, size))  # no copy
 
 
-def _in_bytes(data):
-    """A read function over a value's own bytes (a history value not in memory), based at
-    BASE so that the core's null-pointer check does not fire."""
-    base = 0x1000
-
-    def read(address, size):
-        start = address - base
-        if start < 0 or start + size > len(data):
-            raise ValueError("outside the value")
-        return data[start:start + size]
-    return base, read
-
 
 def locate(value, count=None):
     """The Container of ``value``: an array, std::array, std::vector or a pointer (with
@@ -74,7 +62,7 @@ def locate(value, count=None):
         if value.address is not None:
             address, read = int(value.address), None
         else:
-            address, read = _in_bytes(printers.value_bytes(value, value_type.sizeof))
+            address, read = scan.reader_over(printers.value_bytes(value, value_type.sizeof))
         return Container(address, total if count is None else min(count, total), element, read)
     if value_type.code == gdb.TYPE_CODE_STRUCT:
         for begin_path, end_path in _VECTOR_MEMBERS:

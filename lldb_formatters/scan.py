@@ -107,16 +107,6 @@ def _close_handles():
             pass
 
 
-def _in_bytes(data):
-    base = 0x1000
-
-    def read(address, size):
-        start = address - base
-        if start < 0 or start + size > len(data):
-            raise ValueError("outside the value")
-        return data[start:start + size]
-    return base, read
-
 
 def locate(value, count, process):
     """The Container of ``value``; UsageError for anything that is no container."""
@@ -139,7 +129,7 @@ def locate(value, count, process):
             data = value.GetData().ReadRawData(error, 0, sbtype.GetByteSize())
             if not error.Success():
                 raise adapter.UsageError("matrix scan: %s" % error.GetCString())
-            address, read = _in_bytes(data)
+            address, read = scan.reader_over(data)
             return Container(address, total if count is None else min(count, total), element,
                              read, read_is_process=False)
         return Container(address, total if count is None else min(count, total), element, read)

@@ -70,6 +70,19 @@ class Garbage(ValueError):
     """The container's own numbers say it is no container; the message is the marker text."""
 
 
+def reader_over(data):
+    """(address, read) over a value's own bytes (a history value not in memory), based at a
+    non-zero address so that the null-pointer check does not fire."""
+    base = 0x1000
+
+    def read(address, size):
+        start = address - base
+        if start < 0 or start + size > len(data):
+            raise ValueError("outside the value")
+        return data[start:start + size]
+    return base, read
+
+
 def check_container(address, count, stride):
     """Raise Garbage for a null data pointer, a negative or implausible size."""
     if count < 0:
