@@ -26,11 +26,11 @@ def _major(gdb):
     return int(re.search(r"(\d+)\.\d+", first.split(")")[-1]).group(1))
 
 
-@pytest.fixture
-def mi_session(gdb, matrices):
+def _stopped_session(gdb, program):
+    """GDB/MI set up as the extension does, stopped in stop_here()."""
     session = MI(gdb)
     for command in SETUP + ['-interpreter-exec console "set pagination off"',
-                            "-file-exec-and-symbols " + matrices,
+                            "-file-exec-and-symbols " + program,
                             "-break-insert -f stop_here"]:
         result_class, _ = session.send(command)
         assert result_class == "done", (command, session.log[-3:])
@@ -38,6 +38,12 @@ def mi_session(gdb, matrices):
     stopped = session.wait_for("*stopped")
     assert stopped["reason"] == "breakpoint-hit"
     session.thread = stopped["thread-id"]
+    return session
+
+
+@pytest.fixture
+def mi_session(gdb, matrices):
+    session = _stopped_session(gdb, matrices)
     yield session
     session.close()
 
@@ -101,6 +107,39 @@ def test_mi_watch_hover_and_the_raw_numbers(gdb, mi_session):
     assert result_class == "done"
     assert "{value = {{{x = 1.73205078" in mi_session.console_log()
     assert not NO_TRACEBACK.search(mi_session.console_log())
+
+
+def test_mi_unreadable_memory_shows_its_marker(gdb, bad_input):
+    """What the extension sees at each stop: -var-create (it never sends -var-update).
+
+    After a -var-update GDB itself blanks a reference or dereference whose memory
+    cannot be read, without asking any printer (README, Known limits); a pointer
+    keeps its marker, and a varobj created again shows the marker again.
+    """
+    marker = "<matrix: cannot read 64 bytes at 0x10>"
+    session = _stopped_session(gdb, bad_input)
+    try:
+        created = {expression: _varobj(session, expression)
+                   for expression in ("dangling_ref", "*dangling", "dangling")}
+        assert created["dangling_ref"]["type"] == "glm::mat4 &"
+        shown = {expression: varobj["value"] for expression, varobj in created.items()}
+        assert shown == {"dangling_ref": marker, "*dangling": marker,
+                         "dangling": "0x10 " + marker}
+        for expression, varobj in created.items():
+            assert session.send("-var-evaluate-expression " + varobj["name"]) == \
+                ("done", {"value": shown[expression]}), expression
+        assert session.send("-var-update --all-values *")[0] == "done"
+        pointer = created["dangling"]["name"]
+        assert session.send("-var-evaluate-expression " + pointer) == \
+            ("done", {"value": "0x10 " + marker})
+        # the next stop in VS Code: every varobj deleted and created again
+        for varobj in created.values():
+            assert session.send("-var-delete " + varobj["name"])[0] == "done"
+        assert {expression: _varobj(session, expression)["value"] for expression in shown} == \
+            shown
+        assert not NO_TRACEBACK.search(session.console_log())
+    finally:
+        session.close()
 
 
 def test_dap_variables_show_the_summary_and_expand(gdb18, matrices):
