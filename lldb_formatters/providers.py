@@ -127,7 +127,7 @@ def read_matrix(value, matrix_type, followed=None):
     """
     if matrix_type.kind == catalog.INCOMPLETE:
         return adapter.marker(adapter.INCOMPLETE_MESSAGE)
-    needed = matrix_type.offset + matrix_type.byte_size
+    needed = matrix_type.bytes_needed
     if matrix_type.pointer is not None:  # the scalars live where a member points (Eigen::Map)
         return _read_pointed(value, matrix_type.pointer, needed)
     size = value.GetByteSize()

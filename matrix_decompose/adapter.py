@@ -114,13 +114,13 @@ def _unpacker(matrix_type):
     code = "f" if matrix_type.scalar == "float" else "d"
     if matrix_type.elements is None:
         layout = struct.Struct("=%d%s" % (matrix_type.count, code))
-        return layout, matrix_type.offset + layout.size, None
+        return layout, matrix_type.bytes_needed, None
     size = catalog.SCALAR_SIZES[matrix_type.scalar]
     start = matrix_type.offset
     if any((element - start) % size or element < start for element in matrix_type.elements):
         raise ValueError("elements not on %d-byte steps from offset %d" % (size, start))
     layout = struct.Struct("=%d%s" % ((max(matrix_type.elements) - start) // size + 1, code))
-    return (layout, start + layout.size,
+    return (layout, matrix_type.bytes_needed,
             tuple((element - start) // size for element in matrix_type.elements))
 
 
@@ -129,7 +129,7 @@ _unpackers = {}  # MatrixType -> (struct.Struct, bytes needed, indices picked or
 
 def size_problem(size, matrix_type):
     """"68 bytes where 128 are needed" if ``size`` bytes can't hold ``matrix_type``; else None."""
-    needed = matrix_type.offset + matrix_type.byte_size
+    needed = matrix_type.bytes_needed
     return "%d bytes where %d are needed" % (size, needed) if size < needed else None
 
 

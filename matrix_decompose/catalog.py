@@ -83,6 +83,11 @@ class MatrixType(namedtuple("MatrixType",
         return self.count * size
 
     @property
+    def bytes_needed(self):
+        """Bytes from the value's start to the end of its last scalar: what a read must hold."""
+        return self.offset + self.byte_size
+
+    @property
     def struct_format(self):
         return "=%d%s" % (self.count, "f" if self.scalar == "float" else "d")
 
@@ -493,7 +498,16 @@ _user_types = {}  # anchored pattern -> UserType, oldest first
 _by_name = {}  # type name -> [UserType] of the plain-name patterns for it, oldest first
 _by_regex = {}  # anchored pattern -> UserType, the other patterns, oldest first
 _serials = itertools.count()
-_cache = {}
+_cache = {}  # (name, size) -> MatrixType or None, valid while _cache_generation == GENERATION
+_cache_generation = 0
+# Bumped on every change to the registrations: a cache of what classify returned is valid
+# only while the generation it was filled at is this one.
+GENERATION = 0
+
+
+def _registrations_changed():
+    global GENERATION
+    GENERATION += 1
 
 # A user pattern runs once per type name (the result is cached), on names up to this long:
 # with the limits check_pattern puts on a pattern, that bounds its cost.
@@ -513,6 +527,10 @@ def classify(name, size=None):
     ``size`` is the type's size in bytes where known; it settles types whose
     scalar differs between library versions.  Never raises.
     """
+    global _cache_generation
+    if _cache_generation != GENERATION:
+        _cache.clear()
+        _cache_generation = GENERATION
     key = (name, size)
     try:
         return _cache[key]
@@ -627,6 +645,7 @@ def register_user_type(pattern, layout=COLUMN_MAJOR, scalar="float", offset=0, s
         _by_regex[pattern] = user
     else:
         _by_name.setdefault(name, []).append(user)
+    _registrations_changed()
     return matrix_type
 
 
@@ -710,9 +729,9 @@ def newest_user_type():
 def unregister_user_type(pattern):
     """Drop the registration of ``pattern`` (as anchored), if there is one."""
     user = _user_types.pop(pattern, None)
-    _cache.clear()
     if user is None:
         return
+    _registrations_changed()
     if _by_regex.pop(pattern, None) is None:
         name = literal_name(pattern)
         _by_name[name].remove(user)
@@ -733,8 +752,9 @@ def literal_name(pattern):
 
 
 def clear_user_types():
-    for registrations in (_user_types, _by_name, _by_regex, _cache):
+    for registrations in (_user_types, _by_name, _by_regex):
         registrations.clear()
+    _registrations_changed()
 
 
 try:  # the regex parser: re._parser from 3.11 (importing sre_parse there warns)

@@ -126,7 +126,7 @@ def scalar_offsets(matrix_type):
 
 def value_span(matrix_type):
     """Bytes from a matrix value's start that hold its numbers."""
-    return matrix_type.offset + matrix_type.byte_size
+    return matrix_type.bytes_needed
 
 
 # -- the vectorised decomposition ---------------------------------------------------

@@ -40,6 +40,35 @@ def test_a_catalog_type_is_shadowed_only_when_the_line_says_so():
                                                                 "column-major", 4)
 
 
+def test_every_registration_change_bumps_the_generation_and_classify_sees_it():
+    assert catalog.classify("Transform") is None  # cached as "not a matrix"
+    before = catalog.GENERATION
+    catalog.register_user_type("Transform")
+    assert catalog.GENERATION > before
+    assert catalog.classify("Transform").family == "user"
+    registered = catalog.GENERATION
+    catalog.unregister_user_type("^(?:NotRegistered)$")  # nothing changes: no bump
+    assert catalog.GENERATION == registered
+    catalog.unregister_user_type("^(?:Transform)$")
+    assert catalog.GENERATION > registered
+    assert catalog.classify("Transform") is None
+    catalog.register_user_type("Transform")
+    cleared = catalog.GENERATION
+    catalog.clear_user_types()
+    assert catalog.GENERATION > cleared
+    assert catalog.classify("Transform") is None
+
+
+def test_bytes_needed_is_offset_plus_the_scalars_span():
+    plain = catalog.MatrixType("user", "double", (4, 4), "column-major", 8)
+    assert plain.bytes_needed == 8 + 16 * 8
+    assert adapter.size_problem(135, plain) == "135 bytes where 136 are needed"
+    assert adapter.size_problem(136, plain) is None
+    picked = catalog.register_user_type("Q", kind="quaternion", offset=4)
+    assert picked.bytes_needed == 4 + 4 * 4
+    assert len(adapter.unpack(picked, b"\0" * 20)) == 4
+
+
 def test_anchored_patterns_are_kept_and_others_wrapped():
     assert catalog.compile_pattern(catalog.anchored(r"(a)\1")).fullmatch("aa")  # groups kept
     assert catalog.anchored("^Foo<.*>$") == "^Foo<.*>$"
