@@ -104,62 +104,90 @@ def _wrap(angle):
     return angle
 
 
+# How the angles come out of the canonical convention's matrix r (entries r[3 * row + column]),
+# per (proper Euler, first angle pinned), as (index, sign) pairs; the extrinsic first angle or
+# the intrinsic third (the user's first) is the pinned one:
+#   pinned = atan2(P, Q) with (s, c) = (P, Q) / |(P, Q)|, gimbal lock when |(P, Q)| is tiny;
+#   middle = atan2(-r[M], hypot(r[M1], r[M2])) for Tait--Bryan, atan2(|(P, Q)|, r[M]) for proper;
+#   other = atan2(N * (s * A - c * B), c * C - s * D)  (N = -1 keeps -(x + y)'s signed zero).
+# Tait--Bryan is canonical extrinsic xyz, R = Rz(c) Ry(b) Rx(a); proper Euler xyx, Rx Ry Rx.
+_SOLUTIONS = {
+    # (proper, pin_first): (P, Q), (M, M1, M2), N, (A, B, C, D)
+    (False, True): (((7, 1.0), (8, 1.0)), (6, 0, 3), 1.0,
+                    ((2, 1.0), (1, 1.0), (4, 1.0), (5, 1.0))),
+    (False, False): (((3, 1.0), (0, 1.0)), (6, 7, 8), 1.0,
+                     ((2, 1.0), (5, 1.0), (4, 1.0), (1, 1.0))),
+    (True, True): (((1, 1.0), (2, 1.0)), (0, None, None), 1.0,
+                   ((8, -1.0), (7, -1.0), (4, 1.0), (5, 1.0))),
+    (True, False): (((3, 1.0), (6, -1.0)), (0, None, None), -1.0,
+                    ((8, 1.0), (5, -1.0), (4, 1.0), (7, -1.0))),
+}
+
+
+class Solution(tuple):
+    """How to read one convention's angles from a rotation's nine entries, flat by rows
+    (the canonical relabelling folded into the indices): see ``_SOLUTIONS``."""
+
+    __slots__ = ()
+
+    def __new__(cls, conv):
+        relabel = conv.relabel
+
+        def actual(index):  # the canonical entry's place in the convention's own matrix
+            return None if index is None else 3 * relabel[index // 3] + relabel[index % 3]
+
+        pole, middle, sign_n, other = _SOLUTIONS[conv.is_proper_euler, conv.is_extrinsic]
+        return tuple.__new__(cls, (
+            actual(pole[0][0]), actual(pole[1][0]), pole[1][1],
+            actual(middle[0]), actual(middle[1]), actual(middle[2]), sign_n,
+            actual(other[0][0]), other[0][1], actual(other[1][0]), other[1][1],
+            actual(other[2][0]), actual(other[3][0]), other[3][1],
+            conv.is_proper_euler, conv.is_extrinsic, conv.is_odd))
+
+
+SOLUTIONS = {name: Solution(conv) for name, conv in CONVENTIONS.items()}
+
+
+def solution(order):
+    """The Solution for convention ``order``; raise ValueError if there is none."""
+    return SOLUTIONS.get(order) or Solution(convention(order))
+
+
+def solve(rotation, plan, lock_tolerance, atan2, hypot):
+    """(a, b, c) in the canonical convention's order and signs, and the pole's norm (the
+    pinned angle is 0 where the norm is within ``lock_tolerance``; None: never pinned).
+
+    Runs on floats (math's atan2 and hypot) and on numpy arrays (theirs) alike.
+    """
+    (pole_p, pole_q, sign_q, middle, middle_1, middle_2, sign_n, num_a, sign_a, num_b, sign_b,
+     den_c, den_d, sign_d, is_proper, is_extrinsic, _) = plan
+    r = rotation[0] + rotation[1] + rotation[2]
+    p, q = r[pole_p], sign_q * r[pole_q]
+    norm = hypot(p, q)
+    if lock_tolerance is not None and norm <= lock_tolerance:
+        pinned, s, c = 0.0, 0.0, 1.0
+    else:
+        pinned, s, c = atan2(p, q), p / norm, q / norm
+    if is_proper:
+        b = atan2(norm, r[middle])
+    else:
+        b = atan2(-r[middle], hypot(r[middle_1], r[middle_2]))
+    other = atan2(sign_n * (s * (sign_a * r[num_a]) - c * (sign_b * r[num_b])),
+                  c * r[den_c] - s * (sign_d * r[den_d]))
+    if is_extrinsic:
+        return pinned, b, other, norm
+    return other, b, pinned, norm
+
+
 def angles_from_matrix(rotation, order, lock_tolerance):
     """Return ((a, b, c) in radians, gimbal_lock) for the proper rotation ``rotation``.
 
     ``rotation`` is 3x3, rows of the canonical (column-vector) matrix.
     """
-    _, _, is_extrinsic, is_proper, (i, j, k), is_odd = CONVENTIONS.get(order) or convention(order)
-    if i == 0 and j == 1:  # xyz or xyx: no relabelling
-        (r00, r01, r02), (r10, r11, r12), (r20, r21, r22) = rotation
-    else:
-        ri, rj, rk = rotation[i], rotation[j], rotation[k]
-        r00, r01, r02 = ri[i], ri[j], ri[k]
-        r10, r11, r12 = rj[i], rj[j], rj[k]
-        r20, r21, r22 = rk[i], rk[j], rk[k]
-    # Extrinsic conventions pin their first angle; intrinsic ones are solved
-    # as the reversed extrinsic sequence, whose *third* angle is the user's first.
-    pin_first = is_extrinsic
-    if not is_proper:
-        # canonical extrinsic xyz: R = Rz(c) Ry(b) Rx(a)
-        if pin_first:
-            cos_b = hypot(r21, r22)
-            locked = cos_b <= lock_tolerance
-            if locked:
-                a, sa, ca = 0.0, 0.0, 1.0
-            else:
-                a, sa, ca = atan2(r21, r22), r21 / cos_b, r22 / cos_b
-            b = atan2(-r20, hypot(r00, r10))
-            c = atan2(sa * r02 - ca * r01, ca * r11 - sa * r12)
-        else:
-            cos_b = hypot(r00, r10)
-            locked = cos_b <= lock_tolerance
-            if locked:
-                c, sc, cc = 0.0, 0.0, 1.0
-            else:
-                c, sc, cc = atan2(r10, r00), r10 / cos_b, r00 / cos_b
-            b = atan2(-r20, hypot(r21, r22))
-            a = atan2(sc * r02 - cc * r12, cc * r11 - sc * r01)
-    else:
-        # canonical extrinsic xyx: R = Rx(c) Ry(b) Rx(a)
-        if pin_first:
-            sin_b = hypot(r01, r02)
-            locked = sin_b <= lock_tolerance
-            if locked:
-                a, sa, ca = 0.0, 0.0, 1.0
-            else:
-                a, sa, ca = atan2(r01, r02), r01 / sin_b, r02 / sin_b
-            b = atan2(sin_b, r00)
-            c = atan2(ca * r21 - sa * r22, ca * r11 - sa * r12)
-        else:
-            sin_b = hypot(r10, r20)
-            locked = sin_b <= lock_tolerance
-            if locked:
-                c, sc, cc = 0.0, 0.0, 1.0
-            else:
-                c, sc, cc = atan2(r10, -r20), r10 / sin_b, -r20 / sin_b
-            b = atan2(sin_b, r00)
-            a = atan2(-(cc * r12 + sc * r22), cc * r11 + sc * r21)
+    plan = SOLUTIONS.get(order) or solution(order)
+    a, b, c, norm = solve(rotation, plan, lock_tolerance, atan2, hypot)
+    locked = norm <= lock_tolerance
+    is_proper, is_extrinsic, is_odd = plan[-3:]
     if is_odd:
         a, b, c = -a, -b, -c
         if is_proper and b < 0.0:

@@ -219,38 +219,12 @@ def decompose_batch(np, canonical, dtype, order):
 
 def _angles_batch(np, rotation, order, lock_tolerance, sure):
     """``euler.angles_from_matrix`` on arrays; clears ``sure`` near gimbal lock."""
-    conv = euler.convention(order)
-    _, _, is_extrinsic, is_proper, (i, j, k), is_odd = conv
-    (r00, r01, r02), (r10, r11, r12), (r20, r21, r22) = (
-        (rotation[i][i], rotation[i][j], rotation[i][k]),
-        (rotation[j][i], rotation[j][j], rotation[j][k]),
-        (rotation[k][i], rotation[k][j], rotation[k][k]))
-    atan2, sqrt = np.arctan2, np.sqrt
+    plan = euler.solution(order)
+    is_proper, is_extrinsic, is_odd = plan[-3:]
 
     def hypot(a, b):  # entries of a rotation: no overflow to guard against
-        return sqrt(a * a + b * b)
-    if not is_proper:
-        if is_extrinsic:
-            cos_b = hypot(r21, r22)
-            a, sa, ca = atan2(r21, r22), r21 / cos_b, r22 / cos_b
-            b = atan2(-r20, hypot(r00, r10))
-            c = atan2(sa * r02 - ca * r01, ca * r11 - sa * r12)
-        else:
-            cos_b = hypot(r00, r10)
-            c, sc, cc = atan2(r10, r00), r10 / cos_b, r00 / cos_b
-            b = atan2(-r20, hypot(r21, r22))
-            a = atan2(sc * r02 - cc * r12, cc * r11 - sc * r01)
-    else:
-        if is_extrinsic:
-            cos_b = hypot(r01, r02)
-            a, sa, ca = atan2(r01, r02), r01 / cos_b, r02 / cos_b
-            b = atan2(cos_b, r00)
-            c = atan2(ca * r21 - sa * r22, ca * r11 - sa * r12)
-        else:
-            cos_b = hypot(r10, r20)
-            c, sc, cc = atan2(r10, -r20), r10 / cos_b, -r20 / cos_b
-            b = atan2(cos_b, r00)
-            a = atan2(-(cc * r12 + sc * r22), cc * r11 + sc * r21)
+        return np.sqrt(a * a + b * b)
+    a, b, c, cos_b = euler.solve(rotation, plan, None, np.arctan2, hypot)
     sure &= cos_b > lock_tolerance * MARGIN  # near the pole: decompose decides
     if is_odd:
         a, b, c = -a, -b, -c
