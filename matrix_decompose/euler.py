@@ -126,22 +126,25 @@ _SOLUTIONS = {
 
 class Solution(tuple):
     """How to read one convention's angles from a rotation's nine entries, flat by rows
-    (the canonical relabelling folded into the indices): see ``_SOLUTIONS``."""
+    (the canonical relabelling folded into the indices; index 9 + n is entry n negated):
+    see ``_SOLUTIONS``."""
 
     __slots__ = ()
 
     def __new__(cls, conv):
         relabel = conv.relabel
 
-        def actual(index):  # the canonical entry's place in the convention's own matrix
-            return None if index is None else 3 * relabel[index // 3] + relabel[index % 3]
+        def actual(index, sign=1.0):  # the canonical entry's place in the convention's matrix
+            if index is None:
+                return None
+            place = 3 * relabel[index // 3] + relabel[index % 3]
+            return place if sign > 0.0 else 9 + place
 
-        pole, middle, sign_n, other = _SOLUTIONS[conv.is_proper_euler, conv.is_extrinsic]
-        return tuple.__new__(cls, (
-            actual(pole[0][0]), actual(pole[1][0]), pole[1][1],
-            actual(middle[0]), actual(middle[1]), actual(middle[2]), sign_n,
-            actual(other[0][0]), other[0][1], actual(other[1][0]), other[1][1],
-            actual(other[2][0]), actual(other[3][0]), other[3][1],
+        (p, q), middle, sign_n, (a, b, c, d) = _SOLUTIONS[conv.is_proper_euler, conv.is_extrinsic]
+        places = (actual(*p), actual(*q), actual(middle[0]), actual(middle[1]), actual(middle[2]),
+                  actual(*a), actual(*b), actual(*c), actual(*d))
+        return tuple.__new__(cls, places + (
+            sign_n, any(place is not None and place >= 9 for place in places),
             conv.is_proper_euler, conv.is_extrinsic, conv.is_odd))
 
 
@@ -159,10 +162,12 @@ def solve(rotation, plan, lock_tolerance, atan2, hypot):
 
     Runs on floats (math's atan2 and hypot) and on numpy arrays (theirs) alike.
     """
-    (pole_p, pole_q, sign_q, middle, middle_1, middle_2, sign_n, num_a, sign_a, num_b, sign_b,
-     den_c, den_d, sign_d, is_proper, is_extrinsic, _) = plan
+    (pole_p, pole_q, middle, middle_1, middle_2, num_a, num_b, den_c, den_d,
+     sign_n, negated, is_proper, is_extrinsic, _) = plan
     r = rotation[0] + rotation[1] + rotation[2]
-    p, q = r[pole_p], sign_q * r[pole_q]
+    if negated:
+        r += tuple([-value for value in r])
+    p, q = r[pole_p], r[pole_q]
     norm = hypot(p, q)
     if lock_tolerance is not None and norm <= lock_tolerance:
         pinned, s, c = 0.0, 0.0, 1.0
@@ -172,8 +177,7 @@ def solve(rotation, plan, lock_tolerance, atan2, hypot):
         b = atan2(norm, r[middle])
     else:
         b = atan2(-r[middle], hypot(r[middle_1], r[middle_2]))
-    other = atan2(sign_n * (s * (sign_a * r[num_a]) - c * (sign_b * r[num_b])),
-                  c * r[den_c] - s * (sign_d * r[den_d]))
+    other = atan2(sign_n * (s * r[num_a] - c * r[num_b]), c * r[den_c] - s * r[den_d])
     if is_extrinsic:
         return pinned, b, other, norm
     return other, b, pinned, norm
