@@ -375,18 +375,9 @@ def decompose(values, layout=COLUMN_MAJOR, order="xyz", dtype=None, depth="gl"):
     else:
         kind = DEGENERATE
         determinant = 0.0
-        scale = [scale_x, scale_y, scale_z]
-        (x0, x1, x2), (y0, y1, y2), (z0, z1, z2) = _rebuild_basis(
-            [(x0, x1, x2) if has_x else None, (y0, y1, y2) if has_y else None,
-             (z0, z1, z2) if has_z else None], scale)
-        scale = tuple(scale)
-        missing = [axis for axis, present in zip("xyz", (has_x, has_y, has_z)) if not present]
-        if len(missing) == 1:
-            warnings = ("zero scale on axis %s: its direction is rebuilt from the other two"
-                        % missing[0],)
-        else:
-            warnings = ("zero scale on axes %s: the turn about the remaining axis is arbitrary"
-                        % " and ".join(missing),)
+        ((x0, x1, x2), (y0, y1, y2), (z0, z1, z2)), scale, warnings = _degenerate(
+            ((x0, x1, x2) if has_x else None, (y0, y1, y2) if has_y else None,
+             (z0, z1, z2) if has_z else None), (scale_x, scale_y, scale_z))
     rotation_matrix = ((x0, y0, z0), (x1, y1, z1), (x2, y2, z2))
     (a, b, c), locked = _angles_from_matrix(rotation_matrix, order, precision.lock_tolerance)
     # the range (-180, 180] after rounding: an outer angle within rounding of -180 reads 180
@@ -432,14 +423,42 @@ def _mirror_axis(x, y, z, scale, shear, tolerance):
     return x, y, z, (scale_x, scale_y, scale_z), (shear_xy, shear_xz, shear_yz)
 
 
+def _degenerate(axes, scale):
+    """Zero scale on the axes that are None: (the proper rotation's columns rebuilt from the
+    orthonormal ``axes`` left, the scale, the warning that says which)."""
+    scale = list(scale)
+    basis = _rebuild_basis(axes, scale)
+    missing = [name for name, axis in zip("xyz", axes) if axis is None]
+    if len(missing) == 1:
+        warning = "zero scale on axis %s: its direction is rebuilt from the other two" % missing[0]
+    else:
+        warning = ("zero scale on axes %s: the turn about the remaining axis is arbitrary"
+                   % " and ".join(missing))
+    return basis, tuple(scale), (warning,)
+
+
+_SHAPES = {16: (4, 4), 12: (3, 4), 9: (3, 3)}
+
+
+def _affine_part(rows, order, precision, depth):
+    """The decomposition of the affine matrix whose top three rows are ``rows``."""
+    return decompose(memory_order(list(rows) + [[0.0, 0.0, 0.0, 1.0]], COLUMN_MAJOR),
+                     order=order, dtype=precision.name, depth=depth)
+
+
+def _as_given(part, flat, layout, stored, read_as, **parts):
+    """``part``, taken from a matrix derived from ``flat``, reported as ``flat``'s."""
+    return part._replace(values=flat, layout=layout, shape=_SHAPES[len(flat)], dtype=stored,
+                         read_as=read_as, **parts)
+
+
 def _huge_columns(flat, layout, order, depth, precision, stored, read_as):
     """Columns long enough to overflow a product: take apart M . D with D = 2^-e per column
     (exact), whose shear and rotation are M's; only the scales take D back."""
     rows = canonical_rows(flat, layout)
     weights = [_power_of_two_below(max(abs(rows[r][c]) for r in range(3))) for c in range(3)]
     scaled = [[rows[r][c] * weights[c] for c in range(3)] + [rows[r][3]] for r in range(3)]
-    part = decompose(memory_order(scaled + [[0.0, 0.0, 0.0, 1.0]], COLUMN_MAJOR),
-                     order=order, dtype=precision.name, depth=depth)
+    part = _affine_part(scaled, order, precision, depth)
     scale = tuple(s / w for s, w in zip(part.scale, weights))
     determinant = part.determinant
     for weight in weights:
@@ -452,10 +471,8 @@ def _huge_columns(flat, layout, order, depth, precision, stored, read_as):
     params = part.projection
     if params is not None and params["type"] == "orthographic":
         params = projection.decode_orthographic(rows, "right", depth, precision.roundoff)
-    return part._replace(scale=scale, determinant=determinant, warnings=warnings, projection=params,
-                         values=flat, layout=layout, read_as=read_as, dtype=stored,
-                         shape=(4, 4) if len(flat) == 16 else ((3, 4) if len(flat) == 12 else
-                                                                (3, 3)))
+    return _as_given(part, flat, layout, stored, read_as, scale=scale, determinant=determinant,
+                     warnings=warnings, projection=params)
 
 
 def _not_affine(flat, layout, order, depth, precision, shape, stored, read_as):
@@ -464,17 +481,9 @@ def _not_affine(flat, layout, order, depth, precision, shape, stored, read_as):
     rows = canonical_rows(flat, layout)
     tolerance = precision.tolerance
     (m30, m31, m32, m33) = rows[3]
-    bottom_free = -tolerance <= m30 <= tolerance and -tolerance <= m31 <= tolerance and \
-        -tolerance <= m32 <= tolerance
-    if bottom_free and m33 != 0.0:
-        divided = [[value / m33 for value in row] for row in rows[:3]]
-        part = decompose(memory_order(divided + [[0.0, 0.0, 0.0, 1.0]], COLUMN_MAJOR),
-                         order=order, dtype=precision.name, depth=depth)
-        if part.is_affine:
-            return part._replace(projection={"type": "homogeneous", "w": m33}, values=flat,
-                                 layout=layout, shape=shape, read_as=read_as, dtype=stored,
-                                 determinant=None if part.determinant is None else
-                                 _determinant4(rows))
+    homogeneous = _homogeneous(rows, flat, layout, order, depth, precision, stored, read_as)
+    if homogeneous is not None:
+        return homogeneous
     if not any(flat):
         return _result(PROJECTIVE, order, stored, layout, shape, flat, read_as,
                        determinant=0.0, projection={"type": "zero"},
@@ -501,6 +510,23 @@ def _not_affine(flat, layout, order, depth, precision, shape, stored, read_as):
                     % projection.DEPTH_RANGES[params["depth"]],)
     return _result(PROJECTIVE, order, stored, layout, shape, flat, read_as,
                    determinant=_determinant4(rows), projection=params, warnings=warnings)
+
+
+def _homogeneous(rows, flat, layout, order, depth, precision, stored, read_as):
+    """Bottom row (0, 0, 0, w), w not 0: the parts of M / w, flagged ``w=``; None when M / w
+    is not affine or the bottom row is another."""
+    tolerance = precision.tolerance
+    m30, m31, m32, m33 = rows[3]
+    if not (-tolerance <= m30 <= tolerance and -tolerance <= m31 <= tolerance
+            and -tolerance <= m32 <= tolerance) or m33 == 0.0:
+        return None
+    part = _affine_part([[value / m33 for value in row] for row in rows[:3]], order, precision,
+                        depth)
+    if not part.is_affine:
+        return None
+    return _as_given(part, flat, layout, stored, read_as,
+                     projection={"type": "homogeneous", "w": m33},
+                     determinant=None if part.determinant is None else _determinant4(rows))
 
 
 def _cross(a, b):
