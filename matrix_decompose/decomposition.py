@@ -328,8 +328,7 @@ def decompose(values, layout=COLUMN_MAJOR, order="xyz", dtype=None, depth="gl"):
         y0, y1, y2, z0, z1, z2 = m01, m11, m21, m02, m12, m22
     scale_y = hypot(y0, y1, y2)
     if scale_y < 1e-3 * norm_y:  # cancellation: project again ("twice is enough"; x may be 0)
-        again = x0 * y0 + x1 * y1 + x2 * y2
-        y0, y1, y2, u_xy = y0 - again * x0, y1 - again * x1, y2 - again * x2, u_xy + again
+        y0, y1, y2, u_xy = _project_out(y0, y1, y2, u_xy, x0, x1, x2)
         scale_y = hypot(y0, y1, y2)
     limit_y = tolerance * norm_y
     has_y = scale_y > limit_y
@@ -341,11 +340,9 @@ def decompose(values, layout=COLUMN_MAJOR, order="xyz", dtype=None, depth="gl"):
         scale_y = u_xy = u_yz = 0.0
     scale_z = hypot(z0, z1, z2)
     if scale_z < 1e-3 * norm_z:
-        again = x0 * z0 + x1 * z1 + x2 * z2  # 0 when there is no x axis
-        z0, z1, z2, u_xz = z0 - again * x0, z1 - again * x1, z2 - again * x2, u_xz + again
+        z0, z1, z2, u_xz = _project_out(z0, z1, z2, u_xz, x0, x1, x2)  # x may be 0
         if has_y:
-            again = y0 * z0 + y1 * z1 + y2 * z2
-            z0, z1, z2, u_yz = z0 - again * y0, z1 - again * y1, z2 - again * y2, u_yz + again
+            z0, z1, z2, u_yz = _project_out(z0, z1, z2, u_yz, y0, y1, y2)
         scale_z = hypot(z0, z1, z2)
     limit_z = tolerance * norm_z
     has_z = scale_z > limit_z
@@ -395,6 +392,13 @@ def decompose(values, layout=COLUMN_MAJOR, order="xyz", dtype=None, depth="gl"):
                                 (shear_xy, shear_xz, shear_yz), mirrored, locked, determinant,
                                 projected, warnings, stored, layout, shape, flat,
                                 rotation_matrix, None, read_as))
+
+
+def _project_out(v0, v1, v2, u, a0, a1, a2):
+    """Gram--Schmidt's second pass where the first cancelled: v less its part along the unit
+    a, and that part added to the factor u."""
+    again = a0 * v0 + a1 * v1 + a2 * v2
+    return v0 - again * a0, v1 - again * a1, v2 - again * a2, u + again
 
 
 def _into_range(angle, tolerance):

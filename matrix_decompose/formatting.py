@@ -338,6 +338,11 @@ def _parts_tolerances(result, translation, scale):
     return tolerance * translation_reference, tolerance * scale_reference
 
 
+def with_flags(text, found):
+    """``text`` and then the flags ``found``, space-separated."""
+    return text + (" " + " ".join(found) if found else "")
+
+
 def quaternion_summary(result, precision=6, ascii=False):
     """``R[xyz]=(10°, 20°, 30°)`` (``T=(…) R[…]=(…) S=(…)`` for a TRS struct), then flags."""
     digits = min(int(precision), result.precision.digits)
@@ -349,8 +354,7 @@ def quaternion_summary(result, precision=6, ascii=False):
         zero_translation, zero_scale = _parts_tolerances(result, result.translation, result.scale)
         text = "T=%s %s S=%s" % (triple(result.translation, digits, zero_translation), text,
                                  triple(result.scale, digits, zero_scale))
-    found = quaternion_flags(result, digits)
-    return text + (" " + " ".join(found) if found else "")
+    return with_flags(text, quaternion_flags(result, digits))
 
 
 def quaternion_flags(result, digits=6):
@@ -422,8 +426,7 @@ def planar_summary(result, precision=6, ascii=False):
                                number(result.rotation[0], digits, zero_angle)
                                + degree_sign(ascii),
                                triple(result.scale, digits, zero_scale))
-    found = planar_flags(result, digits)
-    return text + (" " + " ".join(found) if found else "")
+    return with_flags(text, planar_flags(result, digits))
 
 
 def planar_flags(result, digits=6):
