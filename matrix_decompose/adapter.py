@@ -376,6 +376,16 @@ REGISTER_USAGE = ("usage: matrix register REGEX [--layout L] [--scalar float|dou
 _MEMBER_OPTIONS = ("basis", "origin", "w", "x", "y", "z", "translation", "rotation", "scale")
 
 
+def option_value(name, value, rest, usage):
+    """The value of option --``name``: ``value`` (from --name=value) or, without one, the next
+    of the words ``rest``, taken from it."""
+    if value:
+        return value
+    if not rest:
+        raise UsageError("option --%s needs a value; %s" % (name, usage))
+    return rest.pop(0)
+
+
 def parse_register_command(text):
     """Parse ``REGEX [--layout L] [--scalar float|double] [--offset N]``; register it.
 
@@ -403,11 +413,7 @@ def parse_register_command(text):
         name, _, value = word[2:].partition("=") if word.startswith("--") else ("", "", "")
         if name not in options:
             raise UsageError("unknown option %r; %s" % (word, REGISTER_USAGE))
-        if not value:
-            if not rest:
-                raise UsageError("option --%s needs a value; %s" % (name, REGISTER_USAGE))
-            value = rest.pop(0)
-        options[name] = value
+        options[name] = option_value(name, value, rest, REGISTER_USAGE)
     try:
         shape = tuple(int(side) for side in options["shape"].lower().split("x"))
         members = {name: options[name] for name in _MEMBER_OPTIONS if options[name] is not None}

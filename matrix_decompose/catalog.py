@@ -323,20 +323,23 @@ def _bullet_transform(arguments, size):
 def _opencv_matx(arguments, size):
     if len(arguments) < 3:
         return None
-    scalar, rows, columns = _scalar(arguments[0]), _integer(arguments[1]), _integer(arguments[2])
-    if scalar is None or (rows, columns) not in SHAPE_COUNTS:
-        return None
-    return MatrixType("opencv", scalar, (rows, columns), ROW_MAJOR, 0)
+    return _shaped("opencv", _scalar(arguments[0]), _integer(arguments[1]),
+                   _integer(arguments[2]), ROW_MAJOR)
 
 
 def _qt_generic(arguments, size):
     """QGenericMatrix<N columns, M rows, T>: m[N][M], column-major."""
     if len(arguments) < 3:
         return None
-    columns, rows, scalar = _integer(arguments[0]), _integer(arguments[1]), _scalar(arguments[2])
+    return _shaped("qt", _scalar(arguments[2]), _integer(arguments[1]), _integer(arguments[0]),
+                   COLUMN_MAJOR)
+
+
+def _shaped(family, scalar, rows, columns, layout):
+    """A rows x columns matrix of ``family`` (None unless the scalar and shape are known)."""
     if scalar is None or (rows, columns) not in SHAPE_COUNTS:
         return None
-    return MatrixType("qt", scalar, (rows, columns), COLUMN_MAJOR, 0)
+    return MatrixType(family, scalar, (rows, columns), layout, 0)
 
 
 def _planar(family, scalar, elements):

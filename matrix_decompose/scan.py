@@ -628,7 +628,7 @@ SCAN_USAGE = "usage: matrix scan EXPR [--field MEMBER] [--count N] [--list KIND]
 def parse_scan_command(text):
     """``EXPR [--field MEMBER] [--count N] [--list KIND] [--limit K]`` ->
     (expression, {"field", "count", "list", "limit", "layout"}); UsageError with the reason."""
-    from .adapter import UsageError
+    from .adapter import UsageError, option_value
     from .layout import normalize_layout
     options = {"field": None, "count": None, "list": None, "limit": 5, "layout": None}
     words, expression = text.split(), []
@@ -640,10 +640,7 @@ def parse_scan_command(text):
         name, _, value = word[2:].partition("=")
         if name not in options:
             raise UsageError("unknown option --%s; %s" % (name, SCAN_USAGE))
-        if not value:
-            if not words:
-                raise UsageError("option --%s needs a value; %s" % (name, SCAN_USAGE))
-            value = words.pop(0)
+        value = option_value(name, value, words, SCAN_USAGE)
         if name in ("count", "limit"):
             try:
                 number = int(value, 0)
