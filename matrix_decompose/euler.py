@@ -156,20 +156,21 @@ def solution(order):
     return SOLUTIONS.get(order) or Solution(convention(order))
 
 
-def solve(rotation, plan, lock_tolerance, atan2, hypot):
-    """(a, b, c) in the canonical convention's order and signs, and the pole's norm (the
-    pinned angle is 0 where the norm is within ``lock_tolerance``; None: never pinned).
+def angles_from_matrix(rotation, order, lock_tolerance):
+    """Return ((a, b, c) in radians, gimbal_lock) for the proper rotation ``rotation``.
 
-    Runs on floats (math's atan2 and hypot) and on numpy arrays (theirs) alike.
+    ``rotation`` is 3x3, rows of the canonical (column-vector) matrix.  One body for every
+    convention, read through its Solution (kept inline: decompose's measured hot path).
     """
     (pole_p, pole_q, middle, middle_1, middle_2, num_a, num_b, den_c, den_d,
-     sign_n, negated, is_proper, is_extrinsic, _) = plan
+     sign_n, negated, is_proper, is_extrinsic, is_odd) = SOLUTIONS.get(order) or solution(order)
     r = rotation[0] + rotation[1] + rotation[2]
     if negated:
         r += tuple([-value for value in r])
     p, q = r[pole_p], r[pole_q]
     norm = hypot(p, q)
-    if lock_tolerance is not None and norm <= lock_tolerance:
+    locked = norm <= lock_tolerance
+    if locked:
         pinned, s, c = 0.0, 0.0, 1.0
     else:
         pinned, s, c = atan2(p, q), p / norm, q / norm
@@ -178,20 +179,7 @@ def solve(rotation, plan, lock_tolerance, atan2, hypot):
     else:
         b = atan2(-r[middle], hypot(r[middle_1], r[middle_2]))
     other = atan2(sign_n * (s * r[num_a] - c * r[num_b]), c * r[den_c] - s * r[den_d])
-    if is_extrinsic:
-        return pinned, b, other, norm
-    return other, b, pinned, norm
-
-
-def angles_from_matrix(rotation, order, lock_tolerance):
-    """Return ((a, b, c) in radians, gimbal_lock) for the proper rotation ``rotation``.
-
-    ``rotation`` is 3x3, rows of the canonical (column-vector) matrix.
-    """
-    plan = SOLUTIONS.get(order) or solution(order)
-    a, b, c, norm = solve(rotation, plan, lock_tolerance, atan2, hypot)
-    locked = norm <= lock_tolerance
-    is_proper, is_extrinsic, is_odd = plan[-3:]
+    a, c = (pinned, other) if is_extrinsic else (other, pinned)
     if is_odd:
         a, b, c = -a, -b, -c
         if is_proper and b < 0.0:

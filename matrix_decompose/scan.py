@@ -220,11 +220,17 @@ def decompose_batch(np, canonical, dtype, order):
 def _angles_batch(np, rotation, order, lock_tolerance, sure):
     """``euler.angles_from_matrix`` on arrays; clears ``sure`` near gimbal lock."""
     plan = euler.solution(order)
-    is_proper, is_extrinsic, is_odd = plan[-3:]
-
-    def hypot(a, b):  # entries of a rotation: no overflow to guard against
-        return np.sqrt(a * a + b * b)
-    a, b, c, cos_b = euler.solve(rotation, plan, None, np.arctan2, hypot)
+    sign_n, _, is_proper, is_extrinsic, is_odd = plan[9:]
+    entries = rotation[0] + rotation[1] + rotation[2]
+    p, q, middle, middle_1, middle_2, num_a, num_b, den_c, den_d = (  # 9 + n: entry n negated
+        None if index is None else entries[index] if index < 9 else -entries[index - 9]
+        for index in plan[:9])
+    cos_b = np.sqrt(p * p + q * q)  # entries of a rotation: no overflow to guard against
+    pinned, s, c = np.arctan2(p, q), p / cos_b, q / cos_b
+    b = np.arctan2(cos_b, middle) if is_proper else \
+        np.arctan2(-middle, np.sqrt(middle_1 * middle_1 + middle_2 * middle_2))
+    other = np.arctan2(sign_n * (s * num_a - c * num_b), c * den_c - s * den_d)
+    a, c = (pinned, other) if is_extrinsic else (other, pinned)
     sure &= cos_b > lock_tolerance * MARGIN  # near the pole: decompose decides
     if is_odd:
         a, b, c = -a, -b, -c
