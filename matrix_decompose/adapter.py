@@ -114,13 +114,13 @@ def _unpacker(matrix_type):
     code = "f" if matrix_type.scalar == "float" else "d"
     if matrix_type.elements is None:
         layout = struct.Struct("=%d%s" % (matrix_type.count, code))
-        return layout, matrix_type.offset + layout.size, None
+        return layout, matrix_type.bytes_needed, None
     size = catalog.SCALAR_SIZES[matrix_type.scalar]
     start = matrix_type.offset
     if any((element - start) % size or element < start for element in matrix_type.elements):
         raise ValueError("elements not on %d-byte steps from offset %d" % (size, start))
     layout = struct.Struct("=%d%s" % ((max(matrix_type.elements) - start) // size + 1, code))
-    return (layout, start + layout.size,
+    return (layout, matrix_type.bytes_needed,
             tuple((element - start) // size for element in matrix_type.elements))
 
 
@@ -129,7 +129,7 @@ _unpackers = {}  # MatrixType -> (struct.Struct, bytes needed, indices picked or
 
 def size_problem(size, matrix_type):
     """"68 bytes where 128 are needed" if ``size`` bytes can't hold ``matrix_type``; else None."""
-    needed = matrix_type.offset + matrix_type.byte_size
+    needed = matrix_type.bytes_needed
     return "%d bytes where %d are needed" % (size, needed) if size < needed else None
 
 
@@ -376,6 +376,16 @@ REGISTER_USAGE = ("usage: matrix register REGEX [--layout L] [--scalar float|dou
 _MEMBER_OPTIONS = ("basis", "origin", "w", "x", "y", "z", "translation", "rotation", "scale")
 
 
+def option_value(name, value, rest, usage):
+    """The value of option --``name``: ``value`` (from --name=value) or, without one, the next
+    of the words ``rest``, taken from it."""
+    if value:
+        return value
+    if not rest:
+        raise UsageError("option --%s needs a value; %s" % (name, usage))
+    return rest.pop(0)
+
+
 def parse_register_command(text):
     """Parse ``REGEX [--layout L] [--scalar float|double] [--offset N]``; register it.
 
@@ -403,11 +413,7 @@ def parse_register_command(text):
         name, _, value = word[2:].partition("=") if word.startswith("--") else ("", "", "")
         if name not in options:
             raise UsageError("unknown option %r; %s" % (word, REGISTER_USAGE))
-        if not value:
-            if not rest:
-                raise UsageError("option --%s needs a value; %s" % (name, REGISTER_USAGE))
-            value = rest.pop(0)
-        options[name] = value
+        options[name] = option_value(name, value, rest, REGISTER_USAGE)
     try:
         shape = tuple(int(side) for side in options["shape"].lower().split("x"))
         members = {name: options[name] for name in _MEMBER_OPTIONS if options[name] is not None}

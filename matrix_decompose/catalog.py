@@ -83,6 +83,11 @@ class MatrixType(namedtuple("MatrixType",
         return self.count * size
 
     @property
+    def bytes_needed(self):
+        """Bytes from the value's start to the end of its last scalar: what a read must hold."""
+        return self.offset + self.byte_size
+
+    @property
     def struct_format(self):
         return "=%d%s" % (self.count, "f" if self.scalar == "float" else "d")
 
@@ -318,20 +323,23 @@ def _bullet_transform(arguments, size):
 def _opencv_matx(arguments, size):
     if len(arguments) < 3:
         return None
-    scalar, rows, columns = _scalar(arguments[0]), _integer(arguments[1]), _integer(arguments[2])
-    if scalar is None or (rows, columns) not in SHAPE_COUNTS:
-        return None
-    return MatrixType("opencv", scalar, (rows, columns), ROW_MAJOR, 0)
+    return _shaped("opencv", _scalar(arguments[0]), _integer(arguments[1]),
+                   _integer(arguments[2]), ROW_MAJOR)
 
 
 def _qt_generic(arguments, size):
     """QGenericMatrix<N columns, M rows, T>: m[N][M], column-major."""
     if len(arguments) < 3:
         return None
-    columns, rows, scalar = _integer(arguments[0]), _integer(arguments[1]), _scalar(arguments[2])
+    return _shaped("qt", _scalar(arguments[2]), _integer(arguments[1]), _integer(arguments[0]),
+                   COLUMN_MAJOR)
+
+
+def _shaped(family, scalar, rows, columns, layout):
+    """A rows x columns matrix of ``family`` (None unless the scalar and shape are known)."""
     if scalar is None or (rows, columns) not in SHAPE_COUNTS:
         return None
-    return MatrixType("qt", scalar, (rows, columns), COLUMN_MAJOR, 0)
+    return MatrixType(family, scalar, (rows, columns), layout, 0)
 
 
 def _planar(family, scalar, elements):
@@ -493,7 +501,16 @@ _user_types = {}  # anchored pattern -> UserType, oldest first
 _by_name = {}  # type name -> [UserType] of the plain-name patterns for it, oldest first
 _by_regex = {}  # anchored pattern -> UserType, the other patterns, oldest first
 _serials = itertools.count()
-_cache = {}
+_cache = {}  # (name, size) -> MatrixType or None, valid while _cache_generation == GENERATION
+_cache_generation = 0
+# Bumped on every change to the registrations: a cache of what classify returned is valid
+# only while the generation it was filled at is this one.
+GENERATION = 0
+
+
+def _registrations_changed():
+    global GENERATION
+    GENERATION += 1
 
 # A user pattern runs once per type name (the result is cached), on names up to this long:
 # with the limits check_pattern puts on a pattern, that bounds its cost.
@@ -513,6 +530,10 @@ def classify(name, size=None):
     ``size`` is the type's size in bytes where known; it settles types whose
     scalar differs between library versions.  Never raises.
     """
+    global _cache_generation
+    if _cache_generation != GENERATION:
+        _cache.clear()
+        _cache_generation = GENERATION
     key = (name, size)
     try:
         return _cache[key]
@@ -627,6 +648,7 @@ def register_user_type(pattern, layout=COLUMN_MAJOR, scalar="float", offset=0, s
         _by_regex[pattern] = user
     else:
         _by_name.setdefault(name, []).append(user)
+    _registrations_changed()
     return matrix_type
 
 
@@ -710,9 +732,9 @@ def newest_user_type():
 def unregister_user_type(pattern):
     """Drop the registration of ``pattern`` (as anchored), if there is one."""
     user = _user_types.pop(pattern, None)
-    _cache.clear()
     if user is None:
         return
+    _registrations_changed()
     if _by_regex.pop(pattern, None) is None:
         name = literal_name(pattern)
         _by_name[name].remove(user)
@@ -733,8 +755,9 @@ def literal_name(pattern):
 
 
 def clear_user_types():
-    for registrations in (_user_types, _by_name, _by_regex, _cache):
+    for registrations in (_user_types, _by_name, _by_regex):
         registrations.clear()
+    _registrations_changed()
 
 
 try:  # the regex parser: re._parser from 3.11 (importing sre_parse there warns)

@@ -126,7 +126,7 @@ def scalar_offsets(matrix_type):
 
 def value_span(matrix_type):
     """Bytes from a matrix value's start that hold its numbers."""
-    return matrix_type.offset + matrix_type.byte_size
+    return matrix_type.bytes_needed
 
 
 # -- the vectorised decomposition ---------------------------------------------------
@@ -219,38 +219,18 @@ def decompose_batch(np, canonical, dtype, order):
 
 def _angles_batch(np, rotation, order, lock_tolerance, sure):
     """``euler.angles_from_matrix`` on arrays; clears ``sure`` near gimbal lock."""
-    conv = euler.convention(order)
-    _, _, is_extrinsic, is_proper, (i, j, k), is_odd = conv
-    (r00, r01, r02), (r10, r11, r12), (r20, r21, r22) = (
-        (rotation[i][i], rotation[i][j], rotation[i][k]),
-        (rotation[j][i], rotation[j][j], rotation[j][k]),
-        (rotation[k][i], rotation[k][j], rotation[k][k]))
-    atan2, sqrt = np.arctan2, np.sqrt
-
-    def hypot(a, b):  # entries of a rotation: no overflow to guard against
-        return sqrt(a * a + b * b)
-    if not is_proper:
-        if is_extrinsic:
-            cos_b = hypot(r21, r22)
-            a, sa, ca = atan2(r21, r22), r21 / cos_b, r22 / cos_b
-            b = atan2(-r20, hypot(r00, r10))
-            c = atan2(sa * r02 - ca * r01, ca * r11 - sa * r12)
-        else:
-            cos_b = hypot(r00, r10)
-            c, sc, cc = atan2(r10, r00), r10 / cos_b, r00 / cos_b
-            b = atan2(-r20, hypot(r21, r22))
-            a = atan2(sc * r02 - cc * r12, cc * r11 - sc * r01)
-    else:
-        if is_extrinsic:
-            cos_b = hypot(r01, r02)
-            a, sa, ca = atan2(r01, r02), r01 / cos_b, r02 / cos_b
-            b = atan2(cos_b, r00)
-            c = atan2(ca * r21 - sa * r22, ca * r11 - sa * r12)
-        else:
-            cos_b = hypot(r10, r20)
-            c, sc, cc = atan2(r10, -r20), r10 / cos_b, -r20 / cos_b
-            b = atan2(cos_b, r00)
-            a = atan2(-(cc * r12 + sc * r22), cc * r11 + sc * r21)
+    plan = euler.solution(order)
+    sign_n, _, is_proper, is_extrinsic, is_odd = plan[9:]
+    entries = rotation[0] + rotation[1] + rotation[2]
+    p, q, middle, middle_1, middle_2, num_a, num_b, den_c, den_d = (  # 9 + n: entry n negated
+        None if index is None else entries[index] if index < 9 else -entries[index - 9]
+        for index in plan[:9])
+    cos_b = np.sqrt(p * p + q * q)  # entries of a rotation: no overflow to guard against
+    pinned, s, c = np.arctan2(p, q), p / cos_b, q / cos_b
+    b = np.arctan2(cos_b, middle) if is_proper else \
+        np.arctan2(-middle, np.sqrt(middle_1 * middle_1 + middle_2 * middle_2))
+    other = np.arctan2(sign_n * (s * num_a - c * num_b), c * den_c - s * den_d)
+    a, c = (pinned, other) if is_extrinsic else (other, pinned)
     sure &= cos_b > lock_tolerance * MARGIN  # near the pole: decompose decides
     if is_odd:
         a, b, c = -a, -b, -c
@@ -654,7 +634,7 @@ SCAN_USAGE = "usage: matrix scan EXPR [--field MEMBER] [--count N] [--list KIND]
 def parse_scan_command(text):
     """``EXPR [--field MEMBER] [--count N] [--list KIND] [--limit K]`` ->
     (expression, {"field", "count", "list", "limit", "layout"}); UsageError with the reason."""
-    from .adapter import UsageError
+    from .adapter import UsageError, option_value
     from .layout import normalize_layout
     options = {"field": None, "count": None, "list": None, "limit": 5, "layout": None}
     words, expression = text.split(), []
@@ -666,10 +646,7 @@ def parse_scan_command(text):
         name, _, value = word[2:].partition("=")
         if name not in options:
             raise UsageError("unknown option --%s; %s" % (name, SCAN_USAGE))
-        if not value:
-            if not words:
-                raise UsageError("option --%s needs a value; %s" % (name, SCAN_USAGE))
-            value = words.pop(0)
+        value = option_value(name, value, words, SCAN_USAGE)
         if name in ("count", "limit"):
             try:
                 number = int(value, 0)
