@@ -10,7 +10,10 @@
    LLDB 16 enters its Python session (sets lldb.frame and friends, wraps
    stdout and stderr) for each call into Python, and creates a synthetic
    provider for every element it prints, used or not: two entries per
-   element are the floor for any summary plus synthetic children.
+   element are the floor for any summary plus synthetic children.  On the
+   command line the formatters add no synthetic children (`matrix set
+   children auto`: only in lldb-dap/lldb-vscode/CodeLLDB), one entry per
+   element; "children on" is the command line with them, as before.
 2. The cost on values that are no matrix: `frame variable plain_array`,
    10 000 plain structs, loaded vs not (goal: <= 1.05), timed inside LLDB
    around the command alone and as the whole process.
@@ -153,6 +156,7 @@ def main():
 
     found = compare(options.lldb, program, "matrices", {
         "without": [], "loaded": [lldb_harness.IMPORT],
+        "children on": [lldb_harness.IMPORT, "matrix set children on"],
         "minimal": ["command script import " + floors["alone"]],
         "minimal+synthetic": ["command script import " + floors["with synthetic"]]},
         options.repeat)
@@ -160,6 +164,9 @@ def main():
     print("  frame variable std::vector<glm::mat4> x 10000")
     print(_line("    whole process", whole(found["loaded"]), whole(bare), " (goal <= 0.3)"))
     print(_line("    the command alone", alone(found["loaded"]), alone(bare)))
+    print(_line("    children on (synthetic children on the command line), whole process",
+                whole(found["children on"]), whole(bare)))
+    print(_line("    children on, the command alone", alone(found["children on"]), alone(bare)))
     print(_line("    floor: a minimal one-read summary, whole process",
                 whole(found["minimal"]), whole(bare)))
     print(_line("    floor: the same beside a do-nothing synthetic provider, whole process",

@@ -14,7 +14,7 @@ import gdb
 from matrix_decompose import adapter, catalog
 from matrix_decompose.catalog import ARRAY_MODES, FAMILIES
 from matrix_decompose.projection import DEPTH_RANGES
-from matrix_decompose.settings import SETTING_DOCS, SETTINGS
+from matrix_decompose.settings import CHILDREN_MODES, SETTING_DOCS, SETTINGS
 
 from . import printers
 
@@ -26,18 +26,14 @@ _PARAMETER_KINDS = {
     "arrays": (gdb.PARAM_ENUM, list(ARRAY_MODES)),
     "depth": (gdb.PARAM_ENUM, ["auto"] + list(DEPTH_RANGES)),
     "debug": (gdb.PARAM_BOOLEAN, None),
+    "children": (gdb.PARAM_ENUM, list(CHILDREN_MODES)),
 }
-
-CHILDREN_DOC = ("Whether matrices expand into translation, rotation, scale, quaternion and "
-                "rows: auto (in IDE views where GDB shows the summary too: GDB 16+ under "
-                "GDB/MI, and GDB's DAP), on, off.")
 
 
 def help_text():
     """``help matrix``: the core's text plus what only GDB has."""
     return "\n".join([
         adapter.help_text("set matrix %s VALUE", "show matrix %s"),
-        "  %-10s %s Default: auto. (GDB only.)" % ("children", CHILDREN_DOC),
         "",
         "Convenience functions (numbers, for breakpoint conditions and watches):",
         "  $matrix_finite(M)          1 when every number of M is finite, else 0.",
@@ -69,15 +65,11 @@ class _ShowAll(_Prefix):
     """Show every matrix printer setting."""
 
     def invoke(self, argument, from_tty):
-        names = list(SETTING_DOCS) + ["children"]
+        names = list(SETTING_DOCS)
         if argument.strip():  # GDB runs a known name's own show command, not this
             raise _error("unknown setting %r (one of %s)" % (argument.strip(), ", ".join(names)))
         for name in names:
-            gdb.write("matrix %s is %s.\n" % (name, _current(name)))
-
-
-def _current(name):
-    return printers.children_mode[0] if name == "children" else SETTINGS.show(name)
+            gdb.write("matrix %s is %s.\n" % (name, SETTINGS.show(name)))
 
 
 class _Setting(gdb.Parameter):
@@ -115,26 +107,6 @@ class _Setting(gdb.Parameter):
 
     def get_show_string(self, shown):
         return "matrix %s is %s." % (self.setting, SETTINGS.show(self.setting))
-
-
-class _ChildrenSetting(gdb.Parameter):
-    """Whether matrices expand (GDB only): auto, on, off."""
-
-    set_doc = "Set matrix children."
-    show_doc = "Show matrix children."
-
-    def __init__(self):
-        self.__doc__ = CHILDREN_DOC
-        super().__init__("matrix children", gdb.COMMAND_DATA, gdb.PARAM_ENUM,
-                         list(printers.CHILDREN_MODES))
-        self.value = printers.children_mode[0]
-
-    def get_set_string(self):
-        printers.children_mode[0] = self.value
-        return ""
-
-    def get_show_string(self, shown):
-        return "matrix children is %s." % self.value
 
 
 def _matrix_of(expression_value, command):
@@ -361,7 +333,6 @@ def install():
     for name, (default, doc) in SETTING_DOCS.items():
         parameter_class, values = _PARAMETER_KINDS[name]
         made.append(_Setting(name, doc, parameter_class, values))
-    made.append(_ChildrenSetting())
     for quantity in adapter.QUANTITIES:
         function_class = type("MatrixFunction_" + quantity, (_Quantity,),
                               {"__doc__": _QUANTITY_DOCS[quantity]})

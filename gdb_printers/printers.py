@@ -24,12 +24,6 @@ from matrix_decompose.settings import SETTINGS
 
 COLLECTION = "matrix"
 
-# GDB-only: whether a matrix can be expanded (auto: where GDB shows both the
-# summary and the children, i.e. GDB 16+ under MI, and DAP; never on the CLI,
-# where `print m` must stay one line)
-CHILDREN_MODES = ("auto", "on", "off")
-children_mode = ["auto"]
-
 _STRUCT_CODES = (gdb.TYPE_CODE_STRUCT, gdb.TYPE_CODE_UNION)
 _REFERENCE_CODES = tuple(getattr(gdb, name) for name in ("TYPE_CODE_REF", "TYPE_CODE_RVALUE_REF")
                          if hasattr(gdb, name))
@@ -79,7 +73,9 @@ def in_ide_view():
 
 
 def expandable():
-    mode = children_mode[0]
+    # SETTINGS.children, auto: where GDB shows both the summary and the children,
+    # i.e. GDB 16+ under MI, and DAP; never on the CLI, where `print m` stays one line
+    mode = SETTINGS.children
     if mode != "auto":
         return mode == "on"
     if _INTERPRETER == "dap" or "gdb.dap" in sys.modules:

@@ -39,6 +39,8 @@ class MatrixCommand:
             verb, rest = (words + ["", ""])[:2] if words else ("", "")
             if verb == "set":
                 self.set(rest, result)
+                if rest.split()[:1] == ["children"]:
+                    registration.apply_children(debugger)
             elif verb == "show":
                 self.show(rest.strip(), result)
             elif verb == "register":

@@ -9,10 +9,13 @@ lines) keeps regexes free of shell-style quoting and prints nothing.
 """
 
 import locale
+import os
+import subprocess
 
 import lldb
 
 from matrix_decompose import adapter, catalog
+from matrix_decompose.settings import SETTINGS
 
 CATEGORY = "matrix"
 
@@ -64,8 +67,66 @@ def _add_formatters(debugger, specifier):
     providers.forget_types()
     matrix = category(debugger)
     matrix.AddTypeSummary(specifier, _summary("matrix_summary"))
+    _matrix_specifiers[(specifier.GetName(), specifier.GetMatchType())] = specifier
+    if expandable():
+        _add_synthetic(matrix, specifier)
+
+
+def _add_synthetic(matrix, specifier):
     matrix.AddTypeSynthetic(specifier, lldb.SBTypeSynthetic.CreateWithClassName(
         _module + ".providers.MatrixChildren", _SYNTHETIC_OPTIONS))
+
+
+# (name, match type) -> the specifier of every matrix formatter: the ones whose
+# synthetic children `matrix set children` adds or removes
+_matrix_specifiers = {}
+
+# The processes that show values in an IDE's variables view and load us into
+# their own LLDB: lldb-dap (lldb-vscode before LLDB 18) and CodeLLDB's adapter.
+IDE_ADAPTERS = ("lldb-dap", "lldb-vscode", "codelldb")
+
+
+def process_name():
+    """The file name of the program that embeds this LLDB ("lldb", "lldb-vscode", ...)."""
+    try:
+        return os.path.basename(os.readlink("/proc/self/exe"))
+    except OSError:
+        pass
+    try:  # no /proc (macOS): ask ps, once, at load
+        return os.path.basename(subprocess.run(
+            ["ps", "-o", "comm=", "-p", str(os.getpid())], capture_output=True, text=True,
+            timeout=5).stdout.strip())
+    except Exception:  # the formatters load whatever ps does
+        return ""
+
+
+def is_ide_adapter(name):
+    return name.lower().startswith(IDE_ADAPTERS)
+
+
+_IN_IDE_VIEW = is_ide_adapter(process_name())
+
+
+def expandable():
+    """Whether matrices get synthetic children: ``matrix set children auto|on|off``.
+
+    auto: in an IDE adapter's process only.  On the command line the
+    summary is shown alone anyway, and a synthetic provider would cost LLDB
+    a Python call for every element it prints (a vector of 10 000: twice
+    the calls), for children only `frame variable m.translation` reads.
+    """
+    mode = SETTINGS.children
+    return _IN_IDE_VIEW if mode == "auto" else mode == "on"
+
+
+def apply_children(debugger):
+    """After ``matrix set children``: add or remove the matrices' synthetic children."""
+    matrix = category(debugger)
+    for specifier in _matrix_specifiers.values():
+        if expandable():
+            _add_synthetic(matrix, specifier)
+        else:
+            matrix.DeleteTypeSynthetic(specifier)
 
 
 # LLDB<16: a regex per registration.  LLDB 16+ asks a Python recognizer whether a type is a registered one, once per type name

@@ -23,7 +23,13 @@ SETTING_DOCS = {
                       "([-1, 1]) or d3d ([0, 1], also Vulkan)."),
     "debug": (False, "Also write the traceback of every exception the printers catch to "
                      "stderr (the marker stays one line)."),
+    "children": ("auto", "Whether matrices expand into translation, rotation, scale, quaternion "
+                         "and rows: auto (in IDE views -- GDB 16+ under GDB/MI, GDB's DAP, "
+                         "lldb-dap/lldb-vscode, CodeLLDB -- never on the command line), on, "
+                         "off."),
 }
+
+CHILDREN_MODES = ("auto", "on", "off")
 
 
 def _boolean(value):
@@ -69,8 +75,15 @@ def _depth(value):
     return projection.normalize_depth(value)
 
 
+def _children(value):
+    text = str(value).strip().lower()
+    if text not in CHILDREN_MODES:
+        raise ValueError("children must be one of %s, got %r" % (", ".join(CHILDREN_MODES), value))
+    return text
+
+
 _PARSERS = {"order": _order, "precision": _precision, "ascii": _boolean, "arrays": _arrays,
-            "depth": _depth, "debug": _boolean}
+            "depth": _depth, "debug": _boolean, "children": _children}
 
 
 def _check_name(name):

@@ -5,7 +5,9 @@ a variable's text the same way for every LLDB: the summary, else the value,
 else a summary of the first children.  This test loads the formatters the
 way its ``initCommands`` do, into Debian's LLDB 16 driven from a standalone
 Python (``PYTHONPATH=$(lldb-16 -P)``), and reads locals and their children
-through the same SB calls.
+through the same SB calls.  The Python runs from a copy named ``codelldb``,
+CodeLLDB's adapter's name: the formatters give matrices children in an IDE
+adapter's process only (``matrix set children auto``).
 """
 
 import json
@@ -65,8 +67,7 @@ print(json.dumps({"errors": errors, "view": view}))
 """
 
 
-@pytest.fixture(scope="module")
-def view(matrices):
+def _view(matrices, python):
     if not os.access(SYSTEM_PYTHON, os.X_OK) or not shutil.which(lldb_harness.LLDB):
         pytest.skip("needs %s and lldb-16" % SYSTEM_PYTHON)
     env = lldb_harness.environment({"LLDB_DEBUGSERVER_PATH": DEBUGSERVER})
@@ -74,7 +75,7 @@ def view(matrices):
         env["PYTHONPATH"] = subprocess.run([lldb_harness.LLDB, "-P"], capture_output=True,
                                            text=True).stdout.strip()
     completed = subprocess.run(
-        [SYSTEM_PYTHON, "-c", _VIEW, matrices, lldb_harness.IMPORT,
+        [python, "-c", _VIEW, matrices, lldb_harness.IMPORT,
          "matrix register " + lldb_harness.USER_TYPE],
         capture_output=True, text=True, env=env, timeout=180, cwd=lldb_harness.ROOT)
     if "No module named 'lldb'" in completed.stderr:
@@ -84,6 +85,21 @@ def view(matrices):
     result = json.loads(completed.stdout.strip().splitlines()[-1])
     assert result["errors"] == []
     return result["view"]
+
+
+@pytest.fixture(scope="module")
+def view(matrices, tmp_path_factory):
+    """The view from a process named as CodeLLDB's adapter is."""
+    codelldb = str(tmp_path_factory.mktemp("adapter") / "codelldb")
+    if os.access(SYSTEM_PYTHON, os.X_OK):
+        shutil.copy(SYSTEM_PYTHON, codelldb)  # a copy: /proc/self/exe names it, a link would not
+    return _view(matrices, codelldb)
+
+
+def test_outside_an_ide_adapter_a_matrix_keeps_its_summary_and_gets_no_parts(matrices):
+    plain = _view(matrices, SYSTEM_PYTHON)
+    assert plain["world"]["shown"] == dict(support.expectations())["world"]
+    assert [name for name, _, _ in plain["world"]["children"]] == ["value"]  # glm's own member
 
 
 def test_codelldb_shows_every_summary(view):

@@ -11,7 +11,7 @@ TRUST_START_DIRECTORY = ["settings set target.load-cwd-lldbinit true", lldb_harn
 WORLD = "T=(1, 2, 3) R[xyz]=(0°, 0°, 30°) S=(2, 3, 4)"
 USER = "T=(-4, 5.5, 0) R[xyz]=(10°, 20°, 30°) S=(1, 1, 1)"
 SETTINGS_SHOWN = ["order = xyz", "precision = 6", "ascii = off", "arrays = auto", "depth = auto",
-                  "debug = off"]
+                  "debug = off", "children = auto"]
 
 
 def test_matrix_prints_the_full_report(matrices):
@@ -77,7 +77,8 @@ def test_settings_change_every_summary(matrices):
     assert run.output("v not_a_matrix")[0].startswith("(float[16]) not_a_matrix = projective:")
     assert run.output("matrix show order") == ["order = ZYX"]
     assert run.output("matrix show", 1) == ["order = ZYX", "precision = 3", "ascii = on",
-                                            "arrays = on", "depth = auto", "debug = off"]
+                                            "arrays = on", "depth = auto", "debug = off",
+                                            "children = auto"]
 
 
 def test_a_bad_setting_is_refused(matrices):
@@ -141,7 +142,7 @@ def test_help_matrix_documents_the_commands_and_settings(matrices):
 
 def test_children_follow_the_memory_and_the_settings(matrices):
     run = lldb_harness.run(matrices, [
-        "frame variable world.translation", "expr world[3][0] = 10",
+        "matrix set children on", "frame variable world.translation", "expr world[3][0] = 10",
         "frame variable world.translation", "frame variable world", "matrix set order ZYX",
         "frame variable world.rotation"])
     run.assert_clean()

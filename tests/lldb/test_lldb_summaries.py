@@ -18,14 +18,18 @@ IDENTITY = "T=(0, 0, 0) R[xyz]=(0°, 0°, 0°) S=(1, 1, 1)"
 EXTRA = ["v world", "p world", "expr world", "frame variable *world_ptr",
          "frame variable world_ptr", "frame variable world_ref", "frame variable several",
          "frame variable many", "frame variable not_a_matrix", "frame variable plain",
-         "frame variable --raw world", "frame variable -P 1 world_ptr",
-         "frame variable world.translation world.rotation world.scale world.translation[2]"]
+         "frame variable --raw world", "frame variable -P 1 world_ptr"]
+PARTS = "frame variable world.translation world.rotation world.scale world.translation[2]"
 
 
 @functools.lru_cache(maxsize=None)
-def listing(program):
+def listing(program, children="auto"):
+    """The command line's output; ``children``: the `matrix set children` mode."""
     commands = ["frame variable %s" % name for name, _ in EXPECTATIONS] + EXTRA
-    run = lldb_harness.run(program, commands, before=["matrix register " + USER_TYPE])
+    if children == "on":
+        commands.append(PARTS)
+    run = lldb_harness.run(program, commands, before=["matrix register " + USER_TYPE,
+                                                      "matrix set children " + children])
     run.assert_clean()
     return run
 
@@ -72,7 +76,11 @@ def test_a_reference_shows_the_summary(any_build):
 
 def test_arrays_of_matrices_and_std_vector(any_build):
     run = listing(any_build)
+    # no synthetic children on the command line: LLDB writes a short array of values
+    # whose summaries hide their children on one line (as GDB's print does)
     assert run.output("frame variable several") == [
+        "(glm::mat4[3]) several = ([0] = %s, [1] = %s, [2] = %s)" % (WORLD, MIRROR, IDENTITY)]
+    assert listing(any_build, "on").output("frame variable several") == [
         "(glm::mat4[3]) several = {", "  [0] = " + WORLD, "  [1] = " + MIRROR,
         "  [2] = " + IDENTITY, "}"]
     lines = run.output("frame variable many")
@@ -98,7 +106,7 @@ def test_raw_still_shows_the_members(any_build):
 
 
 def test_expanding_shows_translation_rotation_scale_quaternion_and_rows(any_build):
-    lines = listing(any_build).output("frame variable -P 1 world_ptr")
+    lines = listing(any_build, "on").output("frame variable -P 1 world_ptr")
     assert lines[0].endswith(" " + WORLD + " {")
     assert lines[1:] == [
         # a part's text, then LLDB's own one-line form of its numbers
@@ -111,7 +119,7 @@ def test_expanding_shows_translation_rotation_scale_quaternion_and_rows(any_buil
 
 
 def test_the_parts_are_arrays_of_numbers(any_build):
-    assert listing(any_build).output(EXTRA[-1]) == [
+    assert listing(any_build, "on").output(PARTS) == [
         "(float[3]) translation = (1, 2, 3) ([0] = 1, [1] = 2, [2] = 3)",
         "(float[3]) rotation = (0°, 0°, 30°) ([0] = 0, [1] = 0, [2] = 30)",
         "(float[3]) scale = (2, 3, 4) ([0] = 2, [1] = 3, [2] = 4)",
