@@ -4,13 +4,15 @@
 
 1. `frame variable matrices`, a std::vector<glm::mat4> of 10 000, with
    `settings set target.max-children-count 100000`: the whole LLDB process
-   with the formatters loaded vs without them (goal: <= 0.3; LLDB's own
+   with the formatters loaded vs without them (goal: <= 0.2; LLDB's own
    form of glm is slow).  For scale, two floors: a minimal one-read summary
    alone, and that summary beside a synthetic provider that does nothing.
    LLDB 16 enters its Python session (sets lldb.frame and friends, wraps
    stdout and stderr) for each call into Python, and creates a synthetic
    provider for every element it prints, used or not: two entries per
-   element are the floor for any summary plus synthetic children.  On the
+   element are the floor for any summary plus synthetic children.  "The
+   command alone" runs from inside `script`, already in that session, so
+   it leaves out the per-call entry that the whole process pays.  On the
    command line the formatters add no synthetic children (`matrix set
    children auto`: only in lldb-dap/lldb-vscode/CodeLLDB), one entry per
    element; "children on" is the command line with them, as before.
@@ -162,7 +164,7 @@ def main():
         options.repeat)
     bare = found["without"]
     print("  frame variable std::vector<glm::mat4> x 10000")
-    print(_line("    whole process", whole(found["loaded"]), whole(bare), " (goal <= 0.3)"))
+    print(_line("    whole process", whole(found["loaded"]), whole(bare), " (goal <= 0.2)"))
     print(_line("    the command alone", alone(found["loaded"]), alone(bare)))
     print(_line("    children on (synthetic children on the command line), whole process",
                 whole(found["children on"]), whole(bare)))

@@ -56,8 +56,11 @@ def test_inside_a_struct_through_a_pointer_and_in_a_vector(library):
     run = lldb_harness.run(program, commands)
     run.assert_clean()
     inside = run.output("frame variable inside")
-    assert inside[1] in ("  value = " + first, "  value = %s {" % first)  # an array: " {"
-    assert inside[-2:] == ["  id = 7", "}"]
+    if len(inside) == 1:  # members that show a summary alone: LLDB writes the struct on one line
+        assert inside[0].endswith(" inside = (value = %s, id = 7)" % first), inside
+    else:  # a plain array goes on with its own numbers
+        assert inside[1] == "  value = %s {" % first
+        assert inside[-2:] == ["  id = 7", "}"]
     assert _shown(run.first("frame variable *through")) == "*through = " + first
     if listed:
         assert run.output("frame variable listed")[1:3] == ["  [0] = " + first,
@@ -83,7 +86,8 @@ CHILDREN = ("script v = lldb.frame.FindVariable('turn'); print([(v.GetChildAtInd
 
 def test_a_quaternion_expands_into_its_parts_and_has_a_report():
     program = _library("bullet")
-    run = lldb_harness.run(program, [CHILDREN, "matrix turn"])
+    # the parts IDE views show (on the command line only with children on)
+    run = lldb_harness.run(program, [CHILDREN, "matrix turn"], before=["matrix set children on"])
     run.assert_clean()
     parts = dict(eval(run.first(CHILDREN)))  # a Python literal LLDB's script printed
     assert parts["rotation"] == ["10", "20", "30"]
