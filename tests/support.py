@@ -40,6 +40,10 @@ def build(source="matrices.cpp", compiler="g++", flags=("-g", "-O0"), output=Non
     name = os.path.basename(os.path.splitext(source)[0])
     program = output or os.path.join(BUILD, "%s-%s-%s" % (name,
                                                           os.path.basename(compiler), digest))
+    if os.path.exists(program) and os.path.getmtime(program) < os.path.getmtime(path):
+        # the same source (its hash names the program) in a newer clone: without this, GDB
+        # warns "Source file is more recent than executable" into every test's stderr
+        os.utime(program)
     if not os.path.exists(program):
         command = [compiler, *flags, "-std=c++17", "-I/usr/include/eigen3", "-o",
                    program + ".tmp", path, *libraries]
