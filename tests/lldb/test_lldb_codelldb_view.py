@@ -71,9 +71,13 @@ def _view(matrices, python):
     if not os.access(SYSTEM_PYTHON, os.X_OK) or not shutil.which(lldb_harness.LLDB):
         pytest.skip("needs %s and lldb-16" % SYSTEM_PYTHON)
     env = lldb_harness.environment({"LLDB_DEBUGSERVER_PATH": DEBUGSERVER})
-    if not lldb_harness.debugserver():  # a wheel's Python imports its lldb by itself
+    if not lldb_harness.debugserver():
         env["PYTHONPATH"] = subprocess.run([lldb_harness.LLDB, "-P"], capture_output=True,
                                            text=True).stdout.strip()
+    else:  # a wheel's lldb is in its virtualenv, which a copy of its Python does not see
+        env["PYTHONPATH"] = subprocess.run(
+            [SYSTEM_PYTHON, "-c", "import site; print(site.getsitepackages()[0])"],
+            capture_output=True, text=True).stdout.strip()
     completed = subprocess.run(
         [python, "-c", _VIEW, matrices, lldb_harness.IMPORT,
          "matrix register " + lldb_harness.USER_TYPE],
