@@ -18,7 +18,7 @@ import time
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, ROOT)
 
-from matrix_decompose import adapter, catalog  # noqa: E402
+from debugger_common import catalog, registrations  # noqa: E402
 
 
 def registrations_file(directory, lines):
@@ -31,7 +31,7 @@ def registrations_file(directory, lines):
 def core_seconds(path):
     catalog.clear_user_types()
     start = time.perf_counter()
-    adapter.load_registrations(path)
+    registrations.load_registrations(path)
     return time.perf_counter() - start
 
 

@@ -11,10 +11,10 @@ import os
 
 import gdb
 
-from matrix_decompose import adapter, catalog
-from matrix_decompose.catalog import ARRAY_MODES, FAMILIES
+from debugger_common import catalog, commands, readout, registrations
+from debugger_common.catalog import ARRAY_MODES, FAMILIES
 from matrix_decompose.projection import DEPTH_RANGES
-from matrix_decompose.settings import CHILDREN_MODES, SETTING_DOCS, SETTINGS
+from debugger_common.settings import CHILDREN_MODES, SETTING_DOCS, SETTINGS
 
 from . import printers
 
@@ -33,7 +33,7 @@ _PARAMETER_KINDS = {
 def help_text():
     """``help matrix``: the core's text plus what only GDB has."""
     return "\n".join([
-        adapter.help_text("set matrix %s VALUE", "show matrix %s"),
+        commands.help_text("set matrix %s VALUE", "show matrix %s"),
         "",
         "Convenience functions (numbers, for breakpoint conditions and watches):",
         "  $matrix_finite(M)          1 when every number of M is finite, else 0.",
@@ -126,8 +126,8 @@ class MatrixCommand(gdb.Command):
 
     def invoke(self, argument, from_tty):
         try:
-            expression, options = adapter.parse_matrix_command(argument)
-        except adapter.UsageError as error:
+            expression, options = commands.parse_matrix_command(argument)
+        except commands.UsageError as error:
             raise _error(str(error)) from None
         try:
             value, matrix_type = _matrix_of(gdb.parse_and_eval(expression), "matrix")
@@ -140,7 +140,7 @@ class MatrixCommand(gdb.Command):
         except gdb.error as error:
             raise _error(str(error)) from None
         printers.follow_charsets()
-        gdb.write(adapter.report_or_marker(matrix_type, data, SETTINGS, **options) + "\n")
+        gdb.write(readout.report_or_marker(matrix_type, data, SETTINGS, **options) + "\n")
 
 
 class RegisterCommand(gdb.Command):
@@ -165,8 +165,8 @@ covers it), in the file $MATRIX_TYPES_FILE names, or in a file given to
 def register_type(text):
     """``matrix register`` from Python: the same arguments, as one string."""
     try:
-        matrix_type = _check_size(adapter.parse_register_command(text))
-    except adapter.UsageError as error:
+        matrix_type = _check_size(commands.parse_register_command(text))
+    except commands.UsageError as error:
         raise _error(str(error)) from None
     printers.collection().forget_types()
     return matrix_type
@@ -182,10 +182,10 @@ def _check_size(matrix_type):
         size = gdb.lookup_type(name).strip_typedefs().sizeof
     except (gdb.error, RuntimeError):
         return matrix_type  # not a type GDB knows (yet): checked when a value is shown
-    problem = adapter.size_problem(size, matrix_type)
+    problem = readout.size_problem(size, matrix_type)
     if problem:
         catalog.unregister_user_type(user.pattern)
-        raise adapter.UsageError("%s: %s" % (name, problem))
+        raise commands.UsageError("%s: %s" % (name, problem))
     return matrix_type
 
 
@@ -217,9 +217,9 @@ def trust_problem(directory):
     substitutions = {"$debugdir": (gdb.parameter("debug-file-directory") or "").split(os.pathsep),
                      "$datadir": [gdb.parameter("data-directory") or ""]}
     for entry in safe_path.split(os.pathsep):
-        for variable, values in substitutions.items():
+        for variable, expansions in substitutions.items():
             if entry.startswith(variable):
-                entries = [value + entry[len(variable):] for value in values if value]
+                entries = [value + entry[len(variable):] for value in expansions if value]
                 break
         else:
             entries = [entry]
@@ -246,7 +246,7 @@ def _covers(entry, directory):
 
 def load_registrations(path=None):
     """Read the team's registrations file; report its bad lines, never raise."""
-    count, errors = adapter.load_registrations(path, trusted=trust_problem, check=_check_size)
+    count, errors = registrations.load_registrations(path, trusted=trust_problem, check=_check_size)
     for line in errors:
         gdb.write("matrix: %s\n" % line, gdb.STDERR)
     if count:
@@ -277,11 +277,11 @@ class _Quantity(gdb.Function):
                 data = printers.matrix_bytes(value, matrix_type)
             except printers.Unreadable:
                 data = b""  # the core answers 0 (finite) or NaN for what it cannot unpack
-            number = adapter.quantity(matrix_type, data, self.quantity, index, SETTINGS)
+            number = readout.quantity(matrix_type, data, self.quantity, index, SETTINGS)
         except gdb.GdbError:
             raise
         except Exception as error:  # gdb.error, ValueError: one line, never a traceback
-            raise _error("%s: %s" % (name, adapter.error_text(error))) from None
+            raise _error("%s: %s" % (name, readout.error_text(error))) from None
         return int(number) if self.quantity == "finite" else number
 
 
@@ -333,7 +333,7 @@ def install():
     for name, (default, doc) in SETTING_DOCS.items():
         parameter_class, values = _PARAMETER_KINDS[name]
         made.append(_Setting(name, doc, parameter_class, values))
-    for quantity in adapter.QUANTITIES:
+    for quantity in readout.QUANTITIES:
         function_class = type("MatrixFunction_" + quantity, (_Quantity,),
                               {"__doc__": _QUANTITY_DOCS[quantity]})
         made.append(function_class(quantity, quantity not in ("finite", "determinant")))

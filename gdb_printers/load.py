@@ -1,8 +1,8 @@
 """``source DIR/gdb_printers/load.py``: load the matrix printers, wherever they were installed.
 
 The package's parent directory may be a whole site-packages of another
-Python (a virtualenv, pyenv): GDB's embedded Python must import our two
-packages from it, and nothing else that might shadow GDB's own modules.
+Python (a virtualenv, pyenv): GDB's embedded Python must import our
+packages (the math, the shared glue, the printers) from it, and nothing else that might shadow GDB's own modules.
 So the directory goes to the *end* of sys.path, and our packages are
 imported from it explicitly first.  Sourcing this twice is harmless.
 """
@@ -17,6 +17,7 @@ def _load():
         sys.path.insert(0, parent)
         try:
             import matrix_decompose  # noqa: F401  (ours, not another on sys.path)
+            import debugger_common  # noqa: F401
             import gdb_printers  # noqa: F401
         finally:
             sys.path.remove(parent)

@@ -19,8 +19,8 @@ import sys
 import gdb
 import gdb.printing
 
-from matrix_decompose import adapter, catalog
-from matrix_decompose.settings import SETTINGS
+from debugger_common import catalog, readout
+from debugger_common.settings import SETTINGS
 
 COLLECTION = "matrix"
 
@@ -102,7 +102,7 @@ def follow_charsets():
         names = (locale.getpreferredencoding(False),)
     if names != _charsets[0]:
         _charsets[0] = names
-        adapter.set_output_encoding(*names)
+        readout.set_output_encoding(*names)
 
 
 class Unreadable(Exception):
@@ -115,14 +115,14 @@ _unsigned_char = []
 def value_bytes(value, count):
     """The first ``count`` bytes of ``value``: one memory read, or the value's own contents."""
     if value.is_optimized_out:
-        raise Unreadable(adapter.marker("optimized out"))
+        raise Unreadable(readout.marker("optimized out"))
     address = value.address
     if address is not None:
         address = int(address)
         try:
             return bytes(gdb.selected_inferior().read_memory(address, count))
         except (gdb.MemoryError, gdb.error, ValueError, OverflowError):
-            raise Unreadable(adapter.unreadable(count, address)) from None
+            raise Unreadable(readout.unreadable(count, address)) from None
     # not in memory (a value returned in registers, a history value)
     try:
         if hasattr(value, "bytes"):  # GDB<15: no Value.bytes
@@ -134,7 +134,7 @@ def value_bytes(value, count):
         # latin-1 turns each byte into one code point and back, unchanged
         return as_array.string("latin-1", length=size).encode("latin-1")[:count]
     except gdb.error as error:
-        raise Unreadable(adapter.marker(str(error) or "value not readable")) from None
+        raise Unreadable(readout.marker(str(error) or "value not readable")) from None
 
 
 def matrix_bytes(value, matrix_type):
@@ -144,7 +144,7 @@ def matrix_bytes(value, matrix_type):
     the address that member holds: one read there.
     """
     if matrix_type.kind == catalog.INCOMPLETE:
-        raise Unreadable(adapter.marker(adapter.INCOMPLETE_MESSAGE))
+        raise Unreadable(readout.marker(readout.INCOMPLETE_MESSAGE))
     needed = matrix_type.offset + matrix_type.byte_size
     if matrix_type.pointer is not None:
         try:
@@ -153,7 +153,7 @@ def matrix_bytes(value, matrix_type):
                 target = target[name]
             target = target.dereference()
         except gdb.error as error:
-            raise Unreadable(adapter.marker(str(error) or "value not readable")) from None
+            raise Unreadable(readout.marker(str(error) or "value not readable")) from None
         return value_bytes(target, needed)
     return value_bytes(value, min(needed, max(value.type.sizeof, 0)))
 
@@ -175,14 +175,14 @@ class MatrixPrinter:
                 data = self._data
                 if data is None:
                     data = matrix_bytes(self._value, self._matrix_type)
-                summary, parts = adapter.summary_and_children(self._matrix_type, data, SETTINGS,
+                summary, parts = readout.summary_and_children(self._matrix_type, data, SETTINGS,
                                                               with_children)
                 if summary is None:  # an array that stopped being a transform
-                    summary = adapter.marker("not a transform")
+                    summary = readout.marker("not a transform")
             except Unreadable as error:
                 summary, parts = str(error), []
             except Exception as error:  # never a traceback into GDB
-                summary, parts = adapter.error_marker(error), []
+                summary, parts = readout.error_marker(error), []
             self._parts = (self._prefix + summary, parts)
         return self._parts
 
@@ -198,7 +198,7 @@ class ExpandableMatrixPrinter(MatrixPrinter):
 
     def children(self):
         for name, numbers in self._summary_and_children()[1]:
-            yield name, text_value(adapter.child_text(name, numbers, SETTINGS))
+            yield name, text_value(readout.child_text(name, numbers, SETTINGS))
 
 
 # Children are text.  A Python str child reaches GDB/MI as a blank "char [N]";
@@ -325,7 +325,7 @@ class MatrixCollection(gdb.printing.PrettyPrinter):
         except Unreadable:
             return None  # GDB's own output says what is wrong with a plain array
         try:
-            if not adapter.is_transform(matrix_type, data, SETTINGS):
+            if not readout.is_transform(matrix_type, data, SETTINGS):
                 return None  # numbers that are no transform keep GDB's output
         except ValueError:
             return None

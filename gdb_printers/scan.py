@@ -8,8 +8,10 @@ Only where the elements are is found here -- a C array, ``std::array``,
 
 import gdb
 
-from matrix_decompose import adapter, diff, scan
-from matrix_decompose.settings import SETTINGS
+from matrix_decompose import diff
+
+from debugger_common import commands, readout, scan
+from debugger_common.settings import SETTINGS
 
 from . import printers
 
@@ -151,7 +153,7 @@ Uses numpy when the debugger's Python has it; Ctrl-C stops and keeps the counts.
     def invoke(self, argument, from_tty):
         try:
             expression, options = scan.parse_scan_command(argument)
-        except adapter.UsageError as error:
+        except commands.UsageError as error:
             raise _error(str(error)) from None
         try:
             container = locate(gdb.parse_and_eval(expression), options["count"])
@@ -161,7 +163,7 @@ Uses numpy when the debugger's Python has it; Ctrl-C stops and keeps the counts.
                                limit=options["limit"], listed=options["list"],
                                layout=options["layout"], progress=_progress)
         except scan.Garbage as error:
-            gdb.write(adapter.marker(str(error)) + "\n")
+            gdb.write(readout.marker(str(error)) + "\n")
             return
         except printers.Unreadable as error:
             gdb.write("%s\n" % error)
@@ -187,8 +189,8 @@ values ($1, $2), of any matrix types of the same shape."""
 
     def invoke(self, argument, from_tty):
         try:
-            names = diff.parse_diff_command(argument)
-        except adapter.UsageError as error:
+            names = commands.parse_diff_command(argument)
+        except commands.UsageError as error:
             raise _error(str(error)) from None
         results = []
         for name in names:
@@ -197,7 +199,7 @@ values ($1, $2), of any matrix types of the same shape."""
                 if matrix_type is None:
                     raise _error("matrix diff: %s is no matrix type (see `help matrix`)" % name)
                 data = printers.matrix_bytes(value, matrix_type)
-                result = adapter.decompose_data(matrix_type, data, SETTINGS, layout=(
+                result = readout.decompose_data(matrix_type, data, SETTINGS, layout=(
                     None if matrix_type.layout is not None else "column-major"))
             except printers.Unreadable as error:
                 gdb.write("%s: %s\n" % (name, error))
@@ -207,11 +209,11 @@ values ($1, $2), of any matrix types of the same shape."""
             except gdb.error as error:
                 raise _error(str(error)) from None
             except ValueError as error:
-                gdb.write("%s: %s\n" % (name, adapter.marker(str(error))))
+                gdb.write("%s: %s\n" % (name, readout.marker(str(error))))
                 return
             results.append(result)
         gdb.write(diff.diff_report(results[0], results[1], names, SETTINGS.precision,
-                                   adapter.ascii_output(SETTINGS), SETTINGS.order) + "\n")
+                                   readout.ascii_output(SETTINGS), SETTINGS.order) + "\n")
 
 
 class CountNonfinite(gdb.Function):

@@ -15,8 +15,8 @@ import os
 
 import lldb
 
-from matrix_decompose import adapter, catalog
-from matrix_decompose.settings import SETTING_DOCS, SETTINGS
+from debugger_common import catalog, commands, readout
+from debugger_common.settings import SETTING_DOCS, SETTINGS
 
 from . import providers, registration
 
@@ -31,7 +31,7 @@ class MatrixCommand:
         return "Show 4x4 transforms as translation, rotation in degrees and scale."
 
     def get_long_help(self):
-        return adapter.help_text("matrix set %s VALUE", "matrix show [%s]")
+        return commands.help_text("matrix set %s VALUE", "matrix show [%s]")
 
     def __call__(self, debugger, command, exe_ctx, result):
         try:
@@ -45,7 +45,7 @@ class MatrixCommand:
                 self.show(rest.strip(), result)
             elif verb == "register":
                 matrix_type = registration.check_size(debugger,
-                                                      adapter.parse_register_command(rest))
+                                                      commands.parse_register_command(rest))
                 pattern = catalog.newest_user_type().pattern  # the one just registered
                 registration.add_user_types(debugger, [pattern])
                 result.AppendMessage("registered %s: %d %s values, %s, at offset %d" % (
@@ -61,14 +61,14 @@ class MatrixCommand:
                 self.load(debugger, rest.strip(), result)
             else:
                 self.report(command, exe_ctx, result)
-        except adapter.UsageError as error:
+        except commands.UsageError as error:
             result.SetError(str(error))
         except Exception as error:  # a command may fail; it never shows a traceback
-            result.SetError(adapter.error_marker(error))
+            result.SetError(readout.error_marker(error))
 
     def load(self, debugger, path, result):
         if not path:
-            raise adapter.UsageError("usage: matrix load FILE")
+            raise commands.UsageError("usage: matrix load FILE")
         count = registration.load_registrations(debugger, os.path.expanduser(path))
         result.AppendMessage("matrix: %d registration%s read from %s" % (
             count, "" if count == 1 else "s", path))
@@ -76,11 +76,11 @@ class MatrixCommand:
     def set(self, text, result):
         parts = text.split(None, 1)
         if len(parts) != 2:
-            raise adapter.UsageError(SET_USAGE)
+            raise commands.UsageError(SET_USAGE)
         try:
             SETTINGS.set(parts[0], parts[1].strip())
         except ValueError as error:
-            raise adapter.UsageError(str(error)) from None
+            raise commands.UsageError(str(error)) from None
         result.AppendMessage("%s = %s" % (parts[0], SETTINGS.show(parts[0])))
 
     def show(self, name, result):
@@ -89,24 +89,24 @@ class MatrixCommand:
             try:
                 shown = SETTINGS.show(each)
             except ValueError as error:
-                raise adapter.UsageError(str(error)) from None
+                raise commands.UsageError(str(error)) from None
             result.AppendMessage("%s = %s" % (each, shown))
 
     def report(self, command, exe_ctx, result):
-        expression, options = adapter.parse_matrix_command(command)
+        expression, options = commands.parse_matrix_command(command)
         value = _evaluate(exe_ctx, expression)
         if not value.IsValid() or not value.GetType().IsValid():
-            raise adapter.UsageError("cannot evaluate %s: %s" % (
+            raise commands.UsageError("cannot evaluate %s: %s" % (
                 expression, _first_error(value.GetError().GetCString())))
         value, matrix_type, followed = providers.matrix_value(value)
         if matrix_type is None:
-            raise adapter.UsageError("%s is of type %s, which is not a matrix type "
+            raise commands.UsageError("%s is of type %s, which is not a matrix type "
                                      "(see matrix register)" % (expression, value.GetTypeName()))
         data = providers.read_matrix(value, matrix_type, followed)
         if isinstance(data, str):
             result.AppendMessage(data)
             return
-        result.AppendMessage(adapter.report_or_marker(matrix_type, data, SETTINGS, **options))
+        result.AppendMessage(readout.report_or_marker(matrix_type, data, SETTINGS, **options))
 
 
 def _evaluate(exe_ctx, expression):

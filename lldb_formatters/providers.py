@@ -11,8 +11,8 @@ import struct
 
 import lldb
 
-from matrix_decompose import adapter, catalog
-from matrix_decompose.settings import SETTINGS
+from debugger_common import catalog, readout
+from debugger_common.settings import SETTINGS
 
 _SCALAR_OF_BASIC_TYPE = {lldb.eBasicTypeFloat: "float", lldb.eBasicTypeDouble: "double"}
 _BASIC_TYPE_OF_SCALAR = {"float": lldb.eBasicTypeFloat, "double": lldb.eBasicTypeDouble}
@@ -126,14 +126,14 @@ def read_matrix(value, matrix_type, followed=None):
     whose value is the address to name when the memory cannot be read.
     """
     if matrix_type.kind == catalog.INCOMPLETE:
-        return adapter.marker(adapter.INCOMPLETE_MESSAGE)
+        return readout.marker(readout.INCOMPLETE_MESSAGE)
     needed = matrix_type.bytes_needed
     if matrix_type.pointer is not None:  # the scalars live where a member points (Eigen::Map)
         return _read_pointed(value, matrix_type.pointer, needed)
     size = value.GetByteSize()
-    problem = size and adapter.size_problem(size, matrix_type)
+    problem = size and readout.size_problem(size, matrix_type)
     if problem:  # a type too small for the registration
-        return adapter.marker(problem)
+        return readout.marker(problem)
     # a dereferenced null pointer has data (zeros) and an error: look at the error
     if followed is None or value.GetError().Success():
         error = lldb.SBError()
@@ -143,8 +143,8 @@ def read_matrix(value, matrix_type, followed=None):
     error = value.GetError()
     address = followed.GetValueAsUnsigned() if followed is not None else value.GetLoadAddress()
     if address == lldb.LLDB_INVALID_ADDRESS:  # optimized out, in registers, ...
-        return adapter.marker(error.GetCString() or "value not available")
-    return adapter.unreadable(needed, address)
+        return readout.marker(error.GetCString() or "value not available")
+    return readout.unreadable(needed, address)
 
 
 def _read_pointed(value, offset, needed):
@@ -154,13 +154,13 @@ def _read_pointed(value, offset, needed):
     error = lldb.SBError()
     raw = value.GetData().ReadRawData(error, 0, offset + size)
     if raw is None or not error.Success() or len(raw) < offset + size:
-        return adapter.marker(value.GetError().GetCString() or "value not available")
+        return readout.marker(value.GetError().GetCString() or "value not available")
     order = "little" if target.GetByteOrder() == lldb.eByteOrderLittle else "big"
     address = int.from_bytes(raw[offset:offset + size], order)
     raw = value.GetProcess().ReadMemory(address, needed, error) if address else None
     if raw is not None and error.Success() and len(raw) >= needed:
         return raw
-    return adapter.unreadable(needed, address)
+    return readout.unreadable(needed, address)
 
 
 def matrix_summary(valobj, internal_dict=None, options=None):
@@ -176,9 +176,9 @@ def matrix_summary(valobj, internal_dict=None, options=None):
         data = read_matrix(value, matrix_type, followed)
         if isinstance(data, str):
             return data
-        return adapter.summary_or_marker(matrix_type, data, SETTINGS) or ""
+        return readout.summary_or_marker(matrix_type, data, SETTINGS) or ""
     except Exception as error:  # never a traceback into the debugger
-        return adapter.error_marker(error)
+        return readout.error_marker(error)
 
 
 # the parts MatrixChildren makes (rows are row0, row1, ...)
@@ -204,7 +204,7 @@ def part_summary(valobj, internal_dict=None, options=None):
         raw = valobj.GetData().ReadRawData(error, 0, valobj.GetByteSize())
         if not error.Success() or raw is None:
             return ""
-        return adapter.child_text(name, struct.unpack("=%d%s" % (count, code), raw), SETTINGS)
+        return readout.child_text(name, struct.unpack("=%d%s" % (count, code), raw), SETTINGS)
     except Exception:  # never a traceback into the debugger
         return ""
 
@@ -246,11 +246,11 @@ class MatrixChildren:
             self.computed_from, self.parts = key, []
             if isinstance(data, str):
                 return self.parts
-            result = adapter.decompose_data(matrix_type, data, SETTINGS)
+            result = readout.decompose_data(matrix_type, data, SETTINGS)
             if result is None:
                 return self.parts
             self.parts = [(name, numbers, matrix_type.scalar)
-                          for name, numbers in adapter.children(result)]
+                          for name, numbers in readout.children(result)]
         except Exception:
             self.parts = []
         return self.parts

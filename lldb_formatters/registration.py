@@ -14,8 +14,8 @@ import subprocess
 
 import lldb
 
-from matrix_decompose import adapter, catalog
-from matrix_decompose.settings import SETTINGS
+from debugger_common import catalog, commands, readout, registrations
+from debugger_common.settings import SETTINGS
 
 CATEGORY = "matrix"
 
@@ -169,7 +169,7 @@ def register_all(debugger, module_name):
     global _module
     _module = module_name
     # LLDB writes what its locale says (ASCII under LC_ALL=C): no degree sign there
-    adapter.set_output_encoding(locale.getpreferredencoding(False))
+    readout.set_output_encoding(locale.getpreferredencoding(False))
     for pattern in catalog.BUILTIN_PATTERNS + catalog.TYPEDEF_PATTERNS:
         add_matrix_pattern(debugger, pattern)
     load_registrations(debugger)
@@ -192,10 +192,10 @@ def load_registrations(debugger, path=None):
     Returns the number of registrations read.
     """
     try:
-        count, errors = adapter.load_registrations(path, trusted=lambda directory: trust_problem(
+        count, errors = registrations.load_registrations(path, trusted=lambda directory: trust_problem(
             debugger, directory), check=lambda matrix_type: check_size(debugger, matrix_type))
     except Exception as error:  # the formatters load whatever the file holds
-        count, errors = 0, [adapter.error_marker(error)]
+        count, errors = 0, [readout.error_marker(error)]
     for error in errors:  # a bad line is reported, never raised
         print("matrix: " + error)
     add_user_types(debugger, [user.pattern for user in catalog.user_types()[:count]])
@@ -227,10 +227,10 @@ def check_size(debugger, matrix_type):
     found = target.FindFirstType(name)
     if not found.IsValid() or not found.GetByteSize():
         return matrix_type  # not a type LLDB knows (yet): checked when a value is shown
-    problem = adapter.size_problem(found.GetCanonicalType().GetByteSize(), matrix_type)
+    problem = readout.size_problem(found.GetCanonicalType().GetByteSize(), matrix_type)
     if problem:
         catalog.unregister_user_type(user.pattern)
-        raise adapter.UsageError("%s: %s" % (name, problem))
+        raise commands.UsageError("%s: %s" % (name, problem))
     return matrix_type
 
 

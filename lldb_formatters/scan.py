@@ -11,8 +11,10 @@ import sys
 
 import lldb
 
-from matrix_decompose import adapter, diff, scan
-from matrix_decompose.settings import SETTINGS
+from matrix_decompose import diff
+
+from debugger_common import commands, readout, scan
+from debugger_common.settings import SETTINGS
 
 from . import providers
 
@@ -117,7 +119,7 @@ def locate(value, count, process):
     read = _process_reader(process)
     if sbtype.IsPointerType():
         if count is None:
-            raise adapter.UsageError("matrix scan: %s is a pointer: give the element count with "
+            raise commands.UsageError("matrix scan: %s is a pointer: give the element count with "
                                      "--count N" % value.GetTypeName())
         return Container(value.GetValueAsUnsigned(), count, sbtype.GetPointeeType(), read)
     if sbtype.IsArrayType():
@@ -128,7 +130,7 @@ def locate(value, count, process):
             error = lldb.SBError()
             data = value.GetData().ReadRawData(error, 0, sbtype.GetByteSize())
             if not error.Success():
-                raise adapter.UsageError("matrix scan: %s" % error.GetCString())
+                raise commands.UsageError("matrix scan: %s" % error.GetCString())
             address, read = scan.reader_over(data)
             return Container(address, total if count is None else min(count, total), element,
                              read, read_is_process=False)
@@ -147,7 +149,7 @@ def locate(value, count, process):
         member = value.GetChildMemberWithName(name)
         if member.IsValid():
             return locate(member, count, process)
-    raise adapter.UsageError("matrix scan: %s is no array, std::array, std::vector or pointer"
+    raise commands.UsageError("matrix scan: %s is no array, std::array, std::vector or pointer"
                              % value.GetTypeName())
 
 
@@ -172,7 +174,7 @@ def element_matrix(container, field):
         for name in field.split("."):
             found = _find_field(matrix_sbtype, name)
             if found is None:
-                raise adapter.UsageError("matrix scan: %s has no member %s" % (
+                raise commands.UsageError("matrix scan: %s has no member %s" % (
                     matrix_sbtype.GetName(), name))
             offset += found[0]
             matrix_sbtype = found[1]
@@ -180,7 +182,7 @@ def element_matrix(container, field):
     if matrix_type is None:
         what = "member %s of %s" % (field, container.element_type.GetName()) if field else \
             "element type %s" % container.element_type.GetName()
-        raise adapter.UsageError("matrix scan: %s is no matrix type (see matrix register; "
+        raise commands.UsageError("matrix scan: %s is no matrix type (see matrix register; "
                                  "--field MEMBER picks a member)" % what)
     name = container.element_type.GetName() if field else matrix_sbtype.GetName()
     return matrix_type, offset, scan.describe(name, field, matrix_type)
@@ -196,7 +198,7 @@ def scan_command(debugger, text, exe_ctx, evaluate):
     expression, options = scan.parse_scan_command(text)
     value = evaluate(exe_ctx, expression)
     if not value.IsValid() or not value.GetType().IsValid():
-        raise adapter.UsageError("cannot evaluate %s: %s" % (
+        raise commands.UsageError("cannot evaluate %s: %s" % (
             expression, value.GetError().GetCString()))
     container = locate(value, options["count"], exe_ctx.GetProcess())
     matrix_type, offset, description = element_matrix(container, options["field"])
@@ -215,7 +217,7 @@ def scan_command(debugger, text, exe_ctx, evaluate):
                            layout=options["layout"], progress=_progress,
                            interrupted=interrupted)
     except scan.Garbage as error:
-        return adapter.marker(str(error))
+        return readout.marker(str(error))
     text = scan.report(result, description, expression, SETTINGS.order)
     if result.interrupted:
         # LLDB drops an interrupted command's result ("... Interrupted."): what was scanned
@@ -237,21 +239,21 @@ def _write_output(debugger, text):
 
 def diff_command(text, exe_ctx, evaluate):
     """``matrix diff A B``: the text (a marker line for a value that cannot be read)."""
-    names = diff.parse_diff_command(text)
+    names = commands.parse_diff_command(text)
     results = []
     for name in names:
         value = evaluate(exe_ctx, name)
         if not value.IsValid() or not value.GetType().IsValid():
-            raise adapter.UsageError("cannot evaluate %s: %s" % (
+            raise commands.UsageError("cannot evaluate %s: %s" % (
                 name, value.GetError().GetCString()))
         value, matrix_type, followed = providers.matrix_value(value)
         if matrix_type is None:
-            raise adapter.UsageError("matrix diff: %s is of type %s, which is not a matrix type"
+            raise commands.UsageError("matrix diff: %s is of type %s, which is not a matrix type"
                                      % (name, value.GetTypeName()))
         data = providers.read_matrix(value, matrix_type, followed)
         if isinstance(data, str):
             return "%s: %s" % (name, data)
-        results.append(adapter.decompose_data(matrix_type, data, SETTINGS, layout=(
+        results.append(readout.decompose_data(matrix_type, data, SETTINGS, layout=(
             None if matrix_type.layout is not None else "column-major")))
     return diff.diff_report(results[0], results[1], names, SETTINGS.precision,
-                            adapter.ascii_output(SETTINGS), SETTINGS.order)
+                            readout.ascii_output(SETTINGS), SETTINGS.order)

@@ -23,7 +23,7 @@ import sys
 
 from .decomposition import decompose
 from .formatting import report
-from .settings import SETTING_DOCS
+from .options import READING_OPTIONS
 
 _NUMBER = re.compile(r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?|[-+]?(?:nan|inf(?:inity)?)\b",
                      re.IGNORECASE)
@@ -147,13 +147,13 @@ def main(argv=None):
                         help="column-major (default: glm, OpenGL, Eigen, Direct3D memory) "
                              "or row-major; math rows (numpy, Eigen <<, lists of rows) "
                              "are read as rows")
-    parser.add_argument("--order", default="xyz", help=SETTING_DOCS["order"][1])
+    parser.add_argument("--order", default="xyz", help=READING_OPTIONS["order"][1])
     parser.add_argument("--dtype", default=None, choices=("float32", "float64"),
                         help="float32 when the numbers came from float32 memory (default: "
                              "float32 when every number has at most 9 significant digits)")
-    parser.add_argument("--depth", default="gl", help=SETTING_DOCS["depth"][1])
-    parser.add_argument("--precision", type=int, default=6, help=SETTING_DOCS["precision"][1])
-    parser.add_argument("--ascii", action="store_true", help=SETTING_DOCS["ascii"][1])
+    parser.add_argument("--depth", default="gl", help=READING_OPTIONS["depth"][1])
+    parser.add_argument("--precision", type=int, default=6, help=READING_OPTIONS["precision"][1])
+    parser.add_argument("--ascii", action="store_true", help=READING_OPTIONS["ascii"][1])
     output = parser.add_mutually_exclusive_group()
     output.add_argument("--json", action="store_true", help="print as_dict() as JSON")
     output.add_argument("--report", action="store_true", help="print the full report")

@@ -126,19 +126,3 @@ def diff_report(a, b, names=("A", "B"), precision=6, ascii=False, order="xyz"):
     lines.append("  largest element difference: %s at row %d, column %d (%s - %s)" % (
         number(largest, digits), where[0], where[1], name_b, name_a))
     return "\n".join(lines)
-
-
-DIFF_USAGE = "usage: matrix diff EXPR_A EXPR_B (quote an expression that has spaces)"
-
-
-def parse_diff_command(text):
-    """``A B`` -> (A, B); UsageError with the reason."""
-    import shlex
-    from .adapter import UsageError
-    try:
-        words = shlex.split(text)
-    except ValueError as error:
-        raise UsageError("%s (%s)" % (DIFF_USAGE, error)) from None
-    if len(words) != 2:
-        raise UsageError(DIFF_USAGE)
-    return words[0], words[1]

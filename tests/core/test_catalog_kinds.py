@@ -13,10 +13,11 @@ import pytest
 from scipy.spatial.transform import Rotation
 
 from builders import glm_perspective
-from matrix_decompose import adapter, catalog, decompose
+from matrix_decompose import decompose
+from debugger_common import catalog, commands, readout
 from matrix_decompose.planar import decompose_planar
 from matrix_decompose.quaternion import read_quaternion, read_trs
-from matrix_decompose.settings import Settings
+from debugger_common.settings import Settings
 
 NAN = float("nan")
 GLM_ALIGNED_MAT3 = "glm::mat<3, 3, float, (glm::qualifier)3>"
@@ -33,8 +34,8 @@ def test_a_padded_mat3_reads_its_columns_not_the_padding():
     assert matrix_type.elements == (0, 4, 8, 16, 20, 24, 32, 36, 40)
     # R = rotate(90 deg about z) * scale(2, 3, 4); padding holds NaN, which must not leak in
     data = _padded_columns([(0, 2, 0), (-3, 0, 0), (0, 0, 4)], NAN)
-    assert adapter.summary_or_marker(matrix_type, data) == "R[xyz]=(0°, 0°, 90°) S=(2, 3, 4)"
-    assert adapter.unpack(matrix_type, data) == (0, 2, 0, -3, 0, 0, 0, 0, 4)
+    assert readout.summary_or_marker(matrix_type, data) == "R[xyz]=(0°, 0°, 90°) S=(2, 3, 4)"
+    assert readout.unpack(matrix_type, data) == (0, 2, 0, -3, 0, 0, 0, 0, 4)
 
 
 def test_a_packed_mat3_stays_contiguous():
@@ -51,7 +52,7 @@ def test_bullet_transform_reads_basis_rows_and_the_origin_apart():
     # rows of four floats (the fourth unused), then the origin
     rows = [(0, -1, 0, NAN), (1, 0, 0, NAN), (0, 0, 1, NAN)]
     data = b"".join(struct.pack("=4f", *row) for row in rows) + struct.pack("=4f", 5, 6, 7, NAN)
-    assert adapter.summary_or_marker(matrix_type, data) == \
+    assert readout.summary_or_marker(matrix_type, data) == \
         "T=(5, 6, 7) R[xyz]=(0°, 0°, 90°) S=(1, 1, 1)"
     assert catalog.classify("btTransform", 128).scalar == "double"
 
@@ -106,11 +107,11 @@ def test_quaternion_children_and_report():
     matrix_type = catalog.classify("Ogre::Quaternion", 16)
     half = math.sqrt(0.5)
     data = struct.pack("=4f", half, 0, half, 0)  # w, x, y, z: 90 degrees about y
-    summary, parts = adapter.summary_and_children(matrix_type, data)
+    summary, parts = readout.summary_and_children(matrix_type, data)
     assert summary == "R[xyz]=(0°, 90°, 0°) gimbal-lock"
     assert [name for name, _ in parts] == ["rotation", "quaternion", "axis", "angle", "norm"]
     assert dict(parts)["angle"] == pytest.approx((90.0,))
-    report = adapter.report_or_marker(matrix_type, data)
+    report = readout.report_or_marker(matrix_type, data)
     assert "axis-angle:  90° about (0, 1, 0)" in report
 
 
@@ -169,7 +170,7 @@ def test_sfml_transform_reads_the_3x3_inside_its_4x4():
     for index, value in zip((0, 1, 4, 5, 12, 13, 15, 10), (m00, m10, m01, m11, m02, m12, 1, 1)):
         values[index] = value
     data = struct.pack("=16f", *values)
-    assert adapter.summary_or_marker(matrix_type, data) == "T=(5, 6) R=30° S=(2, 3)"
+    assert readout.summary_or_marker(matrix_type, data) == "T=(5, 6) R=30° S=(2, 3)"
 
 
 def _projection_bytes(depth):
@@ -183,7 +184,7 @@ def _projection_bytes(depth):
 def test_each_family_reads_projections_with_its_own_depth(name, depth):
     matrix_type = catalog.classify(name, 64)
     assert matrix_type.depth == depth
-    summary = adapter.summary_or_marker(matrix_type, _projection_bytes(depth))
+    summary = readout.summary_or_marker(matrix_type, _projection_bytes(depth))
     assert "near=0.1 far=100" in summary
     assert ("Direct3D/Vulkan" if depth == "d3d" else "OpenGL") in summary
 
@@ -194,9 +195,9 @@ def test_the_depth_setting_and_option_override_the_family():
     settings = Settings()
     assert settings.depth == "auto"
     settings.set("depth", "gl")
-    assert "near=0.1 far=100 (left-handed, OpenGL" in adapter.summary_or_marker(
+    assert "near=0.1 far=100 (left-handed, OpenGL" in readout.summary_or_marker(
         matrix_type, data, settings)
-    assert "OpenGL depth" in adapter.report_or_marker(matrix_type, data, Settings(), depth="gl")
+    assert "OpenGL depth" in readout.report_or_marker(matrix_type, data, Settings(), depth="gl")
     settings.set("depth", "auto")
     assert settings.show("depth") == "auto"
 
@@ -204,7 +205,7 @@ def test_the_depth_setting_and_option_override_the_family():
 def test_elements_off_the_scalar_grid_give_a_marker():
     matrix_type = catalog.MatrixType("user", "float", None, "column-major", 0,
                                      catalog.QUATERNION, (0, 4, 8, 14))
-    assert adapter.summary_or_marker(matrix_type, bytes(32)).startswith("<matrix: elements")
+    assert readout.summary_or_marker(matrix_type, bytes(32)).startswith("<matrix: elements")
 
 
 def test_typedef_names_and_std_array():
@@ -220,13 +221,13 @@ def test_quantities_of_the_new_kinds():
     quaternion = catalog.classify("Ogre::Quaternion", 16)
     half = math.sqrt(0.5)
     data = struct.pack("=4f", half, 0, 0, half)
-    assert adapter.quantity(quaternion, data, "rotation", 2) == pytest.approx(90.0)
-    assert math.isnan(adapter.quantity(quaternion, data, "translation", 0))
+    assert readout.quantity(quaternion, data, "rotation", 2) == pytest.approx(90.0)
+    assert math.isnan(readout.quantity(quaternion, data, "translation", 0))
     planar = catalog.classify("_cairo_matrix", 48)
     data = struct.pack("=6d", *planar_values(5, 6, 30, 2, 3))
-    assert adapter.quantity(planar, data, "rotation", 0) == pytest.approx(30.0)
-    assert math.isnan(adapter.quantity(planar, data, "rotation", 2))
-    assert adapter.quantity(planar, data, "finite") == 1.0
+    assert readout.quantity(planar, data, "rotation", 0) == pytest.approx(30.0)
+    assert math.isnan(readout.quantity(planar, data, "rotation", 2))
+    assert readout.quantity(planar, data, "finite") == 1.0
 
 
 @pytest.fixture
@@ -236,19 +237,19 @@ def clean_registrations():
 
 
 def test_register_options_build_each_kind(clean_registrations):
-    strided = adapter.parse_register_command("^PaddedBasis$ --shape 3x3 --stride 16")
+    strided = commands.parse_register_command("^PaddedBasis$ --shape 3x3 --stride 16")
     assert strided.elements == (0, 4, 8, 16, 20, 24, 32, 36, 40)
-    rows = adapter.parse_register_command("^Rows$ --shape 3x4 --layout row-major --stride 48 "
+    rows = commands.parse_register_command("^Rows$ --shape 3x4 --layout row-major --stride 48 "
                                           "--scalar double")
     assert rows.elements[:5] == (0, 8, 16, 24, 48)
-    quaternion = adapter.parse_register_command("^Q$ --kind quaternion --components wxyz "
+    quaternion = commands.parse_register_command("^Q$ --kind quaternion --components wxyz "
                                                 "--offset 4")
     assert quaternion.elements == (4, 8, 12, 16)
-    named = adapter.parse_register_command("^N$ --kind quaternion --w qw --x qx --y qy --z qz")
+    named = commands.parse_register_command("^N$ --kind quaternion --w qw --x qx --y qy --z qz")
     assert named.members == (("qw", 0), ("qx", 0), ("qy", 0), ("qz", 0))
-    planar = adapter.parse_register_command("^P$ --kind 2d --shape 3x3 --layout row-major")
+    planar = commands.parse_register_command("^P$ --kind 2d --shape 3x3 --layout row-major")
     assert planar.elements == (0, 12, 4, 16, 8, 20, 24, 28, 32)  # m00 m10 m01 m11 m02 m12 ...
-    spaced = adapter.parse_register_command('"^Grid<3, 3, float>$" --shape 3x3')
+    spaced = commands.parse_register_command('"^Grid<3, 3, float>$" --shape 3x3')
     assert catalog.classify("Grid<3, 3, float>") == spaced
 
 
@@ -262,18 +263,18 @@ def test_register_options_build_each_kind(clean_registrations):
     ("^X$ --basis b", "kind matrix has no member basis"),
 ])
 def test_register_refuses_what_it_cannot_read(line, message, clean_registrations):
-    with pytest.raises(adapter.UsageError) as error:
-        adapter.parse_register_command(line)
+    with pytest.raises(commands.UsageError) as error:
+        commands.parse_register_command(line)
     assert message in str(error.value)
     assert catalog.user_types() == []
 
 
 def test_a_registered_quaternion_reads_from_bytes(clean_registrations):
-    matrix_type = adapter.parse_register_command("^Q$ --kind quaternion --components wxyz "
+    matrix_type = commands.parse_register_command("^Q$ --kind quaternion --components wxyz "
                                                  "--scalar double --offset 8")
     half = math.sqrt(0.5)
     data = struct.pack("=q4d", 7, half, 0, 0, half)
-    assert adapter.summary_or_marker(matrix_type, data) == "R[xyz]=(0°, 0°, 90°)"
+    assert readout.summary_or_marker(matrix_type, data) == "R[xyz]=(0°, 0°, 90°)"
 
 
 def test_eigen_3x4_matrix_is_the_affine_with_its_bottom_row_implied():
@@ -281,7 +282,7 @@ def test_eigen_3x4_matrix_is_the_affine_with_its_bottom_row_implied():
     assert (matrix_type.shape, matrix_type.layout) == ((3, 4), "column-major")
     columns = [(0, 2, 0), (-3, 0, 0), (0, 0, 4), (1, 2, 3)]  # R(90 about z) * S(2, 3, 4), T
     data = struct.pack("=12f", *[value for column in columns for value in column])
-    assert adapter.summary_or_marker(matrix_type, data) == \
+    assert readout.summary_or_marker(matrix_type, data) == \
         "T=(1, 2, 3) R[xyz]=(0°, 0°, 90°) S=(2, 3, 4)"
     assert catalog.classify("Eigen::Matrix<float, 3, 4, 1, 3, 4>", 48).layout == "row-major"
 
@@ -293,11 +294,11 @@ def test_trs_and_rotator_markers():
     rotator = catalog.classify("FRotator", 24)
     offsets = {"Pitch": 0, "Yaw": 8, "Roll": 16}
     resolved = catalog.resolve(rotator, offsets.get)
-    assert adapter.summary_or_marker(resolved, struct.pack("=3d", 10, NAN, 30)) == \
+    assert readout.summary_or_marker(resolved, struct.pack("=3d", 10, NAN, 30)) == \
         "non-finite: nan in yaw"
-    assert adapter.summary_or_marker(resolved, struct.pack("=3d", 10, 20, 30)) == \
+    assert readout.summary_or_marker(resolved, struct.pack("=3d", 10, 20, 30)) == \
         "R[pitch,yaw,roll]=(10°, 20°, 30°)"
-    assert adapter.summary_or_marker(resolved, b"\0" * 8).startswith("<matrix: 8 bytes where")
+    assert readout.summary_or_marker(resolved, b"\0" * 8).startswith("<matrix: 8 bytes where")
 
 
 def test_eigen_maps_read_where_their_pointer_points():

@@ -3,7 +3,9 @@
 import math
 
 from matrix_decompose import diff
-from matrix_decompose.adapter import UsageError
+
+from debugger_common import commands
+from debugger_common.commands import UsageError
 from matrix_decompose.decomposition import decompose
 
 import builders
@@ -61,9 +63,9 @@ def test_shapes_must_match():
 
 
 def test_arguments():
-    assert diff.parse_diff_command("bones[1] 'a + b'") == ("bones[1]", "a + b")
+    assert commands.parse_diff_command("bones[1] 'a + b'") == ("bones[1]", "a + b")
     with pytest.raises(UsageError):
-        diff.parse_diff_command("only_one")
+        commands.parse_diff_command("only_one")
 
 
 def test_other_kinds_get_a_marker_not_an_exception():

@@ -6,16 +6,16 @@ import os
 
 import pytest
 
-PACKAGE = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(
-    os.path.abspath(__file__)))), "matrix_decompose")
-MODULES = sorted(name[:-3] for name in os.listdir(PACKAGE)
-                 if name.endswith(".py") and name not in ("__main__.py",))
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+PACKAGES = ("matrix_decompose", "debugger_common", "matrix_install")
+MODULES = sorted(package if name == "__init__.py" else package + "." + name[:-3]
+                 for package in PACKAGES for name in os.listdir(os.path.join(ROOT, package))
+                 if name.endswith(".py") and name != "__main__.py")
 
 
 @pytest.mark.parametrize("name", MODULES)
 def test_examples_in_docstrings(name):
-    module = importlib.import_module("matrix_decompose" if name == "__init__"
-                                     else "matrix_decompose." + name)
+    module = importlib.import_module(name)
     failed, _ = doctest.testmod(module, optionflags=doctest.ELLIPSIS)
     assert failed == 0
 

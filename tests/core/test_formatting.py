@@ -125,10 +125,10 @@ def test_children_parts_are_cleaned_of_rounding_noise():
     import math
     import struct
 
-    from matrix_decompose import adapter
+    from debugger_common import readout
     c, s = math.cos(math.radians(30)), math.sin(math.radians(30))
     flat = [2 * c, 2 * s, 0, 0, -3 * s, 3 * c, 0, 0, 0, 0, 4, 0, 1, 2, 3, 1]
-    parts = dict(adapter.children(decompose(flat)))
+    parts = dict(readout.children(decompose(flat)))
     assert parts["translation"] == (1.0, 2.0, 3.0)
     assert parts["rotation"] == (0.0, 0.0, 30.0)  # not 29.999999999999996, not -0.0
     assert parts["scale"] == (2.0, 3.0, 4.0)
@@ -138,6 +138,6 @@ def test_children_parts_are_cleaned_of_rounding_noise():
     assert parts["row0"] == tuple(flat[0::4])  # the rows stay the stored numbers
     # float32: only noise around 0 is cleaned; float32 display does the rest
     flat32 = struct.unpack("16f", struct.pack("16f", *flat))
-    parts32 = dict(adapter.children(decompose(flat32, dtype="float32")))
+    parts32 = dict(readout.children(decompose(flat32, dtype="float32")))
     assert parts32["rotation"][:2] == (0.0, 0.0) and abs(parts32["rotation"][2] - 30) < 1e-5
     assert struct.unpack("3f", struct.pack("3f", *parts32["scale"])) == (2.0, 3.0, 4.0)

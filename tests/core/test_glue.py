@@ -11,8 +11,8 @@ import struct
 
 import pytest
 
-from matrix_decompose import adapter, catalog
-from matrix_decompose.settings import SETTING_DOCS, Settings
+from debugger_common import catalog, commands, readout
+from debugger_common.settings import SETTING_DOCS, Settings
 
 
 @pytest.mark.parametrize("name, size, expected", [
@@ -48,13 +48,13 @@ def test_catalog_never_raises_and_knows_what_is_no_matrix(name):
     ("--frobnicate m", "unknown option --frobnicate"),
 ])
 def test_matrix_command_errors_are_one_line(text, message):
-    with pytest.raises(adapter.UsageError) as raised:
-        adapter.parse_matrix_command(text)
+    with pytest.raises(commands.UsageError) as raised:
+        commands.parse_matrix_command(text)
     assert message in str(raised.value) and "\n" not in str(raised.value)
 
 
 def test_matrix_command_options():
-    assert adapter.parse_matrix_command("nodes[2].local --order zyx --depth d3d") == (
+    assert commands.parse_matrix_command("nodes[2].local --order zyx --depth d3d") == (
         "nodes[2].local", {"order": "zyx", "layout": None, "depth": "d3d"})
 
 
@@ -67,8 +67,8 @@ def test_matrix_command_options():
 ])
 def test_register_command_errors_are_one_line(text, message):
     try:
-        with pytest.raises(adapter.UsageError) as raised:
-            adapter.parse_register_command(text)
+        with pytest.raises(commands.UsageError) as raised:
+            commands.parse_register_command(text)
     finally:
         catalog.clear_user_types()
     assert message in str(raised.value) and "\n" not in str(raised.value)
@@ -84,28 +84,28 @@ def _bytes(values):
 def test_quantity_of_an_affine_matrix():
     # glm::translate(1, 2, 3) * glm::scale(2, 3, 4), column-major
     data = _bytes([2, 0, 0, 0, 0, 3, 0, 0, 0, 0, 4, 0, 1, 2, 3, 1])
-    assert adapter.quantity(_GLM, data, "translation", 2) == 3.0
-    assert adapter.quantity(_GLM, data, "scale", 1) == 3.0
-    assert adapter.quantity(_GLM, data, "determinant") == 24.0
-    assert adapter.quantity(_GLM, data, "finite") == 1.0
+    assert readout.quantity(_GLM, data, "translation", 2) == 3.0
+    assert readout.quantity(_GLM, data, "scale", 1) == 3.0
+    assert readout.quantity(_GLM, data, "determinant") == 24.0
+    assert readout.quantity(_GLM, data, "finite") == 1.0
 
 
 def test_quantity_is_nan_where_there_is_no_such_part():
     nan_matrix = _bytes([math.nan] + [0.0] * 15)
-    assert adapter.quantity(_GLM, nan_matrix, "finite") == 0.0
-    assert math.isnan(adapter.quantity(_GLM, nan_matrix, "translation", 0))
+    assert readout.quantity(_GLM, nan_matrix, "finite") == 0.0
+    assert math.isnan(readout.quantity(_GLM, nan_matrix, "translation", 0))
     # glm::perspective(90°, 1, 1, 3): no translation, rotation or scale to report
     perspective = _bytes([1, 0, 0, 0, 0, 1, 0, 0, 0, 0, -2, -1, 0, 0, -3, 0])
-    assert math.isnan(adapter.quantity(_GLM, perspective, "rotation", 0))
+    assert math.isnan(readout.quantity(_GLM, perspective, "rotation", 0))
     too_short = b"\0" * 10
-    assert adapter.quantity(_GLM, too_short, "finite") == 0.0
-    assert math.isnan(adapter.quantity(_GLM, too_short, "scale", 0))
+    assert readout.quantity(_GLM, too_short, "finite") == 0.0
+    assert math.isnan(readout.quantity(_GLM, too_short, "scale", 0))
 
 
 @pytest.mark.parametrize("name, index", [("bogus", 0), ("translation", 3), ("scale", -1)])
 def test_quantity_refuses_a_bad_name_or_index(name, index):
     with pytest.raises(ValueError):
-        adapter.quantity(_GLM, _bytes([1.0] * 16), name, index)
+        readout.quantity(_GLM, _bytes([1.0] * 16), name, index)
 
 
 def test_settings_parse_check_and_reset():
@@ -124,9 +124,9 @@ def test_settings_parse_check_and_reset():
 
 
 def test_error_markers_say_what_happened_or_what_it_was():
-    assert adapter.error_marker(ValueError("68 bytes where 128 are needed")) == \
+    assert readout.error_marker(ValueError("68 bytes where 128 are needed")) == \
         "<matrix: 68 bytes where 128 are needed>"
-    assert adapter.error_marker(ZeroDivisionError()) == "<matrix: ZeroDivisionError>"
+    assert readout.error_marker(ZeroDivisionError()) == "<matrix: ZeroDivisionError>"
 
 
 def test_debug_writes_the_swallowed_traceback_to_stderr(capsys):
@@ -138,10 +138,10 @@ def test_debug_writes_the_swallowed_traceback_to_stderr(capsys):
     try:
         failing()
     except RuntimeError as error:
-        assert adapter.error_marker(error, settings) == "<matrix: a bug in the printers>"
+        assert readout.error_marker(error, settings) == "<matrix: a bug in the printers>"
         assert capsys.readouterr().err == ""  # silence for users
         settings.set("debug", "on")
-        assert adapter.error_marker(error, settings) == "<matrix: a bug in the printers>"
+        assert readout.error_marker(error, settings) == "<matrix: a bug in the printers>"
     trail = capsys.readouterr().err
     assert trail.startswith("matrix debug: Traceback")
     assert "in failing" in trail and "RuntimeError: a bug in the printers" in trail

@@ -8,7 +8,13 @@ import ast
 import os
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-PACKAGES = ("matrix_decompose", "gdb_printers", "lldb_formatters")
+PACKAGES = ("matrix_decompose", "debugger_common", "matrix_install", "gdb_printers",
+            "lldb_formatters")
+# each package may import only the packages listed for it (and the standard library)
+LAYERS = {"matrix_decompose": set(), "debugger_common": {"matrix_decompose"},
+          "matrix_install": set(), "gdb_printers": {"matrix_decompose", "debugger_common", "gdb"},
+          "lldb_formatters": {"matrix_decompose", "debugger_common", "lldb"}}
+DEBUGGERS_AND_OURS = set(PACKAGES) | {"gdb", "lldb"}
 
 
 def _modules():
@@ -37,6 +43,14 @@ def _imported(module, path):
             names.add(target)
             names.update(target + "." + alias.name for alias in node.names)
     return names
+
+
+def _top_level_imports():
+    """{package: the top-level names its modules import}."""
+    found = {package: set() for package in PACKAGES}
+    for module, path in _modules().items():
+        found[module.split(".")[0]].update(name.split(".")[0] for name in _imported(module, path))
+    return found
 
 
 def import_graph():
@@ -83,3 +97,17 @@ def test_the_graph_sees_function_level_imports():
 
 def test_no_import_cycles():
     assert cycles(import_graph()) == []
+
+
+def test_each_package_imports_only_the_layers_below_it():
+    """The math knows no debugger and no glue; the glue knows no debugger; the installer
+    stands alone: what the README's layout section says."""
+    for package, names in _top_level_imports().items():
+        ours = (names & DEBUGGERS_AND_OURS) - {package}
+        assert ours <= LAYERS[package], (package, sorted(ours - LAYERS[package]))
+
+
+def test_the_layer_check_sees_a_violation():
+    imports = _top_level_imports()
+    assert "matrix_decompose" in imports["debugger_common"]
+    assert "gdb" in imports["gdb_printers"] and "lldb" in imports["lldb_formatters"]

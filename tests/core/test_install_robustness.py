@@ -9,7 +9,7 @@ import os
 
 import pytest
 
-from matrix_decompose import install
+import matrix_install as install
 
 AS_ROOT = hasattr(os, "geteuid") and os.geteuid() == 0
 

@@ -10,7 +10,9 @@ import pytest
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
-CORE_FILES = sorted(glob.glob(os.path.join(ROOT, "matrix_decompose", "*.py")))
+# everything the debuggers' embedded Pythons run, or the installer runs under any python3
+CORE_FILES = sorted(path for package in ("matrix_decompose", "debugger_common", "matrix_install")
+                    for path in glob.glob(os.path.join(ROOT, package, "*.py")))
 DEBUGGER_PYTHON = "/usr/bin/python3"
 
 # standard-library names newer than 3.8 that ast's feature_version cannot see
@@ -24,7 +26,7 @@ def test_core_files_exist():
             "cli.py"} <= names
 
 
-@pytest.mark.parametrize("path", CORE_FILES, ids=os.path.basename)
+@pytest.mark.parametrize("path", CORE_FILES, ids=lambda path: os.path.relpath(path, ROOT))
 def test_parses_as_python_38(path):
     with open(path, encoding="utf-8") as handle:
         tree = ast.parse(handle.read(), filename=path, feature_version=(3, 8))
@@ -43,14 +45,14 @@ def test_feature_version_check_rejects_newer_syntax():
         ast.parse("match x:\n    case 1:\n        pass\n", feature_version=(3, 8))
 
 
-BULK_PATH = "scan.py"  # matrix scan's fast path: numpy imported there only, inside a try
+BULK_PATH = os.path.join("matrix_decompose", "batch.py")  # matrix scan's fast path: numpy imported there only, inside a try
 
 
 def test_core_never_imports_numpy():
     for path in CORE_FILES:
         with open(path, encoding="utf-8") as handle:
             tree = ast.parse(handle.read())
-        if os.path.basename(path) == BULK_PATH:
+        if path.endswith(os.sep + BULK_PATH):
             guarded = [node for node in ast.walk(tree) if isinstance(node, ast.Try)
                        for inner in node.body if isinstance(inner, ast.Import)
                        and inner.names[0].name == "numpy"]

@@ -11,14 +11,14 @@ import warnings
 
 import pytest
 
-from matrix_decompose import adapter, catalog
+from debugger_common import catalog, commands, readout, registrations
 
 EIGEN_AFFINE = "Eigen::Transform<double, 3, 2, 0>"
 
 
 @pytest.fixture(autouse=True)
 def no_registrations(monkeypatch):
-    monkeypatch.delenv(adapter.REGISTRATIONS_ENV, raising=False)
+    monkeypatch.delenv(registrations.REGISTRATIONS_ENV, raising=False)
     catalog.clear_user_types()
     yield
     catalog.clear_user_types()
@@ -33,9 +33,9 @@ def test_a_bare_word_is_anchored_and_never_shadows_the_catalog():
 
 
 def test_a_catalog_type_is_shadowed_only_when_the_line_says_so():
-    adapter.parse_register_command("register ^Eigen::Transform<.*>$ --offset 4")
+    commands.parse_register_command("register ^Eigen::Transform<.*>$ --offset 4")
     assert catalog.classify(EIGEN_AFFINE).family == "eigen"
-    adapter.parse_register_command("register ^Eigen::Transform<.*>$ --offset 4 --override-catalog")
+    commands.parse_register_command("register ^Eigen::Transform<.*>$ --offset 4 --override-catalog")
     assert catalog.classify(EIGEN_AFFINE) == catalog.MatrixType("user", "float", (4, 4),
                                                                 "column-major", 4)
 
@@ -62,11 +62,11 @@ def test_every_registration_change_bumps_the_generation_and_classify_sees_it():
 def test_bytes_needed_is_offset_plus_the_scalars_span():
     plain = catalog.MatrixType("user", "double", (4, 4), "column-major", 8)
     assert plain.bytes_needed == 8 + 16 * 8
-    assert adapter.size_problem(135, plain) == "135 bytes where 136 are needed"
-    assert adapter.size_problem(136, plain) is None
+    assert readout.size_problem(135, plain) == "135 bytes where 136 are needed"
+    assert readout.size_problem(136, plain) is None
     picked = catalog.register_user_type("Q", kind="quaternion", offset=4)
     assert picked.bytes_needed == 4 + 4 * 4
-    assert len(adapter.unpack(picked, b"\0" * 20)) == 4
+    assert len(readout.unpack(picked, b"\0" * 20)) == 4
 
 
 def test_anchored_patterns_are_kept_and_others_wrapped():
@@ -105,14 +105,14 @@ def test_bounded_patterns_are_accepted():
 def test_a_regex_python_warns_about_is_refused_without_a_warning():
     with warnings.catch_warnings(record=True) as seen:
         warnings.simplefilter("always")
-        with pytest.raises(adapter.UsageError, match="Possible nested set"):
-            adapter.parse_register_command("register [[:alpha:]")
+        with pytest.raises(commands.UsageError, match="Possible nested set"):
+            commands.parse_register_command("register [[:alpha:]")
     assert seen == []
 
 
 def test_backslashes_are_kept_and_quotes_still_group():
-    adapter.parse_register_command(r"matrix register ^Hold\w+$ --offset 8")
-    adapter.parse_register_command(r"register '^With Space\d$'")
+    commands.parse_register_command(r"matrix register ^Hold\w+$ --offset 8")
+    commands.parse_register_command(r"register '^With Space\d$'")
     assert [user.pattern for user in catalog.user_types()] == [r"^With Space\d$", r"^Hold\w+$"]
     assert catalog.classify("HoldTransform").offset == 8
 
@@ -152,7 +152,7 @@ def test_plain_names_are_found_by_name_and_the_newest_registration_wins():
 
 def _traced_lines(function):
     """How many lines of the core run while ``function`` runs (deterministic, unlike time)."""
-    core = os.path.dirname(adapter.__file__)
+    core = os.path.dirname(readout.__file__)
     count = [0]
 
     def trace(frame, event, argument):
@@ -174,7 +174,7 @@ def test_registration_is_linear_in_the_file_length(tmp_path):
         path = tmp_path / ("types%d" % lines)
         path.write_text("".join("register ^Type%d$ --offset 8\n" % index for index in range(lines)))
         catalog.clear_user_types()
-        work = _traced_lines(lambda: adapter.load_registrations(str(path)))
+        work = _traced_lines(lambda: registrations.load_registrations(str(path)))
         assert len(catalog.user_types()) == lines
         return work
 
@@ -187,9 +187,9 @@ def test_only_a_regular_file_within_the_size_cap_is_read(tmp_path):
                          ("dangling", str(tmp_path / "missing"))):
         os.symlink(target, str(tmp_path / name))
     os.mkfifo(str(tmp_path / "fifo"))
-    (tmp_path / "huge").write_bytes(b"#" * (adapter.REGISTRATIONS_MAX_BYTES + 1))
+    (tmp_path / "huge").write_bytes(b"#" * (registrations.REGISTRATIONS_MAX_BYTES + 1))
     (tmp_path / "directory").mkdir()
-    found = {name: adapter.load_registrations(str(tmp_path / name)) for name in
+    found = {name: registrations.load_registrations(str(tmp_path / name)) for name in
              ("zero", "stdin", "dangling", "fifo", "huge", "directory", "none")}
     assert found == {
         "zero": (0, ["%s/zero: not a regular file, not read" % tmp_path]),
@@ -206,7 +206,7 @@ def test_bad_lines_are_reported_and_the_others_kept(tmp_path):
     path = tmp_path / "types"
     path.write_bytes(b"# ours\nregister ^A$\n\xc3( register ^B$\nregister ^C$ --scalar half\r\n"
                      b"register ^D$\r\n")
-    count, errors = adapter.load_registrations(str(path))
+    count, errors = registrations.load_registrations(str(path))
     assert count == 2 and [user.pattern for user in catalog.user_types()] == ["^D$", "^A$"]
     assert errors == ["%s:3: not UTF-8 (byte 0xc3 at column 1), line skipped" % path,
                       "%s:4: unknown scalar 'half' (expected float or double)" % path]
@@ -217,13 +217,13 @@ def test_the_start_directory_is_read_only_when_trusted(tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)
     here = os.path.realpath(str(tmp_path))
     asked = []
-    count, errors = adapter.load_registrations(
+    count, errors = registrations.load_registrations(
         trusted=lambda directory: asked.append(directory) or "say `trust %s`" % directory)
     assert (count, asked) == (0, [here])
     assert errors == ["%s: not loaded: say `trust %s`" % (tmp_path / ".matrix-types", here)]
-    assert adapter.load_registrations(trusted=lambda directory: None) == (1, [])
+    assert registrations.load_registrations(trusted=lambda directory: None) == (1, [])
     # no trust check at all: not read either
-    assert adapter.load_registrations()[0] == 0
+    assert registrations.load_registrations()[0] == 0
     # a file the user names is trusted, wherever it is
-    monkeypatch.setenv(adapter.REGISTRATIONS_ENV, str(tmp_path / ".matrix-types"))
-    assert adapter.load_registrations(trusted=lambda directory: "never") == (1, [])
+    monkeypatch.setenv(registrations.REGISTRATIONS_ENV, str(tmp_path / ".matrix-types"))
+    assert registrations.load_registrations(trusted=lambda directory: "never") == (1, [])

@@ -14,11 +14,13 @@ import struct
 
 import pytest
 
-from matrix_decompose import euler, scan
-from matrix_decompose.adapter import UsageError
-from matrix_decompose.catalog import MatrixType
+from matrix_decompose import batch, euler
+
+from debugger_common import scan
+from debugger_common.commands import UsageError
+from debugger_common.catalog import MatrixType
 from matrix_decompose.decomposition import PRECISIONS, decompose
-from matrix_decompose.settings import Settings
+from debugger_common.settings import Settings
 
 import builders
 
@@ -122,25 +124,25 @@ def _same_angles(first, second, tolerance):
 def test_vectorised_elements_agree_with_decompose(name, order, adversarial):
     matrix_type = TYPES[name]
     values = _batch(hash((name, order, adversarial)) & 0xFFFF, matrix_type, 300, adversarial)
-    batch = scan.decompose_batch(np, _canonical(values, matrix_type), matrix_type.dtype, order)
+    found = batch.decompose_batch(np, _canonical(values, matrix_type), matrix_type.dtype, order)
     tolerance = 1e-9 if matrix_type.scalar == "double" else 1e-7
-    for index in np.nonzero(batch.sure)[0].tolist():
+    for index in np.nonzero(found.sure)[0].tolist():
         expected = decompose(values[index].tolist(), matrix_type.layout, order,
                              matrix_type.dtype)
-        kind, flags = scan.classify(expected)
-        got_flags = [flag for flag in scan.FLAGS if batch.flags[index] & scan._FLAG_BITS[flag]]
+        kind, flags = batch.classify(expected)
+        got_flags = [flag for flag in batch.FLAGS if found.flags[index] & batch.FLAG_BITS[flag]]
         assert (kind, flags) == ("affine", got_flags), index
-        assert np.allclose(batch.scale[:, index], expected.scale, rtol=tolerance, atol=0)
-        assert np.allclose(batch.translation[:, index], expected.translation, rtol=tolerance,
+        assert np.allclose(found.scale[:, index], expected.scale, rtol=tolerance, atol=0)
+        assert np.allclose(found.translation[:, index], expected.translation, rtol=tolerance,
                            atol=tolerance)
-        assert np.allclose(batch.shear[:, index], expected.shear, rtol=1e-6, atol=1e-12)
-        rebuilt = euler.matrix_from_angles([math.radians(a) for a in batch.rotation[:, index]],
+        assert np.allclose(found.shear[:, index], expected.shear, rtol=1e-6, atol=1e-12)
+        rebuilt = euler.matrix_from_angles([math.radians(a) for a in found.rotation[:, index]],
                                            order)
         assert np.allclose(rebuilt, expected.rotation_matrix, atol=1e-9)
-        assert _same_angles(batch.rotation[:, index], expected.rotation, 1e-6), \
-            (batch.rotation[:, index], expected.rotation)
+        assert _same_angles(found.rotation[:, index], expected.rotation, 1e-6), \
+            (found.rotation[:, index], expected.rotation)
     if not adversarial:  # the fast path is not vacuous: it decides nearly all clean elements
-        assert batch.sure.mean() > 0.9
+        assert found.sure.mean() > 0.9
 
 
 def _read_from(memory, base=0x10000, holes=()):

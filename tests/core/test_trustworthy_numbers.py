@@ -13,7 +13,7 @@ import pytest
 
 from builders import affine, column_major, euler_rotation, float32, rotation_about, row_major
 from glm_oracle import glm_matrices  # noqa: F401  (the fixture)
-from matrix_decompose import AFFINE, DEGENERATE, PROJECTIVE, CONVENTIONS, decompose
+from matrix_decompose import AFFINE, CONVENTIONS, DEGENERATE, PROJECTIVE, decompose
 from matrix_decompose.formatting import report
 
 U32 = 2.0 ** -24

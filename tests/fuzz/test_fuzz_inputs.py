@@ -13,7 +13,9 @@ import pytest
 
 from fuzzing import registration_line, scaled, seed
 
-from matrix_decompose import adapter, catalog, cli
+from matrix_decompose import cli
+
+from debugger_common import catalog, registrations
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 WORDS = ["--layout", "row-major", "column-major", "--order", "xyz", "ZYX", "zxz", "bogus",
@@ -93,7 +95,7 @@ def test_random_registration_files_load_and_patterns_stay_cheap(tmp_path):
     for case in range(scaled(200)):
         catalog.clear_user_types()
         path.write_bytes(b"\n".join(registration_line(generator) for _ in range(30)))
-        count, errors = adapter.load_registrations(str(path))
+        count, errors = registrations.load_registrations(str(path))
         where = "seed %d case %d" % (seed(), case)
         assert all(error.startswith("%s:" % path) and "\n" not in error for error in errors), \
             (where, errors)

@@ -4,7 +4,7 @@ traceback on stderr too; off (the default), only the one-line marker."""
 from gdb_harness import NO_TRACEBACK, STOP, history, run
 
 # a bug planted in the core: every decomposition fails
-PLANT_BUG = "python import matrix_decompose.adapter as a; a.decompose_data = lambda *x: 1 / 0"
+PLANT_BUG = "python import debugger_common.readout as a; a.decompose_data = lambda *x: 1 / 0"
 
 
 def test_debug_shows_what_the_marker_hides(gdb, matrices):

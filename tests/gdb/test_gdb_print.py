@@ -3,7 +3,7 @@
 import os
 import shutil
 
-from matrix_decompose import catalog
+from debugger_common import catalog
 
 from gdb_harness import LOAD, NO_TRACEBACK, ROOT, STOP, USER_TYPE, history, printed, run, support
 

@@ -17,7 +17,7 @@ import pytest
 import lldb_harness
 
 ROOT = lldb_harness.ROOT
-PACKAGES = ("lldb_formatters", "matrix_decompose")
+PACKAGES = ("lldb_formatters", "matrix_decompose", "debugger_common")
 SOURCES = sorted(path for package in PACKAGES
                  for path in glob.glob(os.path.join(ROOT, package, "*.py")))
 OTHER_PYTHONS = sorted(set(glob.glob(os.path.expanduser("~/.pyenv/versions/3.8*/bin/python3")) +
@@ -33,10 +33,10 @@ class _Constants(types.ModuleType):
 sys.modules["lldb"] = _Constants("lldb")
 import lldb_formatters
 from lldb_formatters import commands, providers, registration
-from matrix_decompose import adapter, catalog
+from debugger_common import catalog, readout
 matrix_type = catalog.classify("glm::mat<4, 4, float, glm::packed_highp>", 64)
 data = struct.pack("=16f", 2, 0, 0, 0, 0, 3, 0, 0, 0, 0, 4, 0, 1, 2, 3, 1)
-print(adapter.summary_or_marker(matrix_type, data))
+print(readout.summary_or_marker(matrix_type, data))
 """
 
 

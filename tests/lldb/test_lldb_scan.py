@@ -138,7 +138,7 @@ def test_diff_of_expressions_and_result_variables(scan_libstdcxx):
 
 def test_status_reports_numpy_in_lldbs_python(monkeypatch):
     import subprocess
-    from matrix_decompose import install
+    import matrix_install as install
     from scan_fixture import SYSTEM
     monkeypatch.setenv("PATH", SYSTEM["PATH"])
     _, python, _ = install.probe_lldb("lldb-16")

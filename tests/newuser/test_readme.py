@@ -133,7 +133,7 @@ def test_every_matrix_printers_command_exists():
     for command_cell, _ in rows:
         words = code(command_cell).split()
         assert words[0] == "matrix-printers"
-        done = subprocess.run([sys.executable, "-m", "matrix_decompose.install", words[1],
+        done = subprocess.run([sys.executable, "-m", "matrix_install", words[1],
                                "--help"], cwd=support.ROOT, capture_output=True, text=True)
         assert done.returncode == 0, words
         for option in re.findall(r"--[a-z]+", code(command_cell)):

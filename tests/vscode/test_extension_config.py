@@ -127,7 +127,7 @@ def test_the_setting_turns_everything_off():
 
 
 def test_matrix_printers_vscode_points_at_the_extension():
-    completed = subprocess.run([sys.executable, "-m", "matrix_decompose.install", "vscode"],
+    completed = subprocess.run([sys.executable, "-m", "matrix_install", "vscode"],
                                capture_output=True, text=True, cwd=vscode_harness.ROOT,
                                timeout=60, check=True)
     assert json.loads(completed.stdout)["configurations"]  # the JSON alone on stdout

@@ -1,34 +1,25 @@
-"""What the debugger adapters call: bytes in, strings and numbers out.
+"""What the debugger adapters call for a value: bytes in, strings and numbers out.
 
 The GDB printers and LLDB formatters find a value's type and bytes; all
 else -- unpacking, deciding whether a plain array is a transform, the
-summary, the children, the ``matrix`` command's arguments and report, the
-user registrations, the error markers -- is here, once.  Nothing here
-raises into a debugger: the ``*_or_marker`` functions return a one-line
-``<matrix: ...>`` marker instead.
+summary, the children, the ``matrix`` command's report, the error markers
+-- is here, once.  Nothing here raises into a debugger: the ``*_or_marker``
+functions return a one-line ``<matrix: ...>`` marker instead.
 """
 
 import math
-import os
-import re
-import shlex
-import stat
 import struct
 import sys
 import traceback
 
-from . import catalog
-from .catalog import array_layout, register_user_type
-from .decomposition import Decomposition, decompose
-from .planar import decompose_planar
-from .quaternion import read_quaternion, read_rotator, read_trs
-from .formatting import degree_sign, display_tolerances, report, summary, triple
-from .layout import normalize_layout
-from .projection import normalize_depth
-from .settings import SETTING_DOCS, SETTINGS
+from matrix_decompose.decomposition import Decomposition, decompose
+from matrix_decompose.formatting import degree_sign, display_tolerances, report, summary, triple
+from matrix_decompose.planar import decompose_planar
+from matrix_decompose.quaternion import read_quaternion, read_rotator, read_trs
 
-REGISTRATIONS_FILE = ".matrix-types"
-REGISTRATIONS_ENV = "MATRIX_TYPES_FILE"
+from . import catalog
+from .catalog import array_layout
+from .settings import SETTINGS
 
 
 # Whether the debugger's output can carry the degree sign; the adapters say
@@ -320,40 +311,6 @@ def child_text(name, numbers, settings=SETTINGS):
     return triple(numbers, settings.precision, 0.0, unit)
 
 
-class UsageError(ValueError):
-    """Bad arguments to a ``matrix`` command; the message is the one line to show."""
-
-
-_OPTION = re.compile(r"(?:^|\s)--(order|layout|depth)(?:\s+|=)(\S+)")
-
-
-def parse_matrix_command(text):
-    """Split ``matrix EXPR [--order O] [--layout L] [--depth gl|d3d]`` arguments.
-
-    Returns (expression, {"order", "layout", "depth"}) with values checked.
-    """
-    options = {"order": None, "layout": None, "depth": None}
-    try:
-        for match in _OPTION.finditer(text):
-            name, value = match.groups()
-            if name == "order":
-                from .euler import convention
-                convention(value)
-                options[name] = value
-            elif name == "layout":
-                options[name] = normalize_layout(value)
-            else:
-                options[name] = normalize_depth(value)
-    except ValueError as error:
-        raise UsageError(str(error)) from None
-    expression = _OPTION.sub(" ", text).strip()
-    if not expression:
-        raise UsageError("usage: matrix EXPR [--order O] [--layout L] [--depth gl|d3d]")
-    if expression.startswith("--"):
-        raise UsageError("unknown option %s" % expression.split()[0])
-    return expression, options
-
-
 def report_or_marker(matrix_type, data, settings=SETTINGS, order=None, layout=None, depth=None):
     """The ``matrix`` command's full report; a marker line when it cannot be made."""
     try:
@@ -366,201 +323,3 @@ def report_or_marker(matrix_type, data, settings=SETTINGS, order=None, layout=No
         return report(result, settings.precision, ascii_output(settings))
     except Exception as error:
         return error_marker(error)
-
-
-REGISTER_USAGE = ("usage: matrix register REGEX [--layout L] [--scalar float|double] "
-                  "[--offset N] [--shape 4x4|3x4|3x3] [--stride BYTES] "
-                  "[--kind matrix|basis-origin|quaternion|trs|2d] [--components xyzw|wxyz] "
-                  "[--MEMBER NAME] [--override-catalog]")
-# options that name members (--basis m_basis) and the kinds they belong to
-_MEMBER_OPTIONS = ("basis", "origin", "w", "x", "y", "z", "translation", "rotation", "scale")
-
-
-def option_value(name, value, rest, usage):
-    """The value of option --``name``: ``value`` (from --name=value) or, without one, the next
-    of the words ``rest``, taken from it."""
-    if value:
-        return value
-    if not rest:
-        raise UsageError("option --%s needs a value; %s" % (name, usage))
-    return rest.pop(0)
-
-
-def parse_register_command(text):
-    """Parse ``REGEX [--layout L] [--scalar float|double] [--offset N]``; register it.
-
-    Returns the MatrixType registered; raises UsageError with the reason.
-    """
-    try:
-        words = split_words(text)
-    except ValueError as error:
-        raise UsageError("%s (%s)" % (REGISTER_USAGE, error)) from None
-    overrides = OVERRIDE_OPTION in words[1:]
-    words = [word for word in words if word != OVERRIDE_OPTION] if overrides else words
-    if words and words[0] == "matrix":
-        words = words[1:]
-    if words and words[0] == "register":
-        words = words[1:]
-    if not words:
-        raise UsageError(REGISTER_USAGE)
-    pattern, options = words[0], {"layout": "column-major", "scalar": "float", "offset": "0",
-                                  "shape": "4x4", "stride": None, "kind": "matrix",
-                                  "components": "xyzw"}
-    options.update((name, None) for name in _MEMBER_OPTIONS)
-    rest = words[1:]
-    while rest:
-        word = rest.pop(0)
-        name, _, value = word[2:].partition("=") if word.startswith("--") else ("", "", "")
-        if name not in options:
-            raise UsageError("unknown option %r; %s" % (word, REGISTER_USAGE))
-        options[name] = option_value(name, value, rest, REGISTER_USAGE)
-    try:
-        shape = tuple(int(side) for side in options["shape"].lower().split("x"))
-        members = {name: options[name] for name in _MEMBER_OPTIONS if options[name] is not None}
-        stride = None if options["stride"] is None else int(options["stride"], 0)
-        return register_user_type(pattern, options["layout"], options["scalar"],
-                                  int(options["offset"], 0), shape, options["kind"], stride,
-                                  options["components"], members, overrides)
-    except (ValueError, re.error) as error:
-        raise UsageError(str(error)) from None
-
-
-OVERRIDE_OPTION = "--override-catalog"
-
-
-def split_words(text):
-    """Shell-style words in which a backslash is itself (``^Hold\\w+$`` stays); quotes group."""
-    lexer = shlex.shlex(text, posix=True)
-    lexer.whitespace_split = True
-    lexer.escape = ""
-    lexer.commenters = ""
-    return list(lexer)
-
-
-REGISTRATIONS_MAX_BYTES = 1 << 20
-
-
-def read_registrations_file(path):
-    """(lines as bytes, None), or (None, the one line saying why not), or (None, None): no file.
-
-    Only a regular file of at most REGISTRATIONS_MAX_BYTES is read (a
-    symlink to /dev/zero or /dev/stdin is refused, never read); opening
-    does not block on a FIFO.
-    """
-    flags = os.O_RDONLY | getattr(os, "O_NONBLOCK", 0) | getattr(os, "O_NOCTTY", 0)
-    try:
-        descriptor = os.open(path, flags)
-    except FileNotFoundError:
-        if os.path.lexists(path):
-            return None, "%s: a dangling symlink, not read" % path
-        return None, None
-    except OSError as error:
-        return None, "%s: cannot read: %s" % (path, error.strerror or error)
-    try:
-        if not stat.S_ISREG(os.fstat(descriptor).st_mode):
-            return None, "%s: not a regular file, not read" % path
-        chunks, size = [], 0
-        while size <= REGISTRATIONS_MAX_BYTES:
-            chunk = os.read(descriptor, REGISTRATIONS_MAX_BYTES + 1 - size)
-            if not chunk:
-                break
-            chunks.append(chunk)
-            size += len(chunk)
-        if size > REGISTRATIONS_MAX_BYTES:
-            return None, "%s: larger than %d bytes, not read" % (path, REGISTRATIONS_MAX_BYTES)
-        return b"".join(chunks).split(b"\n"), None
-    except OSError as error:
-        return None, "%s: cannot read: %s" % (path, error.strerror or error)
-    finally:
-        os.close(descriptor)
-
-
-def load_registrations(path=None, trusted=None, check=None):
-    """Register every line of the registrations file, if there is one.
-
-    ``path``, or $MATRIX_TYPES_FILE, is a file the user named: trusted.
-    Otherwise .matrix-types in the current directory is read only when
-    ``trusted(directory)`` returns None; what it returns instead (how to
-    trust the directory) is reported.  Lines are ``[matrix] register REGEX
-    [options]``; ``#`` starts a comment.  A bad line (not UTF-8, a refused
-    registration) is reported as ``FILE:N: reason`` and the others are kept.
-    Returns (registered count, [error lines]); never raises.
-    """
-    explicit = path or os.environ.get(REGISTRATIONS_ENV)
-    path = explicit or os.path.join(os.getcwd(), REGISTRATIONS_FILE)
-    if not explicit:
-        if not os.path.lexists(path):
-            return 0, []
-        try:
-            refusal = trusted(os.path.dirname(os.path.abspath(path))) if trusted else \
-                "no trust check is available; name it with %s or `matrix load FILE`" % \
-                REGISTRATIONS_ENV
-        except Exception as error:  # a failing check trusts nothing
-            refusal = error_text(error)
-        if refusal:
-            return 0, ["%s: not loaded: %s" % (path, refusal)]
-    lines, error = read_registrations_file(path)
-    if lines is None:
-        if error is None and explicit:
-            error = "%s: no such file" % path
-        return 0, [error] if error else []
-    count, errors = 0, []
-    for number_, raw in enumerate(lines, 1):
-        try:
-            text = raw.decode("utf-8").strip()
-        except UnicodeDecodeError as problem:
-            errors.append("%s:%d: not UTF-8 (byte 0x%02x at column %d), line skipped"
-                          % (path, number_, raw[problem.start], problem.start + 1))
-            continue
-        if not text or text.startswith("#"):
-            continue
-        try:
-            matrix_type = parse_register_command(text)
-            if check is not None:
-                check(matrix_type)
-            count += 1
-        except UsageError as problem:
-            errors.append("%s:%d: %s" % (path, number_, problem))
-    return count, errors
-
-
-def help_text(set_form, show_form):
-    """The ``help matrix`` text, with each debugger's way of writing set and show.
-
-    ``set_form`` and ``show_form`` are e.g. "set matrix %s VALUE" and "show matrix %s".
-    """
-    lines = [_HELP_COMMANDS, "Settings (%s; %s):" % (set_form % "NAME", show_form % "NAME")]
-    for name, (default, doc) in SETTING_DOCS.items():
-        shown = ("on" if default else "off") if isinstance(default, bool) else default
-        lines.append("  %-10s %s Default: %s." % (name, doc, shown))
-    return "\n".join(lines)
-
-
-_HELP_COMMANDS = """\
-Show 4x4 transforms as translation, rotation in degrees and scale.
-
-matrix EXPR [--order O] [--layout L] [--depth gl|d3d]
-    Full report of the matrix EXPR: the numbers as stored, the canonical
-    4x4, translation, rotation, scale, quaternion, axis-angle, shear,
-    determinant, residual, flags and perspective parameters.
-matrix register REGEX [--layout column-major|row-major] [--scalar float|double] [--offset N]
-                [--shape 4x4|3x4|3x3] [--stride BYTES] [--components xyzw|wxyz]
-                [--kind matrix|basis-origin|quaternion|trs|2d] [--MEMBER NAME]
-                [--override-catalog]
-    Show every type whose whole name REGEX matches (^...$ is added where
-    missing; quote it when it has spaces) as a matrix of 16 scalars starting
-    N bytes into the value -- or as the shape, stride and kind given; members
-    by name: --w/--x/--y/--z (quaternion), --basis/--origin,
-    --translation/--rotation/--scale (trs).  A catalog type keeps its
-    reading unless --override-catalog.
-matrix load FILE
-    Read such lines from FILE.  A file .matrix-types in the current
-    directory is read when the printers load if the debugger trusts the
-    directory (GDB: auto-load safe-path; LLDB: target.load-cwd-lldbinit), as is
-    the file named by $MATRIX_TYPES_FILE.
-matrix scan EXPR [--field MEMBER] [--count N] [--list KIND] [--limit K]
-    Every matrix of an array, std::array, std::vector or pointer (--count N):
-    counts per kind and flag, the first K of each anomaly, ranges; --list KIND
-    lists every element of a kind or flag, --layout L reads plain arrays in L.
-matrix diff EXPR_A EXPR_B
-    The transform taking A to B, as B*A^-1 and A^-1*B."""

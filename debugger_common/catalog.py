@@ -39,7 +39,7 @@ import re
 import warnings
 from collections import namedtuple
 
-from .layout import COLUMN_MAJOR, ROW_MAJOR, normalize_layout
+from matrix_decompose.layout import COLUMN_MAJOR, ROW_MAJOR, normalize_layout
 
 FAMILIES = ("glm", "eigen", "directx", "unreal", "qt", "assimp", "bullet", "osg", "ogre",
             "irrlicht", "opencv", "sfml", "cglm", "cairo", "box2d", "vulkan", "arrays", "user")

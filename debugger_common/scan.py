@@ -7,8 +7,9 @@ in chunks of at most ``CHUNK_BYTES``, finding unreadable stretches, taking
 every element apart, counting kinds and flags, keeping the first few
 indices of each anomaly with their summaries, and the report text.
 
-Two paths give the same answer.  With numpy (imported here only, guarded)
-a chunk is decoded with strided views and taken apart by ``decompose_batch``,
+Two paths give the same answer.  With numpy (imported only by
+``matrix_decompose.batch``, guarded) a chunk is decoded with strided views
+and taken apart by ``decompose_batch``,
 a vectorised copy of ``decomposition.decompose`` for the well-conditioned
 majority.  Every element for which any of decompose's decisions (bottom
 row, zero scale, zero shear, mirror, gimbal lock, uniform scale) lies
@@ -17,7 +18,7 @@ handed to the pure-Python ``decompose`` itself, so decisions near a
 tolerance are always decompose's own.  Without numpy every element goes
 through ``decompose``.  Elements whose type has no canonical index map
 (a kind the vectorised path does not know) also go through ``decompose``
-(``adapter.decompose_data``), so any type the catalog and the adapter can
+(``readout.decompose_data``), so any type the catalog and the adapter can
 take apart can be scanned.
 """
 
@@ -25,11 +26,14 @@ import math
 import struct
 import time
 
-from . import euler
-from .adapter import decompose_data, error_text, marker
-from .decomposition import AFFINE, DEGENERATE, NON_FINITE, PRECISIONS, PROJECTIVE
-from .formatting import degree_sign, summary, triple
-from .layout import canonical_rows
+from matrix_decompose.batch import FLAG_BITS, FLAGS, classify, decompose_batch, numpy_or_reason
+from matrix_decompose.decomposition import AFFINE, DEGENERATE, NON_FINITE, PROJECTIVE
+from matrix_decompose.formatting import degree_sign, summary, triple
+from matrix_decompose.layout import canonical_rows, normalize_layout
+
+from .catalog import array_layout
+from .commands import UsageError, option_value
+from .readout import decompose_data, error_text, marker
 
 CHUNK_BYTES = 64 * 1024 * 1024  # the largest single read
 CHUNK_ELEMENTS = 16384          # elements per chunk: numpy's temporaries, progress, Ctrl-C
@@ -37,27 +41,13 @@ MAX_ELEMENTS = 1 << 32          # more than this is garbage, not a container
 MAX_BYTES = 1 << 40
 PROGRESS_AFTER = 1.0            # seconds before the first progress line
 MAX_LISTED = 1000000            # --list shows at most this many elements
-MARGIN = 8.0                    # how far from a threshold the vectorised path decides alone
 
 UNREADABLE = "unreadable"
 KINDS = (AFFINE, DEGENERATE, PROJECTIVE, NON_FINITE, UNREADABLE)
-PERSPECTIVE, MIRRORED, SHEARED, NON_UNIFORM, GIMBAL = (
-    "perspective", "mirrored", "sheared", "non-uniform-scale", "gimbal-lock")
-FLAGS = (PERSPECTIVE, MIRRORED, SHEARED, NON_UNIFORM, GIMBAL)
 ANOMALIES = (NON_FINITE, UNREADABLE, DEGENERATE, PROJECTIVE) + FLAGS
 LIST_CHOICES = KINDS + FLAGS + ("all",)
-_FLAG_BITS = {name: 1 << bit for bit, name in enumerate(FLAGS)}
 _KIND_CODES = {name: code for code, name in enumerate(KINDS)}
 
-
-def numpy_or_reason():
-    """(numpy module, None) where it imports, else (None, the one-line reason)."""
-    try:
-        import numpy
-        numpy.frombuffer(b"\0" * 8, dtype=numpy.float64)
-        return numpy, None
-    except Exception as error:  # missing, or broken for this interpreter
-        return None, "%s: %s" % (type(error).__name__, error)
 
 
 def numpy_status():
@@ -127,152 +117,6 @@ def scalar_offsets(matrix_type):
 def value_span(matrix_type):
     """Bytes from a matrix value's start that hold its numbers."""
     return matrix_type.bytes_needed
-
-
-# -- the vectorised decomposition ---------------------------------------------------
-
-class Batch:
-    """What ``decompose_batch`` found: ``sure`` elements are affine, with these parts."""
-
-    def __init__(self, sure, translation, scale, rotation, shear, flags):
-        self.sure = sure                # bool (n,)
-        self.translation = translation  # (3, n)
-        self.scale = scale              # (3, n)
-        self.rotation = rotation        # (3, n) degrees
-        self.shear = shear              # (3, n)
-        self.flags = flags              # int (n,), bits of FLAGS
-
-
-def _decide(np, values, threshold, sure):
-    """values > threshold, and clear sure where it is within MARGIN of it."""
-    near = (values > threshold / MARGIN) & (values <= threshold * MARGIN)
-    sure &= ~near
-    return values > threshold
-
-
-# norms by sqrt(a*a + b*b + c*c), which over- and underflows where decompose's hypot does
-# not: elements with a column norm outside these bounds are left to decompose
-_NORM_RANGE = (1e-150, 1e150)
-
-
-def decompose_batch(np, canonical, dtype, order):
-    """Take ``canonical`` apart as ``decompose`` does: 16 entries, those of M in column-major
-    order, each an (n,) float64 array (that entry of every element) or a float constant.
-
-    Elements not ``sure`` (non-finite, projective, degenerate, mirrored,
-    gimbal-locked, or any decision within MARGIN of its tolerance) have no
-    parts here: the caller takes them apart with ``decompose``.
-    """
-    precision = PRECISIONS[dtype]
-    tolerance, lock_tolerance = precision.tolerance, precision.lock_tolerance
-    (m00, m10, m20, m30, m01, m11, m21, m31,
-     m02, m12, m22, m32, m03, m13, m23, m33) = canonical
-    absolute, sqrt, maximum = np.abs, np.sqrt, np.maximum
-    arrays = [entry for entry in canonical if not isinstance(entry, float)]
-    with np.errstate(all="ignore"):
-        sure = np.isfinite(arrays[0])
-        for entry in arrays[1:]:
-            sure &= np.isfinite(entry)
-        bottom = maximum(maximum(absolute(m30), absolute(m31)),
-                         maximum(absolute(m32), absolute(m33 - 1.0)))
-        sure &= bottom <= tolerance / MARGIN
-        norm_x = sqrt(m00 * m00 + m10 * m10 + m20 * m20)
-        norm_y = sqrt(m01 * m01 + m11 * m11 + m21 * m21)
-        norm_z = sqrt(m02 * m02 + m12 * m12 + m22 * m22)
-        largest = maximum(maximum(norm_x, norm_y), norm_z)
-        sure &= (largest > _NORM_RANGE[0]) & (largest < _NORM_RANGE[1])
-        zero_limit = (tolerance * MARGIN) * largest
-        sure &= norm_x > zero_limit
-        x0, x1, x2 = m00 / norm_x, m10 / norm_x, m20 / norm_x
-        u_xy = x0 * m01 + x1 * m11 + x2 * m21
-        y0, y1, y2 = m01 - u_xy * x0, m11 - u_xy * x1, m21 - u_xy * x2
-        u_xz = x0 * m02 + x1 * m12 + x2 * m22
-        z0, z1, z2 = m02 - u_xz * x0, m12 - u_xz * x1, m22 - u_xz * x2
-        scale_y = sqrt(y0 * y0 + y1 * y1 + y2 * y2)
-        sure &= scale_y > zero_limit
-        y0, y1, y2 = y0 / scale_y, y1 / scale_y, y2 / scale_y
-        u_yz = y0 * z0 + y1 * z1 + y2 * z2
-        z0, z1, z2 = z0 - u_yz * y0, z1 - u_yz * y1, z2 - u_yz * y2
-        scale_z = sqrt(z0 * z0 + z1 * z1 + z2 * z2)
-        sure &= scale_z > zero_limit
-        z0, z1, z2 = z0 / scale_z, z1 / scale_z, z2 / scale_z
-        shears = []
-        sheared = np.zeros(sure.shape, dtype=bool)
-        for value in (u_xy / scale_y, u_xz / scale_z, u_yz / scale_z):
-            nonzero = _decide(np, absolute(value), tolerance, sure)
-            sheared |= nonzero
-            shears.append(np.where(nonzero, value, 0.0))
-        determinant = (m00 * (m11 * m22 - m12 * m21) - m01 * (m10 * m22 - m12 * m20)
-                       + m02 * (m10 * m21 - m11 * m20))
-        sure &= determinant > 0.0  # mirrored: decompose picks the axis
-        rotation = ((x0, y0, z0), (x1, y1, z1), (x2, y2, z2))
-        angles = _angles_batch(np, rotation, order, lock_tolerance, sure)
-        low = np.minimum(np.minimum(norm_x, scale_y), scale_z)  # all positive where sure
-        high = maximum(maximum(norm_x, scale_y), scale_z)
-        non_uniform = _decide(np, (high - low) / high, tolerance, sure)
-        flags = sheared * _FLAG_BITS[SHEARED] | non_uniform * _FLAG_BITS[NON_UNIFORM]
-    translation = [entry if not isinstance(entry, float) else np.full(sure.shape, entry)
-                   for entry in (m03, m13, m23)]
-    return Batch(sure, np.stack(translation), np.stack([norm_x, scale_y, scale_z]),
-                 np.degrees(np.stack(angles)), np.stack(shears), flags)
-
-
-def _angles_batch(np, rotation, order, lock_tolerance, sure):
-    """``euler.angles_from_matrix`` on arrays; clears ``sure`` near gimbal lock."""
-    plan = euler.solution(order)
-    sign_n, _, is_proper, is_extrinsic, is_odd = plan[9:]
-    entries = rotation[0] + rotation[1] + rotation[2]
-    p, q, middle, middle_1, middle_2, num_a, num_b, den_c, den_d = (  # 9 + n: entry n negated
-        None if index is None else entries[index] if index < 9 else -entries[index - 9]
-        for index in plan[:9])
-    cos_b = np.sqrt(p * p + q * q)  # entries of a rotation: no overflow to guard against
-    pinned, s, c = np.arctan2(p, q), p / cos_b, q / cos_b
-    b = np.arctan2(cos_b, middle) if is_proper else \
-        np.arctan2(-middle, np.sqrt(middle_1 * middle_1 + middle_2 * middle_2))
-    other = np.arctan2(sign_n * (s * num_a - c * num_b), c * den_c - s * den_d)
-    a, c = (pinned, other) if is_extrinsic else (other, pinned)
-    sure &= cos_b > lock_tolerance * MARGIN  # near the pole: decompose decides
-    if is_odd:
-        a, b, c = -a, -b, -c
-        if is_proper:
-            flip = b < 0.0
-            b = np.where(flip, -b, b)
-            a = np.where(flip, a + math.pi, a)
-            c = np.where(flip, c + math.pi, c)
-    a = _wrap(np, a)
-    c = _wrap(np, c)
-    return (a, b, c) if is_extrinsic else (c, b, a)
-
-
-def _wrap(np, angle):
-    """Into (-pi, pi], in place (atan2's -pi, and pi + pi from a proper Euler flip)."""
-    angle[angle <= -math.pi] += 2.0 * math.pi
-    angle[angle > math.pi] -= 2.0 * math.pi
-    return angle
-
-
-# -- one element, the pure-Python way ------------------------------------------------
-
-def classify(result):
-    """(kind, flag names) of one Decomposition -- the definitions the report counts."""
-    found = []
-    if result.kind == PROJECTIVE and result.projection is not None:
-        found.append(PERSPECTIVE)
-    if result.mirrored:
-        found.append(MIRRORED)
-    if result.shear is not None and any(result.shear):
-        found.append(SHEARED)
-    if result.kind == AFFINE and _non_uniform(result.scale, result.precision.tolerance):
-        found.append(NON_UNIFORM)
-    if result.gimbal_lock:
-        found.append(GIMBAL)
-    return result.kind, found
-
-
-def _non_uniform(scale, tolerance):
-    magnitudes = [abs(value) for value in scale]
-    largest = max(magnitudes)
-    return (largest - min(magnitudes)) / largest > tolerance
 
 
 # -- the scan ---------------------------------------------------------------------------
@@ -526,7 +370,7 @@ def _chunk(result, matrix_type, state, settings, numpy, first, n, data, stride):
             scalar_element(position)
             continue
         bits = int(flags[position])
-        result.add_flags(first + position, [name for name in FLAGS if bits & _FLAG_BITS[name]],
+        result.add_flags(first + position, [name for name in FLAGS if bits & FLAG_BITS[name]],
                          lambda position=position: summary(scalar(position), settings.precision,
                                                            settings.ascii))
 
@@ -542,7 +386,6 @@ def _numpy_values(np, data, n, stride, offsets, scalar):
 
 def _array_layout(matrix_type, data):
     """A plain array's layout: the first element's numbers decide (column-major on a tie)."""
-    from .catalog import array_layout
     values = struct.unpack_from(matrix_type.struct_format, data, matrix_type.offset)
     return array_layout(values, "on")
 
@@ -634,8 +477,6 @@ SCAN_USAGE = "usage: matrix scan EXPR [--field MEMBER] [--count N] [--list KIND]
 def parse_scan_command(text):
     """``EXPR [--field MEMBER] [--count N] [--list KIND] [--limit K]`` ->
     (expression, {"field", "count", "list", "limit", "layout"}); UsageError with the reason."""
-    from .adapter import UsageError, option_value
-    from .layout import normalize_layout
     options = {"field": None, "count": None, "list": None, "limit": 5, "layout": None}
     words, expression = text.split(), []
     while words:

@@ -5,22 +5,21 @@ GDB exposes them as ``set matrix NAME VALUE`` / ``show matrix NAME``
 write into the one ``SETTINGS`` object here, validated by the same code.
 """
 
-from . import euler, projection
-from .catalog import ARRAY_MODES
-from .layout import normalize_layout
+from matrix_decompose import euler, projection
+from matrix_decompose.layout import normalize_layout
+from matrix_decompose.options import READING_OPTIONS
 
-# name -> (default, one-line documentation)
+from .catalog import ARRAY_MODES
+
+# name -> (default, one-line documentation), in the order help lists them
 SETTING_DOCS = {
-    "order": ("xyz", "Euler convention of the rotation: xyz (default, extrinsic) ... ZYX; "
-                     "lowercase extrinsic, uppercase intrinsic, all 24."),
-    "precision": (6, "Significant digits in summaries, 1 to 17 (float32 data prints at most 6)."),
-    "ascii": (False, "Write 'deg' instead of the degree sign."),
+    "order": READING_OPTIONS["order"],
+    "precision": READING_OPTIONS["precision"],
+    "ascii": READING_OPTIONS["ascii"],
     "arrays": ("auto", "Plain float/double [16], [4][4], [3][4] and [3][3] arrays: auto (only "
                        "when the numbers form a transform), on, off, column-major or row-major "
                        "(always, in that layout)."),
-    "depth": ("auto", "Clip-space depth range assumed for perspective matrices: auto (by type: "
-                      "d3d for Direct3D, DirectXMath, Unreal and Irrlicht, else gl), gl "
-                      "([-1, 1]) or d3d ([0, 1], also Vulkan)."),
+    "depth": READING_OPTIONS["depth"],
     "debug": (False, "Also write the traceback of every exception the printers catch to "
                      "stderr (the marker stays one line)."),
     "children": ("auto", "Whether matrices expand into translation, rotation, scale, quaternion "

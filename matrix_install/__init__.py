@@ -15,7 +15,7 @@ writes.  An existing init file is copied to a fresh
 must not edit (a directory, a dangling symlink, unreadable, not UTF-8,
 read-only) is refused with one line and exit status 1.  Nothing but
 ``$HOME/.gdbinit``, ``$HOME/.lldbinit`` and their backups is touched.
-Runs from a checkout too: ``python3 -m matrix_decompose.install``.
+Runs from a checkout too: ``python3 -m matrix_install``.
 """
 
 import argparse
@@ -311,5 +311,3 @@ def main(argv=None):
     return 0
 
 
-if __name__ == "__main__":
-    sys.exit(main())

@@ -1,0 +1,173 @@
+"""The ``matrix`` commands' arguments, checked once for both debuggers.
+
+Each parser returns the checked values or raises ``UsageError``, whose
+message is the one line to show.  ``help_text`` is ``help matrix``.
+"""
+
+import re
+import shlex
+
+from matrix_decompose.euler import convention
+from matrix_decompose.layout import normalize_layout
+from matrix_decompose.projection import normalize_depth
+
+from .catalog import register_user_type
+from .settings import SETTING_DOCS
+
+
+class UsageError(ValueError):
+    """Bad arguments to a ``matrix`` command; the message is the one line to show."""
+
+
+_OPTION = re.compile(r"(?:^|\s)--(order|layout|depth)(?:\s+|=)(\S+)")
+
+
+def parse_matrix_command(text):
+    """Split ``matrix EXPR [--order O] [--layout L] [--depth gl|d3d]`` arguments.
+
+    Returns (expression, {"order", "layout", "depth"}) with values checked.
+    """
+    options = {"order": None, "layout": None, "depth": None}
+    try:
+        for match in _OPTION.finditer(text):
+            name, value = match.groups()
+            if name == "order":
+                convention(value)
+                options[name] = value
+            elif name == "layout":
+                options[name] = normalize_layout(value)
+            else:
+                options[name] = normalize_depth(value)
+    except ValueError as error:
+        raise UsageError(str(error)) from None
+    expression = _OPTION.sub(" ", text).strip()
+    if not expression:
+        raise UsageError("usage: matrix EXPR [--order O] [--layout L] [--depth gl|d3d]")
+    if expression.startswith("--"):
+        raise UsageError("unknown option %s" % expression.split()[0])
+    return expression, options
+
+
+REGISTER_USAGE = ("usage: matrix register REGEX [--layout L] [--scalar float|double] "
+                  "[--offset N] [--shape 4x4|3x4|3x3] [--stride BYTES] "
+                  "[--kind matrix|basis-origin|quaternion|trs|2d] [--components xyzw|wxyz] "
+                  "[--MEMBER NAME] [--override-catalog]")
+# options that name members (--basis m_basis) and the kinds they belong to
+_MEMBER_OPTIONS = ("basis", "origin", "w", "x", "y", "z", "translation", "rotation", "scale")
+
+
+def option_value(name, value, rest, usage):
+    """The value of option --``name``: ``value`` (from --name=value) or, without one, the next
+    of the words ``rest``, taken from it."""
+    if value:
+        return value
+    if not rest:
+        raise UsageError("option --%s needs a value; %s" % (name, usage))
+    return rest.pop(0)
+
+
+def parse_register_command(text):
+    """Parse ``REGEX [--layout L] [--scalar float|double] [--offset N]``; register it.
+
+    Returns the MatrixType registered; raises UsageError with the reason.
+    """
+    try:
+        words = split_words(text)
+    except ValueError as error:
+        raise UsageError("%s (%s)" % (REGISTER_USAGE, error)) from None
+    overrides = OVERRIDE_OPTION in words[1:]
+    words = [word for word in words if word != OVERRIDE_OPTION] if overrides else words
+    if words and words[0] == "matrix":
+        words = words[1:]
+    if words and words[0] == "register":
+        words = words[1:]
+    if not words:
+        raise UsageError(REGISTER_USAGE)
+    pattern, options = words[0], {"layout": "column-major", "scalar": "float", "offset": "0",
+                                  "shape": "4x4", "stride": None, "kind": "matrix",
+                                  "components": "xyzw"}
+    options.update((name, None) for name in _MEMBER_OPTIONS)
+    rest = words[1:]
+    while rest:
+        word = rest.pop(0)
+        name, _, value = word[2:].partition("=") if word.startswith("--") else ("", "", "")
+        if name not in options:
+            raise UsageError("unknown option %r; %s" % (word, REGISTER_USAGE))
+        options[name] = option_value(name, value, rest, REGISTER_USAGE)
+    try:
+        shape = tuple(int(side) for side in options["shape"].lower().split("x"))
+        members = {name: options[name] for name in _MEMBER_OPTIONS if options[name] is not None}
+        stride = None if options["stride"] is None else int(options["stride"], 0)
+        return register_user_type(pattern, options["layout"], options["scalar"],
+                                  int(options["offset"], 0), shape, options["kind"], stride,
+                                  options["components"], members, overrides)
+    except (ValueError, re.error) as error:
+        raise UsageError(str(error)) from None
+
+
+OVERRIDE_OPTION = "--override-catalog"
+
+
+def split_words(text):
+    """Shell-style words in which a backslash is itself (``^Hold\\w+$`` stays); quotes group."""
+    lexer = shlex.shlex(text, posix=True)
+    lexer.whitespace_split = True
+    lexer.escape = ""
+    lexer.commenters = ""
+    return list(lexer)
+
+
+DIFF_USAGE = "usage: matrix diff EXPR_A EXPR_B (quote an expression that has spaces)"
+
+
+def parse_diff_command(text):
+    """``A B`` -> (A, B); UsageError with the reason."""
+    try:
+        words = shlex.split(text)
+    except ValueError as error:
+        raise UsageError("%s (%s)" % (DIFF_USAGE, error)) from None
+    if len(words) != 2:
+        raise UsageError(DIFF_USAGE)
+    return words[0], words[1]
+
+
+def help_text(set_form, show_form):
+    """The ``help matrix`` text, with each debugger's way of writing set and show.
+
+    ``set_form`` and ``show_form`` are e.g. "set matrix %s VALUE" and "show matrix %s".
+    """
+    lines = [_HELP_COMMANDS, "Settings (%s; %s):" % (set_form % "NAME", show_form % "NAME")]
+    for name, (default, doc) in SETTING_DOCS.items():
+        shown = ("on" if default else "off") if isinstance(default, bool) else default
+        lines.append("  %-10s %s Default: %s." % (name, doc, shown))
+    return "\n".join(lines)
+
+
+_HELP_COMMANDS = """\
+Show 4x4 transforms as translation, rotation in degrees and scale.
+
+matrix EXPR [--order O] [--layout L] [--depth gl|d3d]
+    Full report of the matrix EXPR: the numbers as stored, the canonical
+    4x4, translation, rotation, scale, quaternion, axis-angle, shear,
+    determinant, residual, flags and perspective parameters.
+matrix register REGEX [--layout column-major|row-major] [--scalar float|double] [--offset N]
+                [--shape 4x4|3x4|3x3] [--stride BYTES] [--components xyzw|wxyz]
+                [--kind matrix|basis-origin|quaternion|trs|2d] [--MEMBER NAME]
+                [--override-catalog]
+    Show every type whose whole name REGEX matches (^...$ is added where
+    missing; quote it when it has spaces) as a matrix of 16 scalars starting
+    N bytes into the value -- or as the shape, stride and kind given; members
+    by name: --w/--x/--y/--z (quaternion), --basis/--origin,
+    --translation/--rotation/--scale (trs).  A catalog type keeps its
+    reading unless --override-catalog.
+matrix load FILE
+    Read such lines from FILE.  A file .matrix-types in the current
+    directory is read when the printers load if the debugger trusts the
+    directory (GDB: auto-load safe-path; LLDB: target.load-cwd-lldbinit), as is
+    the file named by $MATRIX_TYPES_FILE.
+matrix scan EXPR [--field MEMBER] [--count N] [--list KIND] [--limit K]
+    Every matrix of an array, std::array, std::vector or pointer (--count N):
+    counts per kind and flag, the first K of each anomaly, ranges; --list KIND
+    lists every element of a kind or flag, --layout L reads plain arrays in L.
+matrix diff EXPR_A EXPR_B
+    The transform taking A to B, as B*A^-1 and A^-1*B."""
