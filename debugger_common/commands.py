@@ -67,9 +67,10 @@ def option_value(name, value, rest, usage):
 
 
 def parse_register_command(text):
-    """Parse ``REGEX [--layout L] [--scalar float|double] [--offset N]``; register it.
+    """Parse ``[matrix] [register] REGEX [--layout L] [--scalar float|double] [--offset N] ...``.
 
-    Returns the MatrixType registered; raises UsageError with the reason.
+    Returns the keyword arguments of ``catalog.register_user_type``; registers
+    nothing.  Raises UsageError with the reason.
     """
     try:
         words = split_words(text)
@@ -98,9 +99,21 @@ def parse_register_command(text):
         shape = tuple(int(side) for side in options["shape"].lower().split("x"))
         members = {name: options[name] for name in _MEMBER_OPTIONS if options[name] is not None}
         stride = None if options["stride"] is None else int(options["stride"], 0)
-        return register_user_type(pattern, options["layout"], options["scalar"],
-                                  int(options["offset"], 0), shape, options["kind"], stride,
-                                  options["components"], members, overrides)
+        offset = int(options["offset"], 0)
+    except ValueError as error:
+        raise UsageError(str(error)) from None
+    return {"pattern": pattern, "layout": options["layout"], "scalar": options["scalar"],
+            "offset": offset, "shape": shape, "kind": options["kind"], "stride": stride,
+            "components": options["components"], "members": members, "overrides": overrides}
+
+
+def register_command(text):
+    """Register what ``matrix register`` ``text`` describes; the MatrixType registered.
+
+    Raises UsageError with the reason, the catalog unchanged."""
+    arguments = parse_register_command(text)
+    try:
+        return register_user_type(**arguments)
     except (ValueError, re.error) as error:
         raise UsageError(str(error)) from None
 

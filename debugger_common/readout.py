@@ -25,7 +25,7 @@ from .settings import SETTINGS
 # Whether the debugger's output can carry the degree sign; the adapters say
 # so (GDB's host charset, LLDB's locale).  Where it cannot, summaries write
 # "deg" as `ascii on` does, instead of failing to encode the whole value.
-_degree_encodable = [True]
+_degree_encodable = True
 
 
 def set_output_encoding(*encodings):
@@ -36,13 +36,14 @@ def set_output_encoding(*encodings):
             degree_sign(False).encode(encoding)
         except (LookupError, UnicodeError, TypeError, ValueError):
             encodable = False
-    _degree_encodable[0] = encodable
+    global _degree_encodable
+    _degree_encodable = encodable
     return encodable
 
 
 def ascii_output(settings=SETTINGS):
     """True when summaries must write "deg": `ascii on`, or an output that cannot encode it."""
-    return settings.ascii or not _degree_encodable[0]
+    return settings.ascii or not _degree_encodable
 
 
 def marker(message):

@@ -8,7 +8,7 @@ while the others are kept.
 import os
 import stat
 
-from .commands import UsageError, parse_register_command
+from .commands import UsageError, register_command
 from .readout import error_text
 
 REGISTRATIONS_FILE = ".matrix-types"
@@ -92,7 +92,7 @@ def load_registrations(path=None, trusted=None, check=None):
         if not text or text.startswith("#"):
             continue
         try:
-            matrix_type = parse_register_command(text)
+            matrix_type = register_command(text)
             if check is not None:
                 check(matrix_type)
             count += 1

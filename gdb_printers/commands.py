@@ -2,7 +2,7 @@
 and the ``$matrix_*`` convenience functions.
 
 Each validates through the core (Settings.set, parse_matrix_command,
-parse_register_command) and reports a bad argument as a gdb.GdbError -- a
+register_command) and reports a bad argument as a gdb.GdbError -- a
 one-line message, never a traceback.
 """
 
@@ -165,7 +165,7 @@ covers it), in the file $MATRIX_TYPES_FILE names, or in a file given to
 def register_type(text):
     """``matrix register`` from Python: the same arguments, as one string."""
     try:
-        matrix_type = _check_size(commands.parse_register_command(text))
+        matrix_type = _check_size(commands.register_command(text))
     except commands.UsageError as error:
         raise _error(str(error)) from None
     printers.collection().forget_types()

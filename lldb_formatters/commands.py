@@ -45,7 +45,7 @@ class MatrixCommand:
                 self.show(rest.strip(), result)
             elif verb == "register":
                 matrix_type = registration.check_size(debugger,
-                                                      commands.parse_register_command(rest))
+                                                      commands.register_command(rest))
                 pattern = catalog.newest_user_type().pattern  # the one just registered
                 registration.add_user_types(debugger, [pattern])
                 result.AppendMessage("registered %s: %d %s values, %s, at offset %d" % (

@@ -237,19 +237,19 @@ def clean_registrations():
 
 
 def test_register_options_build_each_kind(clean_registrations):
-    strided = commands.parse_register_command("^PaddedBasis$ --shape 3x3 --stride 16")
+    strided = commands.register_command("^PaddedBasis$ --shape 3x3 --stride 16")
     assert strided.elements == (0, 4, 8, 16, 20, 24, 32, 36, 40)
-    rows = commands.parse_register_command("^Rows$ --shape 3x4 --layout row-major --stride 48 "
+    rows = commands.register_command("^Rows$ --shape 3x4 --layout row-major --stride 48 "
                                           "--scalar double")
     assert rows.elements[:5] == (0, 8, 16, 24, 48)
-    quaternion = commands.parse_register_command("^Q$ --kind quaternion --components wxyz "
+    quaternion = commands.register_command("^Q$ --kind quaternion --components wxyz "
                                                 "--offset 4")
     assert quaternion.elements == (4, 8, 12, 16)
-    named = commands.parse_register_command("^N$ --kind quaternion --w qw --x qx --y qy --z qz")
+    named = commands.register_command("^N$ --kind quaternion --w qw --x qx --y qy --z qz")
     assert named.members == (("qw", 0), ("qx", 0), ("qy", 0), ("qz", 0))
-    planar = commands.parse_register_command("^P$ --kind 2d --shape 3x3 --layout row-major")
+    planar = commands.register_command("^P$ --kind 2d --shape 3x3 --layout row-major")
     assert planar.elements == (0, 12, 4, 16, 8, 20, 24, 28, 32)  # m00 m10 m01 m11 m02 m12 ...
-    spaced = commands.parse_register_command('"^Grid<3, 3, float>$" --shape 3x3')
+    spaced = commands.register_command('"^Grid<3, 3, float>$" --shape 3x3')
     assert catalog.classify("Grid<3, 3, float>") == spaced
 
 
@@ -264,13 +264,13 @@ def test_register_options_build_each_kind(clean_registrations):
 ])
 def test_register_refuses_what_it_cannot_read(line, message, clean_registrations):
     with pytest.raises(commands.UsageError) as error:
-        commands.parse_register_command(line)
+        commands.register_command(line)
     assert message in str(error.value)
     assert catalog.user_types() == []
 
 
 def test_a_registered_quaternion_reads_from_bytes(clean_registrations):
-    matrix_type = commands.parse_register_command("^Q$ --kind quaternion --components wxyz "
+    matrix_type = commands.register_command("^Q$ --kind quaternion --components wxyz "
                                                  "--scalar double --offset 8")
     half = math.sqrt(0.5)
     data = struct.pack("=q4d", 7, half, 0, 0, half)

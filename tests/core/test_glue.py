@@ -68,7 +68,7 @@ def test_matrix_command_options():
 def test_register_command_errors_are_one_line(text, message):
     try:
         with pytest.raises(commands.UsageError) as raised:
-            commands.parse_register_command(text)
+            commands.register_command(text)
     finally:
         catalog.clear_user_types()
     assert message in str(raised.value) and "\n" not in str(raised.value)
@@ -145,3 +145,17 @@ def test_debug_writes_the_swallowed_traceback_to_stderr(capsys):
     trail = capsys.readouterr().err
     assert trail.startswith("matrix debug: Traceback")
     assert "in failing" in trail and "RuntimeError: a bug in the printers" in trail
+
+
+def test_parsing_a_register_command_registers_nothing():
+    before = catalog.GENERATION
+    arguments = commands.parse_register_command("matrix register ^OnlyParsed$ --shape 3x3 "
+                                                "--stride 16 --override-catalog")
+    assert arguments["pattern"] == "^OnlyParsed$" and arguments["shape"] == (3, 3)
+    assert arguments["stride"] == 16 and arguments["overrides"] is True
+    assert catalog.GENERATION == before and catalog.classify("OnlyParsed") is None
+    matrix_type = commands.register_command("register ^OnlyParsed$ --shape 3x3 --stride 16")
+    try:
+        assert catalog.classify("OnlyParsed") == matrix_type and catalog.GENERATION > before
+    finally:
+        catalog.unregister_user_type("^OnlyParsed$")

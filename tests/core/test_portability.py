@@ -45,7 +45,8 @@ def test_feature_version_check_rejects_newer_syntax():
         ast.parse("match x:\n    case 1:\n        pass\n", feature_version=(3, 8))
 
 
-BULK_PATH = os.path.join("matrix_decompose", "batch.py")  # matrix scan's fast path: numpy imported there only, inside a try
+# matrix scan's fast path: numpy imported there only, inside a try
+BULK_PATH = os.path.join("matrix_decompose", "batch.py")
 
 
 def test_core_never_imports_numpy():

@@ -33,9 +33,9 @@ def test_a_bare_word_is_anchored_and_never_shadows_the_catalog():
 
 
 def test_a_catalog_type_is_shadowed_only_when_the_line_says_so():
-    commands.parse_register_command("register ^Eigen::Transform<.*>$ --offset 4")
+    commands.register_command("register ^Eigen::Transform<.*>$ --offset 4")
     assert catalog.classify(EIGEN_AFFINE).family == "eigen"
-    commands.parse_register_command("register ^Eigen::Transform<.*>$ --offset 4 --override-catalog")
+    commands.register_command("register ^Eigen::Transform<.*>$ --offset 4 --override-catalog")
     assert catalog.classify(EIGEN_AFFINE) == catalog.MatrixType("user", "float", (4, 4),
                                                                 "column-major", 4)
 
@@ -106,13 +106,13 @@ def test_a_regex_python_warns_about_is_refused_without_a_warning():
     with warnings.catch_warnings(record=True) as seen:
         warnings.simplefilter("always")
         with pytest.raises(commands.UsageError, match="Possible nested set"):
-            commands.parse_register_command("register [[:alpha:]")
+            commands.register_command("register [[:alpha:]")
     assert seen == []
 
 
 def test_backslashes_are_kept_and_quotes_still_group():
-    commands.parse_register_command(r"matrix register ^Hold\w+$ --offset 8")
-    commands.parse_register_command(r"register '^With Space\d$'")
+    commands.register_command(r"matrix register ^Hold\w+$ --offset 8")
+    commands.register_command(r"register '^With Space\d$'")
     assert [user.pattern for user in catalog.user_types()] == [r"^With Space\d$", r"^Hold\w+$"]
     assert catalog.classify("HoldTransform").offset == 8
 
