@@ -883,6 +883,38 @@ def _compile(pattern):
 # plain C array dimensions that may hold a transform -> its shape: float[3][4] is the 3x4
 # affine stored row by row (Vulkan's VkTransformMatrixKHR), float[3][3] a 3x3
 ARRAY_SHAPES = {(16,): (4, 4), (4, 4): (4, 4), (3, 4): (3, 4), (3, 3): (3, 3)}
+ARRAY_RANK = max(len(dimensions) for dimensions in ARRAY_SHAPES)  # dimensions an adapter reads
+
+
+def decayed_array_dimensions(inner):
+    """The dimensions of the 16-scalar array a pointer to ``inner`` decayed from, or None.
+
+    GDB hands a convenience function a plain array as a pointer to its first
+    element: float[16] as a float * (``inner`` ()), double[4][4] as a
+    double (*)[4] (``inner`` (4,)); such a pointer is read as 16 scalars.
+    """
+    inner = tuple(inner)
+    for dimensions in ARRAY_SHAPES:
+        if dimensions[1:] == inner and SHAPE_COUNTS[ARRAY_SHAPES[dimensions]] == 16:
+            return dimensions
+    return None
+
+
+def _array_pattern(element, dimensions):
+    """The anchored regex of LLDB's name for an ``element`` array: "float [4][4]"."""
+    return "^%s ?%s$" % (element, "".join(r"\[%d\]" % count for count in dimensions))
+
+
+# LLDB finds plain arrays by their type names: float or double in every shape above, and
+# a 4x4 of a typedef'd element (osg's value_type _mat[4][4]; the summary looks at the
+# canonical element type) -- qualified names and the usual scalar typedefs only: a
+# summary, even "", changes how LLDB lays out char[4][4]
+ARRAY_ELEMENT_TYPEDEFS = (r"([A-Za-z_][A-Za-z_0-9]*::)+[A-Za-z_][A-Za-z_0-9]*",
+                          r"(GLfloat|GLdouble|real|Real|Scalar|scalar|value_type)")
+ARRAY_PATTERNS = tuple(_array_pattern("(%s)" % "|".join(SCALAR_SIZES), dimensions)
+                       for dimensions in ARRAY_SHAPES) + \
+    tuple(_array_pattern(element, (4, 4)) for element in ARRAY_ELEMENT_TYPEDEFS) + \
+    ARRAY_CLASS_PATTERNS
 
 
 def array_type(scalar, dimensions):

@@ -70,8 +70,19 @@ def error_marker(error, settings=SETTINGS):
     return marker(error_text(error))
 
 
+class Unreadable(Exception):
+    """A value's bytes cannot be had; ``str(error)`` is the marker to show in their place.
+
+    Raised by both adapters' readers (GDB's ``matrix_bytes``, LLDB's ``read_matrix``).
+    """
+
+    def __init__(self, message):
+        super().__init__(marker(message))
+
+
 def unreadable(byte_count, address):
-    return marker("cannot read %d bytes at %s" % (byte_count, _hex(address)))
+    """The Unreadable for ``byte_count`` bytes at ``address`` that memory would not give."""
+    return Unreadable("cannot read %d bytes at %s" % (byte_count, _hex(address)))
 
 
 def _hex(address):

@@ -30,6 +30,13 @@ SETTING_DOCS = {
 
 CHILDREN_MODES = ("auto", "on", "off")
 
+# What each setting changes: "reading", the numbers a value reads as (its decomposition
+# and parts: whatever caches them keys them by these settings' values); "text", only how
+# the numbers are written; "view", what the debugger shows, not the numbers or their text.
+SETTING_EFFECTS = {"order": "reading", "precision": "text", "ascii": "text", "arrays": "reading",
+                   "depth": "reading", "debug": "view", "children": "view"}
+READING_SETTINGS = tuple(name for name in SETTING_DOCS if SETTING_EFFECTS[name] == "reading")
+
 
 def _boolean(value):
     if isinstance(value, bool):
@@ -101,6 +108,10 @@ class Settings:
         _check_name(name)
         setattr(self, name, _PARSERS[name](value))
         return getattr(self, name)
+
+    def reading_key(self):
+        """The values of the READING_SETTINGS: equal keys, equal readings of the same bytes."""
+        return tuple([getattr(self, name) for name in READING_SETTINGS])
 
     def show(self, name):
         _check_name(name)

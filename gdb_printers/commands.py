@@ -118,6 +118,12 @@ def _matrix_of(expression_value, command):
     return value, matrix_type
 
 
+def _matrix_data(expression_value):
+    """(MatrixType, bytes) of the value ``matrix EXPR`` names."""
+    value, matrix_type = _matrix_of(expression_value, "matrix")
+    return matrix_type, printers.matrix_bytes(value, matrix_type)
+
+
 class MatrixCommand(gdb.Command):
     """(documentation set from help_text() at registration)"""
 
@@ -129,16 +135,10 @@ class MatrixCommand(gdb.Command):
             expression, options = commands.parse_matrix_command(argument)
         except commands.UsageError as error:
             raise _error(str(error)) from None
-        try:
-            value, matrix_type = _matrix_of(gdb.parse_and_eval(expression), "matrix")
-            data = printers.matrix_bytes(value, matrix_type)
-        except printers.Unreadable as error:
-            gdb.write("%s\n" % error)
+        found = printers.read_or_say_why(lambda: _matrix_data(gdb.parse_and_eval(expression)))
+        if found is None:
             return
-        except gdb.GdbError:
-            raise
-        except gdb.error as error:
-            raise _error(str(error)) from None
+        matrix_type, data = found
         printers.follow_charsets()
         gdb.write(readout.report_or_marker(matrix_type, data, SETTINGS, **options) + "\n")
 
@@ -168,7 +168,6 @@ def register_type(text):
         matrix_type = _check_size(commands.parse_register_command(text))
     except commands.UsageError as error:
         raise _error(str(error)) from None
-    printers.collection().forget_types()
     return matrix_type
 
 
@@ -249,8 +248,6 @@ def load_registrations(path=None):
     count, errors = registrations.load_registrations(path, trusted=trust_problem, check=_check_size)
     for line in errors:
         gdb.write("matrix: %s\n" % line, gdb.STDERR)
-    if count:
-        printers.collection().forget_types()
     return count
 
 
@@ -275,7 +272,7 @@ class _Quantity(gdb.Function):
             value, matrix_type = _matrix_argument(arguments[0], name)
             try:
                 data = printers.matrix_bytes(value, matrix_type)
-            except printers.Unreadable:
+            except readout.Unreadable:
                 data = b""  # the core answers 0 (finite) or NaN for what it cannot unpack
             number = readout.quantity(matrix_type, data, self.quantity, index, SETTINGS)
         except gdb.GdbError:

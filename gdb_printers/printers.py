@@ -105,24 +105,23 @@ def follow_charsets():
         readout.set_output_encoding(*names)
 
 
-class Unreadable(Exception):
-    """The value's bytes are not there; the message is the marker to show."""
-
-
 _unsigned_char = []
 
 
 def value_bytes(value, count):
-    """The first ``count`` bytes of ``value``: one memory read, or the value's own contents."""
+    """The first ``count`` bytes of ``value``: one memory read, or the value's own contents.
+
+    readout.Unreadable when they are not there.
+    """
     if value.is_optimized_out:
-        raise Unreadable(readout.marker("optimized out"))
+        raise readout.Unreadable("optimized out")
     address = value.address
     if address is not None:
         address = int(address)
         try:
             return bytes(gdb.selected_inferior().read_memory(address, count))
         except (gdb.MemoryError, gdb.error, ValueError, OverflowError):
-            raise Unreadable(readout.unreadable(count, address)) from None
+            raise readout.unreadable(count, address) from None
     # not in memory (a value returned in registers, a history value)
     try:
         if hasattr(value, "bytes"):  # GDB<15: no Value.bytes
@@ -134,7 +133,7 @@ def value_bytes(value, count):
         # latin-1 turns each byte into one code point and back, unchanged
         return as_array.string("latin-1", length=size).encode("latin-1")[:count]
     except gdb.error as error:
-        raise Unreadable(readout.marker(str(error) or "value not readable")) from None
+        raise readout.Unreadable(str(error) or "value not readable") from None
 
 
 def matrix_bytes(value, matrix_type):
@@ -144,8 +143,8 @@ def matrix_bytes(value, matrix_type):
     the address that member holds: one read there.
     """
     if matrix_type.kind == catalog.INCOMPLETE:
-        raise Unreadable(readout.marker(readout.INCOMPLETE_MESSAGE))
-    needed = matrix_type.offset + matrix_type.byte_size
+        raise readout.Unreadable(readout.INCOMPLETE_MESSAGE)
+    needed = matrix_type.bytes_needed
     if matrix_type.pointer is not None:
         try:
             target = value
@@ -153,7 +152,7 @@ def matrix_bytes(value, matrix_type):
                 target = target[name]
             target = target.dereference()
         except gdb.error as error:
-            raise Unreadable(readout.marker(str(error) or "value not readable")) from None
+            raise readout.Unreadable(str(error) or "value not readable") from None
         return value_bytes(target, needed)
     return value_bytes(value, min(needed, max(value.type.sizeof, 0)))
 
@@ -179,7 +178,7 @@ class MatrixPrinter:
                                                               with_children)
                 if summary is None:  # an array that stopped being a transform
                     summary = readout.marker("not a transform")
-            except Unreadable as error:
+            except readout.Unreadable as error:
                 summary, parts = str(error), []
             except Exception as error:  # never a traceback into GDB
                 summary, parts = readout.error_marker(error), []
@@ -236,7 +235,7 @@ def _text_child(value, array_type):
         return None
     try:
         text = _texts.get(value_bytes(value, array_type.sizeof))
-    except Unreadable:
+    except readout.Unreadable:
         return None
     return TextPrinter(text) if text is not None else None
 
@@ -251,11 +250,14 @@ class MatrixCollection(gdb.printing.PrettyPrinter):
     def __init__(self):
         super().__init__(COLLECTION, [FamilyPrinter(family) for family in catalog.FAMILIES])
         self._families = {printer.name: printer for printer in self.subprinters}
-        self._by_name = {}  # type name (struct, union or typedef) -> MatrixType or None
+        # type name (struct, union or typedef) -> MatrixType or None, as the catalog said in
+        # its generation self._generation: a registration since may make a name a matrix
+        self._by_name = {}
+        self._generation = catalog.GENERATION
 
-    def forget_types(self):
-        """Call after a registration: names may now mean a matrix."""
-        self._by_name.clear()
+    def _new_generation(self):
+        self._by_name = {}
+        self._generation = catalog.GENERATION
 
     def __call__(self, value):
         # the hot path: GDB asks about every value it prints, and most are
@@ -265,6 +267,8 @@ class MatrixCollection(gdb.printing.PrettyPrinter):
             value_type = value.type
             code = value_type.code
             if code in _STRUCT_CODES:
+                if self._generation != catalog.GENERATION:
+                    self._new_generation()
                 matrix_type = self._by_name.get(value_type.name, _UNSEEN)
                 if matrix_type is None:
                     return None
@@ -296,6 +300,8 @@ class MatrixCollection(gdb.printing.PrettyPrinter):
 
     def _named(self, value_type, code):
         """The MatrixType of a struct or typedef type, or None; cached by name."""
+        if self._generation != catalog.GENERATION:
+            self._new_generation()
         name = value_type.name
         matrix_type = self._by_name.get(name, _UNSEEN)
         if matrix_type is _UNSEEN:
@@ -322,7 +328,7 @@ class MatrixCollection(gdb.printing.PrettyPrinter):
             return None
         try:
             data = matrix_bytes(value, matrix_type)
-        except Unreadable:
+        except readout.Unreadable:
             return None  # GDB's own output says what is wrong with a plain array
         try:
             if not readout.is_transform(matrix_type, data, SETTINGS):
@@ -391,28 +397,32 @@ def _field(struct_type, name):
 
 
 def array_matrix_type(array_type):
-    """float or double [16], [4][4], [3][4], [3][3] -> the core's MatrixType, else None."""
+    """A float or double array of one of catalog.ARRAY_SHAPES -> its MatrixType, else None."""
+    dimensions, scalar = _array_dimensions(array_type)
+    return catalog.array_type(scalar, dimensions) if scalar is not None else None
+
+
+def _array_dimensions(array_type):
+    """(dimensions, "float" or "double") of a plain array type (or a scalar); ((), None) else."""
     dimensions = []
     element = array_type
-    while element.code == gdb.TYPE_CODE_ARRAY and len(dimensions) < 3:
+    while element.code == gdb.TYPE_CODE_ARRAY and len(dimensions) < catalog.ARRAY_RANK:
         element_size = element.target().sizeof
         if element_size <= 0:
-            return None
+            return (), None
         dimensions.append(element.sizeof // element_size)
         element = element.target().strip_typedefs()
     if element.code != gdb.TYPE_CODE_FLT:
-        return None
-    return catalog.array_type(_SCALARS.get(element.sizeof), tuple(dimensions))
+        return (), None
+    return tuple(dimensions), _SCALARS.get(element.sizeof)
 
 
 def decayed_array_type(pointer_type):
-    """float[16] for a float *, double[4][4] for a double (*)[4], ...; None for other pointers."""
+    """float[16] for a float *, double[4][4] for a double (*)[4]; None for other pointers."""
     target = pointer_type.target().strip_typedefs()
-    if target.code == gdb.TYPE_CODE_FLT:
-        return target.array(15)
-    if target.code == gdb.TYPE_CODE_ARRAY and array_matrix_type(target.array(3)) is not None:
-        return target.array(3)
-    return None
+    inner, scalar = _array_dimensions(target)
+    dimensions = catalog.decayed_array_dimensions(inner) if scalar is not None else None
+    return target.array(dimensions[0] - 1) if dimensions is not None else None
 
 
 _collection = []
@@ -447,3 +457,20 @@ def lookup_matrix(value):
     elif value_type.code == gdb.TYPE_CODE_PTR:
         value = value.dereference()
     return value, _classify(value.type.unqualified())
+
+
+def read_or_say_why(read, prefix=""):
+    """``read()`` for a command; None once it has written why a value cannot be read.
+
+    An unreadable value's marker is the command's output (after ``prefix``);
+    a gdb.error becomes a one-line gdb.GdbError, never a traceback.
+    """
+    try:
+        return read()
+    except readout.Unreadable as error:
+        gdb.write("%s%s\n" % (prefix, error))
+    except gdb.GdbError:
+        raise
+    except gdb.error as error:
+        raise gdb.GdbError(str(error)) from None
+    return None

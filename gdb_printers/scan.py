@@ -135,6 +135,15 @@ def _progress(done, total):
     gdb.flush()
 
 
+def _scan(expression, options):
+    """(the scan's result, what was scanned) of ``matrix scan EXPR OPTIONS``."""
+    container = locate(gdb.parse_and_eval(expression), options["count"])
+    matrix_type, offset, description = element_matrix(container, options["field"])
+    return scan.scan(matrix_type, container.read, container.address + offset, container.count,
+                     container.stride, SETTINGS, limit=options["limit"], listed=options["list"],
+                     layout=options["layout"], progress=_progress), description
+
+
 class ScanCommand(gdb.Command):
     """Scan an array or vector of matrices: counts per kind and flag, the first anomalies, ranges.
 
@@ -156,23 +165,23 @@ Uses numpy when the debugger's Python has it; Ctrl-C stops and keeps the counts.
         except commands.UsageError as error:
             raise _error(str(error)) from None
         try:
-            container = locate(gdb.parse_and_eval(expression), options["count"])
-            matrix_type, offset, description = element_matrix(container, options["field"])
-            result = scan.scan(matrix_type, container.read, container.address + offset,
-                               container.count, container.stride, SETTINGS,
-                               limit=options["limit"], listed=options["list"],
-                               layout=options["layout"], progress=_progress)
+            found = printers.read_or_say_why(lambda: _scan(expression, options))
         except scan.Garbage as error:
             gdb.write(readout.marker(str(error)) + "\n")
             return
-        except printers.Unreadable as error:
-            gdb.write("%s\n" % error)
-            return
-        except gdb.GdbError:
-            raise
-        except gdb.error as error:
-            raise _error(str(error)) from None
-        gdb.write(scan.report(result, description, expression, SETTINGS.order) + "\n")
+        if found is not None:
+            result, description = found
+            gdb.write(scan.report(result, description, expression, SETTINGS.order) + "\n")
+
+
+def _reading(name):
+    """The reading of the matrix ``name`` evaluates to, for ``matrix diff``."""
+    value, matrix_type = printers.lookup_matrix(gdb.parse_and_eval(name))
+    if matrix_type is None:
+        raise _error("matrix diff: %s is no matrix type (see `help matrix`)" % name)
+    data = printers.matrix_bytes(value, matrix_type)
+    return readout.decompose_data(matrix_type, data, SETTINGS, layout=(
+        None if matrix_type.layout is not None else "column-major"))
 
 
 class DiffCommand(gdb.Command):
@@ -195,21 +204,11 @@ values ($1, $2), of any matrix types of the same shape."""
         results = []
         for name in names:
             try:
-                value, matrix_type = printers.lookup_matrix(gdb.parse_and_eval(name))
-                if matrix_type is None:
-                    raise _error("matrix diff: %s is no matrix type (see `help matrix`)" % name)
-                data = printers.matrix_bytes(value, matrix_type)
-                result = readout.decompose_data(matrix_type, data, SETTINGS, layout=(
-                    None if matrix_type.layout is not None else "column-major"))
-            except printers.Unreadable as error:
-                gdb.write("%s: %s\n" % (name, error))
-                return
-            except gdb.GdbError:
-                raise
-            except gdb.error as error:
-                raise _error(str(error)) from None
+                result = printers.read_or_say_why(lambda: _reading(name), name + ": ")
             except ValueError as error:
                 gdb.write("%s: %s\n" % (name, readout.marker(str(error))))
+                return
+            if result is None:
                 return
             results.append(result)
         gdb.write(diff.diff_report(results[0], results[1], names, SETTINGS.precision,
@@ -235,7 +234,7 @@ Unreadable elements count.  e.g. break skin_update if $matrix_count_nonfinite(bo
         except gdb.GdbError as error:
             raise _error(str(error).replace("matrix scan:", "$matrix_count_nonfinite:")) \
                 from None
-        except (gdb.error, printers.Unreadable) as error:
+        except (gdb.error, readout.Unreadable) as error:
             raise _error("$matrix_count_nonfinite: %s" % error) from None
 
 

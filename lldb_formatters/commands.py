@@ -102,9 +102,10 @@ class MatrixCommand:
         if matrix_type is None:
             raise commands.UsageError("%s is of type %s, which is not a matrix type "
                                      "(see matrix register)" % (expression, value.GetTypeName()))
-        data = providers.read_matrix(value, matrix_type, followed)
-        if isinstance(data, str):
-            result.AppendMessage(data)
+        try:
+            data = providers.read_matrix(value, matrix_type, followed)
+        except readout.Unreadable as error:
+            result.AppendMessage(str(error))
             return
         result.AppendMessage(readout.report_or_marker(matrix_type, data, SETTINGS, **options))
 

@@ -19,7 +19,7 @@ _BASIC_TYPE_OF_SCALAR = {"float": lldb.eBasicTypeFloat, "double": lldb.eBasicTyp
 
 
 def array_matrix_type(sbtype):
-    """The MatrixType of a float or double [16], [4][4], [3][4] or [3][3] array type, or None."""
+    """The MatrixType of a float or double array of one of catalog.ARRAY_SHAPES, or None."""
     dimensions = []
     while sbtype.IsArrayType():
         element = sbtype.GetArrayElementType()
@@ -88,13 +88,11 @@ def _field(sbtype, name):
 
 # (type name, byte size) -> (MatrixType or None, reached through a pointer or reference):
 # LLDB calls a summary once per element of a 10 000-element vector, and one
-# GetTypeName() is far cheaper than walking the SBType each time
+# GetTypeName() is far cheaper than walking the SBType each time.  Valid while the
+# catalog's generation is _by_type_name_generation: a registration since may make a
+# name a matrix.
 _by_type_name = {}
-
-
-def forget_types():
-    """After a registration: a name may mean a matrix now."""
-    _by_type_name.clear()
+_by_type_name_generation = catalog.GENERATION
 
 
 def _classify_value(value):
@@ -108,6 +106,10 @@ def _classify_value(value):
 
 def matrix_value(valobj):
     """(the non-synthetic matrix value, its MatrixType, the pointer or reference followed or None)."""
+    global _by_type_name_generation
+    if _by_type_name_generation != catalog.GENERATION:
+        _by_type_name.clear()
+        _by_type_name_generation = catalog.GENERATION
     value = valobj.GetNonSyntheticValue()
     key = (value.GetTypeName(), value.GetByteSize())
     try:
@@ -120,20 +122,20 @@ def matrix_value(valobj):
 
 
 def read_matrix(value, matrix_type, followed=None):
-    """The bytes the matrix needs from the start of ``value``, or a marker saying why not.
+    """The bytes the matrix needs from the start of ``value``; readout.Unreadable says why not.
 
     ``followed``: the pointer or reference ``value`` was reached through,
     whose value is the address to name when the memory cannot be read.
     """
     if matrix_type.kind == catalog.INCOMPLETE:
-        return readout.marker(readout.INCOMPLETE_MESSAGE)
+        raise readout.Unreadable(readout.INCOMPLETE_MESSAGE)
     needed = matrix_type.bytes_needed
     if matrix_type.pointer is not None:  # the scalars live where a member points (Eigen::Map)
         return _read_pointed(value, matrix_type.pointer, needed)
     size = value.GetByteSize()
     problem = size and readout.size_problem(size, matrix_type)
     if problem:  # a type too small for the registration
-        return readout.marker(problem)
+        raise readout.Unreadable(problem)
     # a dereferenced null pointer has data (zeros) and an error: look at the error
     if followed is None or value.GetError().Success():
         error = lldb.SBError()
@@ -143,8 +145,8 @@ def read_matrix(value, matrix_type, followed=None):
     error = value.GetError()
     address = followed.GetValueAsUnsigned() if followed is not None else value.GetLoadAddress()
     if address == lldb.LLDB_INVALID_ADDRESS:  # optimized out, in registers, ...
-        return readout.marker(error.GetCString() or "value not available")
-    return readout.unreadable(needed, address)
+        raise readout.Unreadable(error.GetCString() or "value not available")
+    raise readout.unreadable(needed, address)
 
 
 def _read_pointed(value, offset, needed):
@@ -154,13 +156,13 @@ def _read_pointed(value, offset, needed):
     error = lldb.SBError()
     raw = value.GetData().ReadRawData(error, 0, offset + size)
     if raw is None or not error.Success() or len(raw) < offset + size:
-        return readout.marker(value.GetError().GetCString() or "value not available")
+        raise readout.Unreadable(value.GetError().GetCString() or "value not available")
     order = "little" if target.GetByteOrder() == lldb.eByteOrderLittle else "big"
     address = int.from_bytes(raw[offset:offset + size], order)
     raw = value.GetProcess().ReadMemory(address, needed, error) if address else None
     if raw is not None and error.Success() and len(raw) >= needed:
         return raw
-    return readout.unreadable(needed, address)
+    raise readout.unreadable(needed, address)
 
 
 def matrix_summary(valobj, internal_dict=None, options=None):
@@ -174,9 +176,9 @@ def matrix_summary(valobj, internal_dict=None, options=None):
         if matrix_type is None:
             return ""
         data = read_matrix(value, matrix_type, followed)
-        if isinstance(data, str):
-            return data
         return readout.summary_or_marker(matrix_type, data, SETTINGS) or ""
+    except readout.Unreadable as error:
+        return str(error)
     except Exception as error:  # never a traceback into the debugger
         return readout.error_marker(error)
 
@@ -240,17 +242,17 @@ class MatrixChildren:
                 self.parts = []
                 return self.parts
             data = read_matrix(value, matrix_type, followed)
-            key = (data, SETTINGS.order, SETTINGS.arrays, SETTINGS.depth)
+            key = (data, SETTINGS.reading_key())
             if key == self.computed_from:
                 return self.parts
             self.computed_from, self.parts = key, []
-            if isinstance(data, str):
-                return self.parts
             result = readout.decompose_data(matrix_type, data, SETTINGS)
             if result is None:
                 return self.parts
             self.parts = [(name, numbers, matrix_type.scalar)
                           for name, numbers in readout.children(result)]
+        except readout.Unreadable:
+            self.computed_from, self.parts = None, []
         except Exception:
             self.parts = []
         return self.parts

@@ -19,18 +19,6 @@ from debugger_common.settings import SETTINGS
 
 CATEGORY = "matrix"
 
-# Plain arrays get a summary only, and keep their own children; the summary
-# function returns "" when the numbers are no transform.
-ARRAY_PATTERNS = (r"^(float|double) ?\[16\]$", r"^(float|double) ?\[4\]\[4\]$",
-                  r"^(float|double) ?\[3\]\[4\]$", r"^(float|double) ?\[3\]\[3\]$",
-                  # a 2-D array whose element is a typedef (osg's value_type _mat[4][4]):
-                  # the summary looks at the canonical element type.  Qualified names and
-                  # the usual scalar typedefs only: a summary, even "", changes how LLDB
-                  # lays out char[4][4]
-                  r"^([A-Za-z_][A-Za-z_0-9]*::)+[A-Za-z_][A-Za-z_0-9]* ?\[4\]\[4\]$",
-                  r"^(GLfloat|GLdouble|real|Real|Scalar|scalar|value_type) ?\[4\]\[4\]$") + \
-    catalog.ARRAY_CLASS_PATTERNS
-
 # what `type summary add` does by default: cascade through typedefs, and
 # show the summary alone on the command line (IDEs expand the children)
 _SUMMARY_OPTIONS = lldb.eTypeOptionCascade | lldb.eTypeOptionHideChildren
@@ -63,8 +51,6 @@ def add_matrix_pattern(debugger, pattern):
 
 
 def _add_formatters(debugger, specifier):
-    from . import providers
-    providers.forget_types()
     matrix = category(debugger)
     matrix.AddTypeSummary(specifier, _summary("matrix_summary"))
     _matrix_specifiers[(specifier.GetName(), specifier.GetMatchType())] = specifier
@@ -174,7 +160,9 @@ def register_all(debugger, module_name):
         add_matrix_pattern(debugger, pattern)
     load_registrations(debugger)
     matrix = category(debugger)
-    for pattern in ARRAY_PATTERNS:
+    # plain arrays get a summary only, and keep their own children; the summary
+    # function returns "" when the numbers are no transform
+    for pattern in catalog.ARRAY_PATTERNS:
         matrix.AddTypeSummary(lldb.SBTypeNameSpecifier(pattern, True),
                               _summary("matrix_summary", _ARRAY_SUMMARY_OPTIONS))
     for pattern in PART_PATTERNS:

@@ -153,26 +153,12 @@ def locate(value, count, process):
                              % value.GetTypeName())
 
 
-def _find_field(sbtype, name):
-    sbtype = sbtype.GetCanonicalType()
-    for index in range(sbtype.GetNumberOfFields()):
-        field = sbtype.GetFieldAtIndex(index)
-        if field.GetName() == name:
-            return field.GetOffsetInBytes(), field.GetType()
-    for index in range(sbtype.GetNumberOfDirectBaseClasses()):
-        base = sbtype.GetDirectBaseClassAtIndex(index)
-        found = _find_field(base.GetType(), name)
-        if found is not None:
-            return base.GetOffsetInBytes() + found[0], found[1]
-    return None
-
-
 def element_matrix(container, field):
     """(MatrixType, byte offset of the matrix in an element, description)."""
     offset, matrix_sbtype = 0, container.element_type
     if field:
         for name in field.split("."):
-            found = _find_field(matrix_sbtype, name)
+            found = providers._field(matrix_sbtype, name)
             if found is None:
                 raise commands.UsageError("matrix scan: %s has no member %s" % (
                     matrix_sbtype.GetName(), name))
@@ -250,9 +236,10 @@ def diff_command(text, exe_ctx, evaluate):
         if matrix_type is None:
             raise commands.UsageError("matrix diff: %s is of type %s, which is not a matrix type"
                                      % (name, value.GetTypeName()))
-        data = providers.read_matrix(value, matrix_type, followed)
-        if isinstance(data, str):
-            return "%s: %s" % (name, data)
+        try:
+            data = providers.read_matrix(value, matrix_type, followed)
+        except readout.Unreadable as error:
+            return "%s: %s" % (name, error)
         results.append(readout.decompose_data(matrix_type, data, SETTINGS, layout=(
             None if matrix_type.layout is not None else "column-major")))
     return diff.diff_report(results[0], results[1], names, SETTINGS.precision,

@@ -24,24 +24,21 @@ import math
 from collections import namedtuple
 
 from .decomposition import PRECISIONS
+from .readings import Reading
 
 AFFINE, DEGENERATE, PROJECTIVE, NON_FINITE = "affine", "degenerate", "projective", "non-finite"
 _DEGREES = 180.0 / math.pi
 
 
-class PlanarDecomposition(namedtuple("PlanarDecomposition",
-                                     "kind values matrix translation rotation scale shear "
-                                     "mirrored dtype")):
+class PlanarDecomposition(Reading, namedtuple("PlanarDecomposition",
+                                              "kind values matrix translation rotation scale "
+                                              "shear mirrored dtype")):
     """The parts of one 2D transform; ``rotation`` is (theta in degrees,), ``shear`` (h,).
 
     ``matrix``: the canonical 3x3 as rows.  Parts are None when projective or non-finite.
     """
 
     __slots__ = ()
-
-    @property
-    def precision(self):
-        return PRECISIONS[self.dtype]
 
     @property
     def is_affine(self):

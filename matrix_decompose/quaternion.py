@@ -21,14 +21,15 @@ from collections import namedtuple
 
 from . import euler
 from .decomposition import PRECISIONS
+from .readings import Reading
 
 ROTATION, ZERO, NON_FINITE = "rotation", "zero quaternion", "non-finite"
 _DEGREES = 180.0 / math.pi
 
 
-class QuaternionReading(namedtuple("QuaternionReading",
-                                   "kind values quaternion norm rotation order gimbal_lock "
-                                   "dtype translation scale")):
+class QuaternionReading(Reading, namedtuple("QuaternionReading",
+                                            "kind values quaternion norm rotation order "
+                                            "gimbal_lock dtype translation scale")):
     """One quaternion (or TRS struct) read.
 
     ``values``: the numbers as given (w, x, y, z; for TRS, T then q then S);
@@ -38,10 +39,6 @@ class QuaternionReading(namedtuple("QuaternionReading",
     """
 
     __slots__ = ()
-
-    @property
-    def precision(self):
-        return PRECISIONS[self.dtype]
 
     @property
     def is_unit(self):

@@ -28,6 +28,22 @@ def test_pointer_reference_array_and_vector(gdb, matrices):
                      "std::vector of length 2, capacity 2 = {%s, %s}" % (WORLD, MIRROR), "true"]
 
 
+def test_a_registration_after_a_print_shows_at_the_next_print(gdb, matrices):
+    """The printers' name cache holds what the catalog said when it was filled: each later
+    registration (of a name seen as no matrix, then of it again) shows at the next print,
+    as in a GDB that had it from the start."""
+    column_major = "matrix register ^MyTransform$ --offset 8 --scalar double --layout " \
+        "column-major"
+    lines, errors = run(gdb, matrices, STOP + ["print user", REGISTER, "print user",
+                                               column_major, "print user"])
+    shown = history(lines)
+    fresh, _, _ = printed(gdb, matrices, ["user"], prelude=[column_major])
+    assert shown[1].startswith("{id = 42, rows = ")
+    assert shown[2] == dict(EXPECTED)["user"]
+    assert shown[3] == fresh[0] and fresh[0] != shown[2]
+    assert not NO_TRACEBACK.search(errors), errors
+
+
 def test_info_locals_and_bt_full(gdb, matrices):
     lines, _ = run(gdb, matrices, STOP + ["info locals", "bt full"])
     assert "world = " + WORLD in lines

@@ -6,8 +6,8 @@ import re
 import pytest
 
 from gdb_harness import NO_TRACEBACK, gdb13, run, support
-from scan_fixture import (HIDDEN, Report, check_interrupted, interrupt_after_progress,
-                          planted)
+from scan_fixture import (CONTAINER_SCANS, HIDDEN, Report, check_container_scans,
+                          check_interrupted, interrupt_after_progress, planted)
 
 
 @pytest.fixture(scope="session")
@@ -84,41 +84,15 @@ def test_a_million_elements(scan_program, env):
 
 
 def test_every_container_form(gdb, scan_program):
-    commands = ["matrix scan nodes --field local", "matrix scan nodes --field world",
-                "matrix scan bones --field world", "matrix scan array",
-                "matrix scan pointer --count 12", "matrix scan *pointer@12",
-                "matrix scan doubles", "matrix scan bases", "matrix scan eigen",
-                "matrix scan raw", "matrix scan big --count 100",
-                "matrix scan row_major", "matrix scan compact"]
+    commands = list(CONTAINER_SCANS) + ["matrix scan *pointer@12"]
     reports, _, _ = _scans(gdb, scan_program, commands)
     found = [Report(lines) for lines in reports]
     assert len(found) == len(commands)
-    local, world, bones, array, pointer, at, doubles, bases, eigen, raw, first, rows, compact = \
-        found
-    assert local.header.startswith("matrix scan nodes: 50 elements of Node, field local "
-                                   "(float32, column-major)")
-    assert local.indices("mirrored") == [5] and local.counts["affine"] == 50
-    assert world.examples["non-finite"] == [(6, "non-finite: inf at [15] (row 3, column 3)")]
-    assert bones.indices("degenerate") == [2] and bones.counts["affine"] == 7  # inherited member
-    assert array.indices("degenerate") == [10] and array.counts["affine"] == 63
-    for scanned in (pointer, at):
+    check_container_scans(found[:-1])
+    pointer, at = found[CONTAINER_SCANS.index("matrix scan pointer --count 12")], found[-1]
+    for scanned in (pointer, at):  # GDB names the element type by its typedef
         assert scanned.header.split(": ")[1].startswith("12 elements of glm::mat4")
-        assert scanned.indices("degenerate") == [10]
-    assert doubles.indices("perspective") == [7] and "float64" in doubles.header
-    assert doubles.examples["perspective"][0][1].startswith("perspective fovy=45° aspect=2 "
-                                                            "near=0.5 far=50")
-    assert bases.examples["mirrored"] == [(4, "R[xyz]=(0°, 0°, 0°) S=(1, 1, -1) mirrored")]
-    assert eigen.examples["sheared"] == [
-        (3, "T=(0, 0, 0) R[xyz]=(0°, 0°, 0°) S=(1, 1, 1) shear=(0.25, 0, 0)")]
-    assert raw.indices("non-uniform-scale") == [2] and "plain arrays read as column-major" in \
-        raw.lines
-    assert first.header.split(": ")[1].startswith("100 elements")
-    assert first.indices("non-finite") == [17] and not first.indices("mirrored")
-    # Eigen RowMajor (translation stored at 3, 7, 11) and AffineCompact (3x4, 12 numbers)
-    assert rows.indices("mirrored") == [4] and "(float32, row-major)" in rows.header
-    assert "  translation    min (0, 0, 0)  max (1, 2, 3)" in rows.lines
-    assert compact.examples["non-uniform-scale"] == [(1, "T=(0, 0, 0) R[xyz]=(0°, 0°, 0°) "
-                                                         "S=(1, 2, 1)")]
+    assert at.indices("degenerate") == [10]
 
 
 def test_libcxx_vectors(gdb, scan_program_libcxx):

@@ -99,6 +99,24 @@ def test_matrix_register_shows_a_user_type(matrices):
     assert "  summary:     " + USER in run.output("matrix user")
 
 
+COLUMN_MAJOR_USER = "matrix register ^MyTransform$ --offset 8 --scalar double --layout column-major"
+
+
+def test_registering_the_same_type_again_changes_the_next_summary(matrices):
+    """The formatters' type cache holds what the catalog said when it was filled: each later
+    registration shows at the next print, as in an LLDB that had it from the start."""
+    run = lldb_harness.run(matrices, ["frame variable user", "matrix register " + USER_TYPE,
+                                      "frame variable user", COLUMN_MAJOR_USER,
+                                      "frame variable user"])
+    run.assert_clean()
+    fresh = lldb_harness.run(matrices, ["frame variable user"], before=[COLUMN_MAJOR_USER])
+    assert run.output("frame variable user", 1) == ["(MyTransform) user = " + USER]
+    column_major = fresh.output("frame variable user")
+    assert column_major[0].startswith("(MyTransform) user = ") and column_major[0] != \
+        "(MyTransform) user = " + USER
+    assert run.output("frame variable user", 2) == column_major
+
+
 def test_a_bad_registration_is_refused(matrices):
     run = lldb_harness.run(matrices, ["matrix register ^MyTransform$ --scalar half"])
     assert run.stderr.startswith("error: unknown scalar 'half'")

@@ -6,8 +6,8 @@ import re
 import pytest
 
 from lldb_harness import run
-from scan_fixture import (HIDDEN, WITH_NUMPY, Report, check_interrupted, interrupt_after_progress,
-                          planted)
+from scan_fixture import (CONTAINER_SCANS, HIDDEN, WITH_NUMPY, Report, check_container_scans,
+                          check_interrupted, interrupt_after_progress, planted)
 
 
 def _report(result, command):
@@ -45,38 +45,12 @@ def test_a_million_elements(scan_libstdcxx, env):
 
 
 def test_every_container_form(scan_program):
-    commands = ["matrix scan nodes --field local", "matrix scan nodes --field world",
-                "matrix scan bones --field world", "matrix scan array",
-                "matrix scan pointer --count 12", "matrix scan doubles", "matrix scan bases",
-                "matrix scan eigen", "matrix scan raw", "matrix scan big --count 100",
-                "matrix scan array --list all",
-                "matrix scan row_major", "matrix scan compact"]
+    commands = list(CONTAINER_SCANS) + ["matrix scan array --list all"]
     result = run(scan_program, commands)
     result.assert_clean()
-    (local, world, bones, array, pointer, doubles, bases, eigen, raw, first, listed, rows,
-     compact) = [
-        _report(result, command) for command in commands]
-    assert local.header.startswith("matrix scan nodes: 50 elements of Node, field local "
-                                   "(float32, column-major)")
-    assert local.indices("mirrored") == [5] and local.counts["affine"] == 50
-    assert world.examples["non-finite"] == [(6, "non-finite: inf at [15] (row 3, column 3)")]
-    assert bones.indices("degenerate") == [2] and bones.counts["affine"] == 7
-    assert array.indices("degenerate") == [10] and array.counts["affine"] == 63
-    assert pointer.header.split(": ")[1].startswith("12 elements of glm::mat")
-    assert pointer.indices("degenerate") == [10]
-    assert doubles.indices("perspective") == [7] and "float64" in doubles.header
-    assert bases.examples["mirrored"] == [(4, "R[xyz]=(0°, 0°, 0°) S=(1, 1, -1) mirrored")]
-    assert eigen.examples["sheared"] == [
-        (3, "T=(0, 0, 0) R[xyz]=(0°, 0°, 0°) S=(1, 1, 1) shear=(0.25, 0, 0)")]
-    assert raw.indices("non-uniform-scale") == [2]
-    assert first.header.split(": ")[1].startswith("100 elements")
-    assert first.indices("non-finite") == [17] and not first.indices("mirrored")
-    # Eigen RowMajor (translation stored at 3, 7, 11) and AffineCompact (3x4, 12 numbers)
-    assert rows.indices("mirrored") == [4] and "(float32, row-major)" in rows.header
-    assert "  translation    min (0, 0, 0)  max (1, 2, 3)" in rows.lines
-    assert compact.examples["non-uniform-scale"] == [(1, "T=(0, 0, 0) R[xyz]=(0°, 0°, 0°) "
-                                                         "S=(1, 2, 1)")]
-    assert listed.indices("--list all") == list(range(64))
+    found = [_report(result, command) for command in commands]
+    check_container_scans(found[:-1])
+    assert found[-1].indices("--list all") == list(range(64))
 
 
 @pytest.mark.parametrize("env", [WITH_NUMPY, HIDDEN], ids=["numpy", "no-numpy"])
