@@ -118,9 +118,9 @@ def _matrix_of(expression_value, command):
     return value, matrix_type
 
 
-def _matrix_data(expression_value):
+def _matrix_data(expression):
     """(MatrixType, bytes) of the value ``matrix EXPR`` names."""
-    value, matrix_type = _matrix_of(expression_value, "matrix")
+    value, matrix_type = _matrix_of(gdb.parse_and_eval(expression), "matrix")
     return matrix_type, printers.matrix_bytes(value, matrix_type)
 
 
@@ -135,7 +135,7 @@ class MatrixCommand(gdb.Command):
             expression, options = commands.parse_matrix_command(argument)
         except commands.UsageError as error:
             raise _error(str(error)) from None
-        found = printers.read_or_say_why(lambda: _matrix_data(gdb.parse_and_eval(expression)))
+        found = printers.read_or_say_why(_matrix_data, expression)
         if found is None:
             return
         matrix_type, data = found

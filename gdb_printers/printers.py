@@ -459,14 +459,14 @@ def lookup_matrix(value):
     return value, _classify(value.type.unqualified())
 
 
-def read_or_say_why(read, prefix=""):
-    """``read()`` for a command; None once it has written why a value cannot be read.
+def read_or_say_why(read, *arguments, prefix=""):
+    """``read(*arguments)`` for a command; None once it has written why a value cannot be read.
 
     An unreadable value's marker is the command's output (after ``prefix``);
     a gdb.error becomes a one-line gdb.GdbError, never a traceback.
     """
     try:
-        return read()
+        return read(*arguments)
     except readout.Unreadable as error:
         gdb.write("%s%s\n" % (prefix, error))
     except gdb.GdbError:

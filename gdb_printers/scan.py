@@ -165,7 +165,7 @@ Uses numpy when the debugger's Python has it; Ctrl-C stops and keeps the counts.
         except commands.UsageError as error:
             raise _error(str(error)) from None
         try:
-            found = printers.read_or_say_why(lambda: _scan(expression, options))
+            found = printers.read_or_say_why(_scan, expression, options)
         except scan.Garbage as error:
             gdb.write(readout.marker(str(error)) + "\n")
             return
@@ -204,7 +204,7 @@ values ($1, $2), of any matrix types of the same shape."""
         results = []
         for name in names:
             try:
-                result = printers.read_or_say_why(lambda: _reading(name), name + ": ")
+                result = printers.read_or_say_why(_reading, name, prefix=name + ": ")
             except ValueError as error:
                 gdb.write("%s: %s\n" % (name, readout.marker(str(error))))
                 return

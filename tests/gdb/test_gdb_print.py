@@ -107,7 +107,7 @@ def test_python_import_where_the_package_is_importable(gdb, matrices):
 def test_load_py_from_another_pythons_site_packages(gdb, matrices, tmp_path):
     """As pip would install it into a virtualenv: load.py finds its own packages there."""
     site = tmp_path / "venv" / "lib" / "python3.12" / "site-packages"
-    for package in ("gdb_printers", "matrix_decompose"):
+    for package in ("gdb_printers", "debugger_common", "matrix_decompose"):
         shutil.copytree(os.path.join(ROOT, package), str(site / package),
                         ignore=shutil.ignore_patterns("__pycache__"))
     (site / "struct.py").write_text("raise ImportError('a foreign module shadowed GDB')\n")
