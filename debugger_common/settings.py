@@ -9,16 +9,22 @@ from matrix_decompose import euler, projection
 from matrix_decompose.layout import normalize_layout
 from matrix_decompose.options import READING_OPTIONS
 
-from .catalog import ARRAY_MODES
+from .catalog import ARRAY_MODES, ARRAY_SHAPES
+
+
+def _spelled_shapes():
+    """The plain arrays' shapes as C spells them: "[16], [4][4], [3][4] and [3][3]"."""
+    names = ["".join("[%d]" % count for count in dimensions) for dimensions in ARRAY_SHAPES]
+    return ", ".join(names[:-1]) + " and " + names[-1]
 
 # name -> (default, one-line documentation), in the order help lists them
 SETTING_DOCS = {
     "order": READING_OPTIONS["order"],
     "precision": READING_OPTIONS["precision"],
     "ascii": READING_OPTIONS["ascii"],
-    "arrays": ("auto", "Plain float/double [16], [4][4], [3][4] and [3][3] arrays: auto (only "
-                       "when the numbers form a transform), on, off, column-major or row-major "
-                       "(always, in that layout)."),
+    "arrays": ("auto", "Plain float/double %s arrays: auto (only when the numbers form a "
+                       "transform), on, off, column-major or row-major (always, in that "
+                       "layout)." % _spelled_shapes()),
     "depth": READING_OPTIONS["depth"],
     "debug": (False, "Also write the traceback of every exception the printers catch to "
                      "stderr (the marker stays one line)."),

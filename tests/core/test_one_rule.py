@@ -52,6 +52,12 @@ def test_typedef_elements_and_std_array_have_their_patterns(name):
     assert _lldb_matches(name)
 
 
+def test_the_arrays_setting_names_every_shape():
+    help_text = SETTING_DOCS["arrays"][1]
+    for dimensions in catalog.ARRAY_SHAPES:
+        assert _spelled("", dimensions, "") in help_text
+
+
 def test_other_dimensions_are_no_array_matrix():
     for dimensions in [(4,), (2, 2), (4, 3), (4, 4, 4), (9,), (12,), ()]:
         assert catalog.array_type("float", dimensions) is None
