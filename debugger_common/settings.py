@@ -9,16 +9,22 @@ from matrix_decompose import euler, projection
 from matrix_decompose.layout import normalize_layout
 from matrix_decompose.options import READING_OPTIONS
 
-from .catalog import ARRAY_MODES
+from .catalog import ARRAY_MODES, ARRAY_SHAPES
+
+
+def _spelled_shapes():
+    """The plain arrays' shapes as C spells them: "[16], [4][4], [3][4] and [3][3]"."""
+    names = ["".join("[%d]" % count for count in dimensions) for dimensions in ARRAY_SHAPES]
+    return ", ".join(names[:-1]) + " and " + names[-1]
 
 # name -> (default, one-line documentation), in the order help lists them
 SETTING_DOCS = {
     "order": READING_OPTIONS["order"],
     "precision": READING_OPTIONS["precision"],
     "ascii": READING_OPTIONS["ascii"],
-    "arrays": ("auto", "Plain float/double [16], [4][4], [3][4] and [3][3] arrays: auto (only "
-                       "when the numbers form a transform), on, off, column-major or row-major "
-                       "(always, in that layout)."),
+    "arrays": ("auto", "Plain float/double %s arrays: auto (only when the numbers form a "
+                       "transform), on, off, column-major or row-major (always, in that "
+                       "layout)." % _spelled_shapes()),
     "depth": READING_OPTIONS["depth"],
     "debug": (False, "Also write the traceback of every exception the printers catch to "
                      "stderr (the marker stays one line)."),
@@ -29,6 +35,13 @@ SETTING_DOCS = {
 }
 
 CHILDREN_MODES = ("auto", "on", "off")
+
+# What each setting changes: "reading", the numbers a value reads as (its decomposition
+# and parts: whatever caches them keys them by these settings' values); "text", only how
+# the numbers are written; "view", what the debugger shows, not the numbers or their text.
+SETTING_EFFECTS = {"order": "reading", "precision": "text", "ascii": "text", "arrays": "reading",
+                   "depth": "reading", "debug": "view", "children": "view"}
+READING_SETTINGS = tuple(name for name in SETTING_DOCS if SETTING_EFFECTS[name] == "reading")
 
 
 def _boolean(value):
@@ -101,6 +114,10 @@ class Settings:
         _check_name(name)
         setattr(self, name, _PARSERS[name](value))
         return getattr(self, name)
+
+    def reading_key(self):
+        """The values of the READING_SETTINGS: equal keys, equal readings of the same bytes."""
+        return tuple([getattr(self, name) for name in READING_SETTINGS])
 
     def show(self, name):
         _check_name(name)
