@@ -57,7 +57,7 @@ from .kinds import AFFINE, DEGENERATE, NON_FINITE, PROJECTIVE
 from .layout import COLUMN_MAJOR, canonical_rows, flatten, memory_order, normalize_layout
 
 _new = tuple.__new__
-_angles_from_matrix = euler.angles_from_matrix
+_READERS = euler.READERS
 _DEGREES = 180.0 / math.pi
 
 
@@ -266,7 +266,8 @@ def decompose(values, layout=COLUMN_MAJOR, order="xyz", dtype=None, depth="gl"):
         precision = _FLOAT64
     else:
         precision = PRECISIONS[dtype] if dtype in PRECISIONS else precision_for(dtype, values)
-    if order not in euler.CONVENTIONS:
+    angles = _READERS.get(order)
+    if angles is None:
         euler.convention(order)  # raises with the reason
     try:
         flat = tuple(map(float, values))
@@ -375,8 +376,7 @@ def decompose(values, layout=COLUMN_MAJOR, order="xyz", dtype=None, depth="gl"):
         ((x0, x1, x2), (y0, y1, y2), (z0, z1, z2)), scale, warnings = _degenerate(
             ((x0, x1, x2) if has_x else None, (y0, y1, y2) if has_y else None,
              (z0, z1, z2) if has_z else None), (scale_x, scale_y, scale_z))
-    rotation_matrix = ((x0, y0, z0), (x1, y1, z1), (x2, y2, z2))
-    (a, b, c), locked = _angles_from_matrix(rotation_matrix, order, precision.lock_tolerance)
+    a, b, c, locked = angles((x0, y0, z0, x1, y1, z1, x2, y2, z2), precision.lock_tolerance)
     # the range (-180, 180] after rounding: an outer angle within rounding of -180 reads 180
     if a < -3.141591653589793 or c < -3.141591653589793:  # within 1e-6 of -pi
         a, c = _into_range(a, tolerance), _into_range(c, tolerance)
@@ -391,7 +391,7 @@ def decompose(values, layout=COLUMN_MAJOR, order="xyz", dtype=None, depth="gl"):
     return _new(Decomposition, (kind, (m03, m13, m23), scale, rotation, order,
                                 (shear_xy, shear_xz, shear_yz), mirrored, locked, determinant,
                                 projected, warnings, stored, layout, shape, flat,
-                                rotation_matrix, None, read_as))
+                                ((x0, y0, z0), (x1, y1, z1), (x2, y2, z2)), None, read_as))
 
 
 def _project_out(v0, v1, v2, u, a0, a1, a2):

@@ -156,45 +156,69 @@ def solution(order):
     return SOLUTIONS.get(order) or Solution(convention(order))
 
 
+def _reader(plan):
+    """The function ``angles(r, lock_tolerance) -> (a, b, c, gimbal_lock)`` (radians, in the
+    user's order) for one convention's Solution ``plan``; ``r`` is the rotation's nine entries
+    flat by rows.
+
+    The plan is unpacked once into the closure, so a call does no look-ups: it is
+    decompose's measured hot path.  The user's first angle is always the pinned one and the
+    odd relabelling and the wrap treat the first and third alike, so the frame only chose
+    the plan's entries.
+    """
+    (pole_p, pole_q, middle, middle_1, middle_2, num_a, num_b, den_c, den_d,
+     sign_n, negated, is_proper, _, is_odd) = plan
+
+    def angles(r, lock_tolerance):
+        if negated:
+            r += tuple([-value for value in r])
+        p, q = r[pole_p], r[pole_q]
+        norm = hypot(p, q)
+        locked = norm <= lock_tolerance
+        if locked:
+            a, sine, cosine = 0.0, 0.0, 1.0
+        else:
+            a, sine, cosine = atan2(p, q), p / norm, q / norm
+        if is_proper:
+            b = atan2(norm, r[middle])
+        else:
+            b = atan2(-r[middle], hypot(r[middle_1], r[middle_2]))
+        c = atan2(sign_n * (sine * r[num_a] - cosine * r[num_b]),
+                  cosine * r[den_c] - sine * r[den_d])
+        if is_odd:
+            a, b, c = -a, -b, -c
+            if is_proper and b < 0.0:
+                b = -b
+                if not locked:
+                    # R_i(c) R_j(-b) R_i(a) == R_i(c + pi) R_j(b) R_i(a + pi)
+                    a += _PI
+                    c += _PI
+        if a <= -_PI or a > _PI:
+            a = _wrap(a)
+        if c <= -_PI or c > _PI:
+            c = _wrap(c)
+        return a, b, c, locked
+
+    return angles
+
+
+READERS = {name: _reader(plan) for name, plan in SOLUTIONS.items()}
+
+
+def reader(order):
+    """The angle reader (see ``_reader``) of convention ``order``; raise ValueError if there
+    is none."""
+    return READERS.get(order) or _reader(solution(order))
+
+
 def angles_from_matrix(rotation, order, lock_tolerance):
     """Return ((a, b, c) in radians, gimbal_lock) for the proper rotation ``rotation``.
 
     ``rotation`` is 3x3, rows of the canonical (column-vector) matrix.  One body for every
-    convention, read through its Solution (kept inline: decompose's measured hot path).
+    convention, read through its Solution (see ``_reader``).
     """
-    (pole_p, pole_q, middle, middle_1, middle_2, num_a, num_b, den_c, den_d,
-     sign_n, negated, is_proper, is_extrinsic, is_odd) = SOLUTIONS.get(order) or solution(order)
-    r = rotation[0] + rotation[1] + rotation[2]
-    if negated:
-        r += tuple([-value for value in r])
-    p, q = r[pole_p], r[pole_q]
-    norm = hypot(p, q)
-    locked = norm <= lock_tolerance
-    if locked:
-        pinned, s, c = 0.0, 0.0, 1.0
-    else:
-        pinned, s, c = atan2(p, q), p / norm, q / norm
-    if is_proper:
-        b = atan2(norm, r[middle])
-    else:
-        b = atan2(-r[middle], hypot(r[middle_1], r[middle_2]))
-    other = atan2(sign_n * (s * r[num_a] - c * r[num_b]), c * r[den_c] - s * r[den_d])
-    a, c = (pinned, other) if is_extrinsic else (other, pinned)
-    if is_odd:
-        a, b, c = -a, -b, -c
-        if is_proper and b < 0.0:
-            b = -b
-            if not locked:
-                # R_i(c) R_j(-b) R_i(a) == R_i(c + pi) R_j(b) R_i(a + pi)
-                a += math.pi
-                c += math.pi
-    if a <= -_PI or a > _PI:
-        a = _wrap(a)
-    if c <= -_PI or c > _PI:
-        c = _wrap(c)
-    if is_extrinsic:
-        return (a, b, c), locked
-    return (c, b, a), locked
+    a, b, c, locked = reader(order)(rotation[0] + rotation[1] + rotation[2], lock_tolerance)
+    return (a, b, c), locked
 
 
 def _axis_rotation(axis, angle):
