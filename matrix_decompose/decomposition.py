@@ -231,11 +231,16 @@ def _relative_difference(matrix, rebuilt):
     return math.sqrt(difference / norm) if norm else math.sqrt(difference)
 
 
-def _non_finite(flat):
+def _non_finite_result(flat, order, dtype, layout, shape):
+    """The ``non-finite`` Decomposition of ``flat`` if a number is NaN or infinite, else None."""
+    total = sum(flat)
+    if total - total == 0.0:
+        return None
     for index, value in enumerate(flat):
         if value != value or value in (math.inf, -math.inf):
-            return index
-    return None
+            return _result(NON_FINITE, order, dtype, layout, shape, flat, dtype,
+                           bad_element=index)
+    return None  # only the sum overflowed
 
 
 def _result(kind, order, dtype, layout, shape, flat, read_as, translation=None, scale=None,
@@ -266,9 +271,10 @@ def decompose(values, layout=COLUMN_MAJOR, order="xyz", dtype=None, depth="gl"):
         precision = _FLOAT64
     else:
         precision = PRECISIONS[dtype] if dtype in PRECISIONS else precision_for(dtype, values)
-    angles = _READERS.get(order)
-    if angles is None:
-        euler.convention(order)  # raises with the reason
+    try:
+        angles = _READERS[order]
+    except KeyError:
+        angles = euler.reader(order)  # raises with the reason
     try:
         flat = tuple(map(float, values))
     except TypeError:
@@ -288,12 +294,8 @@ def decompose(values, layout=COLUMN_MAJOR, order="xyz", dtype=None, depth="gl"):
             (m30, m31, m32, m33) = canonical_rows(flat, layout)
     else:
         raise ValueError("expected 16, 12 or 9 numbers, got %d" % count)
-    total = sum(flat)
-    if total - total != 0.0:  # NaN or infinity somewhere (or an overflowing sum)
-        bad = _non_finite(flat)
-        if bad is not None:
-            return _result(NON_FINITE, order, precision.name, layout, shape, flat,
-                           precision.name, bad_element=bad)
+    # NaN and infinity are caught where they would show: in the bottom row, a column's
+    # length, the translation (before any result but non-finite is built)
     read_as = stored = precision.name
     # a float matrix converted to double (its first number is the quick reject; the
     # literals in this function are module constants inlined: it is the measured hot path)
@@ -302,17 +304,28 @@ def decompose(values, layout=COLUMN_MAJOR, order="xyz", dtype=None, depth="gl"):
         read_as = "float32"
         precision = _FLOAT32
     if depth != "gl":
+        non_finite = _non_finite_result(flat, order, stored, layout, shape)
+        if non_finite is not None:  # whatever the depth
+            return non_finite
         depth = projection.normalize_depth(depth)
     tolerance = precision.tolerance
-    if not (-tolerance <= m30 <= tolerance and -tolerance <= m31 <= tolerance
-            and -tolerance <= m32 <= tolerance and -tolerance <= m33 - 1.0 <= tolerance):
-        return _not_affine(flat, layout, order, depth, precision, shape, stored, read_as)
+    if not ((m30 == 0.0 and m31 == 0.0 and m32 == 0.0 and m33 == 1.0)
+            or (-tolerance <= m30 <= tolerance and -tolerance <= m31 <= tolerance
+                and -tolerance <= m32 <= tolerance and -tolerance <= m33 - 1.0 <= tolerance)):
+        return _non_finite_result(flat, order, stored, layout, shape) or \
+            _not_affine(flat, layout, order, depth, precision, shape, stored, read_as)
 
     norm_x = hypot(m00, m10, m20)
     norm_y = hypot(m01, m11, m21)
     norm_z = hypot(m02, m12, m22)
     if not norm_x + norm_y + norm_z < 3.273390607896142e+150:  # _HUGE
-        return _huge_columns(flat, layout, order, depth, precision, stored, read_as)
+        return _non_finite_result(flat, order, stored, layout, shape) or \
+            _huge_columns(flat, layout, order, depth, precision, stored, read_as)
+    total = m03 + m13 + m23
+    if total - total != 0.0:  # NaN or infinity (or an overflowing sum)
+        non_finite = _non_finite_result(flat, order, stored, layout, shape)
+        if non_finite is not None:
+            return non_finite
     warnings = ()
     # Modified Gram--Schmidt, x then y then z: columns = Q . U with U = H . S.
     has_x = norm_x > 0.0
