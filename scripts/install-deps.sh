@@ -12,6 +12,8 @@ if [ "${1:-}" = "--test" ]; then
                libirrlicht-dev libopencv-core-dev libsfml-dev libcglm-dev libcairo2-dev libbox2d-dev)
     # the VS Code test (tests/vscode): Chromium, and Kerberos headers for code-server's build
     packages+=(chromium libkrb5-dev)
+    # bench/bench_core.py's oracles in the Python GDB and LLDB embed
+    packages+=(python3-scipy python3-transforms3d)
     command -v npm >/dev/null || packages+=(npm)
 fi
 missing=()
