@@ -15,8 +15,9 @@ def first_bad_element(result):
     if result.bad_element is None:
         return None
     count = SHAPE_COUNTS[result.shape]
-    for row in range(4):
-        for column in range(4):
+    rows, columns = result.shape  # only the places stored: a 3x3's (0, 3) is memory's (1, 0)
+    for row in range(rows):
+        for column in range(columns):
             if memory_index(row, column, result.layout, count) == result.bad_element:
                 return result.bad_element, row, column, result.matrix[row][column]
     return None
