@@ -162,9 +162,10 @@ def _reader(plan):
     flat by rows.
 
     The plan is unpacked once into the closure, so a call does no look-ups: it is
-    decompose's measured hot path.  The user's first angle is always the pinned one and the
-    odd relabelling and the wrap treat the first and third alike, so the frame only chose
-    the plan's entries.
+    decompose's measured hot path.  The pinned angle is always the user's first (the
+    extrinsic first, the intrinsic first, which is the extrinsic sequence's last), and the
+    odd relabelling and the wrap treat the first and third alike: the frame only chose the
+    plan's entries.
     """
     (pole_p, pole_q, middle, middle_1, middle_2, num_a, num_b, den_c, den_d,
      sign_n, negated, is_proper, _, is_odd) = plan
