@@ -1,24 +1,29 @@
-"""Benchmarks of the GDB printers (issue item 10): ratios measured side by side in one run.
+"""Benchmarks of the GDB printers (issue 13, item 7): ratios measured side by side in one run.
 
     python3 bench/bench_gdb.py [--repeat N] [--gdb PATH ...]
 
 1. `print matrices`, a std::vector<glm::mat4> of 10 000, with `set print
-   elements unlimited`: the whole GDB process with the printers loaded vs
-   without them (goal: <= 0.2; GDB's own form of glm is slow to print).
+   elements unlimited`: the printers loaded vs not (goal: the print alone
+   <= 0.12; GDB's own form of glm is slow to print), timed inside GDB around
+   the print alone and as the whole process.
 2. The lookup's cost on values that are no matrix: `print plain_array`, 10 000
-   plain structs, loaded vs not loaded (goal: <= 1.05), timed inside GDB
-   around the print alone and as the whole process.
+   plain structs (30 000 values GDB asks the lookup about), loaded vs not
+   (goal: <= 1.02).
 
 For scale, (1) is also measured with a minimal one-read printer (one
 read_memory, struct.unpack, the translation only): the floor any printer
-that reads the matrix can reach on this machine.
+that reads the matrix can reach on this machine; (2) with a do-nothing
+lookup (a gdb.printing.PrettyPrinter that returns None): what GDB's call
+into Python costs any lookup.
 
 Runs alternate so drift on a shared machine hits every variant; the figures
-are medians.
+are medians, of wall-clock seconds and of CPU seconds (GDB's and its
+children's), which other processes on a shared machine disturb less.
 """
 
 import argparse
 import os
+import resource
 import statistics
 import subprocess
 import sys
@@ -48,9 +53,18 @@ def lookup(value):
 gdb.pretty_printers.append(lookup)
 """
 
-TIMED_PRINT = ("python import time; _start = time.perf_counter(); "
+TIMED_PRINT = ("python import time; _start = time.perf_counter(); _cpu = time.process_time(); "
                "gdb.execute('print %s', to_string=True); "
-               "print('print-seconds %%.4f' %% (time.perf_counter() - _start))")
+               "print('print-seconds %%.4f %%.4f' %% (time.perf_counter() - _start, "
+               "time.process_time() - _cpu))")
+
+DO_NOTHING_LOOKUP = """\
+import gdb.printing
+class DoNothing(gdb.printing.PrettyPrinter):
+    def __call__(self, value):
+        return None
+gdb.printing.register_pretty_printer(None, DoNothing("do-nothing"), replace=True)
+"""
 
 
 def one_run(gdb, program, expression, script):
@@ -63,23 +77,33 @@ def one_run(gdb, program, expression, script):
                   "-ex", "set max-value-size unlimited",
                   "-ex", "break stop_here", "-ex", "run", "-ex", "up",
                   "-ex", TIMED_PRINT % expression, program]
-    start = time.perf_counter()
+    start, cpu = time.perf_counter(), _children_cpu()
     finished = subprocess.run(arguments, capture_output=True, text=True,
                               env=gdb_harness.environment())
-    whole = time.perf_counter() - start
+    whole, whole_cpu = time.perf_counter() - start, _children_cpu() - cpu
     printed = [line for line in finished.stdout.splitlines() if line.startswith("print-seconds")]
     if not printed:
         raise SystemExit("gdb failed:\n" + finished.stdout[-2000:] + finished.stderr[-2000:])
-    return whole, float(printed[0].split()[1])
+    return (whole, float(printed[0].split()[1]), whole_cpu, float(printed[0].split()[2]))
+
+
+def _children_cpu():
+    """CPU seconds (user + system) of the finished child processes and theirs."""
+    usage = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return usage.ru_utime + usage.ru_stime
 
 
 def compare(gdb, program, expression, repeat, scripts):
-    """{variant: (median whole-process seconds, median print seconds)}."""
+    """{variant: (median whole-process seconds, median print seconds, the same in CPU seconds)}.
+
+    CPU seconds count what the variant costs with less of the noise other
+    processes on a shared machine add to wall-clock seconds.
+    """
     timings = {name: [] for name in scripts}
     for _ in range(repeat):
         for name, script in scripts.items():
             timings[name].append(one_run(gdb, program, expression, script))
-    return {name: (statistics.median(w for w, _ in runs), statistics.median(p for _, p in runs))
+    return {name: tuple(statistics.median(run[index] for run in runs) for index in range(4))
             for name, runs in timings.items()}
 
 
@@ -90,28 +114,37 @@ def main():
     options = parser.parse_args()
     gdbs = options.gdb or [path for path in (gdb_harness.gdb13(), gdb_harness.gdb18()) if path]
     program = support.build("bench.cpp")
-    minimal = os.path.join(tempfile.mkdtemp(), "minimal_printer.py")
+    scratch = tempfile.mkdtemp()
+    minimal = os.path.join(scratch, "minimal_printer.py")
     with open(minimal, "w") as handle:
         handle.write(MINIMAL_PRINTER)
+    do_nothing = os.path.join(scratch, "do_nothing_lookup.py")
+    with open(do_nothing, "w") as handle:
+        handle.write(DO_NOTHING_LOOKUP)
     for gdb in gdbs:
         version = subprocess.run([gdb, "--version"], capture_output=True,
                                  text=True).stdout.splitlines()[0]
         print("%s (%s), median of %d runs each" % (version, gdb, options.repeat))
         vector = compare(gdb, program, "matrices", options.repeat,
                          {"without": None, "loaded": gdb_harness.LOAD, "minimal": minimal})
-        bare = vector["without"]
-        print("  print std::vector<glm::mat4> x 10000 (goal <= 0.2, whole process):")
+        print("  print std::vector<glm::mat4> x 10000 (goal: the print alone <= 0.12):")
         for name in ("loaded", "minimal"):
-            whole, alone = vector[name]
-            print("    %-8s whole process %.2f s vs %.2f s: ratio %.3f; the print alone "
-                  "%.2f s vs %.2f s: ratio %.3f" % (name, whole, bare[0], whole / bare[0],
-                                                   alone, bare[1], alone / bare[1]))
+            print("    %-8s %s" % (name, _ratios(vector[name], vector["without"], "%.2f")))
         plain = compare(gdb, program, "plain_array", options.repeat,
-                        {"without": None, "loaded": gdb_harness.LOAD})
-        (whole, alone), bare = plain["loaded"], plain["without"]
-        print("  print 10000 plain structs (goal <= 1.05): the print alone %.3f s vs %.3f s: "
-              "ratio %.3f; whole process %.2f s vs %.2f s: ratio %.3f"
-              % (alone, bare[1], alone / bare[1], whole, bare[0], whole / bare[0]))
+                        {"without": None, "loaded": gdb_harness.LOAD, "do-nothing": do_nothing})
+        print("  print 10000 plain structs (goal: the print alone <= 1.02):")
+        for name in ("loaded", "do-nothing"):
+            print("    %-10s %s" % (name, _ratios(plain[name], plain["without"], "%.3f")))
+
+
+def _ratios(figures, bare, number):
+    """The print alone and the whole process against ``bare``, wall-clock and CPU seconds."""
+    parts = []
+    for label, wall, cpu in (("the print alone", 1, 3), ("whole process", 0, 2)):
+        parts.append(("%s " + number + " s vs " + number + " s: ratio %.3f (CPU %.3f)")
+                     % (label, figures[wall], bare[wall], figures[wall] / bare[wall],
+                        figures[cpu] / bare[cpu]))
+    return "; ".join(parts)
 
 
 if __name__ == "__main__":

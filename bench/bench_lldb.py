@@ -26,6 +26,7 @@ of them; the figures are medians.
 
 import argparse
 import os
+import resource
 import statistics
 import subprocess
 import sys
@@ -46,6 +47,7 @@ TIMED = ("script import time; _result = lldb.SBCommandReturnObject(); "
          "len(_result.GetOutput())))")
 
 MINIMAL = '''\
+import inspect
 import struct
 
 import lldb
@@ -58,6 +60,10 @@ def summary(valobj, internal_dict):
     return "T=(%g, %g, %g)" % numbers[12:15]
 
 
+def constant(valobj, internal_dict):
+    return "T=(1, 2, 3)"
+
+
 class NoChildren:
     def __init__(self, valobj, internal_dict):
         self.valobj = valobj
@@ -67,25 +73,40 @@ class NoChildren:
 
 
 def __lldb_init_module(debugger, internal_dict):
+    function = "constant" if "@VARIANT@".startswith("constant") else "summary"
+    if "@VARIANT@".endswith("kept"):
+        globals()[function].__signature__ = inspect.signature(globals()[function])
     debugger.HandleCommand('type summary add -w minimal -x "^glm::mat<.+>$" -F '
-                           'minimal_summary.summary')
+                           'minimal_summary.' + function)
     if "@VARIANT@" == "with synthetic":
         debugger.HandleCommand('type synthetic add -w minimal -x "^glm::mat<.+>$" -l '
                                'minimal_summary.NoChildren')
     debugger.HandleCommand("type category enable minimal")
 '''
 
+# the same line from a string summary: what LLDB itself spends, with no Python call
+STRING_SUMMARY = ['type summary add -w minimal -x "^glm::mat<.+>$" -s "T=(1, 2, 3)"',
+                  "type category enable minimal"]
+
 
 def whole_process(lldb, program, expression, load_commands):
-    """Seconds for the whole LLDB process that prints ``frame variable EXPRESSION``."""
+    """(Seconds, CPU seconds) of the whole LLDB process that prints ``frame variable EXPRESSION``.
+
+    The CPU seconds are LLDB's, lldb-server's and the program's, user and system.
+    """
     arguments = _arguments(lldb, program, load_commands, "frame variable " + expression)
-    start = time.perf_counter()
+    start, cpu = time.perf_counter(), _children_cpu()
     finished = subprocess.run(arguments, capture_output=True, text=True,
                               env=lldb_harness.environment())
-    seconds = time.perf_counter() - start
+    seconds, cpu = time.perf_counter() - start, _children_cpu() - cpu
     if finished.stderr or "frame variable " + expression not in finished.stdout:
         raise SystemExit("lldb failed:\n" + finished.stdout[-2000:] + finished.stderr[-2000:])
-    return seconds
+    return seconds, cpu
+
+
+def _children_cpu():
+    usage = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return usage.ru_utime + usage.ru_stime
 
 
 def command_alone(lldb, program, expression, load_commands):
@@ -108,23 +129,30 @@ def _arguments(lldb, program, load_commands, command):
                         "-o", command, program]
 
 
-def compare(lldb, program, expression, variants, repeat):
-    """{variant: (median whole-process s, median command s, best whole, best command)}.
+def compare(lldb, program, expression, variants, repeat, whole_only=()):
+    """{variant: (median whole-process s, median command s, best whole, best command,
+    median whole-process CPU s)}.
 
-    The runs of the variants are interleaved.
+    The runs of the variants are interleaved; those in ``whole_only`` are timed
+    as the whole process only (their command figures are NaN).
     """
-    timings = {name: ([], []) for name in variants}
+    timings = {name: ([], [], []) for name in variants}
     for _ in range(repeat):
         for name, load_commands in variants.items():
-            timings[name][0].append(whole_process(lldb, program, expression, load_commands))
-            timings[name][1].append(command_alone(lldb, program, expression, load_commands))
-    return {name: (statistics.median(whole), statistics.median(alone), min(whole), min(alone))
-            for name, (whole, alone) in timings.items()}
+            seconds, cpu = whole_process(lldb, program, expression, load_commands)
+            timings[name][0].append(seconds)
+            timings[name][2].append(cpu)
+            if name not in whole_only:
+                timings[name][1].append(command_alone(lldb, program, expression, load_commands))
+    nan = float("nan")
+    return {name: (statistics.median(whole), statistics.median(alone) if alone else nan,
+                   min(whole), min(alone) if alone else nan, statistics.median(cpu))
+            for name, (whole, alone, cpu) in timings.items()}
 
 
 def whole(figures):
-    """(median, best) of the whole-process runs."""
-    return figures[0], figures[2]
+    """(median, best, median CPU) of the whole-process runs."""
+    return figures[0], figures[2], figures[4]
 
 
 def alone(figures):
@@ -133,9 +161,12 @@ def alone(figures):
 
 
 def _line(label, loaded, bare, goal=""):
-    return ("%s: loaded %.2f s, without %.2f s, ratio %.3f%s (best runs: %.2f s vs %.2f s, %.3f)"
+    line = ("%s: loaded %.2f s, without %.2f s, ratio %.3f%s (best runs: %.2f s vs %.2f s, %.3f)"
             % (label, loaded[0], bare[0], loaded[0] / bare[0], goal, loaded[1], bare[1],
                loaded[1] / bare[1]))
+    if len(loaded) > 2:
+        line += "; CPU %.2f s vs %.2f s, %.3f" % (loaded[2], bare[2], loaded[2] / bare[2])
+    return line
 
 
 def main():
@@ -146,8 +177,8 @@ def main():
     program = support.build("bench.cpp", "clang++", ("-g", "-O0"))
     scratch = tempfile.mkdtemp(prefix="bench-lldb-")
     floors = {}
-    for name in ("alone", "with synthetic"):
-        directory = os.path.join(scratch, name.replace(" ", "_"))
+    for name in ("alone", "alone, kept", "with synthetic", "constant", "constant, kept"):
+        directory = os.path.join(scratch, name.replace(" ", "_").replace(",", ""))
         os.makedirs(directory)
         floors[name] = os.path.join(directory, "minimal_summary.py")
         with open(floors[name], "w", encoding="utf-8") as handle:
@@ -156,12 +187,13 @@ def main():
                              text=True).stdout.splitlines()[0]
     print("%s, %s, median of %d runs each" % (version, os.path.basename(program), options.repeat))
 
-    found = compare(options.lldb, program, "matrices", {
+    floor_variants = {"string": STRING_SUMMARY}
+    for name in ("constant", "constant, kept", "alone", "alone, kept", "with synthetic"):
+        floor_variants[name] = ["command script import " + floors[name]]
+    found = compare(options.lldb, program, "matrices", dict({
         "without": [], "loaded": [lldb_harness.IMPORT],
-        "children on": [lldb_harness.IMPORT, "matrix set children on"],
-        "minimal": ["command script import " + floors["alone"]],
-        "minimal+synthetic": ["command script import " + floors["with synthetic"]]},
-        options.repeat)
+        "children on": [lldb_harness.IMPORT, "matrix set children on"]}, **floor_variants),
+        options.repeat, whole_only=floor_variants)
     bare = found["without"]
     print("  frame variable std::vector<glm::mat4> x 10000")
     print(_line("    whole process", whole(found["loaded"]), whole(bare), " (goal <= 0.2)"))
@@ -169,10 +201,23 @@ def main():
     print(_line("    children on (synthetic children on the command line), whole process",
                 whole(found["children on"]), whole(bare)))
     print(_line("    children on, the command alone", alone(found["children on"]), alone(bare)))
-    print(_line("    floor: a minimal one-read summary, whole process",
-                whole(found["minimal"]), whole(bare)))
-    print(_line("    floor: the same beside a do-nothing synthetic provider, whole process",
-                whole(found["minimal+synthetic"]), whole(bare)))
+    print("    floors, whole process; per element, wall-clock and CPU: the time beyond "
+          "the string summary's / 10000")
+    string = whole(found["string"])
+
+    def per_element(name):
+        figures = whole(found[name])
+        return "; %.0f us/element (CPU %.0f us)" % ((figures[0] - string[0]) / 10000 * 1e6,
+                                                     (figures[2] - string[2]) / 10000 * 1e6)
+
+    for name, label in (("string", "a string summary (-s, no Python)"),
+                        ("constant", "a Python summary returning a constant"),
+                        ("constant, kept", "the same, its signature stored (__signature__)"),
+                        ("alone", "a minimal one-read summary"),
+                        ("alone, kept", "the same, its signature stored"),
+                        ("with synthetic", "the minimal beside a do-nothing synthetic provider")):
+        print(_line("      %s" % label, whole(found[name]), whole(bare)) + per_element(name))
+    print("      the formatters" + per_element("loaded"))
 
     found = compare(options.lldb, program, "plain_array", {
         "without": [], "loaded": [lldb_harness.IMPORT]}, options.repeat)

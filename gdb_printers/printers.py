@@ -28,8 +28,8 @@ _STRUCT_CODES = (gdb.TYPE_CODE_STRUCT, gdb.TYPE_CODE_UNION)
 _REFERENCE_CODES = tuple(getattr(gdb, name) for name in ("TYPE_CODE_REF", "TYPE_CODE_RVALUE_REF")
                          if hasattr(gdb, name))
 _SCALARS = {4: "float", 8: "double"}
-_OTHER_CANDIDATE_CODES = frozenset((gdb.TYPE_CODE_TYPEDEF, gdb.TYPE_CODE_ARRAY, gdb.TYPE_CODE_PTR)
-                                   + _REFERENCE_CODES)
+_CANDIDATE_CODES = frozenset(_STRUCT_CODES + (gdb.TYPE_CODE_TYPEDEF, gdb.TYPE_CODE_ARRAY,
+                                              gdb.TYPE_CODE_PTR) + _REFERENCE_CODES)
 _UNSEEN = object()
 
 
@@ -110,6 +110,7 @@ class Unreadable(Exception):
 
 
 _unsigned_char = []
+_HAS_VALUE_BYTES = hasattr(gdb.Value, "bytes")  # GDB<15: no Value.bytes
 
 
 def value_bytes(value, count):
@@ -118,6 +119,15 @@ def value_bytes(value, count):
         raise Unreadable(readout.marker("optimized out"))
     address = value.address
     if address is not None:
+        if _HAS_VALUE_BYTES and not value.is_lazy:
+            # GDB fetched the contents already (it does before printing a value): the same
+            # bytes, without a second read of the inferior's memory
+            try:
+                contents = value.bytes
+            except gdb.error:  # partly unavailable: the read below names what is missing
+                contents = b""
+            if len(contents) >= count:
+                return contents[:count]
         address = int(address)
         try:
             return bytes(gdb.selected_inferior().read_memory(address, count))
@@ -252,27 +262,14 @@ class MatrixCollection(gdb.printing.PrettyPrinter):
         super().__init__(COLLECTION, [FamilyPrinter(family) for family in catalog.FAMILIES])
         self._families = {printer.name: printer for printer in self.subprinters}
         self._by_name = {}  # type name (struct, union or typedef) -> MatrixType or None
+        self.lookup = _lookup_function(self)
 
     def forget_types(self):
         """Call after a registration: names may now mean a matrix."""
         self._by_name.clear()
 
     def __call__(self, value):
-        # the hot path: GDB asks about every value it prints, and most are
-        # scalars or structs that are no matrix -- answer those with one
-        # dictionary hit (measured: within a few % of a lookup that does nothing)
-        try:
-            value_type = value.type
-            code = value_type.code
-            if code in _STRUCT_CODES:
-                matrix_type = self._by_name.get(value_type.name, _UNSEEN)
-                if matrix_type is None:
-                    return None
-            elif code not in _OTHER_CANDIDATE_CODES:
-                return None
-            return self._lookup(value, value_type, code)
-        except Exception:  # a raising lookup breaks GDB/MI's -var-list-children
-            return None
+        return self.lookup(value)
 
     def _lookup(self, value, value_type, code):
         if code in _REFERENCE_CODES:
@@ -344,6 +341,43 @@ class MatrixCollection(gdb.printing.PrettyPrinter):
         if address == 0:
             return None
         return self._printer(value.dereference(), matrix_type, prefix="0x%x " % address)
+
+
+def _lookup_function(collection):
+    """The function gdb.pretty_printers holds for ``collection``: GDB calls it for every value.
+
+    A function rather than the collection object: GDB calls a function faster
+    than an object's ``__call__`` (measured: 2-3% of printing 10 000 plain
+    structs).  It carries the collection's name, ``enabled`` flag and
+    sub-printers, which `info pretty-printer` and `enable|disable
+    pretty-printer` read and set.
+    """
+
+    def lookup(value):
+        # the hot path: most values GDB asks about are scalars or structs that
+        # are no matrix -- answer those with one set test or one dictionary hit
+        try:
+            value_type = value.type
+            code = value_type.code
+            if code not in _CANDIDATE_CODES:
+                return None
+            if code in _STRUCT_CODES:
+                matrix_type = collection._by_name.get(value_type.name, _UNSEEN)
+                if matrix_type is None:
+                    return None
+                if matrix_type is not _UNSEEN and matrix_type.layout is not None:
+                    # a struct seen before to be a matrix: what _lookup would decide
+                    if not collection._families[matrix_type.family].enabled:
+                        return None
+                    return collection._printer(value, matrix_type)
+            return collection._lookup(value, value_type, code)
+        except Exception:  # a raising lookup breaks GDB/MI's -var-list-children
+            return None
+
+    lookup.name = collection.name
+    lookup.enabled = True
+    lookup.subprinters = collection.subprinters
+    return lookup
 
 
 def value_type_is_text_candidate(array_type):
@@ -429,8 +463,8 @@ def install():
     """Put the collection into gdb.pretty_printers once (loading twice changes nothing)."""
     printer = collection()
     follow_charsets()
-    if printer not in gdb.pretty_printers:
-        gdb.printing.register_pretty_printer(None, printer, replace=True)
+    if printer.lookup not in gdb.pretty_printers:
+        gdb.printing.register_pretty_printer(None, printer.lookup, replace=True)
     return printer
 
 

@@ -7,6 +7,7 @@ and the parts.  Like LLDB's own libcxx.py providers, they return None, 0 or a
 reach the user's terminal, or lldb-dap's stderr output.
 """
 
+import inspect
 import struct
 
 import lldb
@@ -131,9 +132,8 @@ def read_matrix(value, matrix_type, followed=None):
     if matrix_type.pointer is not None:  # the scalars live where a member points (Eigen::Map)
         return _read_pointed(value, matrix_type.pointer, needed)
     size = value.GetByteSize()
-    problem = size and readout.size_problem(size, matrix_type)
-    if problem:  # a type too small for the registration
-        return readout.marker(problem)
+    if size and size < needed:  # a type too small for the registration
+        return readout.marker(readout.size_problem(size, matrix_type))
     # a dereferenced null pointer has data (zeros) and an error: look at the error
     if followed is None or value.GetError().Success():
         error = lldb.SBError()
@@ -163,6 +163,20 @@ def _read_pointed(value, offset, needed):
     return readout.unreadable(needed, address)
 
 
+def _signature_kept(function):
+    """Store ``function``'s signature on it, for LLDB to find without rebuilding it.
+
+    LLDB asks ``inspect.signature`` of a summary function (and of a synthetic
+    provider's ``num_children``) on every call, to learn whether it takes the
+    options (``max_count``) argument; a stored ``__signature__``
+    is returned as it is, where building one from the code object costs
+    more than the summary's own Python (measured on LLDB 16).
+    """
+    function.__signature__ = inspect.signature(function)
+    return function
+
+
+@_signature_kept
 def matrix_summary(valobj, internal_dict=None, options=None):
     """``type summary add -F``: the one-line summary, a marker, or "" (no summary).
 
@@ -185,6 +199,7 @@ def matrix_summary(valobj, internal_dict=None, options=None):
 _PART_NAMES = frozenset(("translation", "rotation", "scale", "quaternion"))
 
 
+@_signature_kept
 def part_summary(valobj, internal_dict=None, options=None):
     """The text of a part MatrixChildren made, "(0°, 0°, 30°)"; "" for any other array.
 
@@ -258,6 +273,7 @@ class MatrixChildren:
     def _raw(self):
         return self.valobj.GetNonSyntheticValue()
 
+    @_signature_kept
     def num_children(self, max_count=None):
         try:
             return len(self._compute()) or self._raw().GetNumChildren()
