@@ -117,17 +117,17 @@ def value_bytes(value, count):
     """The first ``count`` bytes of ``value``: one memory read, or the value's own contents."""
     if value.is_optimized_out:
         raise Unreadable(readout.marker("optimized out"))
+    if _HAS_VALUE_BYTES and not value.is_lazy:
+        # GDB fetched the contents already (it does before printing a value): the same
+        # bytes, without a second read of the inferior's memory
+        try:
+            contents = value.bytes
+        except gdb.error:  # partly unavailable: what follows names what is missing
+            contents = b""
+        if len(contents) >= count:
+            return contents[:count]
     address = value.address
     if address is not None:
-        if _HAS_VALUE_BYTES and not value.is_lazy:
-            # GDB fetched the contents already (it does before printing a value): the same
-            # bytes, without a second read of the inferior's memory
-            try:
-                contents = value.bytes
-            except gdb.error:  # partly unavailable: the read below names what is missing
-                contents = b""
-            if len(contents) >= count:
-                return contents[:count]
         address = int(address)
         try:
             return bytes(gdb.selected_inferior().read_memory(address, count))
@@ -147,6 +147,9 @@ def value_bytes(value, count):
         raise Unreadable(readout.marker(str(error) or "value not readable")) from None
 
 
+_bytes_needed = {}  # MatrixType -> its bytes_needed (a property computed per call), per value
+
+
 def matrix_bytes(value, matrix_type):
     """The bytes the core unpacks: from the value's start to its last scalar.
 
@@ -155,7 +158,10 @@ def matrix_bytes(value, matrix_type):
     """
     if matrix_type.kind == catalog.INCOMPLETE:
         raise Unreadable(readout.marker(readout.INCOMPLETE_MESSAGE))
-    needed = matrix_type.offset + matrix_type.byte_size
+    try:
+        needed = _bytes_needed[matrix_type]
+    except KeyError:
+        needed = _bytes_needed[matrix_type] = matrix_type.bytes_needed
     if matrix_type.pointer is not None:
         try:
             target = value
