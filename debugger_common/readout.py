@@ -118,6 +118,18 @@ def _unpacker(matrix_type):
 _unpackers = {}  # MatrixType -> (struct.Struct, bytes needed, indices picked or None)
 
 
+def bytes_needed(matrix_type):
+    """``matrix_type.bytes_needed``, worked out once per type: adapters ask it for every value."""
+    try:
+        return _bytes_needed[matrix_type]
+    except KeyError:
+        needed = _bytes_needed[matrix_type] = matrix_type.bytes_needed
+        return needed
+
+
+_bytes_needed = {}  # MatrixType -> bytes_needed
+
+
 def size_problem(size, matrix_type):
     """"68 bytes where 128 are needed" if ``size`` bytes can't hold ``matrix_type``; else None."""
     needed = matrix_type.bytes_needed

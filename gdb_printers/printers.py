@@ -147,9 +147,6 @@ def value_bytes(value, count):
         raise Unreadable(readout.marker(str(error) or "value not readable")) from None
 
 
-_bytes_needed = {}  # MatrixType -> its bytes_needed (a property computed per call), per value
-
-
 def matrix_bytes(value, matrix_type):
     """The bytes the core unpacks: from the value's start to its last scalar.
 
@@ -158,10 +155,7 @@ def matrix_bytes(value, matrix_type):
     """
     if matrix_type.kind == catalog.INCOMPLETE:
         raise Unreadable(readout.marker(readout.INCOMPLETE_MESSAGE))
-    try:
-        needed = _bytes_needed[matrix_type]
-    except KeyError:
-        needed = _bytes_needed[matrix_type] = matrix_type.bytes_needed
+    needed = readout.bytes_needed(matrix_type)
     if matrix_type.pointer is not None:
         try:
             target = value

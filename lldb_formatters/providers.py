@@ -128,7 +128,7 @@ def read_matrix(value, matrix_type, followed=None):
     """
     if matrix_type.kind == catalog.INCOMPLETE:
         return readout.marker(readout.INCOMPLETE_MESSAGE)
-    needed = matrix_type.bytes_needed
+    needed = readout.bytes_needed(matrix_type)
     if matrix_type.pointer is not None:  # the scalars live where a member points (Eigen::Map)
         return _read_pointed(value, matrix_type.pointer, needed)
     size = value.GetByteSize()
