@@ -113,6 +113,21 @@ def test_disable_one_family(gdb, matrices):
     assert "1 printer disabled" in lines
 
 
+def test_disable_after_printing(gdb, matrices):
+    """A matrix struct printed once is answered from the lookup's cache: disabling still holds."""
+    # a vector's elements are of the struct type itself (glm::mat<4, 4, float, ...>)
+    lines, _ = run(gdb, matrices, STOP + [
+        "print many", "disable pretty-printer global matrix;glm", "print many",
+        "enable pretty-printer global matrix;glm", "print many",
+        "disable pretty-printer global matrix", "print many",
+        "enable pretty-printer global matrix", "print many"])
+    shown = "std::vector of length 2, capacity 2 = {%s, %s}" % (WORLD, MIRROR)
+    raw, _, _ = printed(gdb, matrices, ["many"], load=False)
+    assert WORLD not in raw[0]
+    assert [history(lines)[index] for index in range(1, 6)] == [shown, raw[0], shown, raw[0],
+                                                                 shown]
+
+
 def test_settings(gdb, matrices):
     shown, errors, lines = printed(gdb, matrices, ["world", "dworld", "world", "not_a_matrix",
                                                    "array16", "array44", "projection"], prelude=[
