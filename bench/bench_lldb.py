@@ -1,27 +1,34 @@
-"""Benchmarks of the LLDB formatters (issue 4, item 9): ratios measured side by side in one run.
+"""Benchmarks of the LLDB formatters (issue 13, item 7): ratios measured side by side in one run.
 
     python3 bench/bench_lldb.py [--repeat N] [--lldb lldb-16]
 
 1. `frame variable matrices`, a std::vector<glm::mat4> of 10 000, with
    `settings set target.max-children-count 100000`: the whole LLDB process
    with the formatters loaded vs without them (goal: <= 0.2; LLDB's own
-   form of glm is slow).  For scale, two floors: a minimal one-read summary
-   alone, and that summary beside a synthetic provider that does nothing.
-   LLDB 16 enters its Python session (sets lldb.frame and friends, wraps
-   stdout and stderr) for each call into Python, and creates a synthetic
-   provider for every element it prints, used or not: two entries per
-   element are the floor for any summary plus synthetic children.  "The
-   command alone" runs from inside `script`, already in that session, so
-   it leaves out the per-call entry that the whole process pays.  On the
-   command line the formatters add no synthetic children (`matrix set
-   children auto`: only in lldb-dap/lldb-vscode/CodeLLDB), one entry per
-   element; "children on" is the command line with them, as before.
+   form of glm is slow).  "The command alone" runs from inside `script`,
+   already in LLDB's Python session, so it leaves out the per-call entry
+   into that session that the whole process pays.  On the command line the
+   formatters add no synthetic children (`matrix set children auto`: only
+   in lldb-dap/lldb-vscode/CodeLLDB), one Python call per element;
+   "children on" is the command line with them.
 2. The cost on values that are no matrix: `frame variable plain_array`,
    10 000 plain structs, loaded vs not (goal: <= 1.05), timed inside LLDB
    around the command alone and as the whole process.
 
+For scale, (1) has floors, timed as the whole process, each also given as
+microseconds per element beyond the first: a string summary (`-s`, no
+Python at all); a Python summary that returns a constant (what entering
+LLDB's Python session costs per call: LLDB 16 and 23 compile and run a
+line of Python through `code.InteractiveConsole` to set lldb.frame and
+friends, and ask `inspect.signature` of the function, on every call); the
+same with the signature stored as ``__signature__`` (as the formatters
+do); a minimal one-read summary, without and with the stored signature;
+and the minimal beside a synthetic provider that does nothing (LLDB
+creates a provider for every element it prints, used or not).
+
 Runs alternate between the variants so drift on a shared machine hits all
-of them; the figures are medians.
+of them; the figures are medians of wall-clock seconds, and of CPU seconds
+(LLDB's, lldb-server's and the program's) for the whole process.
 """
 
 import argparse
