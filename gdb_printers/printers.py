@@ -28,8 +28,8 @@ _STRUCT_CODES = (gdb.TYPE_CODE_STRUCT, gdb.TYPE_CODE_UNION)
 _REFERENCE_CODES = tuple(getattr(gdb, name) for name in ("TYPE_CODE_REF", "TYPE_CODE_RVALUE_REF")
                          if hasattr(gdb, name))
 _SCALARS = {4: "float", 8: "double"}
-_OTHER_CANDIDATE_CODES = frozenset((gdb.TYPE_CODE_TYPEDEF, gdb.TYPE_CODE_ARRAY, gdb.TYPE_CODE_PTR)
-                                   + _REFERENCE_CODES)
+_CANDIDATE_CODES = frozenset(_STRUCT_CODES + (gdb.TYPE_CODE_TYPEDEF, gdb.TYPE_CODE_ARRAY,
+                                              gdb.TYPE_CODE_PTR) + _REFERENCE_CODES)
 _UNSEEN = object()
 
 
@@ -106,6 +106,7 @@ def follow_charsets():
 
 
 _unsigned_char = []
+_HAS_VALUE_BYTES = hasattr(gdb.Value, "bytes")  # GDB<15: no Value.bytes
 
 
 def value_bytes(value, count):
@@ -115,6 +116,15 @@ def value_bytes(value, count):
     """
     if value.is_optimized_out:
         raise readout.Unreadable("optimized out")
+    if _HAS_VALUE_BYTES and not value.is_lazy:
+        # GDB fetched the contents already (it does before printing a value): the same
+        # bytes, without a second read of the inferior's memory
+        try:
+            contents = value.bytes
+        except gdb.error:  # partly unavailable: what follows names what is missing
+            contents = b""
+        if len(contents) >= count:
+            return contents[:count]
     address = value.address
     if address is not None:
         address = int(address)
@@ -144,7 +154,7 @@ def matrix_bytes(value, matrix_type):
     """
     if matrix_type.kind == catalog.INCOMPLETE:
         raise readout.Unreadable(readout.INCOMPLETE_MESSAGE)
-    needed = matrix_type.bytes_needed
+    needed = readout.bytes_needed(matrix_type)
     if matrix_type.pointer is not None:
         try:
             target = value
@@ -254,29 +264,14 @@ class MatrixCollection(gdb.printing.PrettyPrinter):
         # its generation self._generation: a registration since may make a name a matrix
         self._by_name = {}
         self._generation = catalog.GENERATION
+        self.lookup = _lookup_function(self)
 
     def _new_generation(self):
         self._by_name = {}
         self._generation = catalog.GENERATION
 
     def __call__(self, value):
-        # the hot path: GDB asks about every value it prints, and most are
-        # scalars or structs that are no matrix -- answer those with one
-        # dictionary hit (measured: within a few % of a lookup that does nothing)
-        try:
-            value_type = value.type
-            code = value_type.code
-            if code in _STRUCT_CODES:
-                if self._generation != catalog.GENERATION:
-                    self._new_generation()
-                matrix_type = self._by_name.get(value_type.name, _UNSEEN)
-                if matrix_type is None:
-                    return None
-            elif code not in _OTHER_CANDIDATE_CODES:
-                return None
-            return self._lookup(value, value_type, code)
-        except Exception:  # a raising lookup breaks GDB/MI's -var-list-children
-            return None
+        return self.lookup(value)
 
     def _lookup(self, value, value_type, code):
         if code in _REFERENCE_CODES:
@@ -350,6 +345,45 @@ class MatrixCollection(gdb.printing.PrettyPrinter):
         if address == 0:
             return None
         return self._printer(value.dereference(), matrix_type, prefix="0x%x " % address)
+
+
+def _lookup_function(collection):
+    """The function gdb.pretty_printers holds for ``collection``: GDB calls it for every value.
+
+    A function rather than the collection object: GDB calls a function faster
+    than an object's ``__call__`` (measured: 2-3% of printing 10 000 plain
+    structs).  It carries the collection's name, ``enabled`` flag and
+    sub-printers, which `info pretty-printer` and `enable|disable
+    pretty-printer` read and set.
+    """
+
+    def lookup(value):
+        # the hot path: most values GDB asks about are scalars or structs that
+        # are no matrix -- answer those with one set test or one dictionary hit
+        try:
+            value_type = value.type
+            code = value_type.code
+            if code not in _CANDIDATE_CODES:
+                return None
+            if code in _STRUCT_CODES:
+                if collection._generation != catalog.GENERATION:
+                    collection._new_generation()
+                matrix_type = collection._by_name.get(value_type.name, _UNSEEN)
+                if matrix_type is None:
+                    return None
+                if matrix_type is not _UNSEEN and matrix_type.layout is not None:
+                    # a struct seen before to be a matrix: what _lookup would decide
+                    if not collection._families[matrix_type.family].enabled:
+                        return None
+                    return collection._printer(value, matrix_type)
+            return collection._lookup(value, value_type, code)
+        except Exception:  # a raising lookup breaks GDB/MI's -var-list-children
+            return None
+
+    lookup.name = collection.name
+    lookup.enabled = True
+    lookup.subprinters = collection.subprinters
+    return lookup
 
 
 def value_type_is_text_candidate(array_type):
@@ -439,8 +473,8 @@ def install():
     """Put the collection into gdb.pretty_printers once (loading twice changes nothing)."""
     printer = collection()
     follow_charsets()
-    if printer not in gdb.pretty_printers:
-        gdb.printing.register_pretty_printer(None, printer, replace=True)
+    if printer.lookup not in gdb.pretty_printers:
+        gdb.printing.register_pretty_printer(None, printer.lookup, replace=True)
     return printer
 
 

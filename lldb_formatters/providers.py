@@ -7,6 +7,7 @@ and the parts.  Like LLDB's own libcxx.py providers, they return None, 0 or a
 reach the user's terminal, or lldb-dap's stderr output.
 """
 
+import inspect
 import struct
 
 import lldb
@@ -129,7 +130,7 @@ def read_matrix(value, matrix_type, followed=None):
     """
     if matrix_type.kind == catalog.INCOMPLETE:
         raise readout.Unreadable(readout.INCOMPLETE_MESSAGE)
-    needed = matrix_type.bytes_needed
+    needed = readout.bytes_needed(matrix_type)
     if matrix_type.pointer is not None:  # the scalars live where a member points (Eigen::Map)
         return _read_pointed(value, matrix_type.pointer, needed)
     size = value.GetByteSize()
@@ -165,6 +166,20 @@ def _read_pointed(value, offset, needed):
     raise readout.unreadable(needed, address)
 
 
+def _signature_kept(function):
+    """Store ``function``'s signature on it, for LLDB to find without rebuilding it.
+
+    LLDB asks ``inspect.signature`` of a summary function (and of a synthetic
+    provider's ``num_children``) on every call, to learn whether it takes the
+    options (``max_count``) argument; a stored ``__signature__``
+    is returned as it is, where building one from the code object costs
+    more than the summary's own Python (measured on LLDB 16).
+    """
+    function.__signature__ = inspect.signature(function)
+    return function
+
+
+@_signature_kept
 def matrix_summary(valobj, internal_dict=None, options=None):
     """``type summary add -F``: the one-line summary, a marker, or "" (no summary).
 
@@ -187,6 +202,7 @@ def matrix_summary(valobj, internal_dict=None, options=None):
 _PART_NAMES = frozenset(("translation", "rotation", "scale", "quaternion"))
 
 
+@_signature_kept
 def part_summary(valobj, internal_dict=None, options=None):
     """The text of a part MatrixChildren made, "(0°, 0°, 30°)"; "" for any other array.
 
@@ -260,6 +276,7 @@ class MatrixChildren:
     def _raw(self):
         return self.valobj.GetNonSyntheticValue()
 
+    @_signature_kept
     def num_children(self, max_count=None):
         try:
             return len(self._compute()) or self._raw().GetNumChildren()
