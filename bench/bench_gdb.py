@@ -7,14 +7,15 @@
    <= 0.12; GDB's own form of glm is slow to print), timed inside GDB around
    the print alone and as the whole process.
 2. The lookup's cost on values that are no matrix: `print plain_array`, 10 000
-   plain structs (30 000 values GDB asks the lookup about), loaded vs not
-   (goal: <= 1.02).
+   plain structs (30 000 values GDB asks the lookup about), with the
+   collection in gdb.pretty_printers vs without it (goal: <= 1.02), timed
+   inside one GDB, 15 rounds alternating, in each of N GDB processes.
 
 For scale, (1) is also measured with a minimal one-read printer (one
 read_memory, struct.unpack, the translation only): the floor any printer
 that reads the matrix can reach on this machine; (2) with a do-nothing
-lookup (a gdb.printing.PrettyPrinter that returns None): what GDB's call
-into Python costs any lookup.
+lookup, a gdb.printing.PrettyPrinter and a plain function that return None:
+what GDB's call into Python costs any lookup (ours is a function).
 
 Runs alternate so drift on a shared machine hits every variant; the figures
 are medians, of wall-clock seconds and of CPU seconds (GDB's and its
@@ -58,12 +59,35 @@ TIMED_PRINT = ("python import time; _start = time.perf_counter(); _cpu = time.pr
                "print('print-seconds %%.4f %%.4f' %% (time.perf_counter() - _start, "
                "time.process_time() - _cpu))")
 
-DO_NOTHING_LOOKUP = """\
-import gdb.printing
+# (2) inside one GDB with the printers loaded: the print with the collection in
+# gdb.pretty_printers, without it, and with a do-nothing lookup in its place,
+# round after round; a print of 0.1 s varies more from one GDB process to the next
+# than the lookup costs
+LOOKUP_ROUNDS = """\
+import statistics, time
+import gdb, gdb.printing
 class DoNothing(gdb.printing.PrettyPrinter):
     def __call__(self, value):
         return None
-gdb.printing.register_pretty_printer(None, DoNothing("do-nothing"), replace=True)
+def do_nothing(value):
+    return None
+ours = [printer for printer in gdb.pretty_printers if getattr(printer, "name", None) == "matrix"][0]
+variants = {"without": None, "loaded": ours, "do-nothing": DoNothing("do-nothing"),
+            "do-nothing function": do_nothing}
+times = {name: ([], []) for name in variants}
+gdb.pretty_printers.remove(ours)
+for _ in range(ROUNDS):
+    for name, printer in variants.items():
+        if printer is not None:
+            gdb.pretty_printers.insert(0, printer)
+        start, cpu = time.perf_counter(), time.process_time()
+        gdb.execute("print plain_array", to_string=True)
+        times[name][0].append(time.perf_counter() - start)
+        times[name][1].append(time.process_time() - cpu)
+        if printer is not None:
+            gdb.pretty_printers.remove(printer)
+for name, (wall, cpu) in times.items():
+    print("lookup-rounds %s %.5f %.5f" % (name, statistics.median(wall), statistics.median(cpu)))
 """
 
 
@@ -118,9 +142,9 @@ def main():
     minimal = os.path.join(scratch, "minimal_printer.py")
     with open(minimal, "w") as handle:
         handle.write(MINIMAL_PRINTER)
-    do_nothing = os.path.join(scratch, "do_nothing_lookup.py")
-    with open(do_nothing, "w") as handle:
-        handle.write(DO_NOTHING_LOOKUP)
+    lookup_rounds = os.path.join(scratch, "lookup_rounds.py")
+    with open(lookup_rounds, "w") as handle:
+        handle.write(LOOKUP_ROUNDS.replace("ROUNDS", "15"))
     for gdb in gdbs:
         version = subprocess.run([gdb, "--version"], capture_output=True,
                                  text=True).stdout.splitlines()[0]
@@ -130,11 +154,37 @@ def main():
         print("  print std::vector<glm::mat4> x 10000 (goal: the print alone <= 0.12):")
         for name in ("loaded", "minimal"):
             print("    %-8s %s" % (name, _ratios(vector[name], vector["without"], "%.2f")))
-        plain = compare(gdb, program, "plain_array", options.repeat,
-                        {"without": None, "loaded": gdb_harness.LOAD, "do-nothing": do_nothing})
-        print("  print 10000 plain structs (goal: the print alone <= 1.02):")
-        for name in ("loaded", "do-nothing"):
-            print("    %-10s %s" % (name, _ratios(plain[name], plain["without"], "%.3f")))
+        plain = lookup_cost(gdb, program, lookup_rounds, options.repeat)
+        print("  print 10000 plain structs, 15 rounds in each of %d GDBs (goal <= 1.02):"
+              % options.repeat)
+        for name in ("loaded", "do-nothing", "do-nothing function"):
+            print("    %-19s %.4f s vs %.4f s: ratio %.3f (CPU %.3f)"
+                  % (name, plain[name][0], plain["without"][0],
+                     plain[name][0] / plain["without"][0], plain[name][1] / plain["without"][1]))
+
+
+def lookup_cost(gdb, program, script, repeat):
+    """{variant: (median wall-clock s, median CPU s)} of `print plain_array` in LOOKUP_ROUNDS."""
+    arguments = [gdb, "-nx", "-batch", "-iex", "set debuginfod enabled off"]
+    for command in gdb_harness.SYSTEM_PRINTERS:
+        arguments += ["-iex", command]
+    arguments += ["-iex", "source " + gdb_harness.LOAD, "-ex", "set print elements unlimited",
+                  "-ex", "set print repeats unlimited", "-ex", "set max-value-size unlimited",
+                  "-ex", "break stop_here", "-ex", "run",
+                  "-ex", "up", "-ex", "source " + script, program]
+    found = {}
+    for _ in range(repeat):
+        finished = subprocess.run(arguments, capture_output=True, text=True,
+                                  env=gdb_harness.environment())
+        lines = [line.split() for line in finished.stdout.splitlines()
+                 if line.startswith("lookup-rounds")]
+        if not lines:
+            raise SystemExit("gdb failed:\n" + finished.stdout[-2000:] + finished.stderr[-2000:])
+        for words in lines:
+            name, wall, cpu = " ".join(words[1:-2]), words[-2], words[-1]
+            found.setdefault(name, []).append((float(wall), float(cpu)))
+    return {name: (statistics.median(w for w, _ in runs), statistics.median(c for _, c in runs))
+            for name, runs in found.items()}
 
 
 def _ratios(figures, bare, number):
