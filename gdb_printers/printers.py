@@ -83,7 +83,7 @@ def expandable():
     return _INTERPRETER == "mi" and _MI_SHOWS_SUMMARY_WITH_CHILDREN
 
 
-_charsets = [None]
+_charsets = None  # the (host, target) charsets last seen
 
 
 def follow_charsets():
@@ -95,13 +95,14 @@ def follow_charsets():
     has no event for `set host-charset`/`set target-charset`, so each
     summary compares the charsets' names with the last ones seen.
     """
+    global _charsets
     try:
         names = (gdb.host_charset(), gdb.target_charset())  # GDB<12: no host_charset()
     except Exception:
         import locale
         names = (locale.getpreferredencoding(False),)
-    if names != _charsets[0]:
-        _charsets[0] = names
+    if names != _charsets:
+        _charsets = names
         readout.set_output_encoding(*names)
 
 

@@ -145,3 +145,28 @@ def test_every_family_in_the_types_table_is_a_sub_printer(family):
     families = [code(row[0]) for row in table_after(["family", "types", "layout"])]
     assert family in families
     assert "    " + family in gdb("info pretty-printer").splitlines()
+
+
+LAYERED_PACKAGES = ("matrix_decompose", "debugger_common", "matrix_install")
+
+
+def _layout_entries():
+    """{package: the module file names its README layout entry names}."""
+    text = readme()
+    section = text[text.index("## Repository layout"):]
+    section = section[:section.index("\n## ", 1)] if "\n## " in section[1:] else section
+    entries = {}
+    for package in LAYERED_PACKAGES:
+        start = section.index("- `%s/`" % package)
+        end = section.find("\n- `", start + 1)
+        entries[package] = set(re.findall(r"`(\w+\.py)`", section[start:end]))
+    return entries
+
+
+def test_the_layout_section_names_every_module_and_only_real_ones():
+    entries = _layout_entries()
+    assert entries["matrix_decompose"] and entries["debugger_common"]
+    for package, named in entries.items():
+        modules = {name for name in os.listdir(os.path.join(support.ROOT, package))
+                   if name.endswith(".py") and name not in ("__init__.py", "__main__.py")}
+        assert named == modules, (package, sorted(named ^ modules))
