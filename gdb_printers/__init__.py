@@ -6,8 +6,9 @@ Load with ``source DIR/gdb_printers/load.py`` (from ~/.gdbinit, ``-iex`` or an
 IDE's setup commands), or ``python import gdb_printers; gdb_printers.register()``
 where the package is importable.  Registering twice changes nothing.
 
-Glue only: the core (``matrix_decompose``) classifies types, decomposes and
-formats; this package finds the bytes and hands GDB the strings.
+Glue only: ``debugger_common`` classifies types and turns bytes into text, with
+the math of ``matrix_decompose``; this package finds the bytes and hands GDB
+the strings.
 """
 
 _registered = []

@@ -2,9 +2,10 @@
 
 The package's parent directory may be a whole site-packages of another
 Python (a virtualenv, pyenv): GDB's embedded Python must import our
-packages (the math, the shared glue, the printers) from it, and nothing else that might shadow GDB's own modules.
-So the directory goes to the *end* of sys.path, and our packages are
-imported from it explicitly first.  Sourcing this twice is harmless.
+packages (the math, the shared glue, the printers) from it, and nothing
+else that might shadow GDB's own modules.  So the directory goes to the
+*end* of sys.path, and our packages are imported from it explicitly first.
+Sourcing this twice is harmless.
 """
 
 import os

@@ -1,10 +1,10 @@
-"""The pretty-printer collection ``matrix``: find a value's bytes, let the core speak.
+"""The pretty-printer collection ``matrix``: find a value's bytes, let debugger_common speak.
 
 GDB calls the lookup for every value it prints, matrix or not, so the
 common case -- a struct that is no matrix -- is two attribute reads and a
 dictionary hit, and nothing here ever raises (a raising lookup makes GDB/MI
 fail the whole parent's ``-var-list-children``).  Which type is a matrix is
-the core's catalog; this module only asks it, by the unqualified,
+debugger_common's catalog; this module only asks it, by the unqualified,
 typedef-stripped type name after dereferencing references (libstdc++'s
 practice).
 

@@ -1,7 +1,7 @@
 """The summary function and synthetic children provider LLDB calls for each matrix value.
 
 Each finds the value's type and bytes -- the non-synthetic value, one
-``GetData()`` read, never an expression -- and asks the core for the text
+``GetData()`` read, never an expression -- and asks debugger_common for the text
 and the parts.  Like LLDB's own libcxx.py providers, they return None, 0 or a
 ``<matrix: ...>`` marker on garbage instead of raising: a traceback would
 reach the user's terminal, or lldb-dap's stderr output.
