@@ -31,9 +31,10 @@ from matrix_decompose.decomposition import AFFINE, DEGENERATE, NON_FINITE, PROJE
 from matrix_decompose.formatting import degree_sign, summary, triple
 from matrix_decompose.layout import canonical_rows, normalize_layout
 
+from . import catalog
 from .catalog import array_layout
 from .commands import UsageError, option_value
-from .readout import decompose_data, error_text, marker
+from .readout import ascii_output, decompose_data, error_text, marker, unpack
 
 CHUNK_BYTES = 64 * 1024 * 1024  # the largest single read
 CHUNK_ELEMENTS = 16384          # elements per chunk: numpy's temporaries, progress, Ctrl-C
@@ -109,14 +110,12 @@ def canonical_map(count, layout):
 
 
 def scalar_offsets(matrix_type):
-    """Byte offsets, from the matrix value's start, of its stored numbers in memory order."""
-    size = 4 if matrix_type.scalar == "float" else 8
+    """Byte offsets, from the matrix value's start, of its stored numbers in memory order
+    (the order ``readout.unpack`` gives them in)."""
+    if matrix_type.elements is not None:
+        return list(matrix_type.elements)
+    size = catalog.SCALAR_SIZES[matrix_type.scalar]
     return [matrix_type.offset + index * size for index in range(matrix_type.count)]
-
-
-def value_span(matrix_type):
-    """Bytes from a matrix value's start that hold its numbers."""
-    return matrix_type.bytes_needed
 
 
 # -- the scan ---------------------------------------------------------------------------
@@ -217,13 +216,13 @@ def scan(matrix_type, read, address, count, stride, settings, limit=5, listed=No
     """
     check_container(address, count, stride)
     numpy, reason = numpy_or_reason() if use_numpy else (None, "switched off")
-    result = Scan(count, limit, listed, settings.precision, settings.ascii)
+    result = Scan(count, limit, listed, settings.precision, ascii_output(settings))
     if numpy is not None:
         result.engine = "numpy " + numpy.__version__
     else:
         result.notes.append("numpy is not importable in this debugger's Python (%s): "
                             "pure-Python scan" % reason)
-    span = value_span(matrix_type)
+    span = matrix_type.bytes_needed
     per_chunk = max(1, min(CHUNK_ELEMENTS, (CHUNK_BYTES - span) // stride + 1))
     started = last_report = clock()
     state = {"layout": layout if matrix_type.layout is None else matrix_type.layout}
@@ -322,9 +321,10 @@ def _chunk(result, matrix_type, state, settings, numpy, first, n, data, stride):
         state["layout"] = _array_layout(matrix_type, data)
     layout = state["layout"]
     order, depth = settings.order, settings.depth
+    span = matrix_type.bytes_needed
 
     def scalar(position):
-        view = memoryview(data)[position * stride:position * stride + value_span(matrix_type)]
+        view = memoryview(data)[position * stride:position * stride + span]
         return decompose_data(matrix_type, view, settings, order, layout, depth)
 
     def scalar_element(position):
@@ -340,7 +340,7 @@ def _chunk(result, matrix_type, state, settings, numpy, first, n, data, stride):
             parts = tuple(decomposition.translation or (0.0, 0.0, 0.0)) + \
                 tuple(decomposition.scale) + tuple(decomposition.rotation)
         result.add(first + position, kind, flag_names, parts,
-                   lambda: summary(decomposition, settings.precision, settings.ascii))
+                   lambda: summary(decomposition, settings.precision, ascii_output(settings)))
 
     index_map = canonical_map(matrix_type.count, layout) if numpy is not None else None
     if index_map is None:
@@ -372,7 +372,7 @@ def _chunk(result, matrix_type, state, settings, numpy, first, n, data, stride):
         bits = int(flags[position])
         result.add_flags(first + position, [name for name in FLAGS if bits & FLAG_BITS[name]],
                          lambda position=position: summary(scalar(position), settings.precision,
-                                                           settings.ascii))
+                                                           ascii_output(settings)))
 
 
 def _numpy_values(np, data, n, stride, offsets, scalar):
@@ -439,10 +439,9 @@ def count_nonfinite(matrix_type, read, address, count, stride):
     known to be finite); for breakpoint conditions.  Raises Garbage as ``scan`` does."""
     check_container(address, count, stride)
     numpy, _ = numpy_or_reason()
-    span = value_span(matrix_type)
+    span = matrix_type.bytes_needed
     offsets = scalar_offsets(matrix_type)
     per_chunk = max(1, min(CHUNK_ELEMENTS, (CHUNK_BYTES - span) // stride + 1))
-    unpack = struct.Struct(matrix_type.struct_format).unpack_from
     found, index = 0, 0
     while index < count:
         n = min(per_chunk, count - index)
@@ -462,10 +461,11 @@ def count_nonfinite(matrix_type, read, address, count, stride):
             values = _numpy_values(numpy, data, n, stride, offsets, matrix_type.scalar)
             found += n - int(numpy.isfinite(values).all(axis=0).sum())
         else:
+            view = memoryview(data)
             for position in range(n):
-                total = sum(unpack(data, position * stride + matrix_type.offset))
+                values = unpack(matrix_type, view[position * stride:position * stride + span])
+                total = sum(values)
                 if total - total != 0.0:  # NaN, infinity, or a sum that overflowed
-                    values = unpack(data, position * stride + matrix_type.offset)
                     found += not all(value - value == 0.0 for value in values)
         index += n
     return found

@@ -16,7 +16,7 @@ import pytest
 
 from matrix_decompose import batch, euler
 
-from debugger_common import scan
+from debugger_common import catalog, scan
 from debugger_common.commands import UsageError
 from debugger_common.catalog import MatrixType
 from matrix_decompose.decomposition import PRECISIONS, decompose
@@ -33,6 +33,9 @@ TYPES = {
     "eigen compact": MatrixType("eigen", "float", (3, 4), "column-major", 0),
     "glm mat3": MatrixType("glm", "double", (3, 3), "column-major", 0),
     "user offset": MatrixType("user", "double", (4, 4), "row-major", 8),
+    # scalars at byte offsets, not back to back: padded columns or rows
+    "bullet transform": catalog.classify("btTransform", 64),
+    "glm aligned mat3": catalog.classify("glm::mat<3, 3, float, glm::aligned_highp>", 48),
 }
 
 
@@ -103,8 +106,12 @@ def _memory(values, matrix_type, stride):
     scalar = "f" if matrix_type.scalar == "float" else "d"
     buffer = bytearray(stride * len(values))
     for index, row in enumerate(values.tolist()):
-        struct.pack_into("=%d%s" % (len(row), scalar), buffer, index * stride + matrix_type.offset,
-                         *row)
+        if matrix_type.elements is None:
+            struct.pack_into("=%d%s" % (len(row), scalar), buffer,
+                             index * stride + matrix_type.offset, *row)
+            continue
+        for element, value in zip(matrix_type.elements, row):
+            struct.pack_into("=" + scalar, buffer, index * stride + element, value)
     return bytes(buffer)
 
 
@@ -331,6 +338,22 @@ def test_count_nonfinite_with_and_without_numpy(monkeypatch):
     monkeypatch.setattr(scan, "numpy_or_reason", lambda: (None, "hidden"))
     assert scan.count_nonfinite(matrix_type, read, 0x10000, 1000, 64) == 5
     assert scan.count_nonfinite(matrix_type, read, 0x10000, 10, 64) == 1
+
+
+@pytest.mark.parametrize("use_numpy", [True, False], ids=["numpy", "pure"])
+def test_count_nonfinite_reads_scalars_at_their_offsets(use_numpy, monkeypatch):
+    """btTransform's padding holds NaN here; its twelve numbers are finite but the last."""
+    matrix_type = TYPES["bullet transform"]
+    values = np.array([_stored(builders.affine((1, 2, 3), None, (1.0, 1.0, 1.0)), matrix_type)
+                       for _ in range(4)])
+    values[2, 11] = math.inf  # the origin's z
+    memory = bytearray(_memory(values, matrix_type, 64))
+    for index in range(4):
+        for pad in (12, 28, 44, 60):
+            struct.pack_into("=f", memory, index * 64 + pad, math.nan)
+    if not use_numpy:
+        monkeypatch.setattr(scan, "numpy_or_reason", lambda: (None, "hidden"))
+    assert scan.count_nonfinite(matrix_type, _read_from(bytes(memory)), 0x10000, 4, 64) == 1
 
 
 def test_ctrl_c_inside_a_chunk_drops_that_whole_chunk(monkeypatch):
