@@ -303,7 +303,7 @@ def decompose(values, layout=COLUMN_MAJOR, order="xyz", dtype=None, depth="gl"):
     if split - (split - m00) == m00 and read_as == "float64" and is_float32_exact(flat):
         read_as = "float32"
         precision = _FLOAT32
-    if depth != "gl":
+    if depth != "gl" and depth != "d3d":  # a spelling to check (non-finite input wins)
         non_finite = _non_finite_result(flat, order, stored, layout, shape)
         if non_finite is not None:  # whatever the depth
             return non_finite
