@@ -13,7 +13,8 @@ import sys
 import traceback
 
 from matrix_decompose.decomposition import Decomposition, decompose
-from matrix_decompose.formatting import degree_sign, display_tolerances, report, summary, triple
+from matrix_decompose.formatting import (degree_sign, display_tolerances, encodes_degree_sign,
+                                         report, summary, triple)
 from matrix_decompose.planar import decompose_planar
 from matrix_decompose.quaternion import read_quaternion, read_rotator, read_trs
 
@@ -30,12 +31,7 @@ _degree_encodable = True
 
 def set_output_encoding(*encodings):
     """Tell the core the output's charsets; return whether all can encode the degree sign."""
-    encodable = bool(encodings)
-    for encoding in encodings:
-        try:
-            degree_sign(False).encode(encoding)
-        except (LookupError, UnicodeError, TypeError, ValueError):
-            encodable = False
+    encodable = bool(encodings) and all(encodes_degree_sign(encoding) for encoding in encodings)
     global _degree_encodable
     _degree_encodable = encodable
     return encodable

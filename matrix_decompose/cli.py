@@ -22,7 +22,7 @@ import re
 import sys
 
 from .decomposition import decompose
-from .formatting import report
+from .formatting import encodes_degree_sign, report
 from .options import READING_OPTIONS
 
 _NUMBER = re.compile(r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?|[-+]?(?:nan|inf(?:inity)?)\b",
@@ -235,13 +235,8 @@ class InputTooLarge(ValueError):
 
 def _can_encode_degree(stream):
     encoding = getattr(stream, "encoding", None)
-    if not encoding:  # a str buffer (io.StringIO) holds any text
-        return True
-    try:
-        "\N{DEGREE SIGN}".encode(encoding)
-        return True
-    except (LookupError, UnicodeError):
-        return False
+    # a str buffer (io.StringIO) holds any text
+    return not encoding or encodes_degree_sign(encoding)
 
 
 def run(argv=None):

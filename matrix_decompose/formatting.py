@@ -46,6 +46,15 @@ def degree_sign(ascii):
     return "deg" if ascii else "\N{DEGREE SIGN}"
 
 
+def encodes_degree_sign(encoding):
+    """Whether text in ``encoding`` can carry the degree sign (False for an unknown one)."""
+    try:
+        degree_sign(False).encode(encoding)
+        return True
+    except (LookupError, UnicodeError, TypeError, ValueError):
+        return False
+
+
 def display_tolerances(result):
     """(translation, scale, angle in degrees) thresholds below which a part prints as 0.
 
