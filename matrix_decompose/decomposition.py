@@ -178,9 +178,7 @@ class Decomposition(namedtuple("Decomposition", _FIELDS)):
             if params["type"] == "inverse-perspective":
                 rebuilt = projection.invert(rebuilt)
             if params["type"] == "view-projection":
-                view = params["view"]
-                rebuilt = [[sum(row[k] * view[k][c] for k in range(4)) for c in range(4)]
-                           for row in rebuilt]
+                rebuilt = projection.multiply(rebuilt, params["view"])
             return _relative_difference(matrix, rebuilt)
         scale = self.scale
         weights = [1.0, 1.0, 1.0, 1.0]

@@ -11,11 +11,7 @@ read as the canonical 4x4); the precision of the coarser one applies.
 from .decomposition import PRECISIONS, Decomposition, decompose
 from .formatting import degree_sign, display_tolerances, number, summary, triple
 from .layout import COLUMN_MAJOR, memory_order
-
-
-def _multiply(left, right):
-    return [[sum(left[r][k] * right[k][c] for k in range(4)) for c in range(4)]
-            for r in range(4)]
+from .projection import invert, multiply
 
 
 # an entry of a product carries the rounding of the stored numbers that entered it,
@@ -30,7 +26,7 @@ def _change(left, right, roundoff):
     plus noise of the size of A's entries' rounding; decomposing that noise would
     show a change that is not there.
     """
-    product = _multiply(left, right)
+    product = multiply(left, right)
     for r in range(4):
         for c in range(4):
             identity = 1.0 if r == c else 0.0
@@ -39,25 +35,6 @@ def _change(left, right, roundoff):
             if abs(product[r][c] - identity) <= bound:
                 product[r][c] = identity
     return product
-
-
-def _inverse(rows):
-    """The inverse of a 4x4 (rows) by Gauss--Jordan with partial pivoting; None if singular."""
-    work = [list(row) + [1.0 if r == c else 0.0 for c in range(4)]
-            for r, row in enumerate(rows)]
-    scale = max(abs(v) for row in rows for v in row) or 1.0
-    for column in range(4):
-        pivot = max(range(column, 4), key=lambda r: abs(work[r][column]))
-        if abs(work[pivot][column]) <= 1e-12 * scale:
-            return None
-        work[column], work[pivot] = work[pivot], work[column]
-        lead = work[column][column]
-        work[column] = [v / lead for v in work[column]]
-        for r in range(4):
-            if r != column and work[r][column]:
-                factor = work[r][column]
-                work[r] = [v - factor * p for v, p in zip(work[r], work[column])]
-    return [row[4:] for row in work]
 
 
 _READING_NAMES = {"QuaternionReading": "quaternion", "RotatorReading": "rotator",
@@ -100,7 +77,8 @@ def diff_report(a, b, names=("A", "B"), precision=6, ascii=False, order="xyz"):
                 largest, where = difference, (r, c)
                 if difference != difference:
                     break
-    inverse = _inverse(rows_a) if a.is_affine and b.is_affine else None
+    scale = max(abs(v) for row in rows_a for v in row) or 1.0
+    inverse = invert(rows_a, 1e-12 * scale) if a.is_affine and b.is_affine else None
     if not (a.is_affine and b.is_affine):
         lines.append("  no transform between them: %s is %s" % (
             (name_a, a.kind) if not a.is_affine else (name_b, b.kind)))

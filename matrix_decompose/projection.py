@@ -304,13 +304,20 @@ def decode_swapped_product(rows, tolerance=1e-9):
             "aspect": sy / sx}
 
 
-def invert(rows):
-    """The inverse of a 4x4 (Gauss--Jordan, partial pivoting), or None if it is singular."""
+def multiply(left, right):
+    """The product of two 4x4s (rows)."""
+    return [[sum(left[r][k] * right[k][c] for k in range(4)) for c in range(4)]
+            for r in range(4)]
+
+
+def invert(rows, singular_below=0.0):
+    """The inverse of a 4x4 (Gauss--Jordan, partial pivoting), or None if it is singular:
+    a pivot of magnitude at most ``singular_below`` (0: only an exact zero)."""
     work = [list(map(float, row)) + [1.0 if r == c else 0.0 for c in range(4)]
             for r, row in enumerate(rows)]
     for column in range(4):
         pivot = max(range(column, 4), key=lambda r: abs(work[r][column]))
-        if work[pivot][column] == 0.0:
+        if abs(work[pivot][column]) <= singular_below:
             return None
         work[column], work[pivot] = work[pivot], work[column]
         lead = work[column][column]
