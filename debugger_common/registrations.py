@@ -8,13 +8,31 @@ while the others are kept.
 import os
 import stat
 
+from . import catalog
 from .commands import UsageError, register_command
-from .readout import error_text
+from .readout import error_text, size_problem
 
 REGISTRATIONS_FILE = ".matrix-types"
 REGISTRATIONS_ENV = "MATRIX_TYPES_FILE"
 
 REGISTRATIONS_MAX_BYTES = 1 << 20
+
+
+def check_registered_size(matrix_type, size_of):
+    """Refuse (and drop) the newest registration, ``matrix_type``, when its pattern names one
+    type that the debugger knows and that is too small for it.
+
+    ``size_of(name)`` is the debugger's: the byte size of the type ``name``, or None when it
+    knows no such type (yet: the size is then checked when a value is shown).
+    """
+    user = catalog.newest_user_type()
+    name = catalog.literal_name(user.pattern)
+    size = None if name is None else size_of(name)
+    problem = size is not None and size_problem(size, matrix_type)
+    if problem:
+        catalog.unregister_user_type(user.pattern)
+        raise UsageError("%s: %s" % (name, problem))
+    return matrix_type
 
 
 def read_registrations_file(path):

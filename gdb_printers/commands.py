@@ -11,7 +11,7 @@ import os
 
 import gdb
 
-from debugger_common import catalog, commands, readout, registrations
+from debugger_common import commands, readout, registrations
 from debugger_common.catalog import ARRAY_MODES, FAMILIES
 from matrix_decompose.projection import DEPTH_RANGES
 from debugger_common.settings import CHILDREN_MODES, SETTING_DOCS, SETTINGS
@@ -173,19 +173,14 @@ def register_type(text):
 
 def _check_size(matrix_type):
     """Refuse (and drop) the newest registration when its type is one GDB knows, too small."""
-    user = catalog.newest_user_type()
-    name = catalog.literal_name(user.pattern)
-    if name is None:
-        return matrix_type
+    return registrations.check_registered_size(matrix_type, _size_of)
+
+
+def _size_of(name):
     try:
-        size = gdb.lookup_type(name).strip_typedefs().sizeof
+        return gdb.lookup_type(name).strip_typedefs().sizeof
     except (gdb.error, RuntimeError):
-        return matrix_type  # not a type GDB knows (yet): checked when a value is shown
-    problem = readout.size_problem(size, matrix_type)
-    if problem:
-        catalog.unregister_user_type(user.pattern)
-        raise commands.UsageError("%s: %s" % (name, problem))
-    return matrix_type
+        return None
 
 
 class LoadCommand(gdb.Command):

@@ -14,7 +14,7 @@ import subprocess
 
 import lldb
 
-from debugger_common import catalog, commands, readout, registrations
+from debugger_common import catalog, readout, registrations
 from debugger_common.settings import SETTINGS
 
 CATEGORY = "matrix"
@@ -207,19 +207,13 @@ def trust_problem(debugger, directory):
 
 def check_size(debugger, matrix_type):
     """Refuse (and drop) the newest registration when its type is one LLDB knows, too small."""
-    user = catalog.newest_user_type()
-    name = catalog.literal_name(user.pattern)
-    target = debugger.GetSelectedTarget()
-    if name is None or not target.IsValid():
-        return matrix_type
-    found = target.FindFirstType(name)
-    if not found.IsValid() or not found.GetByteSize():
-        return matrix_type  # not a type LLDB knows (yet): checked when a value is shown
-    problem = readout.size_problem(found.GetCanonicalType().GetByteSize(), matrix_type)
-    if problem:
-        catalog.unregister_user_type(user.pattern)
-        raise commands.UsageError("%s: %s" % (name, problem))
-    return matrix_type
+    def size_of(name):
+        target = debugger.GetSelectedTarget()
+        found = target.FindFirstType(name) if target.IsValid() else None
+        if found is None or not found.IsValid() or not found.GetByteSize():
+            return None
+        return found.GetCanonicalType().GetByteSize()
+    return registrations.check_registered_size(matrix_type, size_of)
 
 
 def _run(debugger, line):
