@@ -39,15 +39,14 @@ import re
 import warnings
 from collections import namedtuple
 
+from matrix_decompose.kinds import SHAPE_COUNTS
 from matrix_decompose.layout import COLUMN_MAJOR, ROW_MAJOR, normalize_layout
 
 FAMILIES = ("glm", "eigen", "directx", "unreal", "qt", "assimp", "bullet", "osg", "ogre",
             "irrlicht", "opencv", "sfml", "cglm", "cairo", "box2d", "vulkan", "arrays", "user")
 SCALAR_SIZES = {"float": 4, "double": 8}
-SHAPE_COUNTS = {(4, 4): 16, (3, 4): 12, (3, 3): 9}
 MATRIX, QUATERNION, TRS, PLANAR, ROTATOR, INCOMPLETE = (
     "matrix", "quaternion", "trs", "2d", "rotator", "incomplete")
-KINDS = (MATRIX, QUATERNION, TRS, PLANAR, ROTATOR)
 # clip-space depth of the projections each family's own builders write
 DEFAULT_DEPTH = {"directx": "d3d", "unreal": "d3d", "irrlicht": "d3d"}
 

@@ -47,14 +47,7 @@ UNREADABLE = "unreadable"
 KINDS = (AFFINE, DEGENERATE, PROJECTIVE, NON_FINITE, UNREADABLE)
 ANOMALIES = (NON_FINITE, UNREADABLE, DEGENERATE, PROJECTIVE) + FLAGS
 LIST_CHOICES = KINDS + FLAGS + ("all",)
-_KIND_CODES = {name: code for code, name in enumerate(KINDS)}
 
-
-
-def numpy_status():
-    """"numpy 1.24.2" or "no numpy (ImportError: ...)", for ``matrix-printers status``."""
-    numpy, reason = numpy_or_reason()
-    return "numpy " + numpy.__version__ if numpy is not None else "no numpy (%s)" % reason
 
 
 class Garbage(ValueError):

@@ -48,7 +48,7 @@ class Batch:
         self.flags = flags              # int (n,), bits of FLAGS
 
 
-def _decide(np, values, threshold, sure):
+def _decide(values, threshold, sure):
     """values > threshold, and clear sure where it is within MARGIN of it."""
     near = (values > threshold / MARGIN) & (values <= threshold * MARGIN)
     sure &= ~near
@@ -104,7 +104,7 @@ def decompose_batch(np, canonical, dtype, order):
         shears = []
         sheared = np.zeros(sure.shape, dtype=bool)
         for value in (u_xy / scale_y, u_xz / scale_z, u_yz / scale_z):
-            nonzero = _decide(np, absolute(value), tolerance, sure)
+            nonzero = _decide(absolute(value), tolerance, sure)
             sheared |= nonzero
             shears.append(np.where(nonzero, value, 0.0))
         determinant = (m00 * (m11 * m22 - m12 * m21) - m01 * (m10 * m22 - m12 * m20)
@@ -114,7 +114,7 @@ def decompose_batch(np, canonical, dtype, order):
         angles = _angles_batch(np, rotation, order, lock_tolerance, sure)
         low = np.minimum(np.minimum(norm_x, scale_y), scale_z)  # all positive where sure
         high = maximum(maximum(norm_x, scale_y), scale_z)
-        non_uniform = _decide(np, (high - low) / high, tolerance, sure)
+        non_uniform = _decide((high - low) / high, tolerance, sure)
         flags = sheared * FLAG_BITS[SHEARED] | non_uniform * FLAG_BITS[NON_UNIFORM]
     translation = [entry if not isinstance(entry, float) else np.full(sure.shape, entry)
                    for entry in (m03, m13, m23)]

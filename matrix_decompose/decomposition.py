@@ -53,7 +53,7 @@ from collections import namedtuple
 from math import hypot
 
 from . import euler, projection
-from .kinds import AFFINE, DEGENERATE, NON_FINITE, PROJECTIVE
+from .kinds import AFFINE, DEGENERATE, NON_FINITE, PROJECTIVE, SHAPE_COUNTS
 from .layout import COLUMN_MAJOR, canonical_rows, flatten, memory_order, normalize_layout
 
 _new = tuple.__new__
@@ -452,7 +452,7 @@ def _degenerate(axes, scale):
     return basis, tuple(scale), (warning,)
 
 
-_SHAPES = {16: (4, 4), 12: (3, 4), 9: (3, 3)}
+_SHAPES = {count: shape for shape, count in SHAPE_COUNTS.items()}
 
 
 def _affine_part(rows, order, precision, depth):

@@ -24,9 +24,9 @@ import math
 from collections import namedtuple
 
 from .decomposition import PRECISIONS
+from .kinds import AFFINE, DEGENERATE, NON_FINITE, PROJECTIVE
 from .readings import Reading
 
-AFFINE, DEGENERATE, PROJECTIVE, NON_FINITE = "affine", "degenerate", "projective", "non-finite"
 _DEGREES = 180.0 / math.pi
 
 

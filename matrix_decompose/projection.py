@@ -185,13 +185,6 @@ def frustum_rows(left, right, bottom, top, near, far, handedness="right", depth=
             [0.0, 0.0, h, 0.0]]
 
 
-def perspective_rows(fovy, aspect, near, far, handedness="right", depth="gl", reversed_z=False):
-    """Build the canonical 4x4 symmetric perspective matrix; ``far`` may be inf."""
-    top = near * math.tan(math.radians(fovy) / 2.0)
-    return frustum_rows(-top * aspect, top * aspect, -top, top, near, far, handedness, depth,
-                        reversed_z)
-
-
 def rebuild(params):
     """The canonical 4x4 of decoded parameters (as ``decode`` returns them)."""
     return frustum_rows(params["left"], params["right"], params["bottom"], params["top"],

@@ -1,6 +1,6 @@
 """Issue 2 item 5, projective input.  Expected matrices are written from glm's own formulas
 (glm/ext/matrix_clip_space.inl, TEST-VECTORS.md item 11) in builders.py, independently of
-matrix_decompose.projection.perspective_rows."""
+matrix_decompose.projection's own frustum_rows."""
 
 import json
 import math
