@@ -43,6 +43,11 @@ MAX_BYTES = 1 << 40
 PROGRESS_AFTER = 1.0            # seconds before the first progress line
 MAX_LISTED = 1000000            # --list shows at most this many elements
 
+# where the standard libraries keep a container's elements, as member paths
+VECTOR_MEMBERS = ((("_M_impl", "_M_start"), ("_M_impl", "_M_finish")),  # libstdc++
+                  (("__begin_",), ("__end_",)))                          # libc++
+ARRAY_MEMBERS = ("_M_elems", "__elems_")                                 # std::array
+
 UNREADABLE = "unreadable"
 KINDS = (AFFINE, DEGENERATE, PROJECTIVE, NON_FINITE, UNREADABLE)
 ANOMALIES = (NON_FINITE, UNREADABLE, DEGENERATE, PROJECTIVE) + FLAGS

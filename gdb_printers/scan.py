@@ -15,9 +15,6 @@ from debugger_common.settings import SETTINGS
 
 from . import printers
 
-_VECTOR_MEMBERS = ((("_M_impl", "_M_start"), ("_M_impl", "_M_finish")),  # libstdc++
-                   (("__begin_",), ("__end_",)))                          # libc++
-_ARRAY_MEMBERS = ("_M_elems", "__elems_")
 _REFERENCE_CODES = printers._REFERENCE_CODES
 
 
@@ -67,7 +64,7 @@ def locate(value, count=None):
             address, read = scan.reader_over(printers.value_bytes(value, value_type.sizeof))
         return Container(address, total if count is None else min(count, total), element, read)
     if value_type.code == gdb.TYPE_CODE_STRUCT:
-        for begin_path, end_path in _VECTOR_MEMBERS:
+        for begin_path, end_path in scan.VECTOR_MEMBERS:
             try:
                 begin, end = _member(value, begin_path), _member(value, end_path)
             except gdb.error:
@@ -81,7 +78,7 @@ def locate(value, count=None):
             if count is not None and 0 <= count < total:
                 total = count
             return Container(int(begin), total, element)
-        for name in _ARRAY_MEMBERS:
+        for name in scan.ARRAY_MEMBERS:
             try:
                 return locate(value[name], count)
             except gdb.error:

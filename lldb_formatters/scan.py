@@ -18,9 +18,6 @@ from debugger_common.settings import SETTINGS
 
 from . import providers
 
-_VECTOR_MEMBERS = ((("_M_impl", "_M_start"), ("_M_impl", "_M_finish")),  # libstdc++
-                   (("__begin_",), ("__end_",)))                          # libc++
-_ARRAY_MEMBERS = ("_M_elems", "__elems_")
 
 
 def _member(value, path):
@@ -135,7 +132,7 @@ def locate(value, count, process):
             return Container(address, total if count is None else min(count, total), element,
                              read, read_is_process=False)
         return Container(address, total if count is None else min(count, total), element, read)
-    for begin_path, end_path in _VECTOR_MEMBERS:
+    for begin_path, end_path in scan.VECTOR_MEMBERS:
         begin, end = _member(value, begin_path), _member(value, end_path)
         if begin is None or end is None or not begin.GetType().GetCanonicalType().IsPointerType():
             continue
@@ -145,7 +142,7 @@ def locate(value, count, process):
         if count is not None and 0 <= count < total:
             total = count
         return Container(begin.GetValueAsUnsigned(), total, element, read)
-    for name in _ARRAY_MEMBERS:
+    for name in scan.ARRAY_MEMBERS:
         member = value.GetChildMemberWithName(name)
         if member.IsValid():
             return locate(member, count, process)
