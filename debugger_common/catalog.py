@@ -176,13 +176,6 @@ def _glm_mat(arguments, size):
     return _strided("glm", scalar, (rows, columns), COLUMN_MAJOR, element, column_stride)
 
 
-def _glm_tmat(shape):
-    def classify(arguments, size):
-        scalar = _scalar(arguments[0]) if arguments else None
-        return MatrixType("glm", scalar, shape, COLUMN_MAJOR, 0) if scalar else None
-    return classify
-
-
 def _eigen_matrix(arguments, size):
     if len(arguments) < 3:
         return None
@@ -220,11 +213,6 @@ def _sized(family):
         scalar = "double" if size == 128 else "float"
         return MatrixType(family, scalar, (4, 4), COLUMN_MAJOR, 0)
     return classify
-
-
-def _unreal_tmatrix(arguments, size):
-    scalar = _scalar(arguments[0]) if arguments else None
-    return MatrixType("unreal", scalar, (4, 4), COLUMN_MAJOR, 0) if scalar else None
 
 
 def _matrix_at(family, shape, layout, scalars, start=0):
@@ -273,12 +261,7 @@ def _named_quaternion(family, names):
     return classify
 
 
-def _eigen_quaternion(arguments, size):
-    scalar = _scalar(arguments[0]) if arguments else None
-    if scalar is None:
-        return None
-    return MatrixType("eigen", scalar, None, COLUMN_MAJOR, 0, QUATERNION,
-                      quaternion_elements("xyzw", scalar))
+_eigen_quaternion = _quaternion("eigen", "xyzw", {})
 
 
 def _eigen_map(arguments, size):
@@ -309,7 +292,7 @@ def _bullet_matrix3x3(arguments, size):
 
 def _bullet_transform(arguments, size):
     """btTransform: btMatrix3x3 m_basis (rows of four scalars, three used), btVector3 m_origin."""
-    scalar = {64: "float", 128: "double"}.get(size)
+    scalar = _REAL_MATRIX4.get(size)
     if scalar is None:
         return None
     element = SCALAR_SIZES[scalar]
@@ -408,10 +391,10 @@ _REAL_QUATERNION = {16: "float", 32: "double"}
 # base name (before any "<") -> classifier(template arguments, byte size)
 BUILTIN = {
     "glm::mat": _glm_mat,
-    "glm::tmat4x4": _glm_tmat((4, 4)),
-    "glm::tmat3x3": _glm_tmat((3, 3)),
-    "glm::detail::tmat4x4": _glm_tmat((4, 4)),
-    "glm::detail::tmat3x3": _glm_tmat((3, 3)),
+    "glm::tmat4x4": _templated_matrix("glm", (4, 4), COLUMN_MAJOR),
+    "glm::tmat3x3": _templated_matrix("glm", (3, 3), COLUMN_MAJOR),
+    "glm::detail::tmat4x4": _templated_matrix("glm", (4, 4), COLUMN_MAJOR),
+    "glm::detail::tmat3x3": _templated_matrix("glm", (3, 3), COLUMN_MAJOR),
     "Eigen::Matrix": _eigen_matrix,
     "Eigen::Transform": _eigen_transform,
     "D3DMATRIX": _fixed("directx", "float"),
@@ -426,7 +409,7 @@ BUILTIN = {
     "FMatrix": _sized("unreal"),
     "FMatrix44f": _fixed("unreal", "float"),
     "FMatrix44d": _fixed("unreal", "double"),
-    "UE::Math::TMatrix": _unreal_tmatrix,
+    "UE::Math::TMatrix": _templated_matrix("unreal", (4, 4), COLUMN_MAJOR),
     "QMatrix4x4": _fixed("qt", "float"),
     "glm::qua": _named_quaternion("glm", ("w", "x", "y", "z")),
     "glm::tquat": _named_quaternion("glm", ("w", "x", "y", "z")),
