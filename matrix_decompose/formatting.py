@@ -183,7 +183,11 @@ def _projective_summary(result, digits, degree):
 
 
 def _orthographic_summary(params, digits):
-    return "orthographic %s (%s-handed, %s assumed)" % (
+    return "orthographic " + _orthographic_box(params, digits)
+
+
+def _orthographic_box(params, digits):
+    return "%s (%s-handed, %s assumed)" % (
         _window(params, digits), params["handedness"], DEPTH_RANGES[params["depth"]])
 
 
@@ -311,7 +315,7 @@ def report(result, precision=6, ascii=False):
     lines.append("  flags:       " + (", ".join(found) if found else "none"))
     params = result.projection
     if params is not None and params["type"] == "orthographic":
-        lines.append("  orthographic: " + _orthographic_summary(params, digits)[13:])
+        lines.append("  orthographic: " + _orthographic_box(params, digits))
     if params is not None and params["type"] == "view-projection":
         lines.append("  camera:      eye=%s forward=%s up=%s" % (
             triple(params["eye"], digits), triple(params["forward"], digits,
