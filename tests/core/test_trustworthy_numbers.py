@@ -362,6 +362,10 @@ def test_orthographic_projections(glm_matrices, kind, line, depth, window):
                            % tuple("%g" % v for v in window)), text
     assert "mirrored" not in text and "R[" not in text
     assert result.as_dict()["translation"] is not None  # the T/R/S parts stay in as_dict
+    # the report names the same box, under its own heading
+    box = "left=%s right=%s bottom=%s top=%s near=%s far=%s (right-handed, " \
+        % tuple("%g" % v for v in window)
+    assert "\n  orthographic: " + box in report(result), report(result)
 
 
 def test_d3dx_ortho_off_center_rh_reads_orthographic():
