@@ -192,11 +192,15 @@ def _orthographic_box(params, digits):
 
 
 def _window(params, digits):
-    return "left=%s right=%s bottom=%s top=%s near=%s far=%s" % (
+    return "left=%s right=%s bottom=%s top=%s %s" % (
         plain(params["left"], digits), plain(params["right"], digits),
-        plain(params["bottom"], digits), plain(params["top"], digits),
-        plain(params["near"], min(digits, params["near_digits"])),
-        plain(params["far"], min(digits, params["far_digits"])))
+        plain(params["bottom"], digits), plain(params["top"], digits), _planes(params, digits))
+
+
+def _planes(params, digits):
+    """near and far, each with only the digits it carries."""
+    return "near=%s far=%s" % (plain(params["near"], min(digits, params["near_digits"])),
+                               plain(params["far"], min(digits, params["far_digits"])))
 
 
 def _conventions(params):
@@ -212,8 +216,7 @@ def _conventions(params):
 def _perspective_parameters(params, digits, degree):
     """fovy=60° aspect=1.5 near=0.1 far=100 (or the window at the near plane when it is
     off-centre), near and far with only the digits they carry."""
-    planes = "near=%s far=%s" % (plain(params["near"], min(digits, params["near_digits"])),
-                                 plain(params["far"], min(digits, params["far_digits"])))
+    planes = _planes(params, digits)
     if params["aspect"] is not None:
         return "fovy=%s%s aspect=%s %s" % (number(params["fovy"], digits), degree,
                                            number(params["aspect"], digits), planes)
