@@ -135,7 +135,7 @@ def value_bytes(value, count):
             raise readout.unreadable(count, address) from None
     # not in memory (a value returned in registers, a history value)
     try:
-        if hasattr(value, "bytes"):  # GDB<15: no Value.bytes
+        if _HAS_VALUE_BYTES:
             return bytes(value.bytes[:count])
         if not _unsigned_char:
             _unsigned_char.append(gdb.lookup_type("unsigned char"))
