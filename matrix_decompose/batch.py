@@ -111,7 +111,7 @@ def decompose_batch(np, canonical, dtype, order):
                        + m02 * (m10 * m21 - m11 * m20))
         sure &= determinant > 0.0  # mirrored: decompose picks the axis
         rotation = ((x0, y0, z0), (x1, y1, z1), (x2, y2, z2))
-        angles = _angles_batch(np, rotation, order, lock_tolerance, sure)
+        angles = _angles_batch(np, rotation, order, lock_tolerance, tolerance, sure)
         low = np.minimum(np.minimum(norm_x, scale_y), scale_z)  # all positive where sure
         high = maximum(maximum(norm_x, scale_y), scale_z)
         non_uniform = _decide((high - low) / high, tolerance, sure)
@@ -122,8 +122,9 @@ def decompose_batch(np, canonical, dtype, order):
                  np.degrees(np.stack(angles)), np.stack(shears), flags)
 
 
-def _angles_batch(np, rotation, order, lock_tolerance, sure):
-    """``euler.angles_from_matrix`` on arrays; clears ``sure`` near gimbal lock."""
+def _angles_batch(np, rotation, order, lock_tolerance, tolerance, sure):
+    """``euler.angles_from_matrix`` on arrays, outer angles put in range as ``decompose``
+    does; clears ``sure`` near gimbal lock and near that range's rounding edge."""
     plan = euler.solution(order)
     sign_n, _, is_proper, is_extrinsic, is_odd = plan[9:]
     entries = rotation[0] + rotation[1] + rotation[2]
@@ -144,9 +145,18 @@ def _angles_batch(np, rotation, order, lock_tolerance, sure):
             b = np.where(flip, -b, b)
             a = np.where(flip, a + math.pi, a)
             c = np.where(flip, c + math.pi, c)
-    a = _wrap(np, a)
-    c = _wrap(np, c)
+    a = _half_turn(np, _wrap(np, a), tolerance, sure)
+    c = _half_turn(np, _wrap(np, c), tolerance, sure)
     return (a, b, c) if is_extrinsic else (c, b, a)
+
+
+def _half_turn(np, angle, tolerance, sure):
+    """An angle within rounding of -pi reads pi, as in ``decompose``; near that edge the
+    element is not sure."""
+    past_minus_pi = angle + math.pi
+    sure &= ~((past_minus_pi > tolerance / MARGIN) & (past_minus_pi <= tolerance * MARGIN))
+    angle[past_minus_pi <= tolerance] = math.pi
+    return angle
 
 
 def _wrap(np, angle):

@@ -10,7 +10,9 @@ ranges -- is the same with and without numpy.
 """
 
 import math
+import os
 import struct
+import zlib
 
 import pytest
 
@@ -121,6 +123,13 @@ def _canonical(values, matrix_type):
             for source in index_map]
 
 
+def _seed(*case):
+    """A seed fixed per case (string hashing changes per process), moved by MATRIX_TEST_SEED
+    to try other data; every failure names it."""
+    base = int(os.environ.get("MATRIX_TEST_SEED", "0"))
+    return (zlib.crc32(repr(case).encode()) + base) & 0xFFFFFFFF
+
+
 def _same_angles(first, second, tolerance):
     return all(abs((a - b + 180.0) % 360.0 - 180.0) <= tolerance for a, b in zip(first, second))
 
@@ -130,26 +139,60 @@ def _same_angles(first, second, tolerance):
 @pytest.mark.parametrize("adversarial", [False, True], ids=["random", "adversarial"])
 def test_vectorised_elements_agree_with_decompose(name, order, adversarial):
     matrix_type = TYPES[name]
-    values = _batch(hash((name, order, adversarial)) & 0xFFFF, matrix_type, 300, adversarial)
+    seed = _seed(name, order, adversarial)
+    values = _batch(seed, matrix_type, 300, adversarial)
+    _agree_with_decompose(values, matrix_type, order, "seed %d" % seed)
+    if not adversarial:  # the fast path is not vacuous: it decides nearly all clean elements
+        found = batch.decompose_batch(np, _canonical(values, matrix_type), matrix_type.dtype,
+                                      order)
+        assert found.sure.mean() > 0.9, "seed %d" % seed
+
+
+def _agree_with_decompose(values, matrix_type, order, context):
+    """Every element the vectorised path decides alone reads as ``decompose`` reads it."""
     found = batch.decompose_batch(np, _canonical(values, matrix_type), matrix_type.dtype, order)
     tolerance = 1e-9 if matrix_type.scalar == "double" else 1e-7
     for index in np.nonzero(found.sure)[0].tolist():
+        where = "%s, element %d" % (context, index)
         expected = decompose(values[index].tolist(), matrix_type.layout, order,
                              matrix_type.dtype)
         kind, flags = batch.classify(expected)
         got_flags = [flag for flag in batch.FLAGS if found.flags[index] & batch.FLAG_BITS[flag]]
-        assert (kind, flags) == ("affine", got_flags), index
-        assert np.allclose(found.scale[:, index], expected.scale, rtol=tolerance, atol=0)
+        assert (kind, flags) == ("affine", got_flags), where
+        assert np.allclose(found.scale[:, index], expected.scale, rtol=tolerance, atol=0), where
         assert np.allclose(found.translation[:, index], expected.translation, rtol=tolerance,
-                           atol=tolerance)
-        assert np.allclose(found.shear[:, index], expected.shear, rtol=1e-6, atol=1e-12)
+                           atol=tolerance), where
+        assert np.allclose(found.shear[:, index], expected.shear, rtol=1e-6, atol=1e-12), where
         rebuilt = euler.matrix_from_angles([math.radians(a) for a in found.rotation[:, index]],
                                            order)
-        assert np.allclose(rebuilt, expected.rotation_matrix, atol=1e-9)
+        # decompose moves an angle within rounding of -180 to 180: that much, no more
+        assert np.allclose(rebuilt, expected.rotation_matrix,
+                           atol=max(1e-9, 2 * PRECISIONS[matrix_type.dtype].tolerance)), where
         assert _same_angles(found.rotation[:, index], expected.rotation, 1e-6), \
-            (found.rotation[:, index], expected.rotation)
-    if not adversarial:  # the fast path is not vacuous: it decides nearly all clean elements
-        assert found.sure.mean() > 0.9
+            (where, found.rotation[:, index], expected.rotation)
+    return found
+
+
+@pytest.mark.parametrize("name", ["bullet transform", "glm float", "eigen rowmajor double"])
+@pytest.mark.parametrize("order", ORDERS)
+def test_half_turns_read_as_decompose_reads_them(name, order):
+    """Outer angles at and within rounding of +-180 degrees, and half turns whose sines are
+    signed zeros: decompose reads -180 + rounding as 180, and so must the vectorised path
+    (seed 204 of bullet/YXY once gave -179.99999848 against 180)."""
+    matrix_type = TYPES[name]
+    rows = []
+    for outer in (180.0, -180.0, -179.9999999, 179.9999999, -179.99999848, -179.999, 0.0, -0.0):
+        for middle in (10.192, 45.0, 120.0):
+            for angles in ((outer, middle, 30.0), (30.0, middle, outer), (outer, middle, outer)):
+                rotation = builders.euler_rotation(order, list(angles))
+                rows.append(_stored(builders.affine([1.0, -2.0, 3.0], rotation,
+                                                    [0.264, 3.70, 2.45], [0.0, 0.0, 0.0]),
+                                    matrix_type))
+    values = np.array(rows)
+    if matrix_type.scalar == "float":
+        values = values.astype(np.float32).astype(np.float64)
+    found = _agree_with_decompose(values, matrix_type, order, "half turns")
+    assert found.sure.mean() > 0.5  # most of them decided by the fast path, not all deferred
 
 
 def _read_from(memory, base=0x10000, holes=()):
