@@ -52,18 +52,20 @@ def error_text(error):
     return str(error) or type(error).__name__
 
 
-def error_marker(error, settings=SETTINGS):
-    """The marker for an exception caught at a debugger boundary.
-
-    With the ``debug`` setting on, the exception's traceback goes to stderr
-    too: silence for users, a trail for us.
-    """
+def debug_trail(error, settings=SETTINGS):
+    """With the ``debug`` setting on, write ``error``'s traceback to stderr: an exception
+    caught at a debugger boundary is silence for users, a trail for us."""
     if settings.debug:
         try:
             sys.stderr.write("matrix debug: " + "".join(traceback.format_exception(
                 type(error), error, error.__traceback__)))
-        except Exception:  # noqa: BLE001 -- the trail must not cost the marker
+        except Exception:  # noqa: BLE001 -- the trail must not cost the caller its answer
             pass
+
+
+def error_marker(error, settings=SETTINGS):
+    """The marker for an exception caught at a debugger boundary (its trail under ``debug``)."""
+    debug_trail(error, settings)
     return marker(error_text(error))
 
 

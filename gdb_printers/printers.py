@@ -14,6 +14,7 @@ never calls ``to_string``, so there the printer has no ``children`` at
 all; GDB 16+ under MI and GDB's DAP show the summary and the children.
 """
 
+import functools
 import sys
 
 import gdb
@@ -40,8 +41,10 @@ def _gdb_major():
         return 0
 
 
-def _top_interpreter():
-    """The interpreter GDB was started with (mi, dap or console), from its command line.
+@functools.lru_cache(maxsize=None)
+def top_interpreter():
+    """The interpreter GDB was started with (mi, dap or console), from its command line,
+    read on first need.
 
     GDB's Python API does not say; /proc does, on Linux.
     """
@@ -61,7 +64,6 @@ def _top_interpreter():
     return "console"
 
 
-_INTERPRETER = _top_interpreter()
 # GDB<16: GDB/MI shows to_string beside children from GDB 16 (measured on 16.3 and
 # 18.1; 13.1 shows "{...}"); a behaviour, not a feature, so a version test
 _MI_SHOWS_SUMMARY_WITH_CHILDREN = _gdb_major() >= 16
@@ -69,7 +71,7 @@ _MI_SHOWS_SUMMARY_WITH_CHILDREN = _gdb_major() >= 16
 
 def in_ide_view():
     """True when values are shown in an IDE's variables view (MI or DAP) rather than typed."""
-    return _INTERPRETER in ("mi", "dap") or "gdb.dap" in sys.modules
+    return top_interpreter() in ("mi", "dap") or "gdb.dap" in sys.modules
 
 
 def expandable():
@@ -78,9 +80,10 @@ def expandable():
     mode = SETTINGS.children
     if mode != "auto":
         return mode == "on"
-    if _INTERPRETER == "dap" or "gdb.dap" in sys.modules:
+    interpreter = top_interpreter()
+    if interpreter == "dap" or "gdb.dap" in sys.modules:
         return True
-    return _INTERPRETER == "mi" and _MI_SHOWS_SUMMARY_WITH_CHILDREN
+    return interpreter == "mi" and _MI_SHOWS_SUMMARY_WITH_CHILDREN
 
 
 _charsets = None  # the (host, target) charsets last seen
@@ -261,15 +264,10 @@ class MatrixCollection(gdb.printing.PrettyPrinter):
     def __init__(self):
         super().__init__(COLLECTION, [FamilyPrinter(family) for family in catalog.FAMILIES])
         self._families = {printer.name: printer for printer in self.subprinters}
-        # type name (struct, union or typedef) -> MatrixType or None, as the catalog said in
-        # its generation self._generation: a registration since may make a name a matrix
-        self._by_name = {}
-        self._generation = catalog.GENERATION
+        # type name (struct, union or typedef) -> MatrixType or None, emptied by the catalog
+        # whenever a registration may make a name a matrix
+        self._by_name = catalog.REGISTRATIONS.cache()
         self.lookup = _lookup_function(self)
-
-    def _new_generation(self):
-        self._by_name = {}
-        self._generation = catalog.GENERATION
 
     def __call__(self, value):
         return self.lookup(value)
@@ -286,7 +284,7 @@ class MatrixCollection(gdb.printing.PrettyPrinter):
         matrix_type = self._named(value_type, code)
         if matrix_type is None:
             return None
-        if code == gdb.TYPE_CODE_TYPEDEF and matrix_type.family == "arrays":
+        if code == gdb.TYPE_CODE_TYPEDEF and matrix_type.family == catalog.ARRAY_FAMILY:
             stripped = value_type.strip_typedefs()
             if stripped.code == gdb.TYPE_CODE_ARRAY:
                 return self._array(value, stripped)
@@ -296,8 +294,6 @@ class MatrixCollection(gdb.printing.PrettyPrinter):
 
     def _named(self, value_type, code):
         """The MatrixType of a struct or typedef type, or None; cached by name."""
-        if self._generation != catalog.GENERATION:
-            self._new_generation()
         name = value_type.name
         matrix_type = self._by_name.get(name, _UNSEEN)
         if matrix_type is _UNSEEN:
@@ -319,7 +315,7 @@ class MatrixCollection(gdb.printing.PrettyPrinter):
 
     def _checked(self, value, matrix_type):
         """A plain array's printer, only when its numbers form a transform."""
-        if matrix_type is None or not self._families["arrays"].enabled or \
+        if matrix_type is None or not self._families[catalog.ARRAY_FAMILY].enabled or \
                 SETTINGS.arrays == "off":
             return None
         try:
@@ -367,8 +363,6 @@ def _lookup_function(collection):
             if code not in _CANDIDATE_CODES:
                 return None
             if code in _STRUCT_CODES:
-                if collection._generation != catalog.GENERATION:
-                    collection._new_generation()
                 matrix_type = collection._by_name.get(value_type.name, _UNSEEN)
                 if matrix_type is None:
                     return None
@@ -378,7 +372,8 @@ def _lookup_function(collection):
                         return None
                     return collection._printer(value, matrix_type)
             return collection._lookup(value, value_type, code)
-        except Exception:  # a raising lookup breaks GDB/MI's -var-list-children
+        except Exception as error:  # a raising lookup breaks GDB/MI's -var-list-children
+            readout.debug_trail(error)
             return None
 
     lookup.name = collection.name

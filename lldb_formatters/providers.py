@@ -89,11 +89,9 @@ def _field(sbtype, name):
 
 # (type name, byte size) -> (MatrixType or None, reached through a pointer or reference):
 # LLDB calls a summary once per element of a 10 000-element vector, and one
-# GetTypeName() is far cheaper than walking the SBType each time.  Valid while the
-# catalog's generation is _by_type_name_generation: a registration since may make a
-# name a matrix.
-_by_type_name = {}
-_by_type_name_generation = catalog.GENERATION
+# GetTypeName() is far cheaper than walking the SBType each time.  Emptied by the
+# catalog whenever a registration may make a name a matrix.
+_by_type_name = catalog.REGISTRATIONS.cache()
 
 
 def _classify_value(value):
@@ -107,16 +105,12 @@ def _classify_value(value):
 
 def matrix_value(valobj):
     """(the non-synthetic matrix value, its MatrixType, the pointer or reference followed or None)."""
-    global _by_type_name_generation
-    if _by_type_name_generation != catalog.GENERATION:
-        _by_type_name.clear()
-        _by_type_name_generation = catalog.GENERATION
     value = valobj.GetNonSyntheticValue()
     key = (value.GetTypeName(), value.GetByteSize())
-    try:
-        matrix_type, through = _by_type_name[key]
-    except KeyError:
-        matrix_type, through = _by_type_name[key] = _classify_value(value)
+    known = _by_type_name.get(key)
+    if known is None:
+        known = _by_type_name[key] = _classify_value(value)
+    matrix_type, through = known
     if through and matrix_type is not None:
         return value.Dereference(), matrix_type, value
     return value, matrix_type, None
@@ -223,7 +217,8 @@ def part_summary(valobj, internal_dict=None, options=None):
         if not error.Success() or raw is None:
             return ""
         return readout.child_text(name, struct.unpack("=%d%s" % (count, code), raw), SETTINGS)
-    except Exception:  # never a traceback into the debugger
+    except Exception as error:  # never a traceback into the debugger
+        readout.debug_trail(error)
         return ""
 
 
@@ -269,7 +264,8 @@ class MatrixChildren:
                           for name, numbers in readout.children(result)]
         except readout.Unreadable:
             self.computed_from, self.parts = None, []
-        except Exception:
+        except Exception as error:
+            readout.debug_trail(error)
             self.parts = []
         return self.parts
 

@@ -8,6 +8,7 @@ once.  Registering through the SB API (not ``type summary add`` command
 lines) keeps regexes free of shell-style quoting and prints nothing.
 """
 
+import functools
 import locale
 import os
 import subprocess
@@ -78,7 +79,7 @@ def process_name():
         return os.path.basename(os.readlink("/proc/self/exe"))
     except OSError:
         pass
-    try:  # no /proc (macOS): ask ps, once, at load
+    try:  # no /proc (macOS): ask ps
         return os.path.basename(subprocess.run(
             ["ps", "-o", "comm=", "-p", str(os.getpid())], capture_output=True, text=True,
             timeout=5).stdout.strip())
@@ -90,7 +91,10 @@ def is_ide_adapter(name):
     return name.lower().startswith(IDE_ADAPTERS)
 
 
-_IN_IDE_VIEW = is_ide_adapter(process_name())
+@functools.lru_cache(maxsize=None)
+def in_ide_view():
+    """True in an IDE adapter's process; asked on first need (it may start ``ps``), once."""
+    return is_ide_adapter(process_name())
 
 
 def expandable():
@@ -102,7 +106,7 @@ def expandable():
     the calls), for children only `frame variable m.translation` reads.
     """
     mode = SETTINGS.children
-    return _IN_IDE_VIEW if mode == "auto" else mode == "on"
+    return in_ide_view() if mode == "auto" else mode == "on"
 
 
 def apply_children(debugger):
@@ -136,8 +140,9 @@ def is_user_type(sbtype, internal_dict=None):
     try:
         from . import providers
         found = providers.matrix_type_of(sbtype)
-        return found is not None and found.family == "user"
-    except Exception:
+        return found is not None and found.family == catalog.USER_FAMILY
+    except Exception as error:
+        readout.debug_trail(error)
         return False
 
 

@@ -148,14 +148,14 @@ def test_debug_writes_the_swallowed_traceback_to_stderr(capsys):
 
 
 def test_parsing_a_register_command_registers_nothing():
-    before = catalog.GENERATION
+    before = catalog.REGISTRATIONS.generation
     arguments = commands.parse_register_command("matrix register ^OnlyParsed$ --shape 3x3 "
                                                 "--stride 16 --override-catalog")
     assert arguments["pattern"] == "^OnlyParsed$" and arguments["shape"] == (3, 3)
     assert arguments["stride"] == 16 and arguments["overrides"] is True
-    assert catalog.GENERATION == before and catalog.classify("OnlyParsed") is None
+    assert catalog.REGISTRATIONS.generation == before and catalog.classify("OnlyParsed") is None
     matrix_type = commands.register_command("register ^OnlyParsed$ --shape 3x3 --stride 16")
     try:
-        assert catalog.classify("OnlyParsed") == matrix_type and catalog.GENERATION > before
+        assert catalog.classify("OnlyParsed") == matrix_type and catalog.REGISTRATIONS.generation > before
     finally:
         catalog.unregister_user_type("^OnlyParsed$")

@@ -42,20 +42,20 @@ def test_a_catalog_type_is_shadowed_only_when_the_line_says_so():
 
 def test_every_registration_change_bumps_the_generation_and_classify_sees_it():
     assert catalog.classify("Transform") is None  # cached as "not a matrix"
-    before = catalog.GENERATION
+    before = catalog.REGISTRATIONS.generation
     catalog.register_user_type("Transform")
-    assert catalog.GENERATION > before
+    assert catalog.REGISTRATIONS.generation > before
     assert catalog.classify("Transform").family == "user"
-    registered = catalog.GENERATION
+    registered = catalog.REGISTRATIONS.generation
     catalog.unregister_user_type("^(?:NotRegistered)$")  # nothing changes: no bump
-    assert catalog.GENERATION == registered
+    assert catalog.REGISTRATIONS.generation == registered
     catalog.unregister_user_type("^(?:Transform)$")
-    assert catalog.GENERATION > registered
+    assert catalog.REGISTRATIONS.generation > registered
     assert catalog.classify("Transform") is None
     catalog.register_user_type("Transform")
-    cleared = catalog.GENERATION
+    cleared = catalog.REGISTRATIONS.generation
     catalog.clear_user_types()
-    assert catalog.GENERATION > cleared
+    assert catalog.REGISTRATIONS.generation > cleared
     assert catalog.classify("Transform") is None
 
 
@@ -130,7 +130,7 @@ def test_a_pattern_runs_once_per_type_name():
     catalog.register_user_type("^My.*Matrix$")
     user = catalog.newest_user_type()
     counting = _CountingRegex(user.regex)
-    catalog._by_regex[user.pattern] = user._replace(regex=counting)
+    catalog.REGISTRATIONS._by_regex[user.pattern] = user._replace(regex=counting)
     for _ in range(100):
         catalog.classify("MyMatrix", 64)
         catalog.classify("Other", 8)

@@ -18,3 +18,19 @@ def test_debug_shows_what_the_marker_hides(gdb, matrices):
     assert errors.count("matrix debug: Traceback") == 1
     assert "ZeroDivisionError: division by zero" in errors
     assert not NO_TRACEBACK.search(errors.replace("matrix debug: Traceback", ""))
+
+
+# a bug planted in the lookup itself: the catalog raises for every name
+PLANT_LOOKUP_BUG = "python import debugger_common.catalog as c; c.classify = lambda *x: 1 / 0"
+
+
+def test_a_lookup_that_fails_leaves_gdb_its_own_output_and_a_trail_under_debug(gdb, matrices):
+    quiet_lines, quiet = run(gdb, matrices, STOP + [PLANT_LOOKUP_BUG, "print eigen_world"])
+    lines, errors = run(gdb, matrices, STOP + [PLANT_LOOKUP_BUG, "set matrix debug on",
+                                               "print eigen_world"])
+    assert history(quiet_lines) == history(lines)
+    assert history(lines)[1].startswith("{"), history(lines)  # GDB's own struct
+    assert "matrix debug" not in quiet and not NO_TRACEBACK.search(quiet)
+    assert "matrix debug: Traceback" in errors and "in lookup" in errors, errors
+    assert "ZeroDivisionError: division by zero" in errors
+    assert not NO_TRACEBACK.search(errors.replace("matrix debug: Traceback", ""))

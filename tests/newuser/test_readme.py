@@ -167,6 +167,9 @@ def test_the_layout_section_names_every_module_and_only_real_ones():
     entries = _layout_entries()
     assert entries["matrix_decompose"] and entries["debugger_common"]
     for package, named in entries.items():
-        modules = {name for name in os.listdir(os.path.join(support.ROOT, package))
-                   if name.endswith(".py") and name not in ("__init__.py", "__main__.py")}
+        modules = set()
+        for folder, subfolders, files in os.walk(os.path.join(support.ROOT, package)):
+            subfolders[:] = [name for name in subfolders if name != "__pycache__"]
+            modules.update(name for name in files
+                           if name.endswith(".py") and name not in ("__init__.py", "__main__.py"))
         assert named == modules, (package, sorted(named ^ modules))

@@ -1,0 +1,108 @@
+"""The catalog of transform types: which type names hold a transform, and where.
+
+Debugger-neutral: both the GDB printers and the LLDB formatters ask it about
+a type *name* (unqualified, typedefs stripped) and get back a MatrixType --
+family, scalar type, kind, shape, memory layout and where the scalars are --
+or None.  Its modules:
+
+``model``      MatrixType and the kinds (where the numbers are, in which order);
+``builtin``    the library types, grouped by family -- the one table to edit;
+``registry``   user registrations (``matrix register``, ``.matrix-types``) and the
+               caches they empty when they change;
+``patterns``   the safety checks a user's regex passes before it runs;
+``arrays``     plain C arrays and std::array, whose numbers decide their layout.
+
+Families name the sub-printers a user can disable: those of the built-in
+table, ``arrays`` and ``user``, read off the table (``FAMILIES``).  Each has
+a default clip-space depth for projections (DEFAULT_DEPTH): Direct3D,
+DirectXMath, Unreal and Irrlicht build [0, 1]-depth projections.  Lookups
+are cached by name, so asking about every value a debugger prints stays a
+dictionary hit.
+"""
+
+from __future__ import annotations
+
+from typing import Optional
+
+from .arrays import (ARRAY_CLASS_PATTERNS, ARRAY_FAMILY, ARRAY_MODES, ARRAY_PATTERNS,
+                     ARRAY_RANK, ARRAY_SHAPES, array_layout, array_type,
+                     decayed_array_dimensions)
+from .builtin import (BUILTIN, BUILTIN_PATTERNS, TABLE, TYPEDEF_PATTERNS, TYPEDEF_TABLE,
+                      TYPEDEFS, base_name, template_arguments)
+from .model import (DEFAULT_DEPTH, INCOMPLETE, MATRIX, PLANAR, QUATERNION, ROTATOR,
+                    SCALAR_SIZES, TRS, MatrixType, grid, incomplete, member_offset,
+                    quaternion_elements, resolve)
+from .patterns import PATTERN_LIMIT, USER_NAME_LIMIT, anchored, check_pattern, compile_pattern
+from .registry import (REGISTER_KINDS, REGISTRATIONS, USER_FAMILY, CatalogCache, UserType,
+                       literal_name, user_matrix_type)
+
+# every family a MatrixType may name, in the table's order: one sub-printer each
+FAMILIES = tuple(TABLE) + tuple(family for family in TYPEDEF_TABLE if family not in TABLE) + \
+    tuple(family for family in (ARRAY_FAMILY, USER_FAMILY) if family not in TABLE)
+
+register_user_type = REGISTRATIONS.register
+unregister_user_type = REGISTRATIONS.unregister
+clear_user_types = REGISTRATIONS.clear
+user_types = REGISTRATIONS.types
+newest_user_type = REGISTRATIONS.newest
+
+_classified = REGISTRATIONS.cache()  # (name, size) -> MatrixType or None
+
+
+def classify(name: str, size: Optional[int] = None) -> Optional[MatrixType]:
+    """Return the MatrixType for a type ``name`` (unqualified, typedefs stripped), or None.
+
+    ``size`` is the type's size in bytes where known; it settles types whose
+    scalar differs between library versions.  Never raises.
+
+    >>> classify("glm::mat<4, 4, float, (glm::qualifier)0>", 64)[:4]
+    ('glm', 'float', (4, 4), 'column-major')
+    >>> classify("btQuaternion", 32).scalar, classify("NoSuchType") is None
+    ('double', True)
+    """
+    key = (name, size)
+    try:
+        return _classified[key]
+    except KeyError:
+        pass
+    except TypeError:
+        return None
+    found = None
+    if isinstance(name, str):
+        entry = BUILTIN.get(base_name(name).strip())
+        if entry is not None:
+            family, classifier = entry
+            try:
+                found = classifier(template_arguments(name), size)
+            except Exception:  # a name we cannot parse is not a matrix
+                found = None
+            if found is not None:
+                found = found._replace(family=family)
+        user = REGISTRATIONS.match(name, found is not None)
+        if user is not None:
+            found = user.matrix_type
+    _classified[key] = found
+    return found
+
+
+def classify_typedef(name: str, size: int) -> Optional[MatrixType]:
+    """The MatrixType a typedef's own name tells (cglm's ``versor``, ``mat3``), or None."""
+    entry = TYPEDEFS.get(name)
+    if entry is None:
+        return None
+    found = entry[1](size)
+    return found._replace(family=entry[0]) if found is not None else None
+
+
+__all__ = [
+    "ARRAY_CLASS_PATTERNS", "ARRAY_FAMILY", "ARRAY_MODES", "ARRAY_PATTERNS", "ARRAY_RANK",
+    "ARRAY_SHAPES", "BUILTIN", "BUILTIN_PATTERNS", "CatalogCache", "DEFAULT_DEPTH", "FAMILIES",
+    "INCOMPLETE", "MATRIX", "MatrixType", "PATTERN_LIMIT", "PLANAR", "QUATERNION",
+    "REGISTER_KINDS", "REGISTRATIONS", "ROTATOR", "SCALAR_SIZES", "TABLE", "TRS",
+    "TYPEDEF_PATTERNS", "TYPEDEF_TABLE", "TYPEDEFS", "USER_FAMILY", "USER_NAME_LIMIT",
+    "UserType", "anchored", "array_layout", "array_type", "base_name", "check_pattern",
+    "classify", "classify_typedef", "clear_user_types", "compile_pattern",
+    "decayed_array_dimensions", "grid", "incomplete", "literal_name", "member_offset",
+    "newest_user_type", "quaternion_elements", "register_user_type", "resolve",
+    "template_arguments", "unregister_user_type", "user_matrix_type", "user_types",
+]

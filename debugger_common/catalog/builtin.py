@@ -1,0 +1,413 @@
+"""The built-in table: the library types the catalog knows, grouped by family.
+
+A family (glm, eigen, ...) is a sub-printer a user can disable; each entry
+is declared once, under its family, as ``base name -> classifier``: the base
+name is the type's name before any "<", and the classifier turns the
+template arguments and the type's byte size into a MatrixType (or None when
+they say it is no transform).  Classifiers leave the family out; the lookup
+writes the entry's family in.  ``FAMILIES`` is read off the table, so a new
+family needs nothing else.
+
+Adding a library type: one line in its family's dictionary (a new family is
+a new key), with a classifier -- most take one of the factories below
+(``_fixed``, ``_templated_matrix``, ``_quaternion``, ``_planar``...).
+"""
+
+from __future__ import annotations
+
+import re
+
+from matrix_decompose.kinds import SHAPE_COUNTS
+from matrix_decompose.layout import COLUMN_MAJOR, ROW_MAJOR
+
+from .arrays import ARRAY_BASES, ARRAY_FAMILY, array_type
+from .model import (MATRIX, PLANAR, QUATERNION, ROTATOR, SCALAR_SIZES, TRS, MatrixType,
+                    quaternion_elements, strided)
+
+def base_name(name: str) -> str:
+    """The name before its template arguments: "glm::mat<4, 4, float, ...>" -> "glm::mat"."""
+    cut = name.find("<")
+    return name if cut < 0 else name[:cut]
+
+
+def template_arguments(name: str) -> list:
+    """Top-level template arguments of ``name`` ("a<b, c<d>>" -> ["b", "c<d>"]).
+
+    >>> template_arguments("glm::mat<4, 4, float, (glm::qualifier)0>")
+    ['4', '4', 'float', '(glm::qualifier)0']
+    """
+    start = name.find("<")
+    if start < 0 or not name.endswith(">"):
+        return []
+    arguments, depth, current = [], 0, []
+    for char in name[start + 1:-1]:
+        if char in "<(":
+            depth += 1
+        elif char in ">)":
+            depth -= 1
+        if char == "," and depth == 0:
+            arguments.append("".join(current).strip())
+            current = []
+        else:
+            current.append(char)
+    arguments.append("".join(current).strip())
+    return arguments
+
+
+def _scalar(argument):
+    argument = argument.strip()
+    if argument == "float":
+        return "float"
+    if argument == "double":
+        return "double"
+    return None
+
+
+def _integer(argument):
+    """An integral template argument as GDB or LLDB spell it: "4", "(Eigen::X)2", "4U"."""
+    match = re.search(r"(-?\d+)[uUlL]*\s*$", argument)
+    return int(match.group(1)) if match else None
+
+
+def _glm_mat(arguments, size):
+    if len(arguments) < 3:
+        return None
+    columns, rows, scalar = _integer(arguments[0]), _integer(arguments[1]), _scalar(arguments[2])
+    if scalar is None or (columns, rows) not in ((4, 4), (3, 3), (4, 3), (3, 4)):
+        return None
+    element = SCALAR_SIZES[scalar]
+    # aligned types (GLM_FORCE_DEFAULT_ALIGNED_GENTYPES) pad each column: the size tells
+    column_stride = size // columns if size else rows * element
+    if column_stride < rows * element or column_stride % element:
+        return None
+    if (columns, rows) == (3, 4):
+        # mat3x4: three columns of four, each a row of the 3x4 affine (GLSL's transposed
+        # packing of an affine transform); the bottom row (0, 0, 0, 1) is implied
+        return strided(None, scalar, (3, 4), ROW_MAJOR, column_stride, element)
+    # mat4x3: four columns of three, the 3x4 affine with its bottom row implied
+    return strided(None, scalar, (rows, columns), COLUMN_MAJOR, element, column_stride)
+
+
+def _eigen_matrix(arguments, size):
+    if len(arguments) < 3:
+        return None
+    scalar, rows, columns = _scalar(arguments[0]), _integer(arguments[1]), _integer(arguments[2])
+    options = _integer(arguments[3]) if len(arguments) > 3 else 0
+    if scalar is None or (rows, columns) not in SHAPE_COUNTS or options is None:
+        return None
+    return MatrixType(None, scalar, (rows, columns), ROW_MAJOR if options & 1 else COLUMN_MAJOR,
+                      0)
+
+
+_EIGEN_AFFINE_COMPACT = 0x12
+
+
+def _eigen_transform(arguments, size):
+    if len(arguments) < 3:
+        return None
+    scalar, dimension, mode = _scalar(arguments[0]), _integer(arguments[1]), _integer(arguments[2])
+    options = _integer(arguments[3]) if len(arguments) > 3 else 0
+    if scalar is None or dimension != 3 or mode is None or options is None:
+        return None
+    shape = (3, 4) if mode == _EIGEN_AFFINE_COMPACT else (4, 4)
+    return MatrixType(None, scalar, shape, ROW_MAJOR if options & 1 else COLUMN_MAJOR, 0)
+
+
+def _fixed(scalar, shape=(4, 4)):
+    def classify(arguments, size):
+        return MatrixType(None, scalar, shape, COLUMN_MAJOR, 0)
+    return classify
+
+
+def _sized():
+    """A type whose scalar is told by its size (Unreal's FMatrix: float in UE4, double in UE5)."""
+    def classify(arguments, size):
+        scalar = "double" if size == 128 else "float"
+        return MatrixType(None, scalar, (4, 4), COLUMN_MAJOR, 0)
+    return classify
+
+
+def _matrix_at(shape, layout, scalars, start=0):
+    """A contiguous matrix whose scalar is told by the size (``scalars``: size -> scalar)."""
+    def classify(arguments, size):
+        scalar = scalars.get(size) if size else scalars.get(None)
+        return MatrixType(None, scalar, shape, layout, start) if scalar else None
+    return classify
+
+
+def _templated_matrix(shape, layout):
+    """``Name<T>``: a contiguous matrix of T."""
+    def classify(arguments, size):
+        scalar = _scalar(arguments[0]) if arguments else None
+        return MatrixType(None, scalar, shape, layout, 0) if scalar else None
+    return classify
+
+
+def _quaternion(order, scalars):
+    def classify(arguments, size):
+        scalar = scalars.get(size) if size else None
+        if scalar is None and arguments:
+            scalar = _scalar(arguments[0])
+        if scalar is None:
+            return None
+        return MatrixType(None, scalar, None, COLUMN_MAJOR, 0, QUATERNION,
+                          quaternion_elements(order, scalar))
+    return classify
+
+
+def _named_quaternion(names):
+    """A quaternion found by its members' names ``names`` (w, x, y, z): glm stores xyzw, or
+    wxyz under GLM_FORCE_QUAT_DATA_WXYZ -- the debug info says which."""
+    def classify(arguments, size):
+        scalar = _scalar(arguments[0]) if arguments else None
+        if scalar is None:
+            return None
+        return MatrixType(None, scalar, None, COLUMN_MAJOR, 0, QUATERNION, None,
+                          tuple((name, 0) for name in names))
+    return classify
+
+
+_eigen_quaternion = _quaternion("xyzw", {})
+
+
+def _eigen_map(arguments, size):
+    """Eigen::Map<Matrix4f> (and the other fixed matrices), Map<Quaternionf>: the numbers
+    are where m_data points (a quaternion's: m_coeffs.m_data).
+
+    Only with the default stride (inner and outer 0: the matrix's own packing).
+    """
+    mapped = arguments[0].replace("const ", "").replace(" const", "").strip() if arguments else ""
+    if base_name(mapped) == "Eigen::Quaternion":
+        quaternion = _eigen_quaternion(template_arguments(mapped), None)
+        return quaternion._replace(pointer="m_coeffs.m_data") if quaternion is not None else None
+    if base_name(mapped) != "Eigen::Matrix":
+        return None
+    if len(arguments) > 2 and template_arguments(arguments[2]) not in ([], ["0", "0"]):
+        return None
+    plain = _eigen_matrix(template_arguments(mapped), None)
+    return plain._replace(pointer="m_data") if plain is not None else None
+
+
+def _bullet_matrix3x3(arguments, size):
+    scalar = {48: "float", 96: "double"}.get(size)
+    if scalar is None:
+        return None
+    element = SCALAR_SIZES[scalar]
+    return strided(None, scalar, (3, 3), ROW_MAJOR, 4 * element, element)
+
+
+def _bullet_transform(arguments, size):
+    """btTransform: btMatrix3x3 m_basis (rows of four scalars, three used), btVector3 m_origin."""
+    scalar = _REAL_MATRIX4.get(size)
+    if scalar is None:
+        return None
+    element = SCALAR_SIZES[scalar]
+    origin = 12 * element
+    elements = tuple(r * 4 * element + c * element if c < 3 else origin + r * element
+                     for r in range(3) for c in range(4))
+    return MatrixType(None, scalar, (3, 4), ROW_MAJOR, 0, MATRIX, elements)
+
+
+def _opencv_matx(arguments, size):
+    if len(arguments) < 3:
+        return None
+    return _shaped(_scalar(arguments[0]), _integer(arguments[1]),
+                   _integer(arguments[2]), ROW_MAJOR)
+
+
+def _qt_generic(arguments, size):
+    """QGenericMatrix<N columns, M rows, T>: m[N][M], column-major."""
+    if len(arguments) < 3:
+        return None
+    return _shaped(_scalar(arguments[2]), _integer(arguments[1]), _integer(arguments[0]),
+                   COLUMN_MAJOR)
+
+
+def _shaped(scalar, rows, columns, layout):
+    """A rows x columns matrix of ``family`` (None unless the scalar and shape are known)."""
+    if scalar is None or (rows, columns) not in SHAPE_COUNTS:
+        return None
+    return MatrixType(None, scalar, (rows, columns), layout, 0)
+
+
+def _planar(scalar, elements):
+    def classify(arguments, size):
+        return MatrixType(None, scalar, None, COLUMN_MAJOR, 0, PLANAR, elements)
+    return classify
+
+
+# sf::Transform: a float[16] column-major 4x4 embedding of the 2D 3x3
+_SFML_PLANAR = tuple(4 * index for index in (0, 1, 4, 5, 12, 13, 3, 7, 15))
+# QTransform: _m11 _m12 _m21 _m22 _dx _dy (row vectors: the transposed 2D affine), m_13 m_23 m_33
+_QT_PLANAR = tuple(8 * index for index in range(9))
+_CAIRO_PLANAR = tuple(8 * index for index in range(6))
+_BOX2D_PLANAR = (0, 4, 8, 12)  # b2Vec2 p (x, y); b2Rot q (s, c)
+
+
+def _unreal_scalar(float_size):
+    """UE4 stores float, UE5 double: the size tells."""
+    return {float_size: "float", 2 * float_size: "double"}
+
+
+def _unreal_quaternion(arguments, size):
+    scalar = _unreal_scalar(16).get(size) or (_scalar(arguments[0]) if arguments else None)
+    if scalar is None:
+        return None
+    return MatrixType(None, scalar, None, COLUMN_MAJOR, 0, QUATERNION, None,
+                      tuple((name, 0) for name in ("W", "X", "Y", "Z")))
+
+
+def _unreal_transform(arguments, size):
+    """FTransform: Rotation (x, y, z, w), Translation and Scale3D, each a vector member."""
+    scalar = _unreal_scalar(48).get(size) or (_scalar(arguments[0]) if arguments else None)
+    if scalar is None:
+        return None
+    element = SCALAR_SIZES[scalar]
+    members = tuple(("Translation", i * element) for i in range(3)) + \
+        tuple(("Rotation", i * element) for i in (3, 0, 1, 2)) + \
+        tuple(("Scale3D", i * element) for i in range(3))
+    return MatrixType(None, scalar, None, COLUMN_MAJOR, 0, TRS, None, members)
+
+
+def _unreal_rotator(arguments, size):
+    scalar = _unreal_scalar(12).get(size) or (_scalar(arguments[0]) if arguments else None)
+    if scalar is None:
+        return None
+    return MatrixType(None, scalar, None, COLUMN_MAJOR, 0, ROTATOR, None,
+                      tuple((name, 0) for name in ("Pitch", "Yaw", "Roll")))
+
+
+def _std_array(arguments, size):
+    """std::array<float, 16> and std::array<std::array<float, 4>, 4>: like plain arrays."""
+    if len(arguments) != 2:
+        return None
+    count = _integer(arguments[1])
+    inner = template_arguments(arguments[0]) if arguments[0].startswith("std::") else []
+    if inner and base_name(arguments[0]).endswith("array") and len(inner) == 2:
+        scalar, inner_count = _scalar(inner[0]), _integer(inner[1])
+        return array_type(scalar, (count, inner_count)) if count == 4 else None
+    return array_type(_scalar(arguments[0]), (count,)) if count == 16 else None
+
+
+_REAL_MATRIX4 = {64: "float", 128: "double"}
+_REAL_MATRIX3 = {36: "float", 72: "double"}
+_REAL_QUATERNION = {16: "float", 32: "double"}
+
+
+
+
+# family -> {base name -> classifier(template arguments, byte size)}
+TABLE = {
+    "glm": {
+        "glm::mat": _glm_mat,
+        "glm::tmat4x4": _templated_matrix((4, 4), COLUMN_MAJOR),
+        "glm::tmat3x3": _templated_matrix((3, 3), COLUMN_MAJOR),
+        "glm::detail::tmat4x4": _templated_matrix((4, 4), COLUMN_MAJOR),
+        "glm::detail::tmat3x3": _templated_matrix((3, 3), COLUMN_MAJOR),
+        "glm::qua": _named_quaternion(("w", "x", "y", "z")),
+        "glm::tquat": _named_quaternion(("w", "x", "y", "z")),
+    },
+    "eigen": {
+        "Eigen::Matrix": _eigen_matrix,
+        "Eigen::Transform": _eigen_transform,
+        "Eigen::Quaternion": _eigen_quaternion,
+        "Eigen::Map": _eigen_map,
+    },
+    "directx": {name: _fixed("float") for name in (
+        "D3DMATRIX", "_D3DMATRIX", "D3DXMATRIX", "D3DXMATRIXA16", "DirectX::XMFLOAT4X4",
+        "DirectX::XMFLOAT4X4A", "DirectX::XMMATRIX", "XMFLOAT4X4", "XMMATRIX")},
+    "unreal": {
+        "FMatrix": _sized(),
+        "FMatrix44f": _fixed("float"),
+        "FMatrix44d": _fixed("double"),
+        "UE::Math::TMatrix": _templated_matrix((4, 4), COLUMN_MAJOR),
+        "FQuat": _unreal_quaternion,
+        "UE::Math::TQuat": _unreal_quaternion,
+        "FTransform": _unreal_transform,
+        "UE::Math::TTransform": _unreal_transform,
+        "FRotator": _unreal_rotator,
+        "UE::Math::TRotator": _unreal_rotator,
+    },
+    "qt": {
+        "QMatrix4x4": _fixed("float"),
+        "QQuaternion": _quaternion("wxyz", {16: "float"}),
+        "QGenericMatrix": _qt_generic,
+        "QTransform": _planar("double", _QT_PLANAR),
+    },
+    "assimp": {
+        "aiMatrix4x4t": _templated_matrix((4, 4), ROW_MAJOR),
+        "aiMatrix3x3t": _templated_matrix((3, 3), ROW_MAJOR),
+        "aiQuaterniont": _quaternion("wxyz", {}),
+    },
+    "bullet": {
+        "btMatrix3x3": _bullet_matrix3x3,
+        "btTransform": _bullet_transform,
+        "btQuaternion": _quaternion("xyzw", _REAL_QUATERNION),
+    },
+    "osg": {
+        "osg::Matrixd": _fixed("double"),
+        "osg::Matrixf": _fixed("float"),
+        "osg::Quat": _quaternion("xyzw", {32: "double"}),
+    },
+    "ogre": {
+        "Ogre::Matrix4": _matrix_at((4, 4), ROW_MAJOR, _REAL_MATRIX4),
+        "Ogre::Affine3": _matrix_at((4, 4), ROW_MAJOR, _REAL_MATRIX4),
+        "Ogre::Matrix3": _matrix_at((3, 3), ROW_MAJOR, _REAL_MATRIX3),
+        "Ogre::Quaternion": _quaternion("wxyz", _REAL_QUATERNION),
+    },
+    "irrlicht": {
+        "irr::core::CMatrix4": _templated_matrix((4, 4), COLUMN_MAJOR),
+        "irr::core::quaternion": _quaternion("xyzw", {16: "float"}),
+    },
+    "opencv": {
+        "cv::Matx": _opencv_matx,
+        "cv::Affine3": _templated_matrix((4, 4), ROW_MAJOR),
+    },
+    "sfml": {"sf::Transform": _planar("float", _SFML_PLANAR)},
+    "cairo": {
+        "_cairo_matrix": _planar("double", _CAIRO_PLANAR),
+        "cairo_matrix_t": _planar("double", _CAIRO_PLANAR),
+    },
+    "box2d": {"b2Transform": _planar("float", _BOX2D_PLANAR)},
+    "vulkan": {
+        "VkTransformMatrixKHR": _matrix_at((3, 4), ROW_MAJOR, {48: "float", None: "float"}),
+    },
+    # std::array<float, 16> and the like: read with the plain arrays' options
+    ARRAY_FAMILY: {base: _std_array for base in ARRAY_BASES},
+}
+
+# family -> {typedef name -> classifier(byte size)}: typedef names that say more than the
+# array they stand for (cglm: mat3 is float[3][3], versor is float[4]); asked only about
+# typedefs, with the array's size
+TYPEDEF_TABLE = {
+    "cglm": {
+        "versor": lambda size: MatrixType(None, "float", None, COLUMN_MAJOR, 0, QUATERNION,
+                                          quaternion_elements("xyzw", "float"))
+        if size == 16 else None,
+        "mat3": lambda size: MatrixType(None, "float", (3, 3), COLUMN_MAJOR, 0)
+        if size == 36 else None,
+    },
+}
+
+
+def _by_name(table):
+    """{name -> (family, classifier)}; a name declared under two families is refused."""
+    entries = {}
+    for family, classifiers in table.items():
+        for name, classifier in classifiers.items():
+            if name in entries:
+                raise ValueError("catalog: %s is declared under %s and %s"
+                                 % (name, entries[name][0], family))
+            entries[name] = (family, classifier)
+    return entries
+
+
+BUILTIN = _by_name(TABLE)
+TYPEDEFS = _by_name(TYPEDEF_TABLE)
+
+# anchored regular expressions on the whole name that match every name
+# BUILTIN knows; LLDB registers its formatters with these (std::array among
+# them with the plain arrays' options: most std::arrays are no matrix)
+BUILTIN_PATTERNS = tuple("^" + re.escape(base) + "(<.+>)?$" for base in BUILTIN
+                         if base not in ARRAY_BASES)
+TYPEDEF_PATTERNS = tuple("^" + re.escape(name) + "$" for name in TYPEDEFS)

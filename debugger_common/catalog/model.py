@@ -1,0 +1,175 @@
+"""The type model: what a MatrixType says about where a transform's numbers are.
+
+Where the scalars are: contiguous from ``offset`` when ``elements`` is None
+(the common case, 16/12/9 scalars in ``layout``); otherwise ``elements``
+lists the byte offset of every scalar the kind needs, in its order --
+element (r, c) of a strided matrix lives at O + r * row_stride + c *
+column_stride (glm's aligned mat3: 16-byte columns; Bullet: rows of four
+scalars of which three are used), a missing bottom row is implied, and a
+basis + origin pair is a 3x4 matrix whose last column lies elsewhere.
+``members`` names members instead (("w", 0), ...: member path, bytes after
+it), for layouts that only the debug info knows; an adapter turns them into
+``elements`` with ``resolve`` and the member offsets of its debugger.  Kinds
+and their element order:
+
+``matrix``     the 16/12/9 numbers of M in ``layout`` memory order;
+``quaternion`` w, x, y, z (each library's storage order is in ``elements``);
+``trs``        translation x, y, z; rotation quaternion w, x, y, z; scale x, y, z;
+``2d``         a 2D affine: m00, m10, m01, m11, m02, m12 (cairo's order), and
+               optionally the bottom row m20, m21, m22; or x, y, sin, cos (Box2D);
+``rotator``    Unreal's FRotator: pitch, yaw, roll in degrees;
+``incomplete`` a type the debugger knows by name only (no body in the debug info).
+
+Row-vector libraries (Direct3D, DirectXMath, Unreal, OpenSceneGraph,
+Irrlicht) store their matrices row by row, which is the memory image of our
+``column-major`` layout (translation at indices 12, 13, 14).
+"""
+
+from __future__ import annotations
+
+from collections import namedtuple
+from typing import Callable, Optional
+
+from matrix_decompose.kinds import SHAPE_COUNTS
+from matrix_decompose.layout import COLUMN_MAJOR, ROW_MAJOR
+
+SCALAR_SIZES = {"float": 4, "double": 8}
+MATRIX, QUATERNION, TRS, PLANAR, ROTATOR, INCOMPLETE = (
+    "matrix", "quaternion", "trs", "2d", "rotator", "incomplete")
+# clip-space depth of the projections each family's own builders write
+DEFAULT_DEPTH = {"directx": "d3d", "unreal": "d3d", "irrlicht": "d3d"}
+
+
+class MatrixType(namedtuple("MatrixType",
+                            "family scalar shape layout offset kind elements members pointer",
+                            defaults=(MATRIX, None, None, None))):
+    """Where a transform's numbers are: ``layout`` None means "decide from the numbers" (arrays).
+
+    ``family``: the catalog family that reads it (its sub-printer's name);
+    ``elements``: byte offsets of the scalars (None: contiguous from ``offset``);
+    ``members``: (member path, bytes after it) per scalar, still to be resolved;
+    ``pointer``: the member holding the address the scalars live at (Eigen::Map's
+    m_data; an adapter may replace the name by the member's byte offset), read
+    there in one read, else None (the scalars are in the value).
+    """
+
+    __slots__ = ()
+
+    @property
+    def count(self):
+        if self.elements is not None:
+            return len(self.elements)
+        if self.members is not None:
+            return len(self.members)
+        return SHAPE_COUNTS[self.shape]
+
+    @property
+    def byte_size(self):
+        """Bytes from ``offset`` to the end of the last scalar."""
+        size = SCALAR_SIZES[self.scalar]
+        if self.elements is not None:
+            return max(self.elements) + size - self.offset
+        return self.count * size
+
+    @property
+    def bytes_needed(self):
+        """Bytes from the value's start to the end of its last scalar: what a read must hold."""
+        return self.offset + self.byte_size
+
+    @property
+    def struct_format(self):
+        return "=%d%s" % (self.count, "f" if self.scalar == "float" else "d")
+
+    @property
+    def depth(self):
+        """The depth range this family's projections use ("gl" or "d3d")."""
+        return DEFAULT_DEPTH.get(self.family, "gl")
+
+    @property
+    def dtype(self):
+        return "float32" if self.scalar == "float" else "float64"
+
+
+def grid(rows: int, columns: int, layout: str, row_stride: int, column_stride: int,
+         start: int = 0) -> tuple:
+    """Byte offsets of a rows x columns matrix's elements in ``layout`` memory order.
+
+    Element (r, c) lives at start + r * row_stride + c * column_stride.
+
+    >>> grid(2, 2, "column-major", 4, 16)
+    (0, 4, 16, 20)
+    """
+    if layout == COLUMN_MAJOR:
+        return tuple(start + r * row_stride + c * column_stride
+                     for c in range(columns) for r in range(rows))
+    return tuple(start + r * row_stride + c * column_stride
+                 for r in range(rows) for c in range(columns))
+
+
+def strided(family: Optional[str], scalar: str, shape: tuple, layout: str, row_stride: int,
+            column_stride: int, start: int = 0) -> MatrixType:
+    """A matrix whose rows or columns are padded; contiguous ones keep ``elements`` None."""
+    rows, columns = shape
+    size = SCALAR_SIZES[scalar]
+    packed = (row_stride, column_stride) == ((size, rows * size) if layout == COLUMN_MAJOR
+                                             else (columns * size, size))
+    elements = None if packed else grid(rows, columns, layout, row_stride, column_stride, start)
+    return MatrixType(family, scalar, shape, layout, start, MATRIX, elements)
+
+
+def quaternion_elements(order: str, scalar: str, start: int = 0) -> tuple:
+    """Byte offsets of (w, x, y, z) for components stored in ``order`` ("xyzw" or "wxyz").
+
+    >>> quaternion_elements("xyzw", "float")
+    (12, 0, 4, 8)
+    """
+    size = SCALAR_SIZES[scalar]
+    return tuple(start + order.index(axis) * size for axis in "wxyz")
+
+
+def resolve(matrix_type: Optional[MatrixType],
+            member_offset: Callable[[str], Optional[int]]) -> Optional[MatrixType]:
+    """``matrix_type`` with its ``members`` turned into ``elements``; None if one is missing.
+
+    ``member_offset(path)`` is the adapter's: the byte offset of the member
+    ``path`` ("a.b"; base classes and anonymous unions looked through) from
+    the value's start, or None.  Types without members come back unchanged.
+    """
+    if matrix_type is None or matrix_type.members is None:
+        return matrix_type
+    offsets, elements = {}, []
+    for path, extra in matrix_type.members:
+        if path not in offsets:
+            offsets[path] = member_offset(path)
+        if offsets[path] is None:
+            return None
+        elements.append(offsets[path] + extra)
+    return matrix_type._replace(elements=tuple(elements), members=None)
+
+
+def member_offset(root, path: str, field) -> Optional[int]:
+    """Byte offset of the member ``path`` ("a.b") from the start of type ``root``, or None.
+
+    ``field(type, name)`` is the adapter's: (offset, member type) of the
+    member ``name`` of ``type`` (looking through base classes and anonymous
+    members), or None.
+    """
+    offset = 0
+    for name in path.split("."):
+        found = field(root, name)
+        if found is None:
+            return None
+        offset += found[0]
+        root = found[1]
+    return offset
+
+
+def incomplete(matrix_type: MatrixType) -> MatrixType:
+    """The marker type for a catalog type whose body the debug info lacks."""
+    return MatrixType(matrix_type.family, matrix_type.scalar or "float", None, COLUMN_MAJOR, 0,
+                      INCOMPLETE)
+
+
+__all__ = ["SCALAR_SIZES", "MATRIX", "QUATERNION", "TRS", "PLANAR", "ROTATOR", "INCOMPLETE",
+           "DEFAULT_DEPTH", "MatrixType", "grid", "strided", "quaternion_elements", "resolve",
+           "member_offset", "incomplete", "COLUMN_MAJOR", "ROW_MAJOR"]
