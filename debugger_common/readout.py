@@ -7,14 +7,12 @@ summary, the children, the ``matrix`` command's report, the error markers
 functions return a one-line ``<matrix: ...>`` marker instead.
 """
 
-import math
 import struct
 import sys
 import traceback
 
-from matrix_decompose.decomposition import Decomposition, decompose
-from matrix_decompose.formatting import (degree_sign, display_tolerances, encodes_degree_sign,
-                                         report, summary, triple)
+from matrix_decompose.decomposition import decompose
+from matrix_decompose.formatting import degree_sign, encodes_degree_sign, triple
 from matrix_decompose.planar import decompose_planar
 from matrix_decompose.quaternion import read_quaternion, read_rotator, read_trs
 
@@ -195,86 +193,15 @@ def _read_kind(kind, values, order, dtype):
 INCOMPLETE_MESSAGE = "incomplete type: build with -fstandalone-debug"
 
 
-def _summary(result, settings):
-    if type(result) is Decomposition:
-        return summary(result, settings.precision, ascii_output(settings))
-    return result.summary(settings.precision, ascii_output(settings))
-
-
 def summary_or_marker(matrix_type, data, settings=SETTINGS):
     """The summary line for ``data``; None for an array that is no transform; never raises."""
     return summary_and_children(matrix_type, data, settings, with_children=False)[0]
 
 
 def children(result):
-    """[(name, numbers)] shown when a matrix is expanded: its parts, then the rows of M.
-
-    ``rotation`` is in degrees in the result's order, ``quaternion`` is
-    (w, x, y, z); rows are the canonical matrix's rows (column vectors), as
-    stored.  In the parts, rounding noise is cleaned as in the summary: what
-    the summary prints as 0 is 0.0 (never -0.0), and a float64 part within a
-    few units of roundoff of a shorter decimal is that decimal (10, not
-    10.000000000000002).  Float32 parts need no more: a debugger shows them
-    as float32, which rounds 1.9999999730 to 2.  Projective and non-finite
-    matrices have only their rows.
-    """
-    if type(result) is not Decomposition:
-        return _kind_children(result)
-    found = []
-    if result.is_affine:
-        zero_translation, zero_scale, zero_angle = display_tolerances(result)
-        noise = 0.0 if result.dtype == "float32" else 8.0 * result.precision.roundoff
-        if result.shape != (3, 3):
-            found.append(("translation", _cleaned(result.translation, zero_translation, noise)))
-        found += [("rotation", _cleaned(result.rotation, zero_angle, noise)),
-                  ("scale", _cleaned(result.scale, zero_scale, noise)),
-                  ("quaternion", _cleaned(result.quaternion, result.precision.tolerance, noise))]
-    found += [("row%d" % index, row) for index, row in enumerate(result.matrix)]
-    return found
-
-
-def _kind_children(result):
-    """The parts of a quaternion, TRS struct, rotator or 2D transform."""
-    kind = type(result).__name__
-    if kind == "RotatorReading":
-        return [("rotation", result.values)]
-    if kind == "PlanarDecomposition":
-        found = []
-        if result.is_affine:
-            found = [("translation", result.translation), ("rotation", result.rotation),
-                     ("scale", result.scale), ("shear", result.shear)]
-        return found + [("row%d" % index, row) for index, row in enumerate(result.matrix)]
-    found = []
-    if result.translation is not None:
-        found.append(("translation", result.translation))
-    if result.quaternion is not None:
-        # angles come through trigonometry: clean them to the data's precision, as the
-        # summary does (LLDB shows float32 children with nine digits: 9.99999809)
-        zero_angle, noise = math.degrees(result.precision.tolerance), 16 * result.precision.roundoff
-        axis, angle = result.axis_angle
-        found += [("rotation", _cleaned(result.rotation, zero_angle, noise)),
-                  ("quaternion", result.quaternion), ("axis", axis),
-                  ("angle", _cleaned((angle,), zero_angle, noise))]
-    if result.scale is not None:
-        found.append(("scale", result.scale))
-    if result.norm is not None:
-        found.append(("norm", (result.norm,)))
-    return found
-
-
-def _cleaned(values, zero_below, noise):
-    cleaned = []
-    for value in values:
-        if -zero_below <= value <= zero_below:
-            value = 0.0
-        elif noise:
-            for digits in range(1, 17):
-                shorter = float("%.*g" % (digits, value))
-                if abs(shorter - value) <= noise * abs(value):
-                    value = shorter
-                    break
-        cleaned.append(value)
-    return tuple(cleaned)
+    """[(name, numbers)] shown when a value is expanded: the reading's own (see each kind's
+    ``children``)."""
+    return result.children()
 
 
 def summary_and_children(matrix_type, data, settings=SETTINGS, with_children=True):
@@ -287,7 +214,8 @@ def summary_and_children(matrix_type, data, settings=SETTINGS, with_children=Tru
         result = decompose_data(matrix_type, data, settings)
         if result is None:
             return None, []
-        return (_summary(result, settings), children(result) if with_children else [])
+        return (result.summary(settings.precision, ascii_output(settings)),
+                result.children() if with_children else [])
     except Exception as error:  # the debugger must never see a traceback
         return error_marker(error), []
 
@@ -340,8 +268,6 @@ def report_or_marker(matrix_type, data, settings=SETTINGS, order=None, layout=No
             # the command reports any plain array, transform or not
             layout = _layout(matrix_type, unpack(matrix_type, data), settings) or "column-major"
         result = decompose_data(matrix_type, data, settings, order, layout, depth)
-        if type(result) is not Decomposition:
-            return result.report(settings.precision, ascii_output(settings))
-        return report(result, settings.precision, ascii_output(settings))
+        return result.report(settings.precision, ascii_output(settings))
     except Exception as error:
         return error_marker(error)

@@ -52,7 +52,7 @@ import math
 from collections import namedtuple
 from math import hypot
 
-from . import euler, projection
+from . import euler, formatting, projection
 from .kinds import AFFINE, DEGENERATE, NON_FINITE, PROJECTIVE, SHAPE_COUNTS
 from .layout import COLUMN_MAJOR, canonical_rows, flatten, memory_order, normalize_layout
 
@@ -198,15 +198,12 @@ class Decomposition(namedtuple("Decomposition", _FIELDS)):
     def is_affine(self):
         return self.kind in (AFFINE, DEGENERATE)
 
-    def summary(self, precision=6, ascii=False):
-        """The one-line summary shown by every debugger and the CLI."""
-        from .formatting import summary
-        return summary(self, precision=precision, ascii=ascii)
-
-    def as_dict(self):
-        """A JSON-ready dict of every part."""
-        from .formatting import as_dict
-        return as_dict(self)
+    # the reading protocol every kind answers: summary(precision, ascii), report(precision,
+    # ascii), children() and, for a matrix, as_dict() -- each written in formatting
+    summary = formatting.summary
+    report = formatting.report
+    children = formatting.children
+    as_dict = formatting.as_dict
 
 
 def _power_of_two_below(value):

@@ -338,6 +338,52 @@ def report(result, precision=6, ascii=False):
 
 # -- quaternions, TRS structs, rotators and 2D transforms (quaternion.py, planar.py) --
 
+def children(result):
+    """[(name, numbers)] shown when a matrix is expanded: its parts, then the rows of M.
+
+    ``rotation`` is in degrees in the result's order, ``quaternion`` is
+    (w, x, y, z); rows are the canonical matrix's rows (column vectors), as
+    stored.  In the parts, rounding noise is cleaned as in the summary: what
+    the summary prints as 0 is 0.0 (never -0.0), and a float64 part within a
+    few units of roundoff of a shorter decimal is that decimal (10, not
+    10.000000000000002).  Float32 parts need no more: a debugger shows them
+    as float32, which rounds 1.9999999730 to 2.  Projective and non-finite
+    matrices have only their rows.
+    """
+    found = []
+    if result.is_affine:
+        zero_translation, zero_scale, zero_angle = display_tolerances(result)
+        noise = 0.0 if result.dtype == "float32" else 8.0 * result.precision.roundoff
+        if result.shape != (3, 3):
+            found.append(("translation", cleaned(result.translation, zero_translation, noise)))
+        found += [("rotation", cleaned(result.rotation, zero_angle, noise)),
+                  ("scale", cleaned(result.scale, zero_scale, noise)),
+                  ("quaternion", cleaned(result.quaternion, result.precision.tolerance, noise))]
+    found += [("row%d" % index, row) for index, row in enumerate(result.matrix)]
+    return found
+
+
+def cleaned(values, zero_below, noise):
+    """``values`` with those within ``zero_below`` of 0 made 0.0, and each within ``noise``
+    (relative) of a shorter decimal made that decimal.
+
+    >>> cleaned((10.000000000000002, -1e-17, 0.5), 1e-15, 1e-15)
+    (10.0, 0.0, 0.5)
+    """
+    result = []
+    for value in values:
+        if -zero_below <= value <= zero_below:
+            value = 0.0
+        elif noise:
+            for digits in range(1, 17):
+                shorter = float("%.*g" % (digits, value))
+                if abs(shorter - value) <= noise * abs(value):
+                    value = shorter
+                    break
+        result.append(value)
+    return tuple(result)
+
+
 def _quaternion_rotation(result, digits, degree):
     """``R[xyz]=(...)`` of a quaternion reading, or its zero marker."""
     if result.quaternion is None:
@@ -416,6 +462,37 @@ def quaternion_report(result, precision=6, ascii=False):
     return "\n".join(lines)
 
 
+def quaternion_children(result):
+    """A quaternion's or TRS struct's parts: translation, rotation, quaternion, axis, angle,
+    scale, norm -- those it has."""
+    found = []
+    if result.translation is not None:
+        found.append(("translation", result.translation))
+    if result.quaternion is not None:
+        # angles come through trigonometry: clean them to the data's precision, as the
+        # summary does (LLDB shows float32 children with nine digits: 9.99999809)
+        zero_angle = math.degrees(result.precision.tolerance)
+        noise = 16 * result.precision.roundoff
+        axis, angle = result.axis_angle
+        found += [("rotation", cleaned(result.rotation, zero_angle, noise)),
+                  ("quaternion", result.quaternion), ("axis", axis),
+                  ("angle", cleaned((angle,), zero_angle, noise))]
+    if result.scale is not None:
+        found.append(("scale", result.scale))
+    if result.norm is not None:
+        found.append(("norm", (result.norm,)))
+    return found
+
+
+def rotator_children(result):
+    return [("rotation", result.values)]
+
+
+def rotator_report(result, precision=6, ascii=False):
+    return "rotator (%s)\n  summary:     %s" % (result.dtype,
+                                                 rotator_summary(result, precision, ascii))
+
+
 def rotator_summary(result, precision=6, ascii=False):
     """Euler angles stored in degrees, in the library's own order: ``R[pitch,yaw,roll]=(…)``."""
     digits = min(int(precision), 6 if result.dtype == "float32" else 17)
@@ -443,6 +520,15 @@ def planar_summary(result, precision=6, ascii=False):
                                + degree_sign(ascii),
                                triple(result.scale, digits, zero_scale))
     return with_flags(text, planar_flags(result, digits))
+
+
+def planar_children(result):
+    """A 2D transform's parts (translation, rotation, scale, shear), then its rows."""
+    found = []
+    if result.is_affine:
+        found = [("translation", result.translation), ("rotation", result.rotation),
+                 ("scale", result.scale), ("shear", result.shear)]
+    return found + [("row%d" % index, row) for index, row in enumerate(result.matrix)]
 
 
 def planar_flags(result, digits=6):

@@ -23,6 +23,7 @@ with the bottom row m20, m21, m22 after them, or four: x, y, sin, cos
 import math
 from collections import namedtuple
 
+from . import formatting
 from .decomposition import PRECISIONS
 from .kinds import AFFINE, DEGENERATE, NON_FINITE, PROJECTIVE
 from .readings import Reading
@@ -49,13 +50,9 @@ class PlanarDecomposition(Reading, namedtuple("PlanarDecomposition",
         (a, c, _), (b, d, _), _ = self.matrix
         return a * d - b * c
 
-    def summary(self, precision=6, ascii=False):
-        from .formatting import planar_summary
-        return planar_summary(self, precision, ascii)
-
-    def report(self, precision=6, ascii=False):
-        from .formatting import planar_report
-        return planar_report(self, precision, ascii)
+    summary = formatting.planar_summary
+    report = formatting.planar_report
+    children = formatting.planar_children
 
 
 def canonical(values):

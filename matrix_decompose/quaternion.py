@@ -19,7 +19,7 @@ yaw about Z, roll about X, applied roll, pitch, yaw).
 import math
 from collections import namedtuple
 
-from . import euler
+from . import euler, formatting
 from .decomposition import PRECISIONS
 from .readings import Reading
 
@@ -73,13 +73,9 @@ class QuaternionReading(Reading, namedtuple("QuaternionReading",
                 return name, value
         return None
 
-    def summary(self, precision=6, ascii=False):
-        from .formatting import quaternion_summary
-        return quaternion_summary(self, precision, ascii)
-
-    def report(self, precision=6, ascii=False):
-        from .formatting import quaternion_report
-        return quaternion_report(self, precision, ascii)
+    summary = formatting.quaternion_summary
+    report = formatting.quaternion_report
+    children = formatting.quaternion_children
 
 
 def rotation_matrix(quaternion):
@@ -147,9 +143,6 @@ class RotatorReading(namedtuple("RotatorReading", "values dtype")):
     def rotation(self):
         return self.values
 
-    def summary(self, precision=6, ascii=False):
-        from .formatting import rotator_summary
-        return rotator_summary(self, precision, ascii)
-
-    def report(self, precision=6, ascii=False):
-        return "rotator (%s)\n  summary:     %s" % (self.dtype, self.summary(precision, ascii))
+    summary = formatting.rotator_summary
+    report = formatting.rotator_report
+    children = formatting.rotator_children
