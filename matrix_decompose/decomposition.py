@@ -90,8 +90,10 @@ _FLOAT32_MAX = 3.4028234663852886e38
 _FLOAT32_SPLIT = 2.0 ** 29 + 1.0  # Veltkamp: keeps the top 24 of a double's 53 bits
 # columns beyond this may overflow in products; scaled by powers of two first
 _HUGE = 2.0 ** 500
-assert _FLOAT32_SPLIT == 536870913.0 and _HUGE == 3.273390607896142e+150  # inlined in decompose
-assert _DEGREES == 57.29577951308232
+# Gram--Schmidt projects a column again when the first pass left less than this of it
+_CANCELLED = 1e-3
+# an outer angle below this (within 1e-6 of -pi) is checked against -pi's rounding
+_NEAR_MINUS_PI = -math.pi + 1e-6
 
 
 def is_float32_exact(values):
@@ -274,27 +276,18 @@ def decompose(values, layout=COLUMN_MAJOR, order="xyz", dtype=None, depth="gl"):
         flat = tuple(map(float, values))
     except TypeError:
         flat = tuple(flatten(values))
-    count = len(flat)
-    if count == 16:
+    if len(flat) == 16 and layout == COLUMN_MAJOR:  # the most common: glm, OpenGL
         shape = (4, 4)
-        if layout == COLUMN_MAJOR:
-            (m00, m10, m20, m30, m01, m11, m21, m31,
-             m02, m12, m22, m32, m03, m13, m23, m33) = flat
-        else:
-            (m00, m01, m02, m03, m10, m11, m12, m13,
-             m20, m21, m22, m23, m30, m31, m32, m33) = flat
-    elif count in (12, 9):
-        shape = (3, 4) if count == 12 else (3, 3)
-        (m00, m01, m02, m03), (m10, m11, m12, m13), (m20, m21, m22, m23), \
-            (m30, m31, m32, m33) = canonical_rows(flat, layout)
+        (m00, m10, m20, m30, m01, m11, m21, m31,
+         m02, m12, m22, m32, m03, m13, m23, m33) = flat
     else:
-        raise ValueError("expected 16, 12 or 9 numbers, got %d" % count)
+        shape, entries = _shape_and_entries(flat, layout)
+        (m00, m01, m02, m03, m10, m11, m12, m13,
+         m20, m21, m22, m23, m30, m31, m32, m33) = entries
     # NaN and infinity are caught where they would show: in the bottom row, a column's
     # length, the translation (before any result but non-finite is built)
     read_as = stored = precision.name
-    # a float matrix converted to double (its first number is the quick reject; the
-    # literals in this function are module constants inlined: it is the measured hot path)
-    split = m00 * 536870913.0  # _FLOAT32_SPLIT
+    split = m00 * _FLOAT32_SPLIT  # a float matrix converted to double: m00 is the quick reject
     if split - (split - m00) == m00 and read_as == "float64" and is_float32_exact(flat):
         read_as = "float32"
         precision = _FLOAT32
@@ -309,11 +302,8 @@ def decompose(values, layout=COLUMN_MAJOR, order="xyz", dtype=None, depth="gl"):
                 and -tolerance <= m32 <= tolerance and -tolerance <= m33 - 1.0 <= tolerance)):
         return _non_finite_result(flat, order, stored, layout, shape) or \
             _not_affine(flat, layout, order, depth, precision, shape, stored, read_as)
-
-    norm_x = hypot(m00, m10, m20)
-    norm_y = hypot(m01, m11, m21)
-    norm_z = hypot(m02, m12, m22)
-    if not norm_x + norm_y + norm_z < 3.273390607896142e+150:  # _HUGE
+    norm_x, norm_y, norm_z = hypot(m00, m10, m20), hypot(m01, m11, m21), hypot(m02, m12, m22)
+    if not norm_x + norm_y + norm_z < _HUGE:
         return _non_finite_result(flat, order, stored, layout, shape) or \
             _huge_columns(flat, layout, order, depth, precision, stored, read_as)
     total = m03 + m13 + m23
@@ -321,22 +311,76 @@ def decompose(values, layout=COLUMN_MAJOR, order="xyz", dtype=None, depth="gl"):
         non_finite = _non_finite_result(flat, order, stored, layout, shape)
         if non_finite is not None:
             return non_finite
-    warnings = ()
-    # Modified Gram--Schmidt, x then y then z: columns = Q . U with U = H . S.
+    x, y, z, scale, shear = _gram_schmidt(m00, m01, m02, m10, m11, m12, m20, m21, m22,
+                                          norm_x, norm_y, norm_z, tolerance)
+    mirrored, warnings = False, ()
+    if x is not None and y is not None and z is not None:
+        kind = AFFINE
+        x0, x1, x2 = x
+        y0, y1, y2 = y
+        z0, z1, z2 = z
+        # det M = det Q . sx sy sz: its sign from the orthonormal columns never overflows
+        orientation = x0 * (y1 * z2 - y2 * z1) - y0 * (x1 * z2 - x2 * z1) + z0 * (x1 * y2 - x2 * y1)
+        determinant = orientation * scale[0] * scale[1] * scale[2]
+        if orientation < 0.0:  # a mirror: moved into the scale of one axis
+            (x0, x1, x2), (y0, y1, y2), (z0, z1, z2), scale, shear = _mirror_axis(
+                x, y, z, scale, shear, tolerance)
+            mirrored = True
+    else:  # zero scale: the axis or axes lost are rebuilt from the others
+        kind, determinant = DEGENERATE, 0.0
+        ((x0, x1, x2), (y0, y1, y2), (z0, z1, z2)), scale, warnings = _degenerate((x, y, z),
+                                                                                   scale)
+    a, b, c, locked = angles((x0, y0, z0, x1, y1, z1, x2, y2, z2), precision.lock_tolerance)
+    # the range (-180, 180] after rounding: an outer angle within rounding of -180 reads 180
+    if a < _NEAR_MINUS_PI or c < _NEAR_MINUS_PI:
+        a, c = _into_range(a, tolerance), _into_range(c, tolerance)
+    projected = None
+    if m22 < 0.0 and m01 == 0.0 and m02 == 0.0 and m10 == 0.0 and m12 == 0.0 and m20 == 0.0 \
+            and m21 == 0.0 and m00 > 0.0 and m11 != 0.0 and len(flat) == 16 \
+            and not m00 == abs(m11) == -m22 == 1.0:
+        # a right-handed orthographic projection (glm::ortho): diagonal, z flipped
+        projected = projection.decode_orthographic(canonical_rows(flat, layout), "right", depth,
+                                                   precision.roundoff)
+    degrees = _DEGREES
+    return _new(Decomposition, (kind, (m03, m13, m23), scale,
+                                (a * degrees, b * degrees, c * degrees), order, shear,
+                                mirrored, locked, determinant, projected, warnings, stored,
+                                layout, shape, flat,
+                                ((x0, y0, z0), (x1, y1, z1), (x2, y2, z2)), None, read_as))
+
+
+def _shape_and_entries(flat, layout):
+    """(the shape, M's 16 entries row by row -- a 3x4's or 3x3's missing ones those of the
+    identity) of the numbers ``flat`` in ``layout``; ValueError for another count."""
+    count = len(flat)
+    if count == 16:
+        if layout != COLUMN_MAJOR:
+            return (4, 4), flat
+        return (4, 4), tuple(flat[4 * column + row] for row in range(4) for column in range(4))
+    if count in (12, 9):
+        entries = tuple(value for row in canonical_rows(flat, layout) for value in row)
+        return (3, 4) if count == 12 else (3, 3), entries
+    raise ValueError("expected 16, 12 or 9 numbers, got %d" % count)
+
+
+def _gram_schmidt(m00, m01, m02, m10, m11, m12, m20, m21, m22, norm_x, norm_y, norm_z,
+                  tolerance):
+    """Modified Gram--Schmidt on the columns of the linear part m (their lengths ``norm_*``),
+    x then y then z: columns = Q . U with U = H . S.  Returns Q's columns x, y, z (None for
+    each that is zero within rounding of its length), the scale, and the shear factors xy,
+    xz, yz (those within rounding 0)."""
     has_x = norm_x > 0.0
     if has_x:
-        scale_x = norm_x
         x0, x1, x2 = m00 / norm_x, m10 / norm_x, m20 / norm_x
         u_xy = x0 * m01 + x1 * m11 + x2 * m21
         y0, y1, y2 = m01 - u_xy * x0, m11 - u_xy * x1, m21 - u_xy * x2
         u_xz = x0 * m02 + x1 * m12 + x2 * m22
         z0, z1, z2 = m02 - u_xz * x0, m12 - u_xz * x1, m22 - u_xz * x2
     else:
-        scale_x = u_xy = u_xz = 0.0
-        x0 = x1 = x2 = 0.0
+        u_xy = u_xz = x0 = x1 = x2 = 0.0
         y0, y1, y2, z0, z1, z2 = m01, m11, m21, m02, m12, m22
     scale_y = hypot(y0, y1, y2)
-    if scale_y < 1e-3 * norm_y:  # cancellation: project again ("twice is enough"; x may be 0)
+    if scale_y < _CANCELLED * norm_y:  # project again ("twice is enough"; x may be 0)
         y0, y1, y2, u_xy = _project_out(y0, y1, y2, u_xy, x0, x1, x2)
         scale_y = hypot(y0, y1, y2)
     limit_y = tolerance * norm_y
@@ -348,7 +392,7 @@ def decompose(values, layout=COLUMN_MAJOR, order="xyz", dtype=None, depth="gl"):
     else:
         scale_y = u_xy = u_yz = 0.0
     scale_z = hypot(z0, z1, z2)
-    if scale_z < 1e-3 * norm_z:
+    if scale_z < _CANCELLED * norm_z:
         z0, z1, z2, u_xz = _project_out(z0, z1, z2, u_xz, x0, x1, x2)  # x may be 0
         if has_y:
             z0, z1, z2, u_yz = _project_out(z0, z1, z2, u_yz, y0, y1, y2)
@@ -359,47 +403,12 @@ def decompose(values, layout=COLUMN_MAJOR, order="xyz", dtype=None, depth="gl"):
         z0, z1, z2 = z0 / scale_z, z1 / scale_z, z2 / scale_z
     else:
         scale_z = u_xz = u_yz = 0.0
-
     # a shear factor u / s is zero within rounding of its column: |u| <= tol * |column|
-    shear_xy = u_xy / scale_y if u_xy > limit_y or u_xy < -limit_y else 0.0
-    shear_xz = u_xz / scale_z if u_xz > limit_z or u_xz < -limit_z else 0.0
-    shear_yz = u_yz / scale_z if u_yz > limit_z or u_yz < -limit_z else 0.0
-
-    mirrored = False
-    if has_x and has_y and has_z:
-        kind = AFFINE
-        # det M = det Q . sx sy sz: its sign from the orthonormal columns never overflows
-        orientation = x0 * (y1 * z2 - y2 * z1) - y0 * (x1 * z2 - x2 * z1) + z0 * (x1 * y2 - x2 * y1)
-        determinant = orientation * scale_x * scale_y * scale_z
-        if orientation < 0.0:
-            (x0, x1, x2), (y0, y1, y2), (z0, z1, z2), scale, (shear_xy, shear_xz, shear_yz) = \
-                _mirror_axis((x0, x1, x2), (y0, y1, y2), (z0, z1, z2), (scale_x, scale_y, scale_z),
-                             (shear_xy, shear_xz, shear_yz), tolerance)
-            mirrored = True
-        else:
-            scale = (scale_x, scale_y, scale_z)
-    else:
-        kind = DEGENERATE
-        determinant = 0.0
-        ((x0, x1, x2), (y0, y1, y2), (z0, z1, z2)), scale, warnings = _degenerate(
-            ((x0, x1, x2) if has_x else None, (y0, y1, y2) if has_y else None,
-             (z0, z1, z2) if has_z else None), (scale_x, scale_y, scale_z))
-    a, b, c, locked = angles((x0, y0, z0, x1, y1, z1, x2, y2, z2), precision.lock_tolerance)
-    # the range (-180, 180] after rounding: an outer angle within rounding of -180 reads 180
-    if a < -3.141591653589793 or c < -3.141591653589793:  # within 1e-6 of -pi
-        a, c = _into_range(a, tolerance), _into_range(c, tolerance)
-    rotation = (a * 57.29577951308232, b * 57.29577951308232, c * 57.29577951308232)  # _DEGREES
-    projected = None
-    if m22 < 0.0 and m01 == 0.0 and m02 == 0.0 and m10 == 0.0 and m12 == 0.0 and m20 == 0.0 \
-            and m21 == 0.0 and m00 > 0.0 and m11 != 0.0 and count == 16 \
-            and not m00 == abs(m11) == -m22 == 1.0:
-        # a right-handed orthographic projection (glm::ortho): diagonal, z flipped
-        projected = projection.decode_orthographic(canonical_rows(flat, layout), "right", depth,
-                                                   precision.roundoff)
-    return _new(Decomposition, (kind, (m03, m13, m23), scale, rotation, order,
-                                (shear_xy, shear_xz, shear_yz), mirrored, locked, determinant,
-                                projected, warnings, stored, layout, shape, flat,
-                                ((x0, y0, z0), (x1, y1, z1), (x2, y2, z2)), None, read_as))
+    shear = (u_xy / scale_y if u_xy > limit_y or u_xy < -limit_y else 0.0,
+             u_xz / scale_z if u_xz > limit_z or u_xz < -limit_z else 0.0,
+             u_yz / scale_z if u_yz > limit_z or u_yz < -limit_z else 0.0)
+    return ((x0, x1, x2) if has_x else None, (y0, y1, y2) if has_y else None,
+            (z0, z1, z2) if has_z else None, (norm_x if has_x else 0.0, scale_y, scale_z), shear)
 
 
 def _project_out(v0, v1, v2, u, a0, a1, a2):
