@@ -123,7 +123,7 @@ def _unpacker(matrix_type):
             tuple((element - start) // size for element in matrix_type.elements))
 
 
-_unpackers = {}  # MatrixType -> (struct.Struct, bytes needed, indices picked or None)
+_unpackers: dict = {}  # MatrixType -> (struct.Struct, bytes needed, indices picked or None)
 
 
 def bytes_needed(matrix_type):
@@ -135,7 +135,7 @@ def bytes_needed(matrix_type):
         return needed
 
 
-_bytes_needed = {}  # MatrixType -> bytes_needed
+_bytes_needed: dict = {}  # MatrixType -> bytes_needed
 
 
 def size_problem(size, matrix_type):

@@ -94,11 +94,11 @@ def load_registrations(path=None, trusted=None, check=None):
             refusal = error_text(error)
         if refusal:
             return 0, ["%s: not loaded: %s" % (path, refusal)]
-    lines, error = read_registrations_file(path)
+    lines, problem = read_registrations_file(path)
     if lines is None:
-        if error is None and explicit:
-            error = "%s: no such file" % path
-        return 0, [error] if error else []
+        if problem is None and explicit:
+            problem = "%s: no such file" % path
+        return 0, [problem] if problem else []
     count, errors = 0, []
     for number_, raw in enumerate(lines, 1):
         try:

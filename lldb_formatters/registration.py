@@ -119,7 +119,8 @@ def apply_children(debugger):
             matrix.DeleteTypeSynthetic(specifier)
 
 
-# LLDB<16: a regex per registration.  LLDB 16+ asks a Python recognizer whether a type is a registered one, once per type name
+# LLDB<16: a regex per registration.  LLDB 16+ asks a Python recognizer whether a type is a
+# registered one, once per type name
 # (its format cache keeps the answer): one formatter for every registration, where a regex
 # per registration makes adding each one cost as much as all before it (30 000 lines: minutes)
 _RECOGNIZER = getattr(lldb, "eFormatterMatchCallback", None)

@@ -10,8 +10,8 @@ lists of rows ``[[...], [...]]``, Eigen's ``operator<<`` (one row per line)
 -- is the matrix as rows, and is read so unless ``--layout`` is given.
 Without ``--dtype``, numbers that all have at most 9 significant digits (as
 GDB and LLDB print a ``float``) are read as float32 (``--report`` and
-``--json`` name the dtype); reading text as rows is noted on standard error.  Prints the summary, the full report with
-``--report``, or ``as_dict()`` as JSON with ``--json``.  Malformed input
+``--json`` name the dtype); reading text as rows is noted on standard error.  Prints the
+summary, the full report with ``--report``, or ``as_dict()`` as JSON with ``--json``.  Malformed input
 gets a one-line message and exit status 2.
 """
 

@@ -121,7 +121,7 @@ _FIELDS = ("kind translation scale rotation order shear mirrored gimbal_lock det
            "projection warnings dtype layout shape values rotation_matrix bad_element read_as")
 
 
-class Decomposition(namedtuple("Decomposition", _FIELDS)):
+class Decomposition(namedtuple("Decomposition", _FIELDS)):  # type: ignore[misc]
     """The parts of one matrix; immutable.
 
     ``translation``, ``scale``, ``shear`` (xy, xz, yz) and ``rotation``
@@ -600,7 +600,7 @@ def _determinant4(rows):
     """det of the 4x4 ``rows``, each row scaled by a power of two first so no product
     overflows; the result may be +-inf but keeps its sign."""
     weights = [_power_of_two_below(max(abs(v) for v in row)) for row in rows]
-    (a, b, c, d), (e, f, g, h), (i, j, k, l), (m, n, o, p) = [
+    (a, b, c, d), (e, f, g, h), (i, j, k, l), (m, n, o, p) = [  # noqa: E741 -- the letters of the cofactor formula
         [v * w for v in row] for row, w in zip(rows, weights)]
     determinant = (a * (f * (k * p - l * o) - g * (j * p - l * n) + h * (j * o - k * n))
                    - b * (e * (k * p - l * o) - g * (i * p - l * m) + h * (i * o - k * m))

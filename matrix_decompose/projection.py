@@ -209,7 +209,8 @@ def decode_orthographic(rows, handedness, depth, roundoff=2.0 ** -53):
         conditions = (1.0, (abs(near) + depth_span) / max(abs(near + depth_span), 1e-300))
     near_digits, far_digits = (max(1, min(17, int(-math.log10(roundoff * (2.0 + condition)))))
                                for condition in conditions)
-    return {"type": "orthographic", "near_digits": near_digits, "far_digits": far_digits, "left": (-m03 - 1.0) / m00, "right": (1.0 - m03) / m00,
+    return {"type": "orthographic", "near_digits": near_digits, "far_digits": far_digits,
+            "left": (-m03 - 1.0) / m00, "right": (1.0 - m03) / m00,
             "bottom": (-m13 - 1.0) / m11, "top": (1.0 - m13) / m11, "near": near,
             "far": near + depth_span, "handedness": handedness, "depth": depth,
             "depth_assumed": True}

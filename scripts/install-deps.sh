@@ -58,6 +58,11 @@ install_vscode_tools() {
 if [ "${1:-}" = "--test" ]; then
     python3 -c "import pytest, hypothesis, numpy, scipy, transforms3d" 2>/dev/null ||
         python3 -m pip install -q pytest hypothesis numpy scipy transforms3d
+    # the linter and the type checker scripts/test.sh runs first (pinned: new rules, new errors)
+    [ "$(python3 -m ruff --version 2>/dev/null)" = "ruff 0.17.7" ] ||
+        python3 -m pip install -q ruff==0.17.7
+    python3 -m mypy --version 2>/dev/null | grep -q "^mypy 2.4.1 " ||
+        python3 -m pip install -q mypy==2.4.1
     # GDB 18 (with its DAP interpreter) from PyPI, beside Debian's GDB 13
     gdb18=${MATRIX_GDB18_VENV:-/opt/gdb18}
     if [ ! -x "$gdb18/bin/gdb" ]; then

@@ -9,6 +9,9 @@ lldb23=${MATRIX_LLDB23_VENV:-/opt/lldb23}/bin/lldb
 for debugger in gdb "$gdb18" lldb-16 lldb-vscode-16 "$lldb23"; do
     command -v "$debugger" >/dev/null || { echo "test.sh: $debugger is missing" >&2; exit 1; }
 done
+# the linter and the type checker, configured in pyproject.toml
+python3 -m ruff check .
+python3 -m mypy
 python3 -m pytest tests -q -p no:cacheprovider -rs "$@"
 # the LLDB suite again on the newer LLDB that install-deps.sh put beside LLDB 16
 MATRIX_LLDB=$lldb23 python3 -m pytest tests/lldb -q -p no:cacheprovider -rs "$@"

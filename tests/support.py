@@ -35,7 +35,8 @@ def build(source="matrices.cpp", compiler="g++", flags=("-g", "-O0"), output=Non
     path = os.path.join(FIXTURES, source)
     with open(path, "rb") as handle:
         # the path too: debug info names the source file, which DAP breakpoints match
-        digest = hashlib.sha1(handle.read() + repr((path, compiler, flags, libraries)).encode()).hexdigest()[:12]
+        digest = hashlib.sha1(handle.read() + repr((path, compiler, flags, libraries)).encode()
+                              ).hexdigest()[:12]
     os.makedirs(BUILD, exist_ok=True)
     name = os.path.basename(os.path.splitext(source)[0])
     program = output or os.path.join(BUILD, "%s-%s-%s" % (name,

@@ -39,7 +39,9 @@ def template_arguments(name: str) -> list:
     start = name.find("<")
     if start < 0 or not name.endswith(">"):
         return []
-    arguments, depth, current = [], 0, []
+    arguments: list = []
+    current: list = []
+    depth = 0
     for char in name[start + 1:-1]:
         if char in "<(":
             depth += 1

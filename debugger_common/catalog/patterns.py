@@ -15,7 +15,7 @@ USER_NAME_LIMIT = 4096
 PATTERN_LIMIT = 1000
 
 try:  # the regex parser: re._parser from 3.11 (importing sre_parse there warns)
-    from re import _constants as _sre, _parser as _sre_parse
+    from re import _constants as _sre, _parser as _sre_parse  # type: ignore[attr-defined]
 except ImportError:  # Python 3.8 to 3.10
     import sre_constants as _sre
     import sre_parse as _sre_parse

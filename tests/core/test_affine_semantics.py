@@ -170,8 +170,8 @@ def test_near_but_not_at_the_pole_is_not_locked_and_still_exact(order):
         expected = euler_rotation(order, angles)
         result = decompose(column_major(affine(rotation=expected)), order=order)
         assert max_difference(euler_rotation(order, result.rotation), expected) < 1e-12
-    assert not decompose(column_major(affine(rotation=euler_rotation(order, (25.0, 80.0 if pole else 10.0, 40.0)))),
-                         order=order).gimbal_lock
+    near_pole = euler_rotation(order, (25.0, 80.0 if pole else 10.0, 40.0))
+    assert not decompose(column_major(affine(rotation=near_pole)), order=order).gimbal_lock
 
 
 def test_seed_article_lock_example_reads_as_the_fixture_expects():

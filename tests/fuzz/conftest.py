@@ -9,7 +9,6 @@ $MATRIX_FUZZ_SCALE multiplies the number of cases (default 1: about a minute in 
 import os
 import sys
 
-import pytest
 
 TESTS = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 for directory in (TESTS, os.path.join(TESTS, "gdb"), os.path.join(TESTS, "lldb")):
