@@ -30,8 +30,10 @@ def test_every_array_shape_is_a_matrix_and_has_an_lldb_pattern(scalar, dimension
     matrix_type = catalog.array_type(scalar, dimensions)
     assert matrix_type.shape == catalog.ARRAY_SHAPES[dimensions]
     assert matrix_type.scalar == scalar and matrix_type.layout is None  # told by the numbers
-    assert matrix_type.count == 16 if dimensions == (16,) else \
-        dimensions[0] * dimensions[1]
+    cells = 1
+    for count in dimensions:
+        cells *= count
+    assert matrix_type.count == cells
     for space in (" ", ""):
         assert _lldb_matches(_spelled(scalar, dimensions, space))
 
