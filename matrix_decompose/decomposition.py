@@ -262,6 +262,21 @@ def decompose(values, layout=COLUMN_MAJOR, order="xyz", dtype=None, depth="gl"):
 
     >>> decompose([2, 0, 0, 0,  0, 3, 0, 0,  0, 0, 4, 0,  1, 2, 3, 1]).summary()
     'T=(1, 2, 3) R[xyz]=(0°, 0°, 0°) S=(2, 3, 4)'
+
+    A turn of 30 degrees about z, built from its cosine and sine (column-major):
+
+    >>> import math
+    >>> c, s = math.cos(math.radians(30)), math.sin(math.radians(30))
+    >>> found = decompose([c, s, 0, 0,  -s, c, 0, 0,  0, 0, 1, 0,  0, 0, 0, 1])
+    >>> found.summary()
+    'T=(0, 0, 0) R[xyz]=(0°, 0°, 30°) S=(1, 1, 1)'
+    >>> [round(angle, 9) + 0.0 for angle in found.rotation]
+    [0.0, 0.0, 30.0]
+
+    x negated is a mirror, read as a negative x scale:
+
+    >>> decompose([-1, 0, 0, 0,  0, 1, 0, 0,  0, 0, 1, 0,  0, 0, 0, 1]).summary()
+    'T=(0, 0, 0) R[xyz]=(0°, 0°, 0°) S=(-1, 1, 1) mirrored'
     """
     if layout != COLUMN_MAJOR:
         layout = normalize_layout(layout)
@@ -613,6 +628,12 @@ def compose(translation, rotation, scale, order="xyz", shear=(0.0, 0.0, 0.0),
 
     ``rotation`` is three angles in degrees in ``order``; ``shear`` is
     (xy, xz, yz), the upper triangle of H.  The exact inverse of decompose.
+
+    A quarter turn about z takes x to y and y to -x; scale 2, then the translation last
+    (rounded: cos 90 degrees is 6e-17 in floating point):
+
+    >>> [round(value, 12) + 0.0 for value in compose((1, 2, 3), (0, 0, 90), (2, 2, 2))]
+    [0.0, 2.0, 0.0, 0.0, -2.0, 0.0, 0.0, 0.0, 0.0, 0.0, 2.0, 0.0, 1.0, 2.0, 3.0, 1.0]
     """
     layout = normalize_layout(layout)
     radians = [math.radians(angle) for angle in rotation]

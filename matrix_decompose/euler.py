@@ -217,6 +217,19 @@ def angles_from_matrix(rotation, order, lock_tolerance):
 
     ``rotation`` is 3x3, rows of the canonical (column-vector) matrix.  One body for every
     convention, read through its Solution (see ``_reader``).
+
+    >>> c, s = math.cos(math.radians(30)), math.sin(math.radians(30))
+    >>> (a, b, c), locked = angles_from_matrix(((c, -s, 0), (s, c, 0), (0, 0, 1)), "xyz", 1e-9)
+    >>> [round(math.degrees(angle), 9) + 0.0 for angle in (a, b, c)], locked
+    ([0.0, 0.0, 30.0], False)
+
+    At the pole (y turned 90 degrees) only the sum of x and z is defined: x is pinned to 0.
+
+    >>> rotation = matrix_from_angles([math.radians(20), math.radians(90), math.radians(10)],
+    ...                               "xyz")
+    >>> (a, b, c), locked = angles_from_matrix(rotation, "xyz", 1e-7)
+    >>> [round(math.degrees(angle), 6) + 0.0 for angle in (a, b, c)], locked
+    ([0.0, 90.0, -10.0], True)
     """
     a, b, c, locked = reader(order)(rotation[0] + rotation[1] + rotation[2], lock_tolerance)
     return (a, b, c), locked
@@ -240,7 +253,14 @@ def matmul3(left, right):
 
 
 def matrix_from_angles(angles, order):
-    """Return the 3x3 rotation (rows, column-vector convention) for ``angles`` in radians."""
+    """Return the 3x3 rotation (rows, column-vector convention) for ``angles`` in radians.
+
+    A quarter turn about x takes y to z and z to -y:
+
+    >>> rows = matrix_from_angles([math.pi / 2, 0.0, 0.0], "xyz")
+    >>> [[round(value, 12) + 0.0 for value in row] for row in rows]
+    [[1.0, 0.0, 0.0], [0.0, 0.0, -1.0], [0.0, 1.0, 0.0]]
+    """
     conv = CONVENTIONS.get(order) or convention(order)
     first, second, third = (_axis_rotation(axis, angle) for axis, angle in zip(conv.axes, angles))
     if conv.is_extrinsic:
@@ -249,7 +269,16 @@ def matrix_from_angles(angles, order):
 
 
 def quaternion_from_matrix(rotation):
-    """Return the unit quaternion (w, x, y, z), w >= 0, of a proper rotation (Shepperd's method)."""
+    """Return the unit quaternion (w, x, y, z), w >= 0, of a proper rotation (Shepperd's method).
+
+    A turn of 30 degrees about z is (cos 15, 0, 0, sin 15):
+
+    >>> c, s = math.cos(math.radians(30)), math.sin(math.radians(30))
+    >>> w, x, y, z = quaternion_from_matrix(((c, -s, 0), (s, c, 0), (0, 0, 1)))
+    >>> half = math.radians(15)
+    >>> abs(w - math.cos(half)) < 1e-15, (x, y), abs(z - math.sin(half)) < 1e-15
+    (True, (0.0, 0.0), True)
+    """
     (r00, r01, r02), (r10, r11, r12), (r20, r21, r22) = rotation
     trace = r00 + r11 + r22
     if trace >= r00 and trace >= r11 and trace >= r22:
@@ -271,7 +300,15 @@ def quaternion_from_matrix(rotation):
 
 
 def axis_angle_from_quaternion(quaternion):
-    """Return ((x, y, z) unit axis, angle in radians in [0, pi]); the X axis for no rotation."""
+    """Return ((x, y, z) unit axis, angle in radians in [0, pi]); the X axis for no rotation.
+
+    >>> half = math.radians(15)
+    >>> axis, angle = axis_angle_from_quaternion((math.cos(half), 0.0, 0.0, math.sin(half)))
+    >>> axis, round(math.degrees(angle), 9)
+    ((0.0, 0.0, 1.0), 30.0)
+    >>> axis_angle_from_quaternion((1.0, 0.0, 0.0, 0.0))
+    ((1.0, 0.0, 0.0), 0.0)
+    """
     w, x, y, z = quaternion
     sine = math.sqrt(x * x + y * y + z * z)
     if sine == 0.0:

@@ -25,14 +25,22 @@ from .projection import DEPTH_RANGES
 
 
 def number(value, digits=6, zero_below=0.0):
-    """``value`` with up to ``digits`` significant digits; 0 for -0 and |value| <= zero_below."""
+    """``value`` with up to ``digits`` significant digits; 0 for -0 and |value| <= zero_below.
+
+    >>> number(1 / 3), number(-0.0), number(1e-20, zero_below=1e-12), number(float("inf"))
+    ('0.333333', '0', '0', 'inf')
+    """
     if -zero_below <= value <= zero_below:
         return "0"
     return "%.*g" % (digits, value)  # also "nan", "inf", "-inf"
 
 
 def triple(values, digits=6, zero_below=0.0, unit=""):
-    """``(a, b, c)`` with every number formatted by ``number`` and followed by ``unit``."""
+    """``(a, b, c)`` with every number formatted by ``number`` and followed by ``unit``.
+
+    >>> triple((1.0, 2.5, -0.0), unit="deg")
+    '(1deg, 2.5deg, 0deg)'
+    """
     if len(values) != 3:
         return "(" + ", ".join(number(v, digits, zero_below) + unit for v in values) + ")"
     a, b, c = values
@@ -76,7 +84,14 @@ _TRANSLATION_ROTATION_SCALE = "T=(%.*g, %.*g, %.*g) " + _ROTATION_SCALE
 
 
 def summary(result, precision=6, ascii=False):
-    """The one-line summary of a Decomposition."""
+    """The one-line summary of a Decomposition.
+
+    >>> from matrix_decompose.decomposition import compose, decompose
+    >>> summary(decompose(compose((1, 0, 0), (0, 0, 45), (1, 1, 1))))
+    'T=(1, 0, 0) R[xyz]=(0°, 0°, 45°) S=(1, 1, 1)'
+    >>> summary(decompose(compose((1, 0, 0), (0, 0, 45), (1, 1, 1))), precision=2, ascii=True)
+    'T=(1, 0, 0) R[xyz]=(0deg, 0deg, 45deg) S=(1, 1, 1)'
+    """
     digits = result.precision.digits
     if precision < digits:
         digits = int(precision)
@@ -134,7 +149,11 @@ def flags(result, digits=6):
 
 
 def distinct(value, digits, other):
-    """``value`` with ``digits``, or with as many more as it takes not to read as ``other``."""
+    """``value`` with ``digits``, or with as many more as it takes not to read as ``other``.
+
+    >>> distinct(1.5, 6, 1.0), distinct(1.0000001, 6, 1.0)
+    ('1.5', '1.0000001')
+    """
     text = number(value, digits)
     if value != other and float(text) == other:
         text = repr(value)
@@ -147,7 +166,11 @@ def _into_range(angle, digits):
 
 def plain(value, digits):
     """``value`` rounded to ``digits`` significant digits, written without an exponent below
-    1e16 (``20000``, not ``2e+04``)."""
+    1e16 (``20000``, not ``2e+04``).
+
+    >>> plain(20000.0, 1), plain(123456.7, 3), plain(1.5e20, 3)
+    ('20000', '123000', '1.5e+20')
+    """
     if value in (math.inf, -math.inf) or value != value or value == 0.0:
         return number(value, digits)
     rounded = float("%.*e" % (max(digits, 1) - 1, value))

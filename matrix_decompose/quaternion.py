@@ -96,7 +96,22 @@ def _finite(values):
 
 
 def read_quaternion(values, order="xyz", dtype="float64", translation=None, scale=None):
-    """Read ``values`` = (w, x, y, z) as a rotation in Euler ``order``."""
+    """Read ``values`` = (w, x, y, z) as a rotation in Euler ``order``.
+
+    A turn of 30 degrees about z is (cos 15, 0, 0, sin 15), the half angle's:
+
+    >>> half = math.radians(15)
+    >>> found = read_quaternion((math.cos(half), 0.0, 0.0, math.sin(half)))
+    >>> found.summary(), [round(angle, 9) + 0.0 for angle in found.rotation]
+    ('R[xyz]=(0°, 0°, 30°)', [0.0, 0.0, 30.0])
+
+    Not of length 1: flagged with its norm, the rotation read normalised.
+
+    >>> read_quaternion((2.0, 0.0, 0.0, 0.0)).summary()
+    'R[xyz]=(0°, 0°, 0°) norm=2'
+    >>> read_quaternion((0.0, 0.0, 0.0, 0.0)).summary()
+    'zero quaternion: no rotation'
+    """
     if order not in euler.CONVENTIONS:
         euler.convention(order)  # raises with the reason
     precision = PRECISIONS[dtype]
@@ -125,7 +140,11 @@ def read_quaternion(values, order="xyz", dtype="float64", translation=None, scal
 
 
 def read_trs(values, order="xyz", dtype="float64"):
-    """Read ``values`` = translation x, y, z, quaternion w, x, y, z, scale x, y, z."""
+    """Read ``values`` = translation x, y, z, quaternion w, x, y, z, scale x, y, z.
+
+    >>> read_trs((1, 2, 3,  1, 0, 0, 0,  2, 2, 2)).summary()
+    'T=(1, 2, 3) R[xyz]=(0°, 0°, 0°) S=(2, 2, 2)'
+    """
     values = tuple(float(value) for value in values)
     return read_quaternion(values[3:7], order, dtype, values[:3], values[7:10])
 
