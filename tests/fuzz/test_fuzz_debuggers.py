@@ -31,8 +31,9 @@ _ANGLE = _NUMBER + "(?:°|deg)"
 _TRIPLE = r"\(%s, %s, %s\)"
 SUMMARY = re.compile(
     r"^(?:T=%s )?R\[[xyzXYZ]{3}\]=%s S=%s(?: mirrored)?(?: shear=%s)?(?: gimbal-lock)?"
-    r"(?: degenerate)?$" % (_TRIPLE % ((_NUMBER,) * 3), _TRIPLE % ((_ANGLE,) * 3),
-                            _TRIPLE % ((_NUMBER,) * 3), _TRIPLE % ((_NUMBER,) * 3))
+    r"(?: degenerate)?(?: w=%s)?$" % (_TRIPLE % ((_NUMBER,) * 3), _TRIPLE % ((_ANGLE,) * 3),
+                                      _TRIPLE % ((_NUMBER,) * 3), _TRIPLE % ((_NUMBER,) * 3),
+                                      _NUMBER)
     + r"|^perspective .*\)$|^projective: bottom row .*, not \(0, 0, 0, 1\)$"
     r"|^non-finite: -?(?:nan|inf) at \[\d+\] \(row \d, column \d\)$"
     # the markers there are; a Python error's text in one is a finding
@@ -50,23 +51,54 @@ def fuzz_program():
     return support.build("fuzz.cpp")
 
 
-def _gdb_values(gdb, program, run_seed, env=None):
+def _gdb_values(gdb, program, run_seed, env=None, array_modes=()):
+    """{expression: the text `print` shows}; then, per mode of ``array_modes``, the arrays
+    again after `set matrix arrays MODE`, as "f_array/MODE"."""
     expressions = MATRICES + ARRAYS + ["f_pointer"]
+    commands = ["print " + expression for expression in expressions]
+    names = list(expressions)
+    for mode in array_modes:
+        commands += ["set matrix arrays " + mode] + ["print " + name for name in ARRAYS]
+        names += [name + "/" + mode for name in ARRAYS]
     lines, errors = gdb_harness.run(gdb, program, [
-        REGISTER, "break stop_here", "run %d" % run_seed, "up"] +
-        ["print " + expression for expression in expressions], env=env, timeout=120)
+        REGISTER, "set print repeats unlimited", "break stop_here", "run %d" % run_seed,
+        "up"] + commands, env=env, timeout=120)
     shown = gdb_harness.history(lines)
     assert not gdb_harness.NO_TRACEBACK.search(errors), (run_seed, errors)
-    return {name: shown.get(index + 1) for index, name in enumerate(expressions)}
+    return {name: shown.get(index + 1) for index, name in enumerate(names)}
+
+
+def _raw_numbers(text):
+    """The numbers of GDB's own `{...}` text of an array (nan(0x...) and inf included)."""
+    numbers = []
+    for word in re.split(r"[{}, ]+", text):
+        if word:
+            numbers.append(float("nan") if "nan" in word else float(word))
+    return numbers
+
+
+def _affine_bottom_row(numbers):
+    """An independent reading of "the numbers form a transform": the bottom row (0, 0, 0, 1),
+    column-major or row-major, to float32's rounding."""
+    return any(all(abs(value - wanted) <= 1e-5 for value, wanted in zip(row, (0, 0, 0, 1)))
+               for row in ((numbers[3], numbers[7], numbers[11], numbers[15]), numbers[12:16]))
 
 
 @pytest.mark.parametrize("run_seed", SEEDS)
 def test_gdb_prints_every_kind(gdb, fuzz_program, run_seed):
-    values = _gdb_values(gdb, fuzz_program, run_seed)
+    values = _gdb_values(gdb, fuzz_program, run_seed, array_modes=("off", "on"))
     for name in MATRICES:
         assert values[name] is not None and _shown(values[name]), (run_seed, name, values[name])
     for name in ARRAYS:
-        assert _shown(values[name]) or values[name].startswith("{"), (run_seed, name, values)
+        raw = values[name + "/off"]  # the debugger's own numbers
+        numbers = _raw_numbers(raw)
+        assert len(numbers) == 16, (run_seed, name, raw)
+        # arrays on: the printers always apply, and show a summary or a marker
+        assert _shown(values[name + "/on"]), (run_seed, name, values)
+        if _affine_bottom_row(numbers):  # auto: a transform is shown as one
+            assert _shown(values[name]), (run_seed, name, values)
+        else:  # else a summary, or exactly the debugger's own numbers
+            assert _shown(values[name]) or values[name] == raw, (run_seed, name, values)
 
 
 def test_gdb_under_the_c_locale(gdb, fuzz_program):
@@ -107,13 +139,18 @@ def test_gdb_mi_creates_lists_and_updates_every_kind(gdb, fuzz_program, run_seed
             if name == "*f_pointer" and result_class == "error":
                 continue  # a wild pointer: GDB cannot read the value at all
             assert result_class == "done", (run_seed, name, varobj)
-            if name in MATRICES:
-                assert _shown(varobj["value"]) or varobj["value"] == "{...}", (name, varobj)
+            if name in MATRICES:  # the printers' summary or marker, never GDB's "{...}"
+                assert _shown(varobj["value"]), (run_seed, name, varobj)
             if varobj.get("numchild", "0") != "0" or varobj.get("dynamic") == "1":
                 result_class, listing = session.send("-var-list-children --simple-values %s 0 "
                                                      "1000" % varobj["name"])
                 assert result_class == "done", (run_seed, name, listing)
         assert session.send("-var-update --all-values *")[0] == "done"
+        assert session.send('-interpreter-exec console "set matrix arrays on"')[0] == "done"
+        for name in ARRAYS:  # arrays on: the printers apply to every plain array
+            result_class, varobj = session.send('-var-create --thread %s --frame 1 - * "%s"'
+                                                % (thread, name))
+            assert result_class == "done" and _shown(varobj["value"]), (run_seed, name, varobj)
         assert not gdb_harness.NO_TRACEBACK.search(session.console_log()), run_seed
     finally:
         session.close()
@@ -184,8 +221,11 @@ def test_lldb_vscode_shows_every_kind(fuzz_program, run_seed):
         client.close()
 
 
+REGISTRATIONS_SEED = seed() + 3  # named in every failure of the two tests below
+
+
 def _random_registrations(tmp_path):
-    generator = random.Random(seed() + 3)
+    generator = random.Random(REGISTRATIONS_SEED)
     path = tmp_path / "types"
     # without --override-catalog, nothing in the file may change how a catalog type reads
     lines = [line for line in (registration_line(generator) for _ in range(scaled(300)))
@@ -200,11 +240,12 @@ def test_gdb_with_a_random_registrations_file(gdb, fuzz_program, tmp_path):
         "break stop_here", "run %d" % SEEDS[0], "up"] +
         ["print " + name for name in MATRICES], env={
             "MATRIX_TYPES_FILE": _random_registrations(tmp_path)}, timeout=120)
-    assert not gdb_harness.NO_TRACEBACK.search(errors), errors
-    assert all(line.startswith("matrix: ") for line in errors.splitlines()), errors
+    assert not gdb_harness.NO_TRACEBACK.search(errors), (REGISTRATIONS_SEED, errors)
+    assert all(line.startswith("matrix: ") for line in errors.splitlines()), \
+        (REGISTRATIONS_SEED, errors)
     shown = gdb_harness.history(lines)
     assert [shown.get(index + 1) for index in range(len(MATRICES))] == \
-        [expected[name] for name in MATRICES]
+        [expected[name] for name in MATRICES], REGISTRATIONS_SEED
 
 
 def test_lldb_with_a_random_registrations_file(fuzz_program, tmp_path):
@@ -215,8 +256,9 @@ def test_lldb_with_a_random_registrations_file(fuzz_program, tmp_path):
                            before=["settings set target.run-args %d" % SEEDS[0]],
                            env={"MATRIX_TYPES_FILE": _random_registrations(tmp_path)},
                            timeout=120)
-    assert not lldb_harness.NO_TRACEBACK.search(run.stdout + run.stderr)
-    assert all(line.startswith("matrix: ") for line in run.output(lldb_harness.IMPORT))
+    assert not lldb_harness.NO_TRACEBACK.search(run.stdout + run.stderr), REGISTRATIONS_SEED
+    assert all(line.startswith("matrix: ") for line in run.output(lldb_harness.IMPORT)), \
+        REGISTRATIONS_SEED
     for name in MATRICES:
         assert lldb_harness.value_line(run.first("frame variable " + name)) == \
-            "%s = %s" % (name, expected[name])
+            "%s = %s" % (name, expected[name]), REGISTRATIONS_SEED
