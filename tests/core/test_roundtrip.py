@@ -7,7 +7,7 @@ compose(decompose(M)) == M checks decompose against an independent construction.
 import math
 import os
 
-from hypothesis import given, settings
+from hypothesis import given, seed, settings
 from hypothesis import strategies as st
 
 from builders import affine, angle_difference, column_major, euler_rotation, relative_difference, \
@@ -15,9 +15,19 @@ from builders import affine, angle_difference, column_major, euler_rotation, rel
 from matrix_decompose import CONVENTIONS, compose, decompose
 
 ORDERS = sorted(CONVENTIONS)
-# CI runs the same examples every time (a landing must not hang on a new draw);
-# elsewhere each run explores new ones
-SETTINGS = settings(max_examples=600, deadline=None, derandomize=bool(os.environ.get("CI")))
+# Every run draws the same examples (derandomized: the seed is fixed by each test's own
+# code), so a failure repeats; MATRIX_TEST_SEED=N draws others from seed N, and a failure
+# then names N in the run's header (tests/core/conftest.py) beside hypothesis's falsifying
+# example.
+EXPLORE_SEED = os.environ.get("MATRIX_TEST_SEED")
+SETTINGS = settings(max_examples=600, deadline=None, derandomize=EXPLORE_SEED is None,
+                    print_blob=True)
+
+
+def seeded(test):
+    """``test`` drawn from MATRIX_TEST_SEED when it is set (the run's header names it)."""
+    return test if EXPLORE_SEED is None else seed(int(EXPLORE_SEED))(test)
+
 
 outer_angle = st.floats(-180.0, 180.0)
 translation = st.tuples(*[st.one_of(st.floats(-1e3, 1e3), st.sampled_from([0.0, 1e6, -1e6]))] * 3)
@@ -52,6 +62,7 @@ def recomposed(result):
                                           result.order, result.shear))
 
 
+@seeded
 @SETTINGS
 @given(translation, order_and_angles(), st.tuples(any_scale, any_scale, any_scale), shear)
 def test_compose_of_decompose_is_the_matrix(translation, order_angles, scale, shear):
@@ -69,6 +80,7 @@ def test_compose_of_decompose_is_the_matrix(translation, order_angles, scale, sh
     assert all(not math.isnan(v) for v in result.rotation + result.scale + result.shear)
 
 
+@seeded
 @SETTINGS
 @given(order_and_angles())
 def test_rotation_is_exact_at_and_near_the_poles_for_every_order(order_angles):
@@ -85,6 +97,7 @@ def test_rotation_is_exact_at_and_near_the_poles_for_every_order(order_angles):
         assert result.rotation[0] == 0.0
 
 
+@seeded
 @SETTINGS
 @given(translation, order_and_angles(near_pole="free"),
        st.tuples(*[st.floats(1e-3, 1e3)] * 3), shear)
@@ -109,6 +122,7 @@ def test_decompose_of_compose_gives_the_parts_back(translation, order_angles, sc
         assert angle_difference(got, want) <= 1e-6
 
 
+@seeded
 @SETTINGS
 @given(order_and_angles(near_pole="free"), st.tuples(*[nonzero_scale] * 3))
 def test_signed_scale_magnitudes_and_the_mirror_come_back(order_angles, scale):
