@@ -19,10 +19,8 @@ def scan_program():
 def scan_program_libcxx():
     if not support.have("clang++"):
         pytest.skip("clang++ not installed")
-    try:
-        return support.build("scan.cpp", "clang++", ("-g", "-O0", "-stdlib=libc++"))
-    except Exception as error:
-        pytest.skip("cannot build scan.cpp with libc++: %s" % getattr(error, "stderr", error))
+    # a compiler that is there but cannot build the fixture is a failure, not a skip
+    return support.build("scan.cpp", "clang++", ("-g", "-O0", "-stdlib=libc++"))
 
 
 def _scans(gdb, program, commands, env=None, size=None, timeout=300):

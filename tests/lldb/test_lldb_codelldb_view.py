@@ -82,8 +82,9 @@ def _view(matrices, python):
         [python, "-c", _VIEW, matrices, lldb_harness.IMPORT,
          "matrix register " + lldb_harness.USER_TYPE],
         capture_output=True, text=True, env=env, timeout=180, cwd=lldb_harness.ROOT)
-    if "No module named 'lldb'" in completed.stderr:
-        pytest.skip("import lldb needs liblldb-16-dev: " + completed.stderr.strip())
+    # lldb is there: its Python module missing is a failure, not a skip
+    assert "No module named 'lldb'" not in completed.stderr, \
+        "import lldb needs liblldb-16-dev: " + completed.stderr.strip()
     assert completed.returncode == 0, completed.stderr
     assert "Traceback" not in completed.stderr, completed.stderr
     result = json.loads(completed.stdout.strip().splitlines()[-1])
