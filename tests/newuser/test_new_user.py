@@ -1,12 +1,13 @@
 """Issue 5: a new user's first ten minutes, as they would live them.
 
-A fresh clone, a temporary HOME, the README's main-job command, then
-``pip install`` of the clone into a virtualenv and ``matrix-printers
-install``: from then on plain ``gdb`` and ``lldb`` (no options) show the
+A fresh copy of the working tree (what a clone of it would hold), a temporary HOME,
+the README's main-job command, then ``pip install`` of the copy into a virtualenv and
+``matrix-printers install``: from then on plain ``gdb`` and ``lldb`` (no options) show the
 demo scene's matrices as summaries.
 """
 
 import os
+import shutil
 import subprocess
 import sys
 
@@ -19,11 +20,26 @@ SHIP = "T=(1, 2, 3) R[xyz]=(0°, 0°, 30°) S=(2, 3, 4)"
 LLDB = "lldb-16"
 
 
+def copy_working_tree(destination):
+    """The files a clone of this working tree would hold, as they are now: tracked and
+    untracked but not ignored (``git ls-files -co --exclude-standard``), not the last
+    commit -- the test checks the tree it is run in."""
+    listed = subprocess.run(["git", "ls-files", "-z", "-co", "--exclude-standard"],
+                            cwd=support.ROOT, capture_output=True, check=True).stdout
+    for name in sorted(set(os.fsdecode(entry) for entry in listed.split(b"\0") if entry)):
+        source = os.path.join(support.ROOT, name)
+        if not os.path.lexists(source):  # tracked, deleted in the working tree
+            continue
+        target = os.path.join(destination, name)
+        os.makedirs(os.path.dirname(target), exist_ok=True)
+        shutil.copy2(source, target, follow_symlinks=False)
+
+
 @pytest.fixture(scope="module")
 def clone(tmp_path_factory):
     place = tmp_path_factory.mktemp("new-user")
     checkout = place / "matrix-printers"
-    subprocess.run(["git", "clone", "-q", support.ROOT, str(checkout)], check=True)
+    copy_working_tree(str(checkout))
     home = place / "home"
     home.mkdir()
     return checkout, home
