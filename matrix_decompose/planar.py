@@ -9,8 +9,11 @@ The canonical 3x3 acts on column vectors, (x', y', 1) = M . (x, y, 1)::
 Parts, as for 3D (see ``decomposition``): the x scale is the length of the
 first column, theta its angle from +x, the shear H = [[1, h], [0, 1]] is
 what Gram--Schmidt takes out of the second column, and the y scale is
-det / sx, so a mirror puts its minus on y -- or, when that leaves a smaller
-turn, on x (``scale(-1, 1)`` reads S=(-1, 1), not a 180-degree turn).  A
+det / sx, so a mirror puts its minus on y -- or, when that leaves a turn no
+larger, on x (``scale(-1, 1)`` reads S=(-1, 1), not a 180-degree turn).  At
++-90 degrees both leave the same turn and the tie goes to x, the first axis,
+as the 3D decomposition reads the same transform: swapping x and y reads
+R=-90 S=(-1, 1).  A
 zero x axis, or a zero y scale, makes the transform ``degenerate``.  A
 bottom row other than (0, 0, 1) is ``projective`` and is not taken apart.
 
@@ -101,7 +104,7 @@ def decompose_planar(values, dtype="float64"):
     mirrored = kind == AFFINE and scale_y < 0.0
     if mirrored:
         flipped = math.atan2(-uy, -ux)  # the minus on x instead: a half turn less
-        if abs(flipped) <= abs(theta):
+        if abs(flipped) <= abs(theta):  # a tie (+-90 degrees) to x, as in 3D
             theta, scale_x, scale_y = flipped, -scale_x, -scale_y
     return PlanarDecomposition(kind, values, rows, (tx, ty), (theta * _DEGREES,),
                                (scale_x, scale_y), (shear,), mirrored, dtype)

@@ -5,7 +5,7 @@ catalog hands the components over as w, x, y, z -- is a rotation once
 normalised.  Its reading is the rotation in the current Euler order (the
 same angles a matrix with that rotation reads), the unit quaternion with
 w >= 0 and the axis-angle.  A quaternion whose norm differs from 1 by more
-than its data's rounding (relative 1e-5 for float32, 1e-13 for float64) is
+than its data's rounding (16 units of float32's, 9.5e-7; 1e-13 for float64) is
 flagged ``norm=N``, its rotation still shown, normalised; the zero
 quaternion has no rotation and says so.
 
