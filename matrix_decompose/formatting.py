@@ -403,7 +403,7 @@ def quaternion_flags(result, digits=6):
     if result.gimbal_lock:
         found.append("gimbal-lock")
     if result.quaternion is not None and not result.is_unit:
-        found.append("norm=" + number(result.norm, digits))
+        found.append("norm=" + distinct(result.norm, digits, 1.0))  # never "norm=1"
     return found
 
 
@@ -432,8 +432,9 @@ def quaternion_report(result, precision=6, ascii=False):
                                              triple(axis, digits, result.precision.tolerance)),
         ]
     if result.norm is not None:
-        lines.append("  norm:        %s%s" % (number(result.norm, digits),
-                                              "" if result.is_unit else " (not unit: normalised)"))
+        lines.append("  norm:        %s%s" % (
+            number(result.norm, digits) if result.is_unit else distinct(result.norm, digits, 1.0),
+            "" if result.is_unit else " (not unit: normalised)"))
     found = quaternion_flags(result, digits)
     lines.append("  flags:       " + (", ".join(found) if found else "none"))
     return "\n".join(lines)

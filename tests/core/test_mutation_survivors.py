@@ -45,6 +45,15 @@ def test_a_float32_quaternion_of_norm_one_plus_5e_6_is_flagged():
     assert unit.is_unit and "norm" not in unit.summary(), unit.summary()
 
 
+def test_a_flagged_norm_never_reads_as_1():
+    """1 + 2e-6 is 34 units of float32 rounding from 1: flagged, and its digits say so."""
+    stored = [_float32(1.0 + 2e-6), 0.0, 0.0, 0.0]
+    found = read_quaternion(stored, dtype="float32")
+    flag = [word for word in found.summary().split() if word.startswith("norm=")]
+    assert len(flag) == 1 and float(flag[0][5:]) == stored[0], found.summary()
+    assert "norm:        %r (not unit" % stored[0] in found.report(), found.report()
+
+
 def test_a_quaternion_of_1e308_components_does_not_overflow():
     found = read_quaternion((1e308, 1e308, 0.0, 0.0))
     # scipy: the same direction, (x, y, z, w) = (1, 0, 0, 1), is 90 degrees about x
