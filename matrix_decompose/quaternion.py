@@ -5,7 +5,7 @@ catalog hands the components over as w, x, y, z -- is a rotation once
 normalised.  Its reading is the rotation in the current Euler order (the
 same angles a matrix with that rotation reads), the unit quaternion with
 w >= 0 and the axis-angle.  A quaternion whose norm differs from 1 by more
-than its data's rounding (relative 1e-5 for float32, 1e-13 for float64) is
+than its data's rounding (16 units of float32's, 9.5e-7; 1e-13 for float64) is
 flagged ``norm=N``, its rotation still shown, normalised; the zero
 quaternion has no rotation and says so.
 
@@ -92,7 +92,22 @@ def _finite(values):
 
 
 def read_quaternion(values, order="xyz", dtype="float64", translation=None, scale=None):
-    """Read ``values`` = (w, x, y, z) as a rotation in Euler ``order``."""
+    """Read ``values`` = (w, x, y, z) as a rotation in Euler ``order``.
+
+    A turn of 30 degrees about z is (cos 15, 0, 0, sin 15), the half angle's:
+
+    >>> half = math.radians(15)
+    >>> found = read_quaternion((math.cos(half), 0.0, 0.0, math.sin(half)))
+    >>> found.summary(), [round(angle, 9) + 0.0 for angle in found.rotation]
+    ('R[xyz]=(0°, 0°, 30°)', [0.0, 0.0, 30.0])
+
+    Not of length 1: flagged with its norm, the rotation read normalised.
+
+    >>> read_quaternion((2.0, 0.0, 0.0, 0.0)).summary()
+    'R[xyz]=(0°, 0°, 0°) norm=2'
+    >>> read_quaternion((0.0, 0.0, 0.0, 0.0)).summary()
+    'zero quaternion: no rotation'
+    """
     if order not in euler.CONVENTIONS:
         euler.convention(order)  # raises with the reason
     precision = PRECISIONS[dtype]
@@ -121,7 +136,11 @@ def read_quaternion(values, order="xyz", dtype="float64", translation=None, scal
 
 
 def read_trs(values, order="xyz", dtype="float64"):
-    """Read ``values`` = translation x, y, z, quaternion w, x, y, z, scale x, y, z."""
+    """Read ``values`` = translation x, y, z, quaternion w, x, y, z, scale x, y, z.
+
+    >>> read_trs((1, 2, 3,  1, 0, 0, 0,  2, 2, 2)).summary()
+    'T=(1, 2, 3) R[xyz]=(0°, 0°, 0°) S=(2, 2, 2)'
+    """
     values = tuple(float(value) for value in values)
     return read_quaternion(values[3:7], order, dtype, values[:3], values[7:10])
 
