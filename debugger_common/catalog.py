@@ -564,23 +564,6 @@ def resolve(matrix_type, member_offset):
     return matrix_type._replace(elements=tuple(elements), members=None)
 
 
-def member_offset(root, path, field):
-    """Byte offset of the member ``path`` ("a.b") from the start of type ``root``, or None.
-
-    ``field(type, name)`` is the adapter's: (offset, member type) of the
-    member ``name`` of ``type`` (looking through base classes and anonymous
-    members), or None.
-    """
-    offset = 0
-    for name in path.split("."):
-        found = field(root, name)
-        if found is None:
-            return None
-        offset += found[0]
-        root = found[1]
-    return offset
-
-
 def incomplete(matrix_type):
     """The marker type for a catalog type whose body the debug info lacks."""
     return MatrixType(matrix_type.family, matrix_type.scalar or "float", None, COLUMN_MAJOR, 0,

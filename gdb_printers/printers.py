@@ -19,7 +19,7 @@ import sys
 import gdb
 import gdb.printing
 
-from debugger_common import catalog, readout
+from debugger_common import catalog, readout, walker
 from debugger_common.settings import SETTINGS
 
 COLLECTION = "matrix"
@@ -410,25 +410,48 @@ def _classify(value_type):
         return catalog.incomplete(known) if known is not None else None
     found = catalog.classify(name, stripped.sizeof)
     if found is not None and found.members is not None:
-        found = catalog.resolve(found, lambda path: catalog.member_offset(stripped, path, _field))
+        found = catalog.resolve(found,
+                                lambda path: walker.member_offset(GDB_TYPES, stripped, path))
     return found
 
 
-def _field(struct_type, name):
-    """(byte offset, type) of member ``name``, through base classes and anonymous members."""
-    struct_type = struct_type.strip_typedefs()
-    if struct_type.code not in _STRUCT_CODES:
-        return None
-    for field in struct_type.fields():
-        if not hasattr(field, "bitpos"):  # a static member
-            continue
-        if field.name == name:
-            return field.bitpos // 8, field.type
-        if field.is_base_class or not field.name:
-            inner = _field(field.type, name)
-            if inner is not None:
-                return field.bitpos // 8 + inner[0], inner[1]
-    return None
+class GdbTypes:
+    """GDB's side of debugger_common.walker's interface: types, memory, the catalog."""
+
+    _KINDS = {gdb.TYPE_CODE_PTR: "pointer", gdb.TYPE_CODE_ARRAY: "array",
+              gdb.TYPE_CODE_STRUCT: "struct", gdb.TYPE_CODE_UNION: "struct"}
+
+    def kind(self, gdb_type):
+        return self._KINDS.get(gdb_type.strip_typedefs().code)
+
+    def name(self, gdb_type):
+        return str(gdb_type)
+
+    def size(self, gdb_type):
+        return gdb_type.sizeof
+
+    def target(self, gdb_type):
+        return gdb_type.strip_typedefs().target()
+
+    def fields(self, gdb_type):
+        stripped = gdb_type.strip_typedefs()
+        if stripped.code not in _STRUCT_CODES:
+            return ()
+        return [(field.name, field.bitpos // 8, field.type, field.is_base_class)
+                for field in stripped.fields() if hasattr(field, "bitpos")]  # not static
+
+    def read(self, address, size):
+        return memoryview(gdb.selected_inferior().read_memory(address, size))  # no copy
+
+    @property
+    def byte_order(self):  # GDB's Python API does not say; `show endian` does
+        return "big" if "big endian" in gdb.execute("show endian", to_string=True) else "little"
+
+    def matrix_type(self, gdb_type):
+        return _classify(gdb_type)
+
+
+GDB_TYPES = GdbTypes()
 
 
 def array_matrix_type(array_type):

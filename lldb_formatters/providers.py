@@ -12,7 +12,7 @@ import struct
 
 import lldb
 
-from debugger_common import catalog, readout
+from debugger_common import catalog, readout, walker
 from debugger_common.settings import SETTINGS
 
 _SCALAR_OF_BASIC_TYPE = {lldb.eBasicTypeFloat: "float", lldb.eBasicTypeDouble: "double"}
@@ -59,32 +59,71 @@ def matrix_type_of(sbtype):
         # a user type registered by its typedef name
         found = catalog.classify(unqualified.GetName(), size)
     if found is not None and found.members is not None:
-        found = catalog.resolve(found, lambda path: catalog.member_offset(canonical, path, _field))
+        found = catalog.resolve(found, lambda path: walker.member_offset(TYPES, canonical, path))
     if found is not None and isinstance(found.pointer, str):
         # read the pointer from the value's own bytes: its member's byte offset
-        offset = catalog.member_offset(canonical, found.pointer, _field)
+        offset = walker.member_offset(TYPES, canonical, found.pointer)
         found = found._replace(pointer=offset) if offset is not None else None
     return found
 
 
-def _field(sbtype, name):
-    """(byte offset, type) of member ``name``, through base classes and anonymous members."""
-    sbtype = sbtype.GetCanonicalType()
-    for index in range(sbtype.GetNumberOfFields()):
-        field = sbtype.GetFieldAtIndex(index)
-        field_name = field.GetName()
-        if field_name == name:
-            return field.GetOffsetInBytes(), field.GetType()
-        if not field_name:
-            inner = _field(field.GetType(), name)
-            if inner is not None:
-                return field.GetOffsetInBytes() + inner[0], inner[1]
-    for index in range(sbtype.GetNumberOfDirectBaseClasses()):
-        base = sbtype.GetDirectBaseClassAtIndex(index)
-        inner = _field(base.GetType(), name)
-        if inner is not None:
-            return base.GetOffsetInBytes() + inner[0], inner[1]
-    return None
+_STRUCT_CLASSES = lldb.eTypeClassStruct | lldb.eTypeClassClass | lldb.eTypeClassUnion
+
+
+class LldbTypes:
+    """LLDB's side of debugger_common.walker's interface: types, ``process``'s memory (None:
+    types only), the catalog."""
+
+    def __init__(self, process=None):
+        self.process = process
+
+    def kind(self, sbtype):
+        canonical = sbtype.GetCanonicalType()
+        if canonical.IsPointerType():
+            return "pointer"
+        if canonical.IsArrayType():
+            return "array"
+        return "struct" if canonical.GetTypeClass() & _STRUCT_CLASSES else None
+
+    def name(self, sbtype):
+        return sbtype.GetName()
+
+    def size(self, sbtype):
+        return sbtype.GetByteSize()
+
+    def target(self, sbtype):
+        canonical = sbtype.GetCanonicalType()
+        if canonical.IsPointerType():
+            return canonical.GetPointeeType()
+        return canonical.GetArrayElementType()
+
+    def fields(self, sbtype):
+        canonical = sbtype.GetCanonicalType()
+        found = []
+        for index in range(canonical.GetNumberOfFields()):
+            field = canonical.GetFieldAtIndex(index)
+            found.append((field.GetName(), field.GetOffsetInBytes(), field.GetType(), False))
+        for index in range(canonical.GetNumberOfDirectBaseClasses()):
+            base = canonical.GetDirectBaseClassAtIndex(index)
+            found.append((None, base.GetOffsetInBytes(), base.GetType(), True))
+        return found
+
+    def read(self, address, size):
+        error = lldb.SBError()
+        data = self.process.ReadMemory(address, size, error)
+        if not error.Success() or data is None:
+            raise ValueError(error.GetCString() or "cannot read")
+        return data
+
+    @property
+    def byte_order(self):
+        return "big" if self.process.GetByteOrder() == lldb.eByteOrderBig else "little"
+
+    def matrix_type(self, sbtype):
+        return matrix_type_of(sbtype)
+
+
+TYPES = LldbTypes()
 
 
 # (type name, byte size) -> (MatrixType or None, reached through a pointer or reference):

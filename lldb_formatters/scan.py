@@ -1,10 +1,8 @@
 """LLDB's ``matrix scan`` and ``matrix diff``.
 
-Only where the elements are is found here -- a C array, ``std::array``,
-``std::vector`` (libstdc++'s ``_M_start``/``_M_finish`` or libc++'s
-``__begin_``/``__end_``, read directly, never through the synthetic
-children), a pointer with ``--count N`` -- and memory is read in chunks with
-``SBProcess.ReadMemory``; the core does the rest.
+Command plumbing and a fast memory reader: debugger_common.walker finds where
+the elements are (over providers.LldbTypes, never through the synthetic
+children) and debugger_common.scan reads and takes them apart.
 """
 
 import sys
@@ -13,27 +11,11 @@ import lldb
 
 from matrix_decompose import diff
 
-from debugger_common import commands, readout, scan
+from debugger_common import commands, readout, scan, walker
 from debugger_common.settings import SETTINGS
 
 from . import providers
 
-
-
-def _member(value, path):
-    for name in path:
-        value = value.GetChildMemberWithName(name)
-        if not value.IsValid():
-            return None
-    return value
-
-
-class Container:
-    def __init__(self, address, count, element_type, read, read_is_process=True):
-        self.address, self.count, self.element_type = address, count, element_type
-        self.stride = element_type.GetByteSize()
-        self.read = read
-        self.read_is_process = read_is_process
 
 
 def _falling_back(fast, slow):
@@ -43,16 +25,6 @@ def _falling_back(fast, slow):
             return fast(address, size)
         except (OSError, ValueError, OverflowError):
             return slow(address, size)
-    return read
-
-
-def _process_reader(process):
-    def read(address, size):
-        error = lldb.SBError()
-        data = process.ReadMemory(address, size, error)
-        if not error.Success() or data is None:
-            raise ValueError(error.GetCString() or "cannot read")
-        return data
     return read
 
 
@@ -85,7 +57,7 @@ def _fast_reader(process, address, size):
         return data
     sample = min(size, 4096)
     try:
-        if sample and read(address, sample) != _process_reader(process)(address, sample):
+        if sample and read(address, sample) != providers.LldbTypes(process).read(address, sample):
             os.close(handle)
             return None
     except (OSError, ValueError, OverflowError):
@@ -108,67 +80,20 @@ def _close_handles():
 
 
 def locate(value, count, process):
-    """The Container of ``value``; UsageError for anything that is no container."""
+    """The walker.Container of ``value``; UsageError for anything that is no container."""
     value = value.GetNonSyntheticValue()
     if value.GetType().IsReferenceType():
         value = value.Dereference().GetNonSyntheticValue()
-    sbtype = value.GetType().GetCanonicalType()
-    read = _process_reader(process)
-    if sbtype.IsPointerType():
-        if count is None:
-            raise commands.UsageError("matrix scan: %s is a pointer: give the element count with "
-                                     "--count N" % value.GetTypeName())
-        return Container(value.GetValueAsUnsigned(), count, sbtype.GetPointeeType(), read)
-    if sbtype.IsArrayType():
-        element = sbtype.GetArrayElementType()
-        total = sbtype.GetByteSize() // max(element.GetByteSize(), 1)
-        address = value.GetLoadAddress()
-        if address == lldb.LLDB_INVALID_ADDRESS:
-            error = lldb.SBError()
-            data = value.GetData().ReadRawData(error, 0, sbtype.GetByteSize())
-            if not error.Success():
-                raise commands.UsageError("matrix scan: %s" % error.GetCString())
-            address, read = scan.reader_over(data)
-            return Container(address, total if count is None else min(count, total), element,
-                             read, read_is_process=False)
-        return Container(address, total if count is None else min(count, total), element, read)
-    for begin_path, end_path in scan.VECTOR_MEMBERS:
-        begin, end = _member(value, begin_path), _member(value, end_path)
-        if begin is None or end is None or not begin.GetType().GetCanonicalType().IsPointerType():
-            continue
-        element = begin.GetType().GetCanonicalType().GetPointeeType()
-        size = max(element.GetByteSize(), 1)
-        total = (end.GetValueAsUnsigned() - begin.GetValueAsUnsigned()) // size  # < 0: begin > end
-        if count is not None and 0 <= count < total:
-            total = count
-        return Container(begin.GetValueAsUnsigned(), total, element, read)
-    for name in scan.ARRAY_MEMBERS:
-        member = value.GetChildMemberWithName(name)
-        if member.IsValid():
-            return locate(member, count, process)
-    raise commands.UsageError("matrix scan: %s is no array, std::array, std::vector or pointer"
-                             % value.GetTypeName())
+    address = value.GetLoadAddress()
 
-
-def element_matrix(container, field):
-    """(MatrixType, byte offset of the matrix in an element, description)."""
-    offset, matrix_sbtype = 0, container.element_type
-    if field:
-        for name in field.split("."):
-            found = providers._field(matrix_sbtype, name)
-            if found is None:
-                raise commands.UsageError("matrix scan: %s has no member %s" % (
-                    matrix_sbtype.GetName(), name))
-            offset += found[0]
-            matrix_sbtype = found[1]
-    matrix_type = providers.matrix_type_of(matrix_sbtype)
-    if matrix_type is None:
-        what = "member %s of %s" % (field, container.element_type.GetName()) if field else \
-            "element type %s" % container.element_type.GetName()
-        raise commands.UsageError("matrix scan: %s is no matrix type (see matrix register; "
-                                 "--field MEMBER picks a member)" % what)
-    name = container.element_type.GetName() if field else matrix_sbtype.GetName()
-    return matrix_type, offset, scan.describe(name, field, matrix_type)
+    def own(offset, size):
+        error = lldb.SBError()
+        data = value.GetData().ReadRawData(error, offset, size)
+        if not error.Success() or data is None:
+            raise readout.Unreadable(error.GetCString() or "value not readable")
+        return data
+    return walker.locate(providers.LldbTypes(process), value.GetType(),
+                         None if address == lldb.LLDB_INVALID_ADDRESS else address, own, count)
 
 
 def _progress(done, total):
@@ -183,8 +108,12 @@ def scan_command(debugger, text, exe_ctx, evaluate):
     if not value.IsValid() or not value.GetType().IsValid():
         raise commands.UsageError("cannot evaluate %s: %s" % (
             expression, value.GetError().GetCString()))
-    container = locate(value, options["count"], exe_ctx.GetProcess())
-    matrix_type, offset, description = element_matrix(container, options["field"])
+    try:
+        container = locate(value, options["count"], exe_ctx.GetProcess())
+    except readout.Unreadable as error:
+        return str(error)
+    matrix_type, offset, description = walker.element_matrix(providers.TYPES, container,
+                                                             options["field"])
     interpreter = debugger.GetCommandInterpreter()
     interrupted = getattr(debugger, "InterruptRequested", None) or interpreter.WasInterrupted
     _close_handles()
@@ -231,8 +160,8 @@ def diff_command(text, exe_ctx, evaluate):
                 name, value.GetError().GetCString()))
         value, matrix_type, followed = providers.matrix_value(value)
         if matrix_type is None:
-            raise commands.UsageError("matrix diff: %s is of type %s, which is not a matrix type"
-                                     % (name, value.GetTypeName()))
+            raise commands.UsageError(walker.NOT_A_MATRIX_VALUE % (
+                "matrix diff", name, value.GetTypeName()))
         try:
             data = providers.read_matrix(value, matrix_type, followed)
         except readout.Unreadable as error:

@@ -72,12 +72,6 @@ def test_members_resolve_to_offsets_and_a_missing_one_means_no_type():
     assert catalog.resolve(glm_quat, {"x": 0}.get) is None
 
 
-def test_member_offset_walks_a_path():
-    fields = {("T", "a"): (8, "A"), ("A", "b"): (4, "float")}
-    assert catalog.member_offset("T", "a.b", lambda t, n: fields.get((t, n))) == 12
-    assert catalog.member_offset("T", "a.c", lambda t, n: fields.get((t, n))) is None
-
-
 @pytest.mark.parametrize("index", range(40))
 def test_quaternion_rotation_agrees_with_scipy(index):
     rotation = Rotation.random(random_state=index)
