@@ -126,3 +126,33 @@ def check_container_scans(reports):
     assert "  translation    min (0, 0, 0)  max (1, 2, 3)" in rows.lines
     assert compact.examples["non-uniform-scale"] == [(1, "T=(0, 0, 0) R[xyz]=(0°, 0°, 0°) "
                                                          "S=(1, 2, 1)")]
+
+
+# `// scan: COMMAND => LINE` in a fixture: COMMAND prints LINE in every debugger; a line that
+# starts with the command's name and a colon is the command's error
+_SCAN_EXPECT = re.compile(r"^\s*//\s*scan:\s*(.*?)\s*=>\s*(.*?)\s*$")
+_ERROR = re.compile(r"^matrix [a-z]+: ")
+
+
+def scan_expectations(source):
+    """{command: [lines]} of a fixture's ``// scan:`` lines, commands in the fixture's order."""
+    found = {}
+    with open(os.path.join(support.FIXTURES, source), encoding="utf-8") as handle:
+        for match in map(_SCAN_EXPECT.match, handle):
+            if match:
+                found.setdefault(match.group(1), []).append(match.group(2))
+    return found
+
+
+def check_scan_expectations(expected, output, errors):
+    """``output(command)``: the lines COMMAND printed; ``errors``: every error line, without
+    the debugger's own prefix.  Each expected line is where it belongs, and an error is the
+    command's only output."""
+    for command, lines in expected.items():
+        # a report's header names the numpy it used, if any; a fixture's line has no indent
+        printed = [re.sub(r", numpy \d+(\.\d+)*$", "", line.strip()) for line in output(command)]
+        for line in lines:
+            if _ERROR.match(line):
+                assert line in errors and not printed, (command, line, errors, printed)
+            else:
+                assert line in printed, (command, line, printed)

@@ -7,12 +7,18 @@ import pytest
 
 from gdb_harness import NO_TRACEBACK, gdb13, run, support
 from scan_fixture import (CONTAINER_SCANS, HIDDEN, Report, check_container_scans,
-                          check_interrupted, interrupt_after_progress, planted)
+                          check_interrupted, check_scan_expectations, interrupt_after_progress,
+                          planted, scan_expectations)
 
 
 @pytest.fixture(scope="session")
 def scan_program():
     return support.build("scan.cpp")
+
+
+@pytest.fixture(scope="session")
+def scan_fields():
+    return support.build("scan_fields.cpp")
 
 
 @pytest.fixture(scope="session")
@@ -237,3 +243,22 @@ def test_ctrl_c_keeps_what_was_scanned(scan_program):
     check_interrupted(Report(lines), out, 1000000)
     assert "still here" in lines  # GDB went on with the next command
     assert not NO_TRACEBACK.search(errors)
+
+
+def test_fields_in_anonymous_members_and_the_messages(gdb, scan_fields):
+    """tests/fixtures/scan_fields.cpp's `// scan:` lines: --field finds members of anonymous
+    structs and unions, and the errors read as LLDB's do."""
+    expected = scan_expectations("scan_fields.cpp")
+    commands = ["print first"]
+    for command in expected:
+        commands += ["echo @@@ %s\\n" % command, command]
+    lines, errors = run(gdb, scan_fields, ["break stop_here", "run", "up"] + commands)
+    assert not NO_TRACEBACK.search(errors), errors
+    sections, current = {}, None
+    for line in lines:
+        if line.startswith("@@@ "):
+            current = sections[line[4:]] = []
+        elif current is not None:
+            current.append(line)
+    check_scan_expectations(expected, sections.__getitem__, errors.splitlines())
+    assert "$1 = " + dict(support.expectations("scan_fields.cpp"))["first"] in lines

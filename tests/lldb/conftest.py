@@ -49,6 +49,12 @@ def scan_program(request):
     return build(request.param, "scan.cpp")
 
 
+@pytest.fixture(scope="session", params=["clang++", "clang++-libc++"])
+def scan_fields(request):
+    """scan_fields.cpp (members in anonymous structs and unions) with libstdc++ and libc++."""
+    return build(request.param, "scan_fields.cpp")
+
+
 @pytest.fixture(scope="session")
 def scan_libstdcxx():
     return build("clang++", "scan.cpp")

@@ -7,7 +7,8 @@ import pytest
 
 from lldb_harness import run
 from scan_fixture import (CONTAINER_SCANS, HIDDEN, WITH_NUMPY, Report, check_container_scans,
-                          check_interrupted, interrupt_after_progress, planted)
+                          check_interrupted, check_scan_expectations, interrupt_after_progress,
+                          planted, scan_expectations)
 
 
 def _report(result, command):
@@ -137,3 +138,20 @@ def test_ctrl_c_keeps_what_was_scanned(scan_libstdcxx):
     check_interrupted(Report(lldb_run.output("matrix scan big")), out, 1000000)
     assert lldb_run.output("script print('still here')") == ["still here"]
     assert "Traceback" not in out + errors
+
+
+def test_fields_in_anonymous_members_and_the_messages(scan_fields, tmp_path):
+    """tests/fixtures/scan_fields.cpp's `// scan:` lines: --field finds members of anonymous
+    structs and unions, and the errors read as GDB's do."""
+    import lldb_harness
+    expected = scan_expectations("scan_fields.cpp")
+    # lldb -b stops at a failing -o command; a sourced file with -e false goes on
+    commands = tmp_path / "commands.lldb"
+    commands.write_text("\n".join(expected) + "\n")
+    result = run(scan_fields, ["frame variable first", "command source -e false %s" % commands])
+    assert "Traceback" not in result.stdout + result.stderr
+    errors = [line[len("error: "):] for line in result.stderr.splitlines()
+              if line.startswith("error: ")]
+    check_scan_expectations(expected, result.output, errors)
+    assert lldb_harness.value_line(result.first("frame variable first")) == \
+        "first = " + dict(lldb_harness.support.expectations("scan_fields.cpp"))["first"]
