@@ -30,8 +30,8 @@ from .arrays import (ARRAY_CLASS_PATTERNS, ARRAY_FAMILY, ARRAY_MODES, ARRAY_PATT
 from .builtin import (BUILTIN, BUILTIN_PATTERNS, TABLE, TYPEDEF_PATTERNS, TYPEDEF_TABLE,
                       TYPEDEFS, base_name, template_arguments)
 from .model import (DEFAULT_DEPTH, INCOMPLETE, MATRIX, PLANAR, QUATERNION, ROTATOR,
-                    SCALAR_SIZES, TRS, MatrixType, grid, incomplete, member_offset,
-                    quaternion_elements, resolve)
+                    SCALAR_SIZES, TRS, MatrixType, grid, incomplete, quaternion_elements,
+                    resolve)
 from .patterns import PATTERN_LIMIT, USER_NAME_LIMIT, anchored, check_pattern, compile_pattern
 from .registry import (REGISTER_KINDS, REGISTRATIONS, USER_FAMILY, CatalogCache, UserType,
                        literal_name, user_matrix_type)
@@ -102,7 +102,7 @@ __all__ = [
     "TYPEDEF_PATTERNS", "TYPEDEF_TABLE", "TYPEDEFS", "USER_FAMILY", "USER_NAME_LIMIT",
     "UserType", "anchored", "array_layout", "array_type", "base_name", "check_pattern",
     "classify", "classify_typedef", "clear_user_types", "compile_pattern",
-    "decayed_array_dimensions", "grid", "incomplete", "literal_name", "member_offset",
+    "decayed_array_dimensions", "grid", "incomplete", "literal_name",
     "newest_user_type", "quaternion_elements", "register_user_type", "resolve",
     "template_arguments", "unregister_user_type", "user_matrix_type", "user_types",
 ]

@@ -147,23 +147,6 @@ def resolve(matrix_type: Optional[MatrixType],
     return matrix_type._replace(elements=tuple(elements), members=None)
 
 
-def member_offset(root, path: str, field) -> Optional[int]:
-    """Byte offset of the member ``path`` ("a.b") from the start of type ``root``, or None.
-
-    ``field(type, name)`` is the adapter's: (offset, member type) of the
-    member ``name`` of ``type`` (looking through base classes and anonymous
-    members), or None.
-    """
-    offset = 0
-    for name in path.split("."):
-        found = field(root, name)
-        if found is None:
-            return None
-        offset += found[0]
-        root = found[1]
-    return offset
-
-
 def incomplete(matrix_type: MatrixType) -> MatrixType:
     """The marker type for a catalog type whose body the debug info lacks."""
     return MatrixType(matrix_type.family, matrix_type.scalar or "float", None, COLUMN_MAJOR, 0,
@@ -172,4 +155,4 @@ def incomplete(matrix_type: MatrixType) -> MatrixType:
 
 __all__ = ["SCALAR_SIZES", "MATRIX", "QUATERNION", "TRS", "PLANAR", "ROTATOR", "INCOMPLETE",
            "DEFAULT_DEPTH", "MatrixType", "grid", "strided", "quaternion_elements", "resolve",
-           "member_offset", "incomplete", "COLUMN_MAJOR", "ROW_MAJOR"]
+           "incomplete", "COLUMN_MAJOR", "ROW_MAJOR"]
