@@ -17,7 +17,7 @@ from matrix_decompose.planar import decompose_planar
 from matrix_decompose.quaternion import read_quaternion, read_rotator, read_trs
 
 from . import catalog
-from .catalog import array_layout
+from .catalog import array_layout, assumed_layout
 from .settings import SETTINGS
 
 
@@ -151,6 +151,20 @@ def _layout(matrix_type, values, settings):
     return array_layout(values, settings.arrays)
 
 
+def _assumption(matrix_type, data, settings, layout=None):
+    """The layout a plain array's reading assumed (see catalog.assumed_layout), else None."""
+    if matrix_type.layout is not None:
+        return None
+    values = unpack(matrix_type, data)
+    layout = layout or _layout(matrix_type, values, settings)
+    return layout if assumed_layout(values, layout, settings.arrays) else None
+
+
+ASSUMED = " (%s assumed)"
+ASSUMED_REPORT = ("  assumed:     %s (the other layout fits too and reads differently; "
+                  "the arrays setting picks one)")
+
+
 def is_transform(matrix_type, data, settings=SETTINGS):
     """False for a plain array whose numbers form no transform (it keeps the debugger's output)."""
     return _layout(matrix_type, unpack(matrix_type, data), settings) is not None
@@ -214,8 +228,12 @@ def summary_and_children(matrix_type, data, settings=SETTINGS, with_children=Tru
         result = decompose_data(matrix_type, data, settings)
         if result is None:
             return None, []
-        return (result.summary(settings.precision, ascii_output(settings)),
-                result.children() if with_children else [])
+        text = result.summary(settings.precision, ascii_output(settings))
+        if matrix_type.layout is None:
+            assumed = _assumption(matrix_type, data, settings)
+            if assumed is not None:
+                text += ASSUMED % assumed
+        return text, result.children() if with_children else []
     except Exception as error:  # the debugger must never see a traceback
         return error_marker(error), []
 
@@ -264,10 +282,13 @@ def child_text(name, numbers, settings=SETTINGS):
 def report_or_marker(matrix_type, data, settings=SETTINGS, order=None, layout=None, depth=None):
     """The ``matrix`` command's full report; a marker line when it cannot be made."""
     try:
+        assumed = None
         if layout is None:
             # the command reports any plain array, transform or not
             layout = _layout(matrix_type, unpack(matrix_type, data), settings) or "column-major"
+            assumed = _assumption(matrix_type, data, settings, layout)
         result = decompose_data(matrix_type, data, settings, order, layout, depth)
-        return result.report(settings.precision, ascii_output(settings))
+        text = result.report(settings.precision, ascii_output(settings))
+        return text + "\n" + ASSUMED_REPORT % assumed if assumed is not None else text
     except Exception as error:
         return error_marker(error)

@@ -25,7 +25,7 @@ from __future__ import annotations
 from typing import Optional
 
 from .arrays import (ARRAY_CLASS_PATTERNS, ARRAY_FAMILY, ARRAY_MODES, ARRAY_PATTERNS,
-                     ARRAY_RANK, ARRAY_SHAPES, array_layout, array_type,
+                     ARRAY_RANK, ARRAY_SHAPES, array_layout, array_type, assumed_layout,
                      decayed_array_dimensions)
 from .builtin import (BUILTIN, BUILTIN_PATTERNS, TABLE, TYPEDEF_PATTERNS, TYPEDEF_TABLE,
                       TYPEDEFS, base_name, template_arguments)
@@ -100,7 +100,7 @@ __all__ = [
     "INCOMPLETE", "MATRIX", "MatrixType", "PATTERN_LIMIT", "PLANAR", "QUATERNION",
     "REGISTER_KINDS", "REGISTRATIONS", "ROTATOR", "SCALAR_SIZES", "TABLE", "TRS",
     "TYPEDEF_PATTERNS", "TYPEDEF_TABLE", "TYPEDEFS", "USER_FAMILY", "USER_NAME_LIMIT",
-    "UserType", "anchored", "array_layout", "array_type", "base_name", "check_pattern",
+    "UserType", "anchored", "array_layout", "array_type", "assumed_layout", "base_name", "check_pattern",
     "classify", "classify_typedef", "clear_user_types", "compile_pattern",
     "decayed_array_dimensions", "grid", "incomplete", "literal_name",
     "newest_user_type", "quaternion_elements", "register_user_type", "resolve",

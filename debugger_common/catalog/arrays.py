@@ -110,6 +110,36 @@ def array_layout(values, mode="auto", tolerance=1e-5):
     return COLUMN_MAJOR if mode == "on" else None
 
 
+def assumed_layout(values, layout, mode="auto", tolerance=1e-5):
+    """True when ``layout`` was assumed: the numbers fit the other layout too and read
+    differently there (not symmetric), and only the default chose -- the type says nothing
+    (a plain array) and ``mode`` names no layout.  A rotation stored row by row (VTK's
+    ``double Element[4][4]``) read column-major is its inverse: the summary must say so.
+
+    >>> rotation = [0.0, -1.0, 0.0, 0.0,  1.0, 0.0, 0.0, 0.0,  0.0, 0.0, 1.0, 0.0,  0, 0, 0, 1]
+    >>> assumed_layout(rotation, "column-major"), assumed_layout(rotation, "column-major", "row-major")
+    (True, False)
+    """
+    if mode not in ("auto", "on") or layout is None:
+        return False
+    count = len(values)
+    if count == 16:
+        both = _is_transform_bottom_row((values[3], values[7], values[11], values[15]), tolerance) \
+            and _is_transform_bottom_row(tuple(values[12:16]), tolerance)
+        size = 4
+    elif count == 9:
+        both = _orthogonal_columns((values[0:3], values[3:6], values[6:9]), tolerance) and \
+            _orthogonal_columns((values[0::3], values[1::3], values[2::3]), tolerance)
+        size = 3
+    else:
+        return False
+    if not both:
+        return False
+    return any(not abs(values[size * r + c] - values[size * c + r]) <= tolerance * (
+        abs(values[size * r + c]) + abs(values[size * c + r]) + tolerance)
+        for r in range(size) for c in range(r + 1, size))
+
+
 def _orthogonal_columns(columns, tolerance):
     """True when the three columns are finite, none is zero, and each pair is orthogonal."""
     norms = []
