@@ -20,7 +20,7 @@ import sys
 import gdb
 import gdb.printing
 
-from debugger_common import catalog, readout, walker
+from debugger_common import catalog, readout, structure, walker
 from debugger_common.settings import SETTINGS
 
 COLLECTION = "matrix"
@@ -315,7 +315,7 @@ class MatrixCollection(gdb.printing.PrettyPrinter):
 
     def _checked(self, value, matrix_type):
         """A plain array's printer, only when its numbers form a transform."""
-        if matrix_type is None or not self._families[catalog.ARRAY_FAMILY].enabled or \
+        if matrix_type is None or not self._families[matrix_type.family].enabled or \
                 SETTINGS.arrays == "off":
             return None
         try:
@@ -404,7 +404,9 @@ def _classify(value_type):
         known = catalog.classify(name, None)
         return catalog.incomplete(known) if known is not None else None
     found = catalog.classify(name, stripped.sizeof)
-    if found is not None and found.members is not None:
+    if found is None:
+        return structure.classify(GDB_TYPES, stripped, name)
+    if found.members is not None:
         found = catalog.resolve(found,
                                 lambda path: walker.member_offset(GDB_TYPES, stripped, path))
     return found
@@ -427,6 +429,15 @@ class GdbTypes:
 
     def target(self, gdb_type):
         return gdb_type.strip_typedefs().target()
+
+    _SCALAR_CODES = {gdb.TYPE_CODE_INT, gdb.TYPE_CODE_BOOL, gdb.TYPE_CODE_CHAR,
+                     gdb.TYPE_CODE_ENUM}
+
+    def scalar(self, gdb_type):
+        stripped = gdb_type.strip_typedefs()
+        if stripped.code == gdb.TYPE_CODE_FLT:
+            return _SCALARS.get(stripped.sizeof, "long double")
+        return "integer" if stripped.code in self._SCALAR_CODES else None
 
     def fields(self, gdb_type):
         stripped = gdb_type.strip_typedefs()

@@ -12,7 +12,7 @@ import struct
 
 import lldb
 
-from debugger_common import catalog, readout, walker
+from debugger_common import catalog, readout, structure, walker
 from debugger_common.settings import SETTINGS
 
 _SCALAR_OF_BASIC_TYPE = {lldb.eBasicTypeFloat: "float", lldb.eBasicTypeDouble: "double"}
@@ -58,6 +58,8 @@ def matrix_type_of(sbtype):
     if found is None and unqualified.IsTypedefType():
         # a user type registered by its typedef name
         found = catalog.classify(unqualified.GetName(), size)
+    if found is None and canonical.GetTypeClass() & _STRUCT_CLASSES:
+        return structure.classify(TYPES, canonical, canonical.GetName())
     if found is not None and found.members is not None:
         found = catalog.resolve(found, lambda path: walker.member_offset(TYPES, canonical, path))
     if found is not None and isinstance(found.pointer, str):
@@ -81,9 +83,16 @@ class LldbTypes:
         canonical = sbtype.GetCanonicalType()
         if canonical.IsPointerType():
             return "pointer"
-        if canonical.IsArrayType():
+        if canonical.IsArrayType() or canonical.IsVectorType():
             return "array"
         return "struct" if canonical.GetTypeClass() & _STRUCT_CLASSES else None
+
+    def scalar(self, sbtype):
+        canonical = sbtype.GetCanonicalType()
+        basic = canonical.GetBasicType()
+        if basic == lldb.eBasicTypeInvalid:
+            return "integer" if canonical.GetTypeClass() & lldb.eTypeClassEnumeration else None
+        return _SCALAR_OF_BASIC_TYPE.get(basic, "other")
 
     def name(self, sbtype):
         return sbtype.GetName()
@@ -95,6 +104,8 @@ class LldbTypes:
         canonical = sbtype.GetCanonicalType()
         if canonical.IsPointerType():
             return canonical.GetPointeeType()
+        if canonical.IsVectorType():
+            return canonical.GetVectorElementType()
         return canonical.GetArrayElementType()
 
     def fields(self, sbtype):

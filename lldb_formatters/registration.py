@@ -138,13 +138,24 @@ def add_user_types(debugger, patterns):
 
 def is_user_type(sbtype, internal_dict=None):
     """The recognizer: is ``sbtype`` a type the user registered (and no catalog type)?"""
+    return _family_of(sbtype) == catalog.USER_FAMILY
+
+
+def is_structural_type(sbtype, internal_dict=None):
+    """The recognizer of types read by their structure (debugger_common.structure): LLDB asks
+    once per type and keeps the answer.  Their summary keeps LLDB's children, as a plain
+    array's does: a candidate whose numbers are no transform shows as without us."""
+    return _family_of(sbtype) == catalog.STRUCTURE_FAMILY
+
+
+def _family_of(sbtype):
     try:
         from . import providers
         found = providers.matrix_type_of(sbtype)
-        return found is not None and found.family == catalog.USER_FAMILY
+        return found.family if found is not None else None
     except Exception as error:
         readout.debug_trail(error)
-        return False
+        return None
 
 
 def _summary(function, options=_SUMMARY_OPTIONS):
@@ -166,6 +177,10 @@ def register_all(debugger, module_name):
         add_matrix_pattern(debugger, pattern)
     load_registrations(debugger)
     matrix = category(debugger)
+    if _RECOGNIZER is not None:  # types read by their structure (debugger_common.structure)
+        matrix.AddTypeSummary(lldb.SBTypeNameSpecifier(
+            _module + ".registration.is_structural_type", _RECOGNIZER),
+            _summary("matrix_summary", _ARRAY_SUMMARY_OPTIONS))
     # plain arrays get a summary only, and keep their own children; the summary
     # function returns "" when the numbers are no transform
     for pattern in catalog.ARRAY_PATTERNS:

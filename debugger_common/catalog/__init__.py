@@ -36,9 +36,12 @@ from .patterns import PATTERN_LIMIT, USER_NAME_LIMIT, anchored, check_pattern, c
 from .registry import (REGISTER_KINDS, REGISTRATIONS, USER_FAMILY, CatalogCache, UserType,
                        literal_name, user_matrix_type)
 
+# types read by their structure alone (debugger_common.structure)
+STRUCTURE_FAMILY = "structure"
 # every family a MatrixType may name, in the table's order: one sub-printer each
 FAMILIES = tuple(TABLE) + tuple(family for family in TYPEDEF_TABLE if family not in TABLE) + \
-    tuple(family for family in (ARRAY_FAMILY, USER_FAMILY) if family not in TABLE)
+    tuple(family for family in (ARRAY_FAMILY, STRUCTURE_FAMILY, USER_FAMILY)
+          if family not in TABLE)
 
 register_user_type = REGISTRATIONS.register
 unregister_user_type = REGISTRATIONS.unregister
@@ -98,7 +101,7 @@ __all__ = [
     "ARRAY_CLASS_PATTERNS", "ARRAY_FAMILY", "ARRAY_MODES", "ARRAY_PATTERNS", "ARRAY_RANK",
     "ARRAY_SHAPES", "BUILTIN", "BUILTIN_PATTERNS", "CatalogCache", "DEFAULT_DEPTH", "FAMILIES",
     "INCOMPLETE", "MATRIX", "MatrixType", "PATTERN_LIMIT", "PLANAR", "QUATERNION",
-    "REGISTER_KINDS", "REGISTRATIONS", "ROTATOR", "SCALAR_SIZES", "TABLE", "TRS",
+    "REGISTER_KINDS", "REGISTRATIONS", "ROTATOR", "SCALAR_SIZES", "STRUCTURE_FAMILY", "TABLE", "TRS",
     "TYPEDEF_PATTERNS", "TYPEDEF_TABLE", "TYPEDEFS", "USER_FAMILY", "USER_NAME_LIMIT",
     "UserType", "anchored", "array_layout", "array_type", "assumed_layout", "base_name", "check_pattern",
     "classify", "classify_typedef", "clear_user_types", "compile_pattern",

@@ -36,7 +36,7 @@ def test_every_typedef_answers_with_its_entrys_family(name):
 
 def test_the_families_are_the_tables_and_nothing_else():
     assert set(catalog.FAMILIES) == set(catalog.TABLE) | set(catalog.TYPEDEF_TABLE) | {
-        catalog.ARRAY_FAMILY, catalog.USER_FAMILY}
+        catalog.ARRAY_FAMILY, catalog.STRUCTURE_FAMILY, catalog.USER_FAMILY}
     assert len(set(catalog.FAMILIES)) == len(catalog.FAMILIES)
     assert catalog.classify("float[16]") is None  # arrays are classified by the adapters
     assert catalog.array_type("float", (4, 4)).family in catalog.FAMILIES

@@ -1,0 +1,37 @@
+"""Types no catalog entry names read by their structure (tests/fixtures/structures.cpp)."""
+
+import pytest
+
+import lldb_harness
+from lldb_harness import support, value_line
+
+EXPECTED = support.expectations("structures.cpp")
+LOOK_ALIKES = ["plain_ints", "plain_numbers", "plain_axis_angle", "plain_parameters"]
+
+
+@pytest.fixture(scope="module", params=["clang++", "g++"])
+def program(request):
+    if not support.have(request.param):
+        pytest.skip("%s not installed" % request.param)
+    return support.build("structures.cpp", request.param)
+
+
+def _summary(result, name):
+    """The text after "NAME = " (a structural type keeps LLDB's children after it: " {")."""
+    text = value_line(result.first("frame variable %s" % name)).split(" = ", 1)[1]
+    return text[:-2] if text.endswith(" {") else text
+
+
+def test_every_structural_type_reads_as_built(program):
+    result = lldb_harness.run(program, ["frame variable %s" % name for name, _ in EXPECTED])
+    result.assert_clean()
+    assert [(name, _summary(result, name)) for name, _ in EXPECTED] == EXPECTED
+
+
+def test_look_alikes_keep_lldbs_own_output(program):
+    commands = ["frame variable %s" % name for name in LOOK_ALIKES]
+    loaded = lldb_harness.run(program, commands)
+    bare = lldb_harness.run(program, commands, load=False)
+    loaded.assert_clean()
+    for command in commands:
+        assert loaded.output(command) == bare.output(command), command
