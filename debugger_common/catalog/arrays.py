@@ -88,7 +88,9 @@ def array_layout(values, mode="auto", tolerance=1e-5):
         return mode
     if len(values) == 12:
         rows = (values[0:3], values[4:7], values[8:11])
-        fits = _orthogonal_columns([[row[c] for row in rows] for c in range(3)], tolerance)
+        # one zero column is zero scale on that axis (a D3D12 instance flattened): degenerate
+        fits = _orthogonal_columns([[row[c] for row in rows] for c in range(3)], tolerance,
+                                   zero_columns=1)
         return ROW_MAJOR if fits or mode == "on" else None
     if len(values) == 9:
         as_columns = _orthogonal_columns((values[0:3], values[3:6], values[6:9]), tolerance)
@@ -140,15 +142,20 @@ def assumed_layout(values, layout, mode="auto", tolerance=1e-5):
         for r in range(size) for c in range(r + 1, size))
 
 
-def _orthogonal_columns(columns, tolerance):
-    """True when the three columns are finite, none is zero, and each pair is orthogonal."""
+def _orthogonal_columns(columns, tolerance, zero_columns=0):
+    """True when the three columns are finite, at most ``zero_columns`` of them zero, and
+    each pair is orthogonal."""
     norms = []
     for column in columns:
         norm = math.sqrt(sum(value * value for value in column))
-        if not norm or norm - norm != 0.0:
+        if norm - norm != 0.0:
             return False
         norms.append(norm)
+    if norms.count(0.0) > zero_columns:
+        return False
     for i, j in ((0, 1), (0, 2), (1, 2)):
+        if not norms[i] or not norms[j]:
+            continue
         dot = sum(a * b for a, b in zip(columns[i], columns[j]))
         if not abs(dot) <= tolerance * norms[i] * norms[j]:
             return False
