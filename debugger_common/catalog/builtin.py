@@ -109,10 +109,28 @@ def _eigen_transform(arguments, size):
         return None
     scalar, dimension, mode = _scalar(arguments[0]), _integer(arguments[1]), _integer(arguments[2])
     options = _integer(arguments[3]) if len(arguments) > 3 else 0
-    if scalar is None or dimension != 3 or mode is None or options is None:
+    if scalar is None or dimension not in (2, 3) or mode is None or options is None:
         return None
+    layout = ROW_MAJOR if options & 1 else COLUMN_MAJOR
+    if dimension == 2:  # Affine2f/d, Isometry2f/d, Projective2, AffineCompact2: a 2D transform
+        return _eigen_planar(scalar, 2 if mode == _EIGEN_AFFINE_COMPACT else 3, layout)
     shape = (3, 4) if mode == _EIGEN_AFFINE_COMPACT else (4, 4)
-    return MatrixType(None, scalar, shape, ROW_MAJOR if options & 1 else COLUMN_MAJOR, 0)
+    return MatrixType(None, scalar, shape, layout, 0)
+
+
+# PLANAR's element order: (row, column) of m00, m10, m01, m11, m02, m12, then m20, m21, m22
+_PLANAR_PLACES = ((0, 0), (1, 0), (0, 1), (1, 1), (0, 2), (1, 2), (2, 0), (2, 1), (2, 2))
+
+
+def _eigen_planar(scalar, rows, layout):
+    """A 2D transform of ``rows`` x 3 (3: the whole 3x3; 2: compact, bottom row implied)."""
+    size = SCALAR_SIZES[scalar]
+    places = _PLANAR_PLACES[:3 * rows]
+    if layout == COLUMN_MAJOR:
+        elements = tuple((column * rows + row) * size for row, column in places)
+    else:
+        elements = tuple((row * 3 + column) * size for row, column in places)
+    return MatrixType(None, scalar, None, COLUMN_MAJOR, 0, PLANAR, elements)
 
 
 def _fixed(scalar, shape=(4, 4)):
