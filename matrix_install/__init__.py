@@ -13,7 +13,8 @@ lines it wrote are removed: the mark, and under it a line of the shape it
 writes.  An existing init file is copied to a fresh
 ``FILE.matrix-printers-YYYYmmdd-HHMMSS-micros.bak`` before every change; a file it
 must not edit (a directory, a dangling symlink, unreadable, not UTF-8,
-read-only) is refused with one line and exit status 1.  Nothing but
+read-only -- by its mode, even as root) is refused with one line and exit status 1,
+and gets no backup.  Nothing but
 ``$HOME/.gdbinit``, ``$HOME/.lldbinit`` and their backups is touched.
 Runs from a checkout too: ``python3 -m matrix_install``.
 """
@@ -25,6 +26,7 @@ import json
 import os
 import re
 import shutil
+import stat
 import subprocess
 import sys
 
@@ -97,6 +99,19 @@ def _read_lines(path):
                            % (path, data[error.start], error.start)) from None
 
 
+def _check_writable(path):
+    """InstallError for an existing init file we may not rewrite: one without write
+    permission for us, or read-only by its mode (no write bit), which is refused even as
+    root, whom permissions do not stop.  Asked before the backup: a refused file gets none."""
+    try:
+        mode = os.stat(path).st_mode
+    except OSError as error:
+        raise InstallError("cannot write %s: %s" % (path, error.strerror or error)) from None
+    if not mode & 0o222 or not os.access(path, os.W_OK):
+        raise InstallError("cannot write %s: it is read-only (mode %04o); not changed"
+                           % (path, stat.S_IMODE(mode)))
+
+
 def _write_lines(path, lines):
     try:
         with open(path, "w", encoding="utf-8") as handle:
@@ -148,6 +163,8 @@ def install(debugger):
     lines = _read_lines(path)
     if lines is not None and line in lines:
         return "%s: already installed in %s" % (debugger, path)
+    if lines is not None:
+        _check_writable(path)
     backup = _backup(path) if lines is not None else None
     new = _without_ours(lines or [], debugger) + [MARK, line]
     _write_lines(path, new)
@@ -162,6 +179,7 @@ def uninstall(debugger):
         return "%s: nothing to remove in %s" % (debugger, path)
     kept = _without_ours(lines, debugger)
     created_by_install = not glob.glob(glob.escape(path) + ".matrix-printers*.bak")
+    _check_writable(path)
     backup = _backup(path)
     if not any(line.strip() for line in kept) and created_by_install:
         try:
@@ -173,10 +191,40 @@ def uninstall(debugger):
     return "%s: removed from %s (backup: %s)" % (debugger, path, backup)
 
 
+def shell_environment(environ=None):
+    """The environment a debugger started from the user's shell has: ``environ`` (this
+    process's) without the directories pyenv put at the front of PATH to run this Python.
+
+    pyenv's shim runs ``pyenv exec``, which prepends its version's ``bin`` (and its own
+    ``libexec`` and plugins' ``bin``) to PATH; a debugger started with that PATH embeds a
+    Python that finds pyenv's ``python3`` first, takes its directory for its prefix and
+    loses its own site-packages (LLDB 16: no numpy where the shell's LLDB has it).  The
+    shims directory and ``$PYENV_ROOT/bin``, which the shell's PATH holds, stay.
+    """
+    environ = dict(os.environ if environ is None else environ)
+    root = environ.get("PYENV_ROOT")
+    if not root:
+        return environ
+    root = os.path.normpath(root)
+
+    def added_by_pyenv(entry):
+        entry = os.path.normpath(entry or ".")
+        if not entry.startswith(root + os.sep):
+            return False
+        inside = os.path.relpath(entry, root).split(os.sep)
+        return inside[0] in ("versions", "libexec") or (
+            inside[0] == "plugins" and inside[-1] == "bin")
+
+    entries = environ.get("PATH", "").split(os.pathsep)
+    environ["PATH"] = os.pathsep.join(entry for entry in entries if not added_by_pyenv(entry))
+    return environ
+
+
 def _run(command, timeout=60):
+    """``command``'s output (stdout, then stderr), run as from the user's shell."""
     try:
         done = subprocess.run(command, capture_output=True, text=True, timeout=timeout,
-                              stdin=subprocess.DEVNULL)
+                              stdin=subprocess.DEVNULL, env=shell_environment())
         return done.stdout + done.stderr
     except (OSError, subprocess.TimeoutExpired) as error:
         return "error: %s" % error

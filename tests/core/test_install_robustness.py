@@ -6,6 +6,8 @@ init file it must not edit is refused in one line with exit status 1 -- never a 
 
 import glob
 import os
+import subprocess
+import sys
 
 import pytest
 
@@ -111,3 +113,67 @@ def test_unreadable_and_read_only_init_files_are_refused(home, capsys):
     assert "cannot read" in _refused(capsys, home, "install", "--gdb")
     init.chmod(0o644)
     assert init.read_text() == "set print pretty on\n"
+
+
+# issue 22 items 7 and 8
+
+def test_a_read_only_init_file_is_refused_without_a_backup_even_as_root(home, capsys):
+    init = home / ".lldbinit"
+    init.write_text("settings set target.x86-disassembly-flavor intel\n")
+    init.chmod(0o444)
+    try:
+        for action in ("install", "uninstall"):
+            if action == "uninstall":  # a mark to remove, in a file that stays read-only
+                init.chmod(0o644)
+                init.write_text(install.MARK + "\n" + install.lldb_line() + "\n")
+                init.chmod(0o444)
+            before = init.read_text()
+            err = _refused(capsys, home, action, "--lldb")
+            assert "cannot write %s: it is read-only (mode 0444); not changed" % init in err
+            assert init.read_text() == before
+            assert _backups(init) == [], action
+    finally:
+        init.chmod(0o644)
+
+
+def test_the_debuggers_run_without_the_directories_pyenv_put_on_path(tmp_path):
+    root = str(tmp_path / "pyenv")
+    shell = os.pathsep.join([root + "/plugins/pyenv-virtualenv/shims", root + "/shims",
+                             root + "/bin", "/usr/local/bin", "/usr/bin"])
+    added = [root + "/versions/3.11.7/bin", root + "/libexec",
+             root + "/plugins/python-build/bin"]
+    environ = {"PYENV_ROOT": root, "HOME": "/home/me",
+               "PATH": os.pathsep.join(added + [shell])}
+    assert install.shell_environment(environ) == dict(environ, PATH=shell)
+    # without pyenv the environment is what it is
+    plain = {"PATH": "/opt/venv/bin:/usr/bin"}
+    assert install.shell_environment(plain) == plain
+
+
+def _pyenv_python():
+    """This Python's PYENV_ROOT when pyenv runs it (as on this project's machines), else None."""
+    root = os.environ.get("PYENV_ROOT")
+    here = os.path.realpath(sys.executable)
+    return root if root and here.startswith(os.path.realpath(root) + os.sep) else None
+
+
+@pytest.mark.skipif(_pyenv_python() is None, reason="needs a Python that pyenv runs")
+def test_status_reports_numpy_as_the_shells_lldb_sees_it():
+    lldb = install.find_lldb()
+    if lldb is None:
+        pytest.skip("no lldb on PATH")
+    # LLDB 16 in batch mode drops what the command that first imports numpy prints
+    probe = ["-o", "script import numpy", "-o", "script print('numpy', numpy.__version__)"]
+    from_shell = subprocess.run([lldb, "--no-lldbinit", "-b"] + probe,
+                                capture_output=True, text=True, timeout=120,
+                                env=install.shell_environment()).stdout
+    if "numpy " not in from_shell.replace("(lldb)", ""):
+        pytest.skip("the shell's LLDB has no numpy")
+    # pyenv's exec put this Python's directory first on PATH, as for `matrix-printers status`
+    environ = dict(os.environ, PATH=os.path.dirname(sys.executable) + os.pathsep +
+                   os.environ["PATH"])
+    done = subprocess.run([sys.executable, "-m", "matrix_install", "status"],
+                          cwd=install.PACKAGE_ROOT, capture_output=True, text=True, timeout=300,
+                          env=environ)
+    line = next(line for line in done.stdout.splitlines() if "formatters load" in line)
+    assert "; numpy " in line and "no numpy" not in line, line
