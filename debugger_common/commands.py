@@ -11,7 +11,7 @@ from matrix_decompose.euler import convention
 from matrix_decompose.layout import normalize_layout
 from matrix_decompose.projection import normalize_depth
 
-from .catalog import register_user_type
+from .catalog import FAMILIES, register_user_type
 from .settings import SETTING_DOCS
 
 
@@ -20,12 +20,17 @@ class UsageError(ValueError):
 
 
 _OPTION = re.compile(r"(?:^|\s)--(order|layout|depth)(?:\s+|=)(\S+)")
+# what is left of the arguments after the options: a word "--name" (or "--name=...") there is
+# an option this command does not take -- in C "--name" alone is no expression
+_LEFT_OPTION = re.compile(r"(?:^|\s)(--[A-Za-z][\w-]*)")
+MATRIX_USAGE = "usage: matrix EXPR [--order O] [--layout L] [--depth gl|d3d]"
 
 
 def parse_matrix_command(text):
     """Split ``matrix EXPR [--order O] [--layout L] [--depth gl|d3d]`` arguments.
 
     Returns (expression, {"order", "layout", "depth"}) with values checked.
+    Any other ``--option`` is an error that names it.
     """
     options = {"order": None, "layout": None, "depth": None}
     try:
@@ -41,10 +46,14 @@ def parse_matrix_command(text):
     except ValueError as error:
         raise UsageError(str(error)) from None
     expression = _OPTION.sub(" ", text).strip()
+    left = _LEFT_OPTION.search(expression)
+    if left is not None:
+        word = left.group(1)
+        if word[2:] in options:
+            raise UsageError("option %s needs a value; %s" % (word, MATRIX_USAGE))
+        raise UsageError("unknown option %s; %s" % (word, MATRIX_USAGE))
     if not expression:
-        raise UsageError("usage: matrix EXPR [--order O] [--layout L] [--depth gl|d3d]")
-    if expression.startswith("--"):
-        raise UsageError("unknown option %s" % expression.split()[0])
+        raise UsageError(MATRIX_USAGE)
     return expression, options
 
 
@@ -130,6 +139,27 @@ def split_words(text):
     return list(lexer)
 
 
+FAMILY_USAGE = "usage: matrix disable|enable FAMILY (FAMILY: %s)" % ", ".join(FAMILIES)
+
+
+def parse_family_command(text):
+    """``FAMILY`` of ``matrix disable|enable FAMILY`` -> the family, checked; UsageError."""
+    words = text.split()
+    if len(words) != 1:
+        raise UsageError(FAMILY_USAGE)
+    if words[0] not in FAMILIES:
+        raise UsageError("unknown family %r; %s" % (words[0], FAMILY_USAGE))
+    return words[0]
+
+
+def family_message(family, enabled):
+    """What ``matrix enable|disable FAMILY`` says it did (both debuggers)."""
+    if enabled:
+        return "matrix: %s enabled: its types show as transforms" % family
+    return ("matrix: %s disabled: its types show as the debugger shows them "
+            "(`matrix enable %s` turns it back on)" % (family, family))
+
+
 DIFF_USAGE = "usage: matrix diff EXPR_A EXPR_B (quote an expression that has spaces)"
 
 
@@ -178,9 +208,12 @@ matrix load FILE
     directory is read when the printers load if the debugger trusts the
     directory (GDB: auto-load safe-path; LLDB: target.load-cwd-lldbinit), as is
     the file named by $MATRIX_TYPES_FILE.
-matrix scan EXPR [--field MEMBER] [--count N] [--list KIND] [--limit K]
+matrix scan EXPR [--field MEMBER] [--count N] [--list KIND] [--limit K] [--layout L]
     Every matrix of an array, std::array, std::vector or pointer (--count N):
     counts per kind and flag, the first K of each anomaly, ranges; --list KIND
     lists every element of a kind or flag, --layout L reads plain arrays in L.
 matrix diff EXPR_A EXPR_B
-    The transform taking A to B, as B*A^-1 and A^-1*B."""
+    The transform taking A to B, as B*A^-1 and A^-1*B.
+matrix disable FAMILY / matrix enable FAMILY
+    Show one family's types as the debugger shows them, or as transforms
+    again (FAMILY: %s); `matrix EXPR` reads them either way.""" % ", ".join(FAMILIES)

@@ -98,8 +98,9 @@ def unpack(matrix_type, data):
     try:
         layout, end, picks = _unpackers[matrix_type]
     except KeyError:
-        if matrix_type.kind == catalog.INCOMPLETE:
-            raise ValueError(INCOMPLETE_MESSAGE) from None
+        problem = kind_problem(matrix_type)
+        if problem is not None:
+            raise ValueError(problem) from None
         layout, end, picks = _unpackers[matrix_type] = _unpacker(matrix_type)
     if len(data) < end:
         raise ValueError(size_problem(len(data), matrix_type))
@@ -193,6 +194,22 @@ def _read_kind(kind, values, order, dtype):
 INCOMPLETE_MESSAGE = "incomplete type: build with -fstandalone-debug"
 
 
+def no_member(type_name, path):
+    """"Hold1 has no member nope": a registration names a member its type lacks."""
+    return "%s has no member %s" % (type_name, path)
+
+
+def kind_problem(matrix_type, type_name="the type"):
+    """Why a value of ``matrix_type`` has no numbers to read at all, or None: its body is
+    missing from the debug info (``incomplete``), or it lacks a member its registration
+    names (``unresolved``).  The adapters raise it as Unreadable before reading."""
+    if matrix_type.kind == catalog.INCOMPLETE:
+        return INCOMPLETE_MESSAGE
+    if matrix_type.kind == catalog.UNRESOLVED:
+        return no_member(type_name, matrix_type.members[0][0])
+    return None
+
+
 def summary_or_marker(matrix_type, data, settings=SETTINGS):
     """The summary line for ``data``; None for an array that is no transform; never raises."""
     return summary_and_children(matrix_type, data, settings, with_children=False)[0]
@@ -253,6 +270,12 @@ def quantity(matrix_type, data, name, index=0, settings=SETTINGS):
     if name == "determinant":
         return float(part)
     return float(part[index]) if index < len(part) else float("nan")
+
+
+# the names of the parts every kind's reading has (children(result)), the rows aside:
+# row0, row1, ...; tests/core check that each kind's children are among them
+PART_NAMES = frozenset(("translation", "rotation", "scale", "quaternion", "axis", "angle",
+                        "norm", "shear"))
 
 
 def child_text(name, numbers, settings=SETTINGS):

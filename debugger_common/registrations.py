@@ -7,10 +7,11 @@ while the others are kept.
 
 import os
 import stat
+from collections import namedtuple
 
 from . import catalog
-from .commands import UsageError, register_command
-from .readout import error_text, size_problem
+from .commands import OVERRIDE_OPTION, UsageError, register_command
+from .readout import error_text, no_member, size_problem
 
 REGISTRATIONS_FILE = ".matrix-types"
 REGISTRATIONS_ENV = "MATRIX_TYPES_FILE"
@@ -18,21 +19,66 @@ REGISTRATIONS_ENV = "MATRIX_TYPES_FILE"
 REGISTRATIONS_MAX_BYTES = 1 << 20
 
 
-def check_registered_size(matrix_type, size_of):
-    """Refuse (and drop) the newest registration, ``matrix_type``, when its pattern names one
-    type that the debugger knows and that is too small for it.
+class KnownType(namedtuple("KnownType", "name size member_offset")):
+    """What a debugger knows of a type when it is registered: ``name``, its canonical name;
+    ``size``, its byte size (or None); ``member_offset(path)``, the byte offset of the member
+    ``path`` ("a.b") from the value's start, or None when it has no such member."""
 
-    ``size_of(name)`` is the debugger's: the byte size of the type ``name``, or None when it
-    knows no such type (yet: the size is then checked when a value is shown).
+    __slots__ = ()
+
+
+def check_registration(matrix_type, known_type):
+    """After registering ``matrix_type`` (the newest registration): refuse and drop it when its
+    pattern names one type that the debugger knows and that cannot hold it -- too small, or
+    lacking a member the registration names; else return the note to show with it (a catalog
+    type it matches keeps its reading), or None.
+
+    ``known_type(name)`` is the debugger's: a KnownType, or None when it knows no such type
+    (yet: a value shown later says what is wrong with it).
     """
     user = catalog.newest_user_type()
     name = catalog.literal_name(user.pattern)
-    size = None if name is None else size_of(name)
-    problem = size is not None and size_problem(size, matrix_type)
-    if problem:
-        catalog.unregister_user_type(user.pattern)
-        raise UsageError("%s: %s" % (name, problem))
+    known = None if name is None else known_type(name)
+    if known is not None:
+        missing = catalog.missing_member(matrix_type, known.member_offset)
+        problem = None
+        if missing is not None:
+            problem = no_member(name, missing)
+        elif known.size and size_problem(known.size, matrix_type):
+            problem = "%s: %s" % (name, size_problem(known.size, matrix_type))
+        if problem:
+            catalog.unregister_user_type(user.pattern)
+            raise UsageError(problem)
+    return None if user.overrides else catalog_note(user, name, known)
+
+
+def check_registered_size(matrix_type, size_of):
+    """check_registration with only the types' sizes known: ``size_of(name)``, or None."""
+    def known_type(name):
+        size = size_of(name)
+        return None if size is None else KnownType(name, size, lambda path: 0)
+    check_registration(matrix_type, known_type)
     return matrix_type
+
+
+def catalog_note(user, name, known=None):
+    """The note for a registration without --override-catalog whose pattern matches a
+    catalog type, which keeps its reading; None when it matches none that we can tell: the
+    type the debugger knows by the pattern's one name, or, without it, a catalog name the
+    pattern matches as it is written."""
+    if known is not None:
+        family = catalog.builtin_family(known.name, known.size) or \
+            catalog.builtin_family(name, known.size)
+        if family is None:
+            return None
+        shown = name if known.name == name else "%s (%s)" % (name, known.name)
+        return ("%s is a catalog type (%s), which keeps its reading; add %s to read it as "
+                "registered" % (shown, family, OVERRIDE_OPTION))
+    families = catalog.builtin_families_matching(user.regex)
+    if not families:
+        return None
+    return ("%s matches catalog types (%s), which keep their reading; add %s to read them as "
+            "registered" % (user.pattern, ", ".join(families), OVERRIDE_OPTION))
 
 
 def read_registrations_file(path):
@@ -78,7 +124,9 @@ def load_registrations(path=None, trusted=None, check=None):
     ``trusted(directory)`` returns None; what it returns instead (how to
     trust the directory) is reported.  Lines are ``[matrix] register REGEX
     [options]``; ``#`` starts a comment.  A bad line (not UTF-8, a refused
-    registration) is reported as ``FILE:N: reason`` and the others are kept.
+    registration) is reported as ``FILE:N: reason`` and the others are kept.  ``check``
+    (the debugger's check_registration) may refuse a registration with UsageError, or
+    return a note to report the same way (a catalog type that keeps its reading).
     Returns (registered count, [error lines]); never raises.
     """
     explicit = path or os.environ.get(REGISTRATIONS_ENV)
@@ -111,9 +159,10 @@ def load_registrations(path=None, trusted=None, check=None):
             continue
         try:
             matrix_type = register_command(text)
-            if check is not None:
-                check(matrix_type)
+            note = check(matrix_type) if check is not None else None
             count += 1
+            if isinstance(note, str):  # a catalog type keeps its reading
+                errors.append("%s:%d: %s" % (path, number_, note))
         except UsageError as problem:
             errors.append("%s:%d: %s" % (path, number_, problem))
     return count, errors

@@ -11,7 +11,7 @@ import os
 
 import gdb
 
-from debugger_common import commands, readout, registrations
+from debugger_common import catalog, commands, readout, registrations
 from debugger_common.catalog import ARRAY_MODES, FAMILIES
 from matrix_decompose.projection import DEPTH_RANGES
 from debugger_common.settings import CHILDREN_MODES, SETTING_DOCS, SETTINGS
@@ -45,8 +45,8 @@ def help_text():
         "                             (N elements) hold NaN or infinity.",
         "  e.g. break update if $matrix_finite(world) == 0",
         "",
-        "print/r M shows GDB's raw output; disable pretty-printer global matrix;glm",
-        "turns one family (%s) off." % " ".join(FAMILIES),
+        "print/r M shows GDB's raw output; matrix disable glm (the same as",
+        "disable pretty-printer global matrix;glm) turns one family (%s) off." % " ".join(FAMILIES),
     ])
 
 
@@ -163,24 +163,36 @@ covers it), in the file $MATRIX_TYPES_FILE names, or in a file given to
 
 
 def register_type(text):
-    """``matrix register`` from Python: the same arguments, as one string."""
+    """``matrix register`` from Python: the same arguments, as one string.
+
+    Writes the note when a catalog type the registration matches keeps its reading."""
     try:
-        matrix_type = _check_size(commands.register_command(text))
+        matrix_type = commands.register_command(text)
+        note = _check_registration(matrix_type)
     except commands.UsageError as error:
         raise _error(str(error)) from None
+    if note:
+        gdb.write("matrix: %s\n" % note)
     return matrix_type
 
 
-def _check_size(matrix_type):
-    """Refuse (and drop) the newest registration when its type is one GDB knows, too small."""
-    return registrations.check_registered_size(matrix_type, _size_of)
+def _check_registration(matrix_type):
+    """Refuse (and drop) the newest registration when its type is one GDB knows that cannot
+    hold it; the note to show with it, or None (registrations.check_registration)."""
+    return registrations.check_registration(matrix_type, _known_type)
 
 
-def _size_of(name):
+def _known_type(name):
+    """What GDB knows of the type ``name`` (registrations.KnownType), or None."""
     try:
-        return gdb.lookup_type(name).strip_typedefs().sizeof
+        found = gdb.lookup_type(name).strip_typedefs().unqualified()
     except (gdb.error, RuntimeError):
         return None
+    if found.code in (gdb.TYPE_CODE_STRUCT, gdb.TYPE_CODE_UNION) and not found.sizeof:
+        return None  # a declaration only: no members to check
+    return registrations.KnownType(
+        found.tag or found.name or name, found.sizeof or None,
+        lambda path: catalog.member_offset(found, path, printers.member_field))
 
 
 class LoadCommand(gdb.Command):
@@ -199,6 +211,28 @@ name is trusted, wherever it is."""
         count = load_registrations(os.path.expanduser(path))
         gdb.write("matrix: %d registration%s read from %s\n" % (count, "" if count == 1 else "s",
                                                                 path))
+
+
+class FamilyCommand(gdb.Command):
+    """(documentation set in __init__)"""
+
+    def __init__(self, verb):
+        self.enabled = verb == "enable"
+        self.__doc__ = ("%s one family of matrix printers: matrix %s FAMILY\n\n"
+                        "The same as `%s pretty-printer global matrix;FAMILY`.  FAMILY: %s."
+                        % (verb.capitalize(), verb, verb, ", ".join(FAMILIES)))
+        super().__init__("matrix " + verb, gdb.COMMAND_DATA, gdb.COMPLETE_NONE)
+
+    def invoke(self, argument, from_tty):
+        try:
+            family = commands.parse_family_command(argument)
+        except commands.UsageError as error:
+            raise _error(str(error)) from None
+        printers.set_family_enabled(family, self.enabled)
+        gdb.write(commands.family_message(family, self.enabled) + "\n")
+
+    def complete(self, text, word):
+        return [family for family in FAMILIES if family.startswith(word or "")]
 
 
 def trust_problem(directory):
@@ -240,7 +274,8 @@ def _covers(entry, directory):
 
 def load_registrations(path=None):
     """Read the team's registrations file; report its bad lines, never raise."""
-    count, errors = registrations.load_registrations(path, trusted=trust_problem, check=_check_size)
+    count, errors = registrations.load_registrations(path, trusted=trust_problem,
+                                                     check=_check_registration)
     for line in errors:
         gdb.write("matrix: %s\n" % line, gdb.STDERR)
     return count
@@ -320,8 +355,8 @@ def install():
     if _installed:
         return
     MatrixCommand.__doc__ = help_text()
-    made = [MatrixCommand(), RegisterCommand(), LoadCommand(), _Prefix("set matrix"),
-            _ShowAll("show matrix")]
+    made = [MatrixCommand(), RegisterCommand(), LoadCommand(), FamilyCommand("disable"),
+            FamilyCommand("enable"), _Prefix("set matrix"), _ShowAll("show matrix")]
     for name, (default, doc) in SETTING_DOCS.items():
         parameter_class, values = _PARAMETER_KINDS[name]
         made.append(_Setting(name, doc, parameter_class, values))

@@ -150,14 +150,23 @@ def value_bytes(value, count):
         raise readout.Unreadable(str(error) or "value not readable") from None
 
 
+_NO_NUMBERS = (catalog.INCOMPLETE, catalog.UNRESOLVED)
+
+
+def _type_name(value_type):
+    """The name a marker gives a type: unqualified, typedefs stripped ("Hold1")."""
+    stripped = value_type.strip_typedefs().unqualified()
+    return stripped.tag or stripped.name or str(stripped)
+
+
 def matrix_bytes(value, matrix_type):
     """The bytes the core unpacks: from the value's start to its last scalar.
 
     For a type whose scalars live behind a pointer member (Eigen::Map), from
     the address that member holds: one read there.
     """
-    if matrix_type.kind == catalog.INCOMPLETE:
-        raise readout.Unreadable(readout.INCOMPLETE_MESSAGE)
+    if matrix_type.kind in _NO_NUMBERS:
+        raise readout.Unreadable(readout.kind_problem(matrix_type, _type_name(value.type)))
     needed = readout.bytes_needed(matrix_type)
     if matrix_type.pointer is not None:
         try:
@@ -426,6 +435,9 @@ def _field(struct_type, name):
     return None
 
 
+member_field = _field  # for the commands: a registration's members checked when it is made
+
+
 def array_matrix_type(array_type):
     """A float or double array of one of catalog.ARRAY_SHAPES -> its MatrixType, else None."""
     dimensions, scalar = _array_dimensions(array_type)
@@ -472,6 +484,12 @@ def install():
     if printer.lookup not in gdb.pretty_printers:
         gdb.printing.register_pretty_printer(None, printer.lookup, replace=True)
     return printer
+
+
+def set_family_enabled(family, enabled):
+    """`matrix enable|disable FAMILY`: what `enable|disable pretty-printer global
+    matrix;FAMILY` does -- the family's sub-printer's flag."""
+    collection()._families[family].enabled = enabled
 
 
 def lookup_matrix(value):

@@ -6,6 +6,7 @@
     matrix scan EXPR [--field MEMBER] [--count N] [--list KIND] [--limit K]
     matrix diff EXPR_A EXPR_B
     matrix load FILE
+    matrix disable FAMILY        matrix enable FAMILY
 
 The arguments are parsed, and the report written, by the core: the same
 text as GDB's ``matrix`` command.
@@ -44,13 +45,19 @@ class MatrixCommand:
             elif verb == "show":
                 self.show(rest.strip(), result)
             elif verb == "register":
-                matrix_type = registration.check_size(debugger,
-                                                      commands.register_command(rest))
+                matrix_type = commands.register_command(rest)
+                note = registration.check_registration(debugger, matrix_type)
                 pattern = catalog.newest_user_type().pattern  # the one just registered
                 registration.add_user_types(debugger, [pattern])
                 result.AppendMessage("registered %s: %d %s values, %s, at offset %d" % (
                     pattern, matrix_type.count, matrix_type.scalar, matrix_type.layout,
                     matrix_type.offset))
+                if note:
+                    result.AppendMessage("matrix: " + note)
+            elif verb in ("disable", "enable"):
+                family = commands.parse_family_command(rest)
+                registration.set_family_enabled(debugger, family, verb == "enable")
+                result.AppendMessage(commands.family_message(family, verb == "enable"))
             elif verb in ("scan", "diff"):
                 from . import scan
                 text = scan.scan_command(debugger, rest, exe_ctx, _evaluate) if verb == "scan" \

@@ -87,6 +87,9 @@ def _field(sbtype, name):
     return None
 
 
+member_field = _field  # for the commands: a registration's members checked when it is made
+
+
 # (type name, byte size) -> (MatrixType or None, reached through a pointer or reference):
 # LLDB calls a summary once per element of a 10 000-element vector, and one
 # GetTypeName() is far cheaper than walking the SBType each time.  Emptied by the
@@ -103,6 +106,20 @@ def _classify_value(value):
     return matrix_type_of(sbtype), False
 
 
+# `matrix disable FAMILY`: the families whose values the summaries and children leave as
+# LLDB shows them (LLDB has one category, so no `type category disable matrix;glm`); the
+# `matrix` command and `matrix scan` read them all the same, as in GDB
+disabled_families = set()
+
+
+def shown_matrix_value(valobj):
+    """matrix_value, with no MatrixType for a value of a disabled family."""
+    value, matrix_type, followed = matrix_value(valobj)
+    if matrix_type is not None and matrix_type.family in disabled_families:
+        return value, None, followed
+    return value, matrix_type, followed
+
+
 def matrix_value(valobj):
     """(the non-synthetic matrix value, its MatrixType, the pointer or reference followed or None)."""
     value = valobj.GetNonSyntheticValue()
@@ -116,14 +133,18 @@ def matrix_value(valobj):
     return value, matrix_type, None
 
 
+_NO_NUMBERS = (catalog.INCOMPLETE, catalog.UNRESOLVED)
+
+
 def read_matrix(value, matrix_type, followed=None):
     """The bytes the matrix needs from the start of ``value``; readout.Unreadable says why not.
 
     ``followed``: the pointer or reference ``value`` was reached through,
     whose value is the address to name when the memory cannot be read.
     """
-    if matrix_type.kind == catalog.INCOMPLETE:
-        raise readout.Unreadable(readout.INCOMPLETE_MESSAGE)
+    if matrix_type.kind in _NO_NUMBERS:
+        raise readout.Unreadable(readout.kind_problem(
+            matrix_type, value.GetType().GetUnqualifiedType().GetCanonicalType().GetName()))
     needed = readout.bytes_needed(matrix_type)
     if matrix_type.pointer is not None:  # the scalars live where a member points (Eigen::Map)
         return _read_pointed(value, matrix_type.pointer, needed)
@@ -181,7 +202,7 @@ def matrix_summary(valobj, internal_dict=None, options=None):
     value's own children, as for a float[16] that is no transform.
     """
     try:
-        value, matrix_type, followed = matrix_value(valobj)
+        value, matrix_type, followed = shown_matrix_value(valobj)
         if matrix_type is None:
             return ""
         data = read_matrix(value, matrix_type, followed)
@@ -192,17 +213,18 @@ def matrix_summary(valobj, internal_dict=None, options=None):
         return readout.error_marker(error)
 
 
-# the parts MatrixChildren makes (rows are row0, row1, ...)
-_PART_NAMES = frozenset(("translation", "rotation", "scale", "quaternion"))
+# the parts MatrixChildren makes, of every kind (rows are row0, row1, ...)
+_PART_NAMES = readout.PART_NAMES
 
 
 @_signature_kept
 def part_summary(valobj, internal_dict=None, options=None):
     """The text of a part MatrixChildren made, "(0°, 0°, 30°)"; "" for any other array.
 
-    Registered for the array types that LLDB shows as their type name in
-    IDE views (float[3], double[3], double[4]): a part made from data has no
-    address, which no array of the user's program lacks.
+    Registered for the array types of every part's length that LLDB shows as
+    their type name in IDE views (float[1] to float[3], double[1] to
+    double[4]): a part made from data has no address, which no array of the
+    user's program lacks.
     """
     try:
         name = valobj.GetName() or ""
@@ -248,9 +270,9 @@ class MatrixChildren:
 
     def _compute(self):
         try:
-            value, matrix_type, followed = matrix_value(self.valobj)
+            value, matrix_type, followed = shown_matrix_value(self.valobj)
             if matrix_type is None:
-                self.parts = []
+                self.computed_from, self.parts = None, []
                 return self.parts
             data = read_matrix(value, matrix_type, followed)
             key = (data, SETTINGS.reading_key())
@@ -312,3 +334,42 @@ class MatrixChildren:
                              *[number + 0.0 for number in numbers])
         data.SetData(error, packed, target.GetByteOrder(), target.GetAddressByteSize())
         return self.valobj.CreateValueFromData(name, data, sbtype)
+
+
+class NoChildren:
+    """``type synthetic add``: nothing to expand, for a reference or pointer to a matrix.
+
+    On the command line a matrix shows its summary alone; LLDB still prints the
+    members of what a reference at the top (``frame variable ref``) or a pointer
+    given a depth (``-P 1``) refers to, whatever the summary says: this provider
+    leaves it none, as GDB's ``print ref`` and ``print *ptr`` show the summary alone.
+    """
+
+    def __init__(self, valobj, internal_dict=None):
+        pass
+
+    def has_children(self):
+        return False
+
+    @_signature_kept
+    def num_children(self, max_count=None):
+        return 0
+
+    def get_child_index(self, name):
+        return -1
+
+    def get_child_at_index(self, index):
+        return None
+
+
+def refers_to_matrix(sbtype):
+    """True for a reference or pointer to a matrix of an enabled family (no plain array:
+    those keep their elements)."""
+    if sbtype.IsReferenceType():
+        matrix_type = matrix_type_of(sbtype.GetDereferencedType())
+    elif sbtype.IsPointerType():
+        matrix_type = matrix_type_of(sbtype.GetPointeeType())
+    else:
+        return False
+    return matrix_type is not None and matrix_type.family != catalog.ARRAY_FAMILY and \
+        matrix_type.family not in disabled_families

@@ -33,7 +33,7 @@ _SYNTHETIC_OPTIONS = lldb.eTypeOptionCascade
 # category gives float[4] one): IDE views would show "float[3]".  The
 # summary returns "" for every array that is not a part; "one-liner" keeps
 # such arrays printed as LLDB prints them, ([0] = 1, [1] = 2, [2] = 3).
-PART_PATTERNS = (r"^(float|double) ?\[3\]$", r"^double ?\[4\]$")
+PART_PATTERNS = (r"^(float|double) ?\[[123]\]$", r"^double ?\[4\]$")
 _PART_SUMMARY_OPTIONS = lldb.eTypeOptionCascade | lldb.eTypeOptionShowOneLiner
 
 _module = "lldb_formatters"
@@ -46,17 +46,24 @@ def category(debugger):
     return found
 
 
-def add_matrix_pattern(debugger, pattern):
+def add_matrix_pattern(debugger, pattern, family):
     """Summary and synthetic children for every type whose name matches ``pattern``."""
-    _add_formatters(debugger, lldb.SBTypeNameSpecifier(pattern, True))
+    _add_formatters(debugger, lldb.SBTypeNameSpecifier(pattern, True), family)
 
 
-def _add_formatters(debugger, specifier):
+def _add_formatters(debugger, specifier, family):
+    _matrix_specifiers[(specifier.GetName(), specifier.GetMatchType())] = (specifier, family)
+    if family in _disabled():
+        return
     matrix = category(debugger)
     matrix.AddTypeSummary(specifier, _summary("matrix_summary"))
-    _matrix_specifiers[(specifier.GetName(), specifier.GetMatchType())] = specifier
     if expandable():
         _add_synthetic(matrix, specifier)
+
+
+def _disabled():
+    from . import providers
+    return providers.disabled_families
 
 
 def _add_synthetic(matrix, specifier):
@@ -64,9 +71,11 @@ def _add_synthetic(matrix, specifier):
         _module + ".providers.MatrixChildren", _SYNTHETIC_OPTIONS))
 
 
-# (name, match type) -> the specifier of every matrix formatter: the ones whose
-# synthetic children `matrix set children` adds or removes
+# (name, match type) -> (the specifier of every matrix formatter, its family): the ones
+# whose synthetic children `matrix set children` adds or removes, and whose formatters
+# `matrix disable FAMILY` takes away
 _matrix_specifiers = {}
+_array_specifiers = []  # the plain arrays' (a summary each; family arrays)
 
 # The processes that show values in an IDE's variables view and load us into
 # their own LLDB: lldb-dap (lldb-vscode before LLDB 18) and CodeLLDB's adapter.
@@ -112,11 +121,64 @@ def expandable():
 def apply_children(debugger):
     """After ``matrix set children``: add or remove the matrices' synthetic children."""
     matrix = category(debugger)
-    for specifier in _matrix_specifiers.values():
-        if expandable():
+    for specifier, family in _matrix_specifiers.values():
+        if expandable() and family not in _disabled():
             _add_synthetic(matrix, specifier)
         else:
             matrix.DeleteTypeSynthetic(specifier)
+    apply_references(debugger)
+
+
+def apply_references(debugger):
+    """References and pointers to matrices: no children of their own while matrices have
+    none (providers.NoChildren); with children on, what they refer to expands into its parts.
+
+    Set again after any change of which types are matrices: adding or deleting a formatter
+    empties LLDB's format cache, where the recognizer's answers are kept.
+    """
+    if _RECOGNIZER is None:  # LLDB<16: no recognizer to tell references to matrices
+        return
+    matrix = category(debugger)
+    references = lldb.SBTypeNameSpecifier(_module + ".registration.is_matrix_reference",
+                                          _RECOGNIZER)
+    if expandable():
+        matrix.DeleteTypeSynthetic(references)
+    else:
+        matrix.AddTypeSynthetic(references, lldb.SBTypeSynthetic.CreateWithClassName(
+            _module + ".providers.NoChildren", _SYNTHETIC_OPTIONS))
+
+
+def is_matrix_reference(sbtype, internal_dict=None):
+    """The recognizer of references and pointers to matrices (providers.refers_to_matrix)."""
+    try:
+        from . import providers
+        return providers.refers_to_matrix(sbtype)
+    except Exception as error:
+        readout.debug_trail(error)
+        return False
+
+
+def set_family_enabled(debugger, family, enabled):
+    """`matrix enable|disable FAMILY`: a disabled family's formatters are taken out of the
+    category (LLDB has no sub-categories), so its values show as LLDB shows them."""
+    (_disabled().discard if enabled else _disabled().add)(family)
+    matrix = category(debugger)
+    for specifier, owner in list(_matrix_specifiers.values()):
+        if owner != family:
+            continue
+        if enabled:
+            _add_formatters(debugger, specifier, family)
+        else:
+            matrix.DeleteTypeSummary(specifier)
+            matrix.DeleteTypeSynthetic(specifier)
+    if family == catalog.ARRAY_FAMILY:
+        for specifier in _array_specifiers:
+            if enabled:
+                matrix.AddTypeSummary(specifier, _summary("matrix_summary",
+                                                          _ARRAY_SUMMARY_OPTIONS))
+            else:
+                matrix.DeleteTypeSummary(specifier)
+    apply_references(debugger)
 
 
 # LLDB<16: a regex per registration.  LLDB 16+ asks a Python recognizer whether a type is a
@@ -130,10 +192,11 @@ def add_user_types(debugger, patterns):
     """Formatters for the user types just registered (``patterns``, anchored)."""
     if _RECOGNIZER is None:
         for pattern in patterns:
-            add_matrix_pattern(debugger, pattern)
+            add_matrix_pattern(debugger, pattern, catalog.USER_FAMILY)
     elif patterns:  # adding it again also empties LLDB's format cache
         _add_formatters(debugger, lldb.SBTypeNameSpecifier(
-            _module + ".registration.is_user_type", _RECOGNIZER))
+            _module + ".registration.is_user_type", _RECOGNIZER), catalog.USER_FAMILY)
+        apply_references(debugger)
 
 
 def is_user_type(sbtype, internal_dict=None):
@@ -163,17 +226,20 @@ def register_all(debugger, module_name):
     # LLDB writes what its locale says (ASCII under LC_ALL=C): no degree sign there
     readout.set_output_encoding(locale.getpreferredencoding(False))
     for pattern in catalog.BUILTIN_PATTERNS + catalog.TYPEDEF_PATTERNS:
-        add_matrix_pattern(debugger, pattern)
+        add_matrix_pattern(debugger, pattern, catalog.PATTERN_FAMILIES[pattern])
     load_registrations(debugger)
     matrix = category(debugger)
     # plain arrays get a summary only, and keep their own children; the summary
     # function returns "" when the numbers are no transform
-    for pattern in catalog.ARRAY_PATTERNS:
-        matrix.AddTypeSummary(lldb.SBTypeNameSpecifier(pattern, True),
-                              _summary("matrix_summary", _ARRAY_SUMMARY_OPTIONS))
+    _array_specifiers[:] = [lldb.SBTypeNameSpecifier(pattern, True)
+                            for pattern in catalog.ARRAY_PATTERNS]
+    if catalog.ARRAY_FAMILY not in _disabled():
+        for specifier in _array_specifiers:
+            matrix.AddTypeSummary(specifier, _summary("matrix_summary", _ARRAY_SUMMARY_OPTIONS))
     for pattern in PART_PATTERNS:
         matrix.AddTypeSummary(lldb.SBTypeNameSpecifier(pattern, True),
                               _summary("part_summary", _PART_SUMMARY_OPTIONS))
+    apply_references(debugger)
     matrix.SetEnabled(True)
     result = _run(debugger, "command script add -o -c %s.commands.MatrixCommand matrix"
                   % module_name)
@@ -187,7 +253,7 @@ def load_registrations(debugger, path=None):
     """
     try:
         count, errors = registrations.load_registrations(path, trusted=lambda directory: trust_problem(
-            debugger, directory), check=lambda matrix_type: check_size(debugger, matrix_type))
+            debugger, directory), check=lambda matrix_type: check_registration(debugger, matrix_type))
     except Exception as error:  # the formatters load whatever the file holds
         count, errors = 0, [readout.error_marker(error)]
     for error in errors:  # a bad line is reported, never raised
@@ -211,15 +277,20 @@ def trust_problem(debugger, directory):
             "with `matrix load FILE`")
 
 
-def check_size(debugger, matrix_type):
-    """Refuse (and drop) the newest registration when its type is one LLDB knows, too small."""
-    def size_of(name):
+def check_registration(debugger, matrix_type):
+    """Refuse (and drop) the newest registration when its type is one LLDB knows that cannot
+    hold it; the note to show with it, or None (registrations.check_registration)."""
+    def known_type(name):
         target = debugger.GetSelectedTarget()
         found = target.FindFirstType(name) if target.IsValid() else None
         if found is None or not found.IsValid() or not found.GetByteSize():
             return None
-        return found.GetCanonicalType().GetByteSize()
-    return registrations.check_registered_size(matrix_type, size_of)
+        canonical = found.GetCanonicalType()
+        from . import providers
+        return registrations.KnownType(
+            canonical.GetName(), canonical.GetByteSize(),
+            lambda path: catalog.member_offset(canonical, path, providers.member_field))
+    return registrations.check_registration(matrix_type, known_type)
 
 
 def _run(debugger, line):

@@ -27,11 +27,11 @@ from typing import Optional
 from .arrays import (ARRAY_CLASS_PATTERNS, ARRAY_FAMILY, ARRAY_MODES, ARRAY_PATTERNS,
                      ARRAY_RANK, ARRAY_SHAPES, array_layout, array_type,
                      decayed_array_dimensions)
-from .builtin import (BUILTIN, BUILTIN_PATTERNS, TABLE, TYPEDEF_PATTERNS, TYPEDEF_TABLE,
-                      TYPEDEFS, base_name, template_arguments)
+from .builtin import (BUILTIN, BUILTIN_PATTERNS, PATTERN_FAMILIES, TABLE, TYPEDEF_PATTERNS,
+                      TYPEDEF_TABLE, TYPEDEFS, base_name, template_arguments)
 from .model import (DEFAULT_DEPTH, INCOMPLETE, MATRIX, PLANAR, QUATERNION, ROTATOR,
-                    SCALAR_SIZES, TRS, MatrixType, grid, incomplete, member_offset,
-                    quaternion_elements, resolve)
+                    SCALAR_SIZES, TRS, UNRESOLVED, MatrixType, grid, incomplete, member_offset,
+                    missing_member, quaternion_elements, resolve, unresolved)
 from .patterns import PATTERN_LIMIT, USER_NAME_LIMIT, anchored, check_pattern, compile_pattern
 from .registry import (REGISTER_KINDS, REGISTRATIONS, USER_FAMILY, CatalogCache, UserType,
                        literal_name, user_matrix_type)
@@ -69,20 +69,59 @@ def classify(name: str, size: Optional[int] = None) -> Optional[MatrixType]:
         return None
     found = None
     if isinstance(name, str):
-        entry = BUILTIN.get(base_name(name).strip())
-        if entry is not None:
-            family, classifier = entry
-            try:
-                found = classifier(template_arguments(name), size)
-            except Exception:  # a name we cannot parse is not a matrix
-                found = None
-            if found is not None:
-                found = found._replace(family=family)
+        found = _builtin(name, size)
         user = REGISTRATIONS.match(name, found is not None)
         if user is not None:
             found = user.matrix_type
     _classified[key] = found
     return found
+
+
+def _builtin(name: str, size: Optional[int]) -> Optional[MatrixType]:
+    """The built-in table's MatrixType for ``name``, registrations aside, or None."""
+    entry = BUILTIN.get(base_name(name).strip())
+    if entry is None:
+        return None
+    family, classifier = entry
+    try:
+        found = classifier(template_arguments(name), size)
+    except Exception:  # a name we cannot parse is not a matrix
+        return None
+    return found._replace(family=family) if found is not None else None
+
+
+def builtin_family(name: str, size: Optional[int] = None) -> Optional[str]:
+    """The catalog family that reads the type ``name`` (a typedef name of TYPEDEFS too),
+    registrations aside; None for a name the catalog does not read.
+
+    >>> builtin_family("Eigen::Matrix<float, 4, 4, 0, 4, 4>", 64), builtin_family("Hold1")
+    ('eigen', None)
+    """
+    if not isinstance(name, str):
+        return None
+    found = _builtin(name, size)
+    if found is not None:
+        return found.family
+    entry = TYPEDEFS.get(name)
+    return entry[0] if entry is not None else None
+
+
+# the byte sizes a catalog type without template arguments may have (its scalar follows)
+_SOME_SIZES = (None,) + tuple(range(8, 257, 8))
+
+
+def builtin_families_matching(regex) -> list:
+    """The families, in FAMILIES order, of catalog names the compiled ``regex`` matches
+    whole, as far as names alone tell: a name the catalog reads without template arguments
+    (``D3DXMATRIX``, a typedef name), or any instantiation of a template (``glm::mat<>``
+    stands for them: ``^glm::.*$`` matches, ``^glm::mat$`` does not)."""
+    found = set()
+    for table in (BUILTIN, TYPEDEFS):
+        for base, entry in table.items():
+            if regex.fullmatch(base + "<>") or (regex.fullmatch(base) and any(
+                    builtin_family(base, size) for size in _SOME_SIZES)):
+                found.add(entry[0])
+    return [family for family in FAMILIES if family in found]
 
 
 def classify_typedef(name: str, size: int) -> Optional[MatrixType]:
@@ -97,12 +136,13 @@ def classify_typedef(name: str, size: int) -> Optional[MatrixType]:
 __all__ = [
     "ARRAY_CLASS_PATTERNS", "ARRAY_FAMILY", "ARRAY_MODES", "ARRAY_PATTERNS", "ARRAY_RANK",
     "ARRAY_SHAPES", "BUILTIN", "BUILTIN_PATTERNS", "CatalogCache", "DEFAULT_DEPTH", "FAMILIES",
-    "INCOMPLETE", "MATRIX", "MatrixType", "PATTERN_LIMIT", "PLANAR", "QUATERNION",
-    "REGISTER_KINDS", "REGISTRATIONS", "ROTATOR", "SCALAR_SIZES", "TABLE", "TRS",
-    "TYPEDEF_PATTERNS", "TYPEDEF_TABLE", "TYPEDEFS", "USER_FAMILY", "USER_NAME_LIMIT",
-    "UserType", "anchored", "array_layout", "array_type", "base_name", "check_pattern",
-    "classify", "classify_typedef", "clear_user_types", "compile_pattern",
-    "decayed_array_dimensions", "grid", "incomplete", "literal_name", "member_offset",
-    "newest_user_type", "quaternion_elements", "register_user_type", "resolve",
-    "template_arguments", "unregister_user_type", "user_matrix_type", "user_types",
+    "INCOMPLETE", "MATRIX", "MatrixType", "PATTERN_FAMILIES", "PATTERN_LIMIT", "PLANAR",
+    "QUATERNION", "REGISTER_KINDS", "REGISTRATIONS", "ROTATOR", "SCALAR_SIZES", "TABLE", "TRS",
+    "TYPEDEF_PATTERNS", "TYPEDEF_TABLE", "TYPEDEFS", "UNRESOLVED", "USER_FAMILY",
+    "USER_NAME_LIMIT", "UserType", "anchored", "array_layout", "array_type", "base_name",
+    "builtin_families_matching", "builtin_family", "check_pattern", "classify",
+    "classify_typedef", "clear_user_types", "compile_pattern", "decayed_array_dimensions", "grid",
+    "incomplete", "literal_name", "member_offset", "missing_member", "newest_user_type",
+    "quaternion_elements", "register_user_type", "resolve", "template_arguments",
+    "unregister_user_type", "unresolved", "user_matrix_type", "user_types",
 ]

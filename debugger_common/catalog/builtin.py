@@ -410,6 +410,11 @@ TYPEDEFS = _by_name(TYPEDEF_TABLE)
 # anchored regular expressions on the whole name that match every name
 # BUILTIN knows; LLDB registers its formatters with these (std::array among
 # them with the plain arrays' options: most std::arrays are no matrix)
-BUILTIN_PATTERNS = tuple("^" + re.escape(base) + "(<.+>)?$" for base in BUILTIN
-                         if base not in ARRAY_BASES)
+_PATTERN_BASES = tuple(base for base in BUILTIN if base not in ARRAY_BASES)
+BUILTIN_PATTERNS = tuple("^" + re.escape(base) + "(<.+>)?$" for base in _PATTERN_BASES)
 TYPEDEF_PATTERNS = tuple("^" + re.escape(name) + "$" for name in TYPEDEFS)
+# each of those patterns -> the family of the names it matches (what `matrix disable FAMILY`
+# takes away in LLDB)
+PATTERN_FAMILIES = dict(zip(BUILTIN_PATTERNS + TYPEDEF_PATTERNS,
+                            [BUILTIN[base][0] for base in _PATTERN_BASES] +
+                            [TYPEDEFS[name][0] for name in TYPEDEFS]))

@@ -18,7 +18,9 @@ and their element order:
 ``2d``         a 2D affine: m00, m10, m01, m11, m02, m12 (cairo's order), and
                optionally the bottom row m20, m21, m22; or x, y, sin, cos (Box2D);
 ``rotator``    Unreal's FRotator: pitch, yaw, roll in degrees;
-``incomplete`` a type the debugger knows by name only (no body in the debug info).
+``incomplete`` a type the debugger knows by name only (no body in the debug info);
+``unresolved`` a registered type that lacks a member its registration names
+               (``members`` holds that member's path alone).
 
 Row-vector libraries (Direct3D, DirectXMath, Unreal, OpenSceneGraph,
 Irrlicht) store their matrices row by row, which is the memory image of our
@@ -34,10 +36,11 @@ from matrix_decompose.kinds import SHAPE_COUNTS
 from matrix_decompose.layout import COLUMN_MAJOR, ROW_MAJOR
 
 SCALAR_SIZES = {"float": 4, "double": 8}
-MATRIX, QUATERNION, TRS, PLANAR, ROTATOR, INCOMPLETE = (
-    "matrix", "quaternion", "trs", "2d", "rotator", "incomplete")
+MATRIX, QUATERNION, TRS, PLANAR, ROTATOR, INCOMPLETE, UNRESOLVED = (
+    "matrix", "quaternion", "trs", "2d", "rotator", "incomplete", "unresolved")
 # clip-space depth of the projections each family's own builders write
 DEFAULT_DEPTH = {"directx": "d3d", "unreal": "d3d", "irrlicht": "d3d"}
+USER = "user"  # the family of user registrations (registry.USER_FAMILY)
 
 
 class MatrixType(namedtuple("MatrixType",
@@ -129,7 +132,10 @@ def quaternion_elements(order: str, scalar: str, start: int = 0) -> tuple:
 
 def resolve(matrix_type: Optional[MatrixType],
             member_offset: Callable[[str], Optional[int]]) -> Optional[MatrixType]:
-    """``matrix_type`` with its ``members`` turned into ``elements``; None if one is missing.
+    """``matrix_type`` with its ``members`` turned into ``elements``, or, when a member is
+    missing: None for a catalog type (a name it knows, with another body), the
+    ``unresolved`` marker type naming the member for a user registration (whose
+    summary says which member the type lacks).
 
     ``member_offset(path)`` is the adapter's: the byte offset of the member
     ``path`` ("a.b"; base classes and anonymous unions looked through) from
@@ -142,9 +148,24 @@ def resolve(matrix_type: Optional[MatrixType],
         if path not in offsets:
             offsets[path] = member_offset(path)
         if offsets[path] is None:
-            return None
+            return unresolved(matrix_type, path) if matrix_type.family == USER else None
         elements.append(offsets[path] + extra)
     return matrix_type._replace(elements=tuple(elements), members=None)
+
+
+def missing_member(matrix_type: MatrixType,
+                   member_offset: Callable[[str], Optional[int]]) -> Optional[str]:
+    """The first member path of ``matrix_type`` that ``member_offset`` does not find, or None."""
+    for path in dict.fromkeys(path for path, _ in matrix_type.members or ()):
+        if member_offset(path) is None:
+            return path
+    return None
+
+
+def unresolved(matrix_type: MatrixType, path: str) -> MatrixType:
+    """The marker type for a registration naming the member ``path`` that its type lacks."""
+    return MatrixType(matrix_type.family, matrix_type.scalar, None, COLUMN_MAJOR, 0, UNRESOLVED,
+                      None, ((path, 0),))
 
 
 def member_offset(root, path: str, field) -> Optional[int]:
@@ -171,5 +192,6 @@ def incomplete(matrix_type: MatrixType) -> MatrixType:
 
 
 __all__ = ["SCALAR_SIZES", "MATRIX", "QUATERNION", "TRS", "PLANAR", "ROTATOR", "INCOMPLETE",
-           "DEFAULT_DEPTH", "MatrixType", "grid", "strided", "quaternion_elements", "resolve",
-           "member_offset", "incomplete", "COLUMN_MAJOR", "ROW_MAJOR"]
+           "UNRESOLVED", "DEFAULT_DEPTH", "MatrixType", "grid", "strided", "quaternion_elements",
+           "resolve", "missing_member", "unresolved", "member_offset", "incomplete",
+           "COLUMN_MAJOR", "ROW_MAJOR", "USER"]

@@ -18,11 +18,11 @@ from typing import Optional
 from matrix_decompose.kinds import SHAPE_COUNTS
 from matrix_decompose.layout import COLUMN_MAJOR, ROW_MAJOR, normalize_layout
 
-from .model import (MATRIX, PLANAR, QUATERNION, SCALAR_SIZES, TRS, MatrixType,
+from .model import (MATRIX, PLANAR, QUATERNION, SCALAR_SIZES, TRS, USER, MatrixType,
                     quaternion_elements, strided)
 from .patterns import USER_NAME_LIMIT, safe_regex
 
-USER_FAMILY = "user"
+USER_FAMILY = USER
 
 
 class UserType(namedtuple("UserType", "pattern regex matrix_type overrides serial")):

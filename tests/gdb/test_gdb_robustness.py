@@ -141,7 +141,11 @@ def test_a_bare_word_never_shadows_a_catalog_type(gdb, tmp_path):
     types.write_text("register Transform\nregister ^Eigen::Matrix<.*>$ --offset 4\n")
     shown, errors, _ = printed(gdb, matrices, ["eigen_affine", "eigen_world"],
                                env={"MATRIX_TYPES_FILE": str(types)})
-    assert shown == [expected["eigen_affine"], expected["eigen_world"]] and errors == ""
+    assert shown == [expected["eigen_affine"], expected["eigen_world"]]
+    # the line the catalog overrules is kept, and said so (issue 22)
+    assert errors == ("matrix: %s:2: ^Eigen::Matrix<.*>$ matches catalog types (eigen), which "
+                      "keep their reading; add --override-catalog to read them as registered\n"
+                      % types)
     types.write_text("register ^Eigen::Matrix<.*>$ --offset 4 --override-catalog\n")
     shown, _, _ = printed(gdb, matrices, ["eigen_world"], env={"MATRIX_TYPES_FILE": str(types)})
     assert shown != [expected["eigen_world"]]  # said explicitly: the registration reads it

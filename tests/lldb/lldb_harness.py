@@ -95,7 +95,8 @@ def run(program, commands, before=(), load=True, stop="stop_here", up=True, cwd=
         arguments += ["-o", "up"]
     for command in commands:
         arguments += ["-o", command]
-    arguments.append(program)
+    if program:  # None: no target yet (a command creates it)
+        arguments.append(program)
     completed = subprocess.run(arguments, capture_output=True, text=True, cwd=cwd or ROOT,
                                env=environment(env), timeout=timeout)
     return Run(completed.stdout, completed.stderr)

@@ -43,8 +43,9 @@ def test_expanding_an_unreadable_matrix_does_not_raise():
     run = lldb_harness.run(_build(("-g", "-O0")), ["frame variable -P 1 dangling",
                                                    "frame variable -P 1 null_ptr"])
     run.assert_clean()
-    assert run.output("frame variable -P 1 dangling")[0] == (
-        "(glm::mat4 *) dangling = 0x0000000000000010 <matrix: cannot read 64 bytes at 0x10> {")
+    # the marker alone, as for a readable matrix through a pointer (issue 22): no raw members
+    assert run.output("frame variable -P 1 dangling") == [
+        "(glm::mat4 *) dangling = 0x0000000000000010 <matrix: cannot read 64 bytes at 0x10>"]
     assert run.output("frame variable -P 1 null_ptr") == ["(glm::mat4 *) null_ptr = nullptr"]
 
 

@@ -53,10 +53,10 @@ def test_the_command_line_shows_no_children_and_calls_python_once_per_element(ma
     assert lines[1:] == ["  [0] = " + WORLD, "  [1] = " + dict(support.expectations())["mirror"],
                          "}"]
     assert calls == {"summary": 2 + 1, "children": 0}  # many's two, world_ptr's one
-    # through a pointer LLDB 16 goes on with the referent's own members: glm's, no parts
+    # through a pointer LLDB 16 would go on with the referent's own members (glm's):
+    # the summary alone, as GDB's `print *world_ptr` (issue 22)
     pointed = run.output("frame variable -P 1 world_ptr")
-    assert pointed[0].endswith(" " + WORLD + " {") and pointed[1] == "  value = {"
-    assert not any(line.strip().startswith(tuple(PARTS)) for line in pointed)
+    assert len(pointed) == 1 and pointed[0].endswith(" " + WORLD), pointed
     raw = lldb_harness.run(matrices, ["frame variable --raw world", "v -R world"])
     raw.assert_clean()
     for command in ("frame variable --raw world", "v -R world"):

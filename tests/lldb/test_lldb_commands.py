@@ -172,3 +172,65 @@ def test_children_follow_the_memory_and_the_settings(matrices):
         "(glm::mat4) world = T=(10, 2, 3) R[xyz]=(0°, 0°, 30°) S=(2, 3, 4)"]
     assert run.output("frame variable world.rotation") == [
         "(float[3]) rotation = (30°, 0°, 0°) ([0] = 30, [1] = 0, [2] = 0)"]
+
+
+# issue 22: where the README and the behaviour disagreed
+
+MISSING_MEMBER = "matrix register ^Plain$ --kind quaternion --x nope --y b --z b --w b"
+FAMILIES_USAGE = "usage: matrix disable|enable FAMILY (FAMILY: glm, eigen,"
+
+
+def test_a_registered_member_that_does_not_exist_is_named(matrices):
+    # registered before the program is loaded: said when a value is shown
+    early = lldb_harness.run(None, ["target create " + matrices, "breakpoint set -n stop_here",
+                                    "run", "up", "frame variable plain", "matrix plain"],
+                             before=[MISSING_MEMBER], stop=None, up=False)
+    early.assert_clean()
+    assert early.output(MISSING_MEMBER) == [
+        "registered ^Plain$: 4 float values, column-major, at offset 0"]
+    assert early.output("frame variable plain") == [
+        "(Plain) plain = <matrix: Plain has no member nope>"]
+    assert early.output("matrix plain") == ["<matrix: Plain has no member nope>"]
+    # registered where LLDB knows the type: refused at once, and gone
+    late = lldb_harness.run(matrices, [MISSING_MEMBER])
+    assert late.stderr == "error: Plain has no member nope\n"
+
+
+def test_a_registration_a_catalog_type_ignores_says_so(matrices):
+    run = lldb_harness.run(matrices, ["matrix register ^glm::mat4$", "frame variable world",
+                                      "matrix register ^D3DXMATRIX$ --layout row-major",
+                                      "matrix register ^glm::mat4$ --override-catalog"])
+    run.assert_clean()
+    note = run.output("matrix register ^glm::mat4$")[1]
+    # LLDB 16 spells glm's default qualifier (glm::packed_highp), later LLDBs omit it
+    assert note.startswith("matrix: glm::mat4 (glm::mat<4, 4, float") and note.endswith(
+        ") is a catalog type (glm), which keeps its reading; add --override-catalog to read "
+        "it as registered"), note
+    assert run.output("frame variable world") == ["(glm::mat4) world = " + WORLD]
+    assert run.output("matrix register ^D3DXMATRIX$ --layout row-major")[1].startswith(
+        "matrix: D3DXMATRIX is a catalog type (directx), which keeps its reading")
+    assert len(run.output("matrix register ^glm::mat4$ --override-catalog")) == 1
+
+
+def test_an_unknown_option_of_matrix_is_an_error_naming_it(matrices):
+    run = lldb_harness.run(matrices, ["matrix world --bogus"])
+    assert run.stderr == ("error: unknown option --bogus; usage: matrix EXPR [--order O] "
+                          "[--layout L] [--depth gl|d3d]\n")
+
+
+def test_matrix_disable_and_enable_one_family(matrices):
+    run = lldb_harness.run(matrices, [
+        "matrix disable glm", "frame variable world", "frame variable eigen_world",
+        "matrix world", "matrix enable glm", "frame variable world", "help matrix",
+        "matrix disable nosuch"])
+    assert run.output("matrix disable glm") == [
+        "matrix: glm disabled: its types show as the debugger shows them "
+        "(`matrix enable glm` turns it back on)"]
+    raw = run.output("frame variable world")
+    assert raw[0] == "(glm::mat4) world = {" and raw[1] == "  value = {", raw
+    assert run.output("frame variable eigen_world")[0].endswith(" = " + WORLD)  # eigen stays
+    assert "  summary:     " + WORLD in run.output("matrix world")  # the command reads it
+    assert run.output("matrix enable glm") == ["matrix: glm enabled: its types show as transforms"]
+    assert run.output("frame variable world", 1) == ["(glm::mat4) world = " + WORLD]
+    assert "matrix disable FAMILY / matrix enable FAMILY" in run.output("help matrix")
+    assert run.stderr.startswith("error: unknown family 'nosuch'; " + FAMILIES_USAGE)

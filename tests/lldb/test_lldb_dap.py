@@ -15,6 +15,8 @@ import lldb_harness
 from lldb_harness import support
 
 import dap_client
+import libraries
+from debugger_common import readout
 
 WORLD = dict(support.expectations())["world"]
 PARTS = {"translation": ["1", "2", "3"], "rotation": ["0", "0", "30"], "scale": ["2", "3", "4"]}
@@ -28,18 +30,22 @@ pytestmark = pytest.mark.skipif(shutil.which(lldb_harness.LLDB_VSCODE) is None,
 @pytest.fixture(scope="module")
 def session(matrices):
     """Stopped in main's frame after stop_here() returns: the matrices' own frame."""
+    yield from _session(matrices, "matrices.cpp", ["matrix register " + lldb_harness.USER_TYPE])
+
+
+def _session(program, fixture, commands):
+    """(client, frame id, {name: variable}) stopped at ``fixture``'s stop_here() call."""
     client = dap_client.DapClient([lldb_harness.LLDB_VSCODE], cwd=lldb_harness.ROOT,
                                   env=lldb_harness.environment())
     try:
         client.request("initialize", {"clientID": "vscode", "adapterID": "lldb-dap",
                                       "linesStartAt1": True, "columnsStartAt1": True,
                                       "pathFormat": "path", "supportsVariableType": True})
-        launch = client.send("launch", {"program": matrices, "cwd": lldb_harness.ROOT,
-                                        "initCommands": [lldb_harness.IMPORT, "matrix register "
-                                                         + lldb_harness.USER_TYPE]})
+        launch = client.send("launch", {"program": program, "cwd": lldb_harness.ROOT,
+                                        "initCommands": [lldb_harness.IMPORT] + list(commands)})
         client.event("initialized")
-        source = os.path.join(support.FIXTURES, "matrices.cpp")
-        line = lldb_harness.fixture_line("matrices.cpp", "    stop_here();")
+        source = os.path.join(support.FIXTURES, fixture)
+        line = lldb_harness.fixture_line(fixture, "    stop_here();")
         breakpoints = client.request("setBreakpoints", {"source": {"path": source},
                                                         "breakpoints": [{"line": line}]})
         assert breakpoints["breakpoints"][0]["verified"], breakpoints
@@ -116,3 +122,36 @@ def test_the_matrix_command_runs_in_the_debug_console(session):
     body = client.request("evaluate", {"expression": "`matrix world", "frameId": frame,
                                        "context": "repl"})
     assert "  summary:     " + WORLD in body["result"].splitlines()
+
+
+@pytest.fixture(scope="module")
+def kinds_session():
+    """user_kinds.cpp, every kind `matrix register` makes, and glm's quaternions."""
+    program = support.build("user_kinds.cpp", "clang++")
+    yield from _session(program, "user_kinds.cpp", libraries.USER_KINDS)
+
+
+def test_every_part_of_every_kind_shows_its_numbers(kinds_session):
+    """Issue 22: a quaternion's axis, angle and norm showed "float[3]", "float[1]" under
+    lldb-vscode-16; GDB 18's DAP shows "(0, 0, 1)", "(30°)", "(1)"."""
+    client, _, variables = kinds_session
+    seen = set()
+    for name in [name for name, _ in support.expectations("user_kinds.cpp")] + ["q", "f"]:
+        children = client.request("variables", {
+            "variablesReference": variables[name]["variablesReference"]})["variables"]
+        assert children, name
+        for child in children:
+            part = child["name"]
+            assert part in readout.PART_NAMES or part.startswith("row"), (name, child)
+            text = child["value"].strip()
+            # "(0.1, 0.2, 0.3)", "(30°)": numbers, never the array's type name
+            assert text.startswith("(") and text.endswith(")") and "[" not in text, (name, child)
+            numbers = text[1:-1].replace("°", "").split(", ")
+            assert all(float(number) == float(number) for number in numbers), (name, child)
+            seen.add(part)
+    assert {"axis", "angle", "norm", "quaternion", "translation", "rotation", "scale",
+            "shear", "row0"} <= seen
+    axis_and_angle = {child["name"]: child["value"].strip() for child in client.request(
+        "variables", {"variablesReference": variables["q"]["variablesReference"]})["variables"]}
+    assert axis_and_angle["norm"] == "(1)"
+    assert axis_and_angle["angle"].endswith("°)")

@@ -67,11 +67,16 @@ def test_a_pointer_shows_its_address_then_the_summary(any_build):
     assert int(address, 16) != 0 and summary == WORLD
 
 
-def test_a_reference_shows_the_summary(any_build):
-    line = listing(any_build).first("frame variable world_ref")
-    # LLDB 16 goes on with the referent's children (": {"), later LLDBs do not
-    assert line.startswith("(glm::mat4 &) world_ref = 0x")
-    assert line.endswith(" " + WORLD + ": {") or line.endswith(" " + WORLD)
+def test_a_reference_or_pointer_shows_the_summary_alone(any_build):
+    """Issue 22: LLDB 16 went on with the referent's raw members (": {" and glm's value =
+    {...}) where GDB's `print world_ref` shows the summary alone."""
+    run = listing(any_build)
+    lines = run.output("frame variable world_ref")
+    assert len(lines) == 1 and lines[0].startswith("(glm::mat4 &) world_ref = 0x"), lines
+    assert lines[0].endswith(" " + WORLD)
+    pointed = run.output("frame variable -P 1 world_ptr")
+    assert len(pointed) == 1 and pointed[0].startswith("(glm::mat4 *) world_ptr = 0x"), pointed
+    assert pointed[0].endswith(" " + WORLD)
 
 
 def test_arrays_of_matrices_and_std_vector(any_build):
