@@ -208,7 +208,8 @@ matrix load FILE
     directory is read when the printers load if the debugger trusts the
     directory (GDB: auto-load safe-path; LLDB: target.load-cwd-lldbinit), as is
     the file named by $MATRIX_TYPES_FILE.
-matrix scan EXPR [--field MEMBER] [--count N] [--list KIND] [--limit K] [--layout L]
+matrix scan EXPR [--field MEMBER] [--count N] [--list KIND] [--limit K]
+            [--layout L]
     Every matrix of an array, std::array, std::vector or pointer (--count N):
     counts per kind and flag, the first K of each anomaly, ranges; --list KIND
     lists every element of a kind or flag, --layout L reads plain arrays in L.

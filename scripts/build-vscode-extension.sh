@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Package the VS Code extension (vscode/ with the printers bundled) into a .vsix, offline.
 #   bash scripts/build-vscode-extension.sh [OUT.vsix]    (default: build/matrix-printers.vsix)
-# Needs @vscode/vsce, which `scripts/install-deps.sh --vscode` installs.
+# Needs @vscode/vsce in $MATRIX_VSCODE_TOOLS (default /opt/matrix-vscode), which
+# `scripts/install-deps.sh --test` installs there (its only option).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$PWD

@@ -96,7 +96,8 @@ def test_every_setting_exists_with_its_default():
 
 
 # placeholders of the command table, filled with harmless values
-_FILL = {"NAME": "precision", "VALUE": "6", "REGEX": "^ReadmeCheck$", "[NAME]": "precision"}
+_FILL = {"NAME": "precision", "VALUE": "6", "REGEX": "^ReadmeCheck$", "[NAME]": "precision",
+         "FAMILY": "glm"}
 
 
 def concrete(command):
@@ -173,3 +174,36 @@ def test_the_layout_section_names_every_module_and_only_real_ones():
             modules.update(name for name in files
                            if name.endswith(".py") and name not in ("__init__.py", "__main__.py"))
         assert named == modules, (package, sorted(named ^ modules))
+
+
+def test_every_commands_options_are_those_help_matrix_gives():
+    """Issue 22: the table left out `matrix scan --layout`; each command row is its usage line
+    in `help matrix` (GDB and LLDB), options and all."""
+    rows = table_after(["GDB", "LLDB", "what it does"])
+    gdb_help, lldb_help = gdb("help matrix"), lldb("help matrix")
+    words = {"gdb": " ".join(gdb_help.split()), "lldb": " ".join(lldb_help.split())}
+    for gdb_cell, lldb_cell, _ in rows:
+        for command, debugger in ((code(gdb_cell), "gdb"), (code(lldb_cell), "lldb")):
+            if command.startswith("matrix ") and "NAME" not in command and \
+                    not command.startswith("matrix register"):  # wrapped, its values spelled out
+                assert command in words[debugger], (debugger, command)
+                # the whole usage: no option of the help's left out at the end
+                after = words[debugger].split(command, 1)[1]
+                assert not after.startswith(" ["), (debugger, command, after[:40])
+    # the register line is wrapped in the help: its options are all there
+    register = code(rows[1][0])
+    for option in re.findall(r"--[a-z-]+|--MEMBER", register):
+        assert option in gdb_help and option in lldb_help, option
+
+
+def test_scripts_name_only_options_install_deps_takes():
+    """Issue 22: build-vscode-extension.sh named an `install-deps.sh --vscode` that is not."""
+    scripts = os.path.join(support.ROOT, "scripts")
+    with open(os.path.join(scripts, "install-deps.sh"), encoding="utf-8") as handle:
+        accepted = set(re.findall(r'"\$\{1:-\}" = "(--[a-z-]+)"', handle.read()))
+    assert accepted == {"--test"}
+    texts = [readme()] + [open(os.path.join(scripts, name), encoding="utf-8").read()
+                          for name in sorted(os.listdir(scripts)) if name.endswith(".sh")]
+    for text in texts:
+        for option in re.findall(r"install-deps\.sh`? (--[a-z-]+)", text):
+            assert option in accepted, option
