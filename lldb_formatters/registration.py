@@ -171,6 +171,8 @@ def set_family_enabled(debugger, family, enabled):
         else:
             matrix.DeleteTypeSummary(specifier)
             matrix.DeleteTypeSynthetic(specifier)
+    if family == catalog.STRUCTURE_FAMILY:
+        _add_structural_types(matrix)
     if family == catalog.ARRAY_FAMILY:
         for specifier in _array_specifiers:
             if enabled:
@@ -208,7 +210,17 @@ def is_structural_type(sbtype, internal_dict=None):
     """The recognizer of types read by their structure (debugger_common.structure): LLDB asks
     once per type and keeps the answer.  Their summary keeps LLDB's children, as a plain
     array's does: a candidate whose numbers are no transform shows as without us."""
-    return _family_of(sbtype) == catalog.STRUCTURE_FAMILY
+    return _family_of(sbtype) == catalog.STRUCTURE_FAMILY and \
+        catalog.STRUCTURE_FAMILY not in _disabled()
+
+
+def _add_structural_types(matrix):
+    """The structural recognizer's summary; adding it again empties LLDB's format cache, so
+    its recognizer is asked anew (after `matrix enable|disable structure`)."""
+    if _RECOGNIZER is not None:
+        matrix.AddTypeSummary(lldb.SBTypeNameSpecifier(
+            _module + ".registration.is_structural_type", _RECOGNIZER),
+            _summary("matrix_summary", _ARRAY_SUMMARY_OPTIONS))
 
 
 def _family_of(sbtype):
@@ -240,10 +252,7 @@ def register_all(debugger, module_name):
         add_matrix_pattern(debugger, pattern, catalog.PATTERN_FAMILIES[pattern])
     load_registrations(debugger)
     matrix = category(debugger)
-    if _RECOGNIZER is not None:  # types read by their structure (debugger_common.structure)
-        matrix.AddTypeSummary(lldb.SBTypeNameSpecifier(
-            _module + ".registration.is_structural_type", _RECOGNIZER),
-            _summary("matrix_summary", _ARRAY_SUMMARY_OPTIONS))
+    _add_structural_types(matrix)  # types read by their structure (debugger_common.structure)
     # plain arrays get a summary only, and keep their own children; the summary
     # function returns "" when the numbers are no transform
     _array_specifiers[:] = [lldb.SBTypeNameSpecifier(pattern, True)

@@ -35,3 +35,12 @@ def test_look_alikes_keep_lldbs_own_output(program):
     loaded.assert_clean()
     for command in commands:
         assert loaded.output(command) == bare.output(command), command
+
+
+def test_the_structure_family_switch_turns_the_rule_off(program):
+    commands = ["frame variable ray", "frame variable orientation"]
+    disabled = lldb_harness.run(program, ["matrix disable structure"] + commands)
+    bare = lldb_harness.run(program, commands, load=False)
+    disabled.assert_clean()
+    for command in commands:
+        assert disabled.output(command) == bare.output(command), command
