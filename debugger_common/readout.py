@@ -14,7 +14,8 @@ import traceback
 from matrix_decompose.decomposition import decompose
 from matrix_decompose.formatting import degree_sign, encodes_degree_sign, triple
 from matrix_decompose.planar import decompose_planar
-from matrix_decompose.quaternion import read_quaternion, read_rotator, read_trs
+from matrix_decompose.quaternion import (read_dual_quaternion, read_quaternion, read_rotator,
+                                         read_trs)
 
 from . import catalog
 from .catalog import array_layout, assumed_layout
@@ -201,6 +202,8 @@ def _read_kind(kind, values, order, dtype):
         return decompose_planar(values, dtype)
     if kind == catalog.ROTATOR:
         return read_rotator(values, dtype)
+    if kind == catalog.DUAL_QUATERNION:
+        return read_dual_quaternion(values, order, dtype)
     raise ValueError(INCOMPLETE_MESSAGE if kind == catalog.INCOMPLETE else
                      "unknown kind %r" % (kind,))
 

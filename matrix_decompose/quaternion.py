@@ -145,6 +145,27 @@ def read_trs(values, order="xyz", dtype="float64"):
     return read_quaternion(values[3:7], order, dtype, values[:3], values[7:10])
 
 
+def read_dual_quaternion(values, order="xyz", dtype="float64"):
+    """Read a rigid transform stored as a dual quaternion: ``values`` = real w, x, y, z (the
+    rotation), then dual w, x, y, z.  The translation is the vector part of
+    2 dual conj(real) / |real|^2 (glm and the others build dual = t real / 2); it reads as a
+    TRS of scale 1, with the real part's norm flagged as a quaternion's is.
+
+    >>> read_dual_quaternion((1, 0, 0, 0,  0, 0.5, 1, 1.5)).summary()
+    'T=(1, 2, 3) R[xyz]=(0°, 0°, 0°) S=(1, 1, 1)'
+    """
+    real_w, real_x, real_y, real_z, dual_w, dual_x, dual_y, dual_z = (float(v) for v in values)
+    norm2 = real_w * real_w + real_x * real_x + real_y * real_y + real_z * real_z
+    scale = 2.0 / norm2 if norm2 else 0.0
+    # dual conj(real) = (dw, D)(rw, -R): its vector part rw D - dw R - D x R
+    translation = (
+        scale * (real_w * dual_x - dual_w * real_x - (dual_y * real_z - dual_z * real_y)),
+        scale * (real_w * dual_y - dual_w * real_y - (dual_z * real_x - dual_x * real_z)),
+        scale * (real_w * dual_z - dual_w * real_z - (dual_x * real_y - dual_y * real_x)))
+    return read_trs(translation + (real_w, real_x, real_y, real_z) + (1.0, 1.0, 1.0), order,
+                    dtype)
+
+
 def read_rotator(values, dtype="float64"):
     """Unreal's FRotator: (pitch, yaw, roll) in degrees, as stored."""
     return RotatorReading(tuple(float(value) for value in values), dtype)

@@ -21,7 +21,7 @@ from matrix_decompose.kinds import SHAPE_COUNTS
 from matrix_decompose.layout import COLUMN_MAJOR, ROW_MAJOR
 
 from .arrays import ARRAY_BASES, ARRAY_FAMILY, array_type
-from .model import (MATRIX, PLANAR, QUATERNION, ROTATOR, SCALAR_SIZES, TRS, MatrixType,
+from .model import (DUAL_QUATERNION, MATRIX, PLANAR, QUATERNION, ROTATOR, SCALAR_SIZES, TRS, MatrixType,
                     quaternion_elements, strided)
 
 def base_name(name: str) -> str:
@@ -190,6 +190,16 @@ def _named_quaternion(names):
 _eigen_quaternion = _quaternion("xyzw", {})
 
 
+def _glm_dual_quaternion(arguments, size):
+    """glm::tdualquat<T, Q>: two glm::qua members, ``real`` and ``dual``, found by name."""
+    scalar = _scalar(arguments[0]) if arguments else None
+    if scalar is None:
+        return None
+    return MatrixType(None, scalar, None, COLUMN_MAJOR, 0, DUAL_QUATERNION, None,
+                      tuple(("%s.%s" % (part, axis), 0) for part in ("real", "dual")
+                            for axis in "wxyz"))
+
+
 def _eigen_map(arguments, size):
     """Eigen::Map<Matrix4f> (and the other fixed matrices), Map<Quaternionf>: the numbers
     are where m_data points (a quaternion's: m_coeffs.m_data).
@@ -326,6 +336,7 @@ TABLE = {
         "glm::detail::tmat3x3": _templated_matrix((3, 3), COLUMN_MAJOR),
         "glm::qua": _named_quaternion(("w", "x", "y", "z")),
         "glm::tquat": _named_quaternion(("w", "x", "y", "z")),
+        "glm::tdualquat": _glm_dual_quaternion,
     },
     "eigen": {
         "Eigen::Matrix": _eigen_matrix,
