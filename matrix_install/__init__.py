@@ -255,7 +255,10 @@ def probe_gdb(gdb):
     python = _python_line(_run([gdb, "-nx", "-batch", "-ex", "python " + _PYTHON_PROBE,
                                 "-ex", "python " + _PYTHON_PRINT]))
     listing = _run([gdb, "-batch", "-ex", "info pretty-printer"])
-    return version, python, "matrix" in listing.split()
+    # the collection's own line, not a message that merely names it ("matrix printers not
+    # loaded: ...")
+    loads = any(line.strip() == "matrix" for line in listing.splitlines())
+    return version, python, loads, listing
 
 
 def probe_lldb(lldb):
@@ -263,15 +266,39 @@ def probe_lldb(lldb):
     python = _python_line(_run([lldb, "--no-lldbinit", "-b", "-o", "script " + _PYTHON_PROBE,
                                 "-o", "script " + _PYTHON_PRINT]))
     listing = _run([lldb, "-b", "-o", "type category list"])
-    return version, python, "matrix" in listing
+    loads = re.search(r"^Category: matrix\b", listing, re.M) is not None
+    return version, python, loads, listing
+
+
+# what a debugger says when our init line is there but loading fails (gdb_printers/load.py's
+# "matrix printers not loaded: ...", a `source` or `command script import` error)
+_LOAD_FAILURE = re.compile(r"not loaded|error|cannot|failed|no such file|traceback", re.I)
+
+
+def load_state(loads, installed, output):
+    """"yes"; "no (not installed ...)"; or "fails: REASON" -- the debugger's first line that
+    says why, from ``output`` (what it printed at start-up).
+
+    >>> load_state(False, True, "error: module importing failed: No module named 'x'")
+    "fails: error: module importing failed: No module named 'x'"
+    """
+    if loads:
+        return "yes"
+    if not installed:
+        return "no (not installed: `matrix-printers install` adds it)"
+    reasons = [line.strip() for line in output.splitlines() if _LOAD_FAILURE.search(line)]
+    return "fails: " + (reasons[0] if reasons else "the init file's line loads nothing")
 
 
 def status():
     lines = ["package: %s" % PACKAGE_ROOT]
+    installed = {}
     for debugger, (path, line) in init_files().items():
         try:
-            state = "installed" if line in (_read_lines(path) or []) else "not installed"
+            installed[debugger] = line in (_read_lines(path) or [])
+            state = "installed" if installed[debugger] else "not installed"
         except InstallError as error:
+            installed[debugger] = False
             state = "not readable: %s" % error
         lines.append("%s init file %s: %s" % (debugger, path, state))
     for name, path, probe, what in (("gdb", find_gdb(), probe_gdb, "printers"),
@@ -279,9 +306,10 @@ def status():
         if path is None:
             lines.append("%s: not found" % name)
             continue
-        version, python, loads = probe(path)
-        lines.append("%s %s: %s; Python %s; %s load: %s" % (name, path, version, python, what,
-                                                           "yes" if loads else "no"))
+        version, python, loads, output = probe(path)
+        lines.append("%s %s: %s; Python %s; %s load: %s" % (
+            name, path, version, python, what,
+            load_state(loads, installed.get(name, False), output)))
     return "\n".join(lines)
 
 

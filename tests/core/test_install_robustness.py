@@ -6,6 +6,7 @@ init file it must not edit is refused in one line with exit status 1 -- never a 
 
 import glob
 import os
+import shutil
 import subprocess
 import sys
 
@@ -177,3 +178,25 @@ def test_status_reports_numpy_as_the_shells_lldb_sees_it():
                           env=environ)
     line = next(line for line in done.stdout.splitlines() if "formatters load" in line)
     assert "; numpy " in line and "no numpy" not in line, line
+
+
+def test_status_tells_not_installed_loads_and_fails_apart(tmp_path, monkeypatch):
+    """`printers load:` says which: not installed, yes, or fails with the debugger's reason."""
+    if shutil.which("gdb") is None:
+        pytest.skip("gdb is not installed")
+    monkeypatch.setenv("HOME", str(tmp_path))
+    monkeypatch.setattr(install, "find_lldb", lambda: None)
+    assert "printers load: no (not installed" in install.status()
+    (tmp_path / ".gdbinit").write_text(install.gdb_line() + "\n")
+    assert "printers load: yes" in install.status()
+    # a broken install: the init file's line is ours, but only load.py is left of the package
+    # (before, `status` said "yes": GDB's "matrix printers not loaded: ..." names the word)
+    broken = tmp_path / "broken"
+    (broken / "gdb_printers").mkdir(parents=True)
+    shutil.copy(os.path.join(install.PACKAGE_ROOT, "gdb_printers", "load.py"),
+                str(broken / "gdb_printers"))
+    monkeypatch.setattr(install, "PACKAGE_ROOT", str(broken))
+    (tmp_path / ".gdbinit").write_text(install.gdb_line() + "\n")
+    found = [line for line in install.status().splitlines() if "printers load:" in line]
+    assert found and "printers load: fails: " in found[0] and "matrix_decompose" in found[0], \
+        found

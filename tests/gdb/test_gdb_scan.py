@@ -190,7 +190,7 @@ def test_count_nonfinite(gdb, scan_program):
 def test_status_reports_numpy_in_gdbs_python(gdb):
     import subprocess
     import matrix_install as install
-    _, python, _ = install.probe_gdb(gdb)
+    _, python, _, _ = install.probe_gdb(gdb)
     if gdb == gdb13():  # Debian's GDB embeds /usr/bin/python3: ask that Python directly
         version = subprocess.run(["/usr/bin/python3", "-c", "import numpy; print(numpy."
                                   "__version__)"], capture_output=True, text=True).stdout.strip()

@@ -116,7 +116,7 @@ def test_status_reports_numpy_in_lldbs_python(monkeypatch):
     import matrix_install as install
     from scan_fixture import SYSTEM
     monkeypatch.setenv("PATH", SYSTEM["PATH"])
-    _, python, _ = install.probe_lldb("lldb-16")
+    _, python, _, _ = install.probe_lldb("lldb-16")
     version = subprocess.run(["/usr/bin/python3", "-c", "import numpy; print(numpy.__version__)"],
                              capture_output=True, text=True).stdout.strip()
     assert version and python.endswith("; numpy " + version), python
