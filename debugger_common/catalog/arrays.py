@@ -46,11 +46,14 @@ def _array_pattern(element, dimensions):
 # canonical element type) -- qualified names and the usual scalar typedefs only: a
 # summary, even "", changes how LLDB lays out char[4][4]
 ARRAY_ELEMENT_TYPEDEFS = (r"([A-Za-z_][A-Za-z_0-9]*::)+[A-Za-z_][A-Za-z_0-9]*",
-                          r"(GLfloat|GLdouble|real|Real|Scalar|scalar|value_type)")
+                          r"(GLfloat|GLdouble|FLOAT|DOUBLE|real|Real|Scalar|scalar|value_type|"
+                          r"float32_t|float64_t|f32|f64)")
+# every shape for the plain scalars and the usual typedefs (Direct3D's FLOAT[3][4], GLfloat[16]);
+# a qualified element name only as a 4x4 (osg)
 ARRAY_PATTERNS = tuple(_array_pattern("(%s)" % "|".join(SCALAR_SIZES), dimensions)
                        for dimensions in ARRAY_SHAPES) + \
-    tuple(_array_pattern(element, (4, 4)) for element in ARRAY_ELEMENT_TYPEDEFS) + \
-    ARRAY_CLASS_PATTERNS
+    tuple(_array_pattern(ARRAY_ELEMENT_TYPEDEFS[1], dimensions) for dimensions in ARRAY_SHAPES) + \
+    (_array_pattern(ARRAY_ELEMENT_TYPEDEFS[0], (4, 4)),) + ARRAY_CLASS_PATTERNS
 
 
 def array_type(scalar, dimensions):
