@@ -160,6 +160,30 @@ _KIND_MEMBERS = {MATRIX: (), "basis-origin": ("basis", "origin"), QUATERNION: ("
 
 def user_matrix_type(layout, scalar, offset, shape, kind, stride, components, members):
     """The MatrixType a ``matrix register`` line describes (see register_user_type)."""
+    offset, shape = _checked_options(scalar, offset, shape, kind, stride, components, members)
+    layout = normalize_layout(layout)
+    size = SCALAR_SIZES[scalar]
+    if kind == MATRIX:
+        if stride is None:
+            return MatrixType(USER_FAMILY, scalar, shape, layout, offset)
+        steps = (size, int(stride)) if layout == COLUMN_MAJOR else (int(stride), size)
+        return strided(USER_FAMILY, scalar, shape, layout, steps[0], steps[1], offset)
+    if kind == PLANAR:
+        return _user_planar(scalar, offset, shape[0], layout)
+    if kind == QUATERNION and not members:
+        return MatrixType(USER_FAMILY, scalar, None, COLUMN_MAJOR, offset, QUATERNION,
+                          quaternion_elements(components, scalar, offset))
+    missing = [name for name in _KIND_MEMBERS[kind] if name not in members]
+    if missing:
+        raise ValueError("kind %s needs --%s NAME" % (kind, missing[0]))
+    return MatrixType(USER_FAMILY, scalar, (3, 4) if kind == "basis-origin" else None,
+                      ROW_MAJOR if kind == "basis-origin" else COLUMN_MAJOR, 0,
+                      MATRIX if kind == "basis-origin" else kind, None,
+                      _user_members(kind, members, size, scalar, components, stride))
+
+
+def _checked_options(scalar, offset, shape, kind, stride, components, members):
+    """(offset, shape) of a registration's options, checked; ValueError says what is wrong."""
     if scalar not in SCALAR_SIZES:
         raise ValueError("unknown scalar %r (expected float or double)" % (scalar,))
     offset = int(offset)
@@ -178,44 +202,36 @@ def user_matrix_type(layout, scalar, offset, shape, kind, stride, components, me
     unknown = sorted(set(members) - set(_KIND_MEMBERS[kind]))
     if unknown:
         raise ValueError("kind %s has no member %s" % (kind, unknown[0]))
-    layout = normalize_layout(layout)
     size = SCALAR_SIZES[scalar]
     if stride is not None and (int(stride) < size or int(stride) % size):
         raise ValueError("stride must be a positive multiple of %d bytes, got %s" % (size, stride))
-    if kind == MATRIX:
-        if stride is None:
-            return MatrixType(USER_FAMILY, scalar, shape, layout, offset)
-        rows, columns = shape
-        steps = (size, int(stride)) if layout == COLUMN_MAJOR else (int(stride), size)
-        return strided(USER_FAMILY, scalar, shape, layout, steps[0], steps[1], offset)
-    if kind == PLANAR:
-        # (2, 3): six scalars, the bottom row (0, 0, 1) implied; (3, 3): all nine
-        rows = shape[0]
-        stored = [(r, c) for c in range(3) for r in range(rows)] if layout == COLUMN_MAJOR \
-            else [(r, c) for r in range(rows) for c in range(3)]
-        wanted = _PLANAR_ORDER[:6 if rows == 2 else 9]
-        return MatrixType(USER_FAMILY, scalar, None, COLUMN_MAJOR, offset, PLANAR,
-                          tuple(offset + stored.index(place) * size for place in wanted))
-    if kind == QUATERNION and not members:
-        return MatrixType(USER_FAMILY, scalar, None, COLUMN_MAJOR, offset, QUATERNION,
-                          quaternion_elements(components, scalar, offset))
-    missing = [name for name in _KIND_MEMBERS[kind] if name not in members]
-    if missing:
-        raise ValueError("kind %s needs --%s NAME" % (kind, missing[0]))
+    return offset, shape
+
+
+def _user_planar(scalar, offset, rows, layout):
+    """A 2D affine of ``rows`` x 3 in ``layout`` (2: six scalars, the bottom row (0, 0, 1)
+    implied; 3: all nine), its elements in PLANAR's order."""
+    size = SCALAR_SIZES[scalar]
+    stored = [(r, c) for c in range(3) for r in range(rows)] if layout == COLUMN_MAJOR \
+        else [(r, c) for r in range(rows) for c in range(3)]
+    wanted = _PLANAR_ORDER[:6 if rows == 2 else 9]
+    return MatrixType(USER_FAMILY, scalar, None, COLUMN_MAJOR, offset, PLANAR,
+                      tuple(offset + stored.index(place) * size for place in wanted))
+
+
+def _user_members(kind, members, size, scalar, components, stride):
+    """(member path, bytes after it) per scalar of a quaternion, TRS or basis-origin kind."""
     if kind == QUATERNION:
-        found = tuple((members[name], 0) for name in "wxyz")
-        return MatrixType(USER_FAMILY, scalar, None, COLUMN_MAJOR, 0, QUATERNION, None, found)
+        return tuple((members[name], 0) for name in "wxyz")
     if kind == TRS:
         rotation = quaternion_elements(components, scalar)
-        found = tuple((members["translation"], i * size) for i in range(3)) + \
+        return tuple((members["translation"], i * size) for i in range(3)) + \
             tuple((members["rotation"], extra) for extra in rotation) + \
             tuple((members["scale"], i * size) for i in range(3))
-        return MatrixType(USER_FAMILY, scalar, None, COLUMN_MAJOR, 0, TRS, None, found)
     # basis-origin: a 3x4 row-major matrix, basis rows ``stride`` apart, the origin elsewhere
     row_stride = int(stride) if stride is not None else 3 * size
-    found = tuple((members["basis"], r * row_stride + c * size) if c < 3
-                  else (members["origin"], r * size) for r in range(3) for c in range(4))
-    return MatrixType(USER_FAMILY, scalar, (3, 4), ROW_MAJOR, 0, MATRIX, None, found)
+    return tuple((members["basis"], r * row_stride + c * size) if c < 3
+                 else (members["origin"], r * size) for r in range(3) for c in range(4))
 
 
 # a name: word characters, ::, <>, commas, spaces, & and escaped punctuation (\*, \.)

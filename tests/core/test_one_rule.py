@@ -38,11 +38,18 @@ def test_every_array_shape_is_a_matrix_and_has_an_lldb_pattern(scalar, dimension
         assert _lldb_matches(_spelled(scalar, dimensions, space))
 
 
+@pytest.mark.parametrize("name", ["GLfloat [16]", "FLOAT [3][4]", "Real [3][3]", "f32 [4][4]",
+                                  "osg::Matrixd::value_type [4][4]"])
+def test_the_usual_scalar_typedefs_have_an_lldb_pattern_in_every_shape(name):
+    assert _lldb_matches(name)
+
+
 @pytest.mark.parametrize("name", [
     "int [16]", "char [4][4]", "unsigned char [16]", "long double [16]", "float [4]",
     "float [2][2]", "double [4][3]", "float [4][4][4]", "float [9]", "double [12]",
-    # a typedef'd element: only the 4x4 (osg's value_type _mat[4][4])
-    "GLfloat [3][3]", "Real [16]", "osg::Matrixd::value_type [3][4]", "mychar [4][4]"])
+    # a qualified typedef'd element: only the 4x4 (osg's value_type _mat[4][4]); other
+    # typedefs only the usual scalar names
+    "osg::Matrixd::value_type [3][4]", "mychar [4][4]", "GLint [16]", "Real [4][3]"])
 def test_no_lldb_array_pattern_takes_another_array(name):
     assert _lldb_matches(name) == []
 
