@@ -59,6 +59,27 @@ class Garbage(ValueError):
     """The container's own numbers say it is no container; the message is the marker text."""
 
 
+class Lost(Exception):
+    """The session is gone (a closed connection, an exited process): the scan stops there,
+    keeping what it scanned; the message is the debugger's own words."""
+
+
+def watching(read, lost):
+    """``read`` that, where it fails, asks ``lost(error)`` whether the session is gone: a
+    message (raised as Lost) or None (the memory is unreadable, the error goes on)."""
+    def watched(address, size):
+        try:
+            return read(address, size)
+        except (KeyboardInterrupt, Lost):
+            raise
+        except Exception as error:
+            message = lost(error)
+            if message:
+                raise Lost(message) from None
+            raise
+    return watched
+
+
 def reader_over(data):
     """(address, read) over a value's own bytes (a history value not in memory), based at a
     non-zero address so that the null-pointer check does not fire."""
@@ -133,6 +154,7 @@ class Scan:
         self.low = [math.inf] * 9   # translation, scale, rotation: min of each component
         self.high = [-math.inf] * 9
         self.interrupted = False
+        self.lost = None     # the debugger's words when the session was lost mid-scan
         self.notes = []      # one-line notes under the header (no numpy)
         self.engine = None   # "numpy 1.24.2" when the numpy path ran
         self.layout = None   # the layout the elements were read in
@@ -208,7 +230,8 @@ def scan(matrix_type, read, address, count, stride, settings, limit=5, listed=No
 
     ``read(address, size)`` returns bytes or raises (unreadable memory);
     KeyboardInterrupt from it, or ``interrupted()`` returning True between
-    chunks, ends the scan keeping what was scanned.  ``layout`` is the
+    chunks, ends the scan keeping what was scanned; so does Lost from it (the
+    session is gone), whose message the report gives.  ``layout`` is the
     layout of plain arrays (None: the first element that fits decides).
     Raises Garbage for a container that cannot be one.  Returns a Scan.
     """
@@ -258,6 +281,9 @@ def scan(matrix_type, read, address, count, stride, settings, limit=5, listed=No
     except KeyboardInterrupt:
         result.restore(saved)
         result.interrupted = True
+    except Lost as error:
+        result.restore(saved)
+        result.lost = str(error) or "the session is gone"
     result.layout = state["layout"]
     result.plain = matrix_type.layout is None
     return result
@@ -266,7 +292,7 @@ def scan(matrix_type, read, address, count, stride, settings, limit=5, listed=No
 def _read(read, address, size):
     try:
         data = read(address, size)
-    except KeyboardInterrupt:
+    except (KeyboardInterrupt, Lost):
         raise
     except Exception:
         return None
@@ -401,6 +427,8 @@ def report(result, description, expression, order):
     if result.interrupted:
         lines.append("interrupted: the counts cover elements 0 to %d (%d of %d)" % (
             result.done - 1, result.done, result.total))
+    if result.lost:
+        lines.append("stopped: %s; the counts cover %s" % (result.lost, covered(result)))
     lines.append("kinds: " + "  ".join("%s %d" % (name, result.kinds[name]) for name in KINDS))
     lines.append("flags: " + "  ".join("%s %d" % (name, result.flags[name]) for name in FLAGS))
     counts = dict(result.kinds, **result.flags)
@@ -430,6 +458,13 @@ def report(result, description, expression, order):
                 name, triple(result.low[start:start + 3], digits, 0.0, unit),
                 triple(result.high[start:start + 3], digits, 0.0, unit)))
     return "\n".join(lines)
+
+
+def covered(result):
+    """"elements 0 to 99 (100 of 1000)", or "no element (0 of 1000)"."""
+    if not result.done:
+        return "no element (0 of %d)" % result.total
+    return "elements 0 to %d (%d of %d)" % (result.done - 1, result.done, result.total)
 
 
 def count_nonfinite(matrix_type, read, address, count, stride):

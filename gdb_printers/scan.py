@@ -49,13 +49,54 @@ def _progress(done, total):
     gdb.flush()
 
 
+_TARGETS = {"native": "live process", "core": "core file", "remote": "remote target",
+            "extended-remote": "remote target"}
+
+
+def reader_line(read_is_process=True):
+    """The report's line naming what the scan read: always GDB's own reading of the
+    selected inferior (a core file's contents for a core, the server's for a remote),
+    never /proc/PID/mem."""
+    if not read_is_process:
+        return "reader: the value's own bytes"
+    connection = getattr(gdb.selected_inferior(), "connection", None)  # GDB 11 and later
+    kind = getattr(connection, "type", None)
+    what = _TARGETS.get(kind, kind or "no target")
+    if kind != "native" and getattr(connection, "details", None):
+        what += " %s" % connection.details
+    return "reader: GDB's read_memory (%s)" % what
+
+
+def _lost(error):
+    """GDB's words when the session is gone (a closed connection, an exited process) after
+    ``error``, else None."""
+    text = str(error)
+    inferior = gdb.selected_inferior()
+    if not inferior.is_valid() or not inferior.pid:
+        return text if "connection" in text.lower() or "remote" in text.lower() else \
+            "no process (%s)" % text
+    if getattr(getattr(inferior, "connection", None), "type", None) == "native":
+        try:
+            with open("/proc/%d/stat" % inferior.pid, encoding="ascii", errors="replace") as stat:
+                state = stat.read().rsplit(")", 1)[1].split()[0]
+        except (OSError, IndexError):
+            state = "X"
+        if state in ("Z", "X"):
+            return "process %d exited" % inferior.pid
+    return None
+
+
 def _scan(expression, options):
     """(the scan's result, what was scanned) of ``matrix scan EXPR OPTIONS``."""
     container = locate(gdb.parse_and_eval(expression), options["count"])
     matrix_type, offset, description = element_matrix(container, options["field"])
-    return scan.scan(matrix_type, container.read, container.address + offset, container.count,
-                     container.stride, SETTINGS, limit=options["limit"], listed=options["list"],
-                     layout=options["layout"], progress=_progress), description
+    if container.read_is_process:
+        container.read = scan.watching(container.read, _lost)
+    result = scan.scan(matrix_type, container.read, container.address + offset,
+                       container.count, container.stride, SETTINGS, limit=options["limit"],
+                       listed=options["list"], layout=options["layout"], progress=_progress)
+    result.notes.append(reader_line(container.read_is_process))
+    return result, description
 
 
 class ScanCommand(gdb.Command):

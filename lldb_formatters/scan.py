@@ -28,27 +28,84 @@ def _falling_back(fast, slow):
     return read
 
 
+SLOW_READER = "SBProcess.ReadMemory"
+
+
+def _status(pid):
+    """{field: value} of /proc/PID/status; {} when it cannot be read."""
+    try:
+        with open("/proc/%d/status" % pid, encoding="utf-8", errors="replace") as handle:
+            return dict(line.rstrip("\n").split(":\t", 1) for line in handle if ":\t" in line)
+    except (OSError, ValueError):
+        return {}
+
+
+_SERVERS = ("lldb-server", "debugserver")
+
+
+def _our_server(pid):
+    """Whether process ``pid`` is an lldb-server or debugserver that this process started
+    (a wheel's lldb-server runs under ld-linux: its program is one of the first arguments)."""
+    import os
+    if int(_status(pid).get("PPid", "0") or 0) != os.getpid():
+        return False
+    try:
+        with open("/proc/%d/cmdline" % pid, "rb") as handle:
+            arguments = handle.read(4096).split(b"\0")[:2]
+    except OSError:
+        return False
+    return any(os.path.basename(argument.decode("utf-8", "replace")).startswith(_SERVERS)
+               for argument in arguments)
+
+
+def _same_memory(process):
+    """(True, why) when ``process`` is a live process that this LLDB debugs on this host, so
+    that /proc/PID/mem holds the memory LLDB reads; else (False, why not).
+
+    Not for a core file (its pid may belong to the very process it was written from, still
+    running: other memory), a remote target (even one on this machine: the pid is the
+    server's to interpret), nor a pid whose tracer is not an lldb-server or debugserver
+    this process started.
+    """
+    plugin = process.GetPluginName() or ""
+    if plugin != "gdb-remote":
+        return False, "core file" if "core" in plugin else "%s process" % (plugin or "no")
+    platform = process.GetTarget().GetPlatform()
+    is_host = getattr(platform, "IsHost", None)  # LLDB 23; LLDB 16 has the name only
+    if platform.GetName() != "host" or (is_host is not None and not is_host()):
+        return False, "remote platform %s" % platform.GetName()
+    if process.GetState() != lldb.eStateStopped:
+        return False, "process not stopped"
+    pid = process.GetProcessID()
+    tracer = int(_status(pid).get("TracerPid", "0") or 0) if pid else 0
+    if not tracer:
+        return False, "remote target" if pid else "no pid"
+    if not _our_server(tracer):
+        return False, "remote target: pid %d is not traced by an lldb-server this LLDB " \
+            "started" % pid
+    return True, "live process %d on this host" % pid
+
+
 def _fast_reader(process, address, size):
-    """A reader of /proc/PID/mem for a live, stopped, local process, or None.
+    """(a reader of /proc/PID/mem or None, the one line naming the reader used and why).
 
     LLDB 16's ReadMemory moves about 33 MB/s through lldb-server (measured here: 64 MB in
-    1.9 s), more than the whole numpy scan takes.  Used only when the process is the
-    target's own live one on this host (its executable is the target's) and the first
-    bytes of the container read the same both ways; else None (core files, remote targets).
+    1.9 s), more than the whole numpy scan takes.  /proc/PID/mem is used only where it is
+    the same memory (``_same_memory``) and the first bytes of the container read the same
+    both ways; everything else reads through ``SBProcess.ReadMemory``.
     """
     import os
     try:
-        if process.GetState() != lldb.eStateStopped or \
-                not process.GetTarget().GetPlatform().GetName() == "host":
-            return None
-        pid = process.GetProcessID()
-        executable = process.GetTarget().GetExecutable()
-        if not pid or os.path.realpath("/proc/%d/exe" % pid) != os.path.realpath(
-                os.path.join(executable.GetDirectory() or "", executable.GetFilename() or "")):
-            return None
+        same, why = _same_memory(process)
+    except (AttributeError, TypeError, ValueError) as error:
+        same, why = False, readout.error_text(error)
+    if not same:
+        return None, "reader: %s (%s)" % (SLOW_READER, why)
+    pid = process.GetProcessID()
+    try:
         handle = os.open("/proc/%d/mem" % pid, os.O_RDONLY)
-    except (OSError, AttributeError, TypeError):
-        return None
+    except OSError as error:
+        return None, "reader: %s (/proc/%d/mem: %s)" % (SLOW_READER, pid, error.strerror)
 
     def read(start, length):
         data = os.pread(handle, length, start)
@@ -59,11 +116,35 @@ def _fast_reader(process, address, size):
     try:
         if sample and read(address, sample) != providers.LldbTypes(process).read(address, sample):
             os.close(handle)
-            return None
+            return None, "reader: %s (/proc/%d/mem reads other bytes)" % (SLOW_READER, pid)
     except (OSError, ValueError, OverflowError):
         pass  # the first bytes are unreadable both ways or one: the scan says so per element
     _open_handles.append(handle)
-    return read
+    return read, "reader: /proc/%d/mem (%s)" % (pid, why)
+
+
+_GONE = {lldb.eStateExited: "the process exited", lldb.eStateDetached: "detached",
+         lldb.eStateInvalid: "no process", lldb.eStateUnloaded: "no process",
+         lldb.eStateCrashed: "the process crashed"}
+
+
+def _lost(process, error):
+    """LLDB's words when ``process`` is gone (a lost connection, an exited process), else None.
+
+    LLDB 16 and 23 keep a process whose lldb-server died ``stopped``; only the failed read
+    says so (``failed to send packet: 'x7ffff0000,4000'``, where unmapped memory gives
+    ``memory read failed for 0x...``).
+    """
+    if not process.IsValid():
+        return "no process"
+    text = readout.error_text(error)
+    if "failed to send packet" in text or "connection" in text.lower():
+        return "lost connection to the process (%s)" % text
+    state = process.GetState()
+    if state not in _GONE:
+        return None
+    description = process.GetExitDescription() if state == lldb.eStateExited else None
+    return description or _GONE[state]
 
 
 _open_handles = []  # closed at the next scan
@@ -117,11 +198,14 @@ def scan_command(debugger, text, exe_ctx, evaluate):
     interpreter = debugger.GetCommandInterpreter()
     interrupted = getattr(debugger, "InterruptRequested", None) or interpreter.WasInterrupted
     _close_handles()
+    reader = "reader: the value's own bytes"
     if container.read_is_process and container.count > 0:
-        fast = _fast_reader(exe_ctx.GetProcess(), container.address,
-                            container.count * max(container.stride, 0))
+        fast, reader = _fast_reader(exe_ctx.GetProcess(), container.address,
+                                    container.count * max(container.stride, 0))
         if fast is not None:
             container.read = _falling_back(fast, container.read)
+        container.read = scan.watching(
+            container.read, lambda error: _lost(exe_ctx.GetProcess(), error))
     try:
         result = scan.scan(matrix_type, container.read, container.address + offset,
                            container.count, container.stride, SETTINGS,
@@ -130,6 +214,7 @@ def scan_command(debugger, text, exe_ctx, evaluate):
                            interrupted=interrupted)
     except scan.Garbage as error:
         return readout.marker(str(error))
+    result.notes.append(reader)
     text = scan.report(result, description, expression, SETTINGS.order)
     if result.interrupted:
         # LLDB drops an interrupted command's result ("... Interrupted."): what was scanned

@@ -436,3 +436,33 @@ def test_list_is_bounded_even_for_garbage(monkeypatch):
     matrix_type, values = _planted()
     every = _scan(_memory(values, matrix_type, 64), matrix_type, 1000, 64, True, listed="all")
     assert len(every.listing) == 50 and every.unlisted == 950
+
+
+def test_a_lost_session_stops_the_scan_with_the_debuggers_words(monkeypatch):
+    """Reads fail once the connection is gone: the scan stops there (no `unreadable` for the
+    rest), keeps the whole chunks it read, and the report says why and how far."""
+    matrix_type, values = _planted()
+    memory = _memory(values, matrix_type, 64)
+    plain = _read_from(memory)
+    calls = []
+
+    def read(address, size):
+        calls.append(address)
+        if address + size > 0x10000 + 550 * 64:  # the connection died in the sixth chunk
+            raise OSError("failed to send packet")
+        return plain(address, size)
+    monkeypatch.setattr(scan, "CHUNK_ELEMENTS", 100)
+    gone = scan.watching(read, lambda error: "Remote connection closed (%s)" % error)
+    for use_numpy in (True, False):
+        result = scan.scan(matrix_type, gone, 0x10000, 1000, 64, Settings(), limit=5,
+                           use_numpy=use_numpy)
+        assert result.lost == "Remote connection closed (failed to send packet)"
+        assert result.kinds["unreadable"] == 0
+        assert result.done == sum(result.kinds.values()) == 500
+        text = scan.report(result, "glm::mat4", "big", "xyz")
+        assert "stopped: Remote connection closed (failed to send packet); the counts cover " \
+            "elements 0 to %d (%d of 1000)" % (result.done - 1, result.done) in text
+    # a read that fails while the session lives is unreadable memory, as before
+    alive = scan.watching(read, lambda error: None)
+    result = scan.scan(matrix_type, alive, 0x10000, 1000, 64, Settings(), use_numpy=False)
+    assert result.lost is None and result.kinds["unreadable"] == 450

@@ -1,0 +1,73 @@
+"""Real debugging sessions in GDB 13 and 18: a core of a process that is still running,
+gdbserver over a pipe (gdbserver listens on every interface whatever host it is given, so
+never on a port), a server killed mid-scan, partly optimized-out values, incomplete types."""
+
+import re
+
+import gdb_harness
+import sessions_fixture
+from gdb_harness import NO_TRACEBACK, run
+from scan_fixture import Report
+from sessions_fixture import CORE_NUMBERS, KEPT_OUT, reader, sessions  # noqa: F401 (fixture)
+
+
+def _after(lines, command_output_start):
+    start = [i for i, line in enumerate(lines) if line.startswith(command_output_start)]
+    assert start, "\n".join(lines)
+    return lines[start[-1]:]
+
+
+def test_a_core_of_a_running_process_reads_the_core(gdb, sessions, tmp_path):
+    with sessions_fixture.core_of_a_running_process(sessions, tmp_path) as (core, _):
+        lines, errors = run(gdb, sessions, ["matrix scan live", KEPT_OUT], core=core)
+    assert not NO_TRACEBACK.search(errors), errors
+    live = _after(lines, "matrix scan live:")
+    assert reader(live[:4]) == "reader: GDB's read_memory (core file)"
+    assert CORE_NUMBERS in live
+    report = Report(_after(lines, "matrix scan kept_out:"))
+    assert report.counts["unreadable"] == sessions_fixture.KEPT_COUNT
+    assert report.counts["affine"] == 0
+
+
+def _remote(sessions, size=None):
+    return "target remote | %s - %s%s" % (sessions_fixture.gdbserver(), sessions,
+                                          "" if size is None else " %d" % size)
+
+
+def test_gdbserver_over_a_pipe_reads_through_gdb(gdb, sessions):
+    lines, errors = run(gdb, sessions, [_remote(sessions), "break stop_here", "continue", "up",
+                                        "matrix scan live", "kill"],
+                        before=["set sysroot /"], timeout=180)
+    assert not NO_TRACEBACK.search(errors), errors
+    live = _after(lines, "matrix scan live:")
+    assert reader(live[:4]) == "reader: GDB's read_memory (remote target %s)" % (
+        _remote(sessions)[len("target remote "):])
+    assert CORE_NUMBERS in live
+
+
+def test_a_server_killed_mid_scan_stops_the_scan(gdb, sessions):
+    size = 400000
+    arguments = [gdb, "-nx", "-batch", "-iex", "set debuginfod enabled off",
+                 "-iex", "set sysroot /", "-iex", "source " + gdb_harness.LOAD,
+                 "-ex", _remote(sessions, size), "-ex", "break stop_here", "-ex", "continue",
+                 "-ex", "up", "-ex", "matrix scan live", "-ex", "echo after\\n", sessions]
+
+    def server(below):
+        found = [pid for pid in below if "gdbserver - " in sessions_fixture.command_line(pid)]
+        assert found, "no gdbserver below GDB"
+        return found[0]
+    out, errors, _ = sessions_fixture.kill_server_mid_scan(arguments, gdb_harness.environment(),
+                                                           server)
+    assert not NO_TRACEBACK.search(out + errors), errors
+    lines = _after(out.splitlines(), "matrix scan live:")
+    stopped = [line for line in lines if line.startswith("stopped: ")]
+    assert len(stopped) == 1, out[-3000:]
+    match = re.match(r"stopped: (.*); the counts cover elements 0 to (\d+) \((\d+) of %d\)$"
+                     % size, stopped[0])
+    assert match, stopped[0]
+    assert "Remote connection closed" in match.group(1) or "Remote communication error" in \
+        match.group(1), stopped[0]
+    report = Report(lines)
+    assert 0 < int(match.group(3)) < size
+    assert report.counts["affine"] == int(match.group(3))
+    assert report.counts["unreadable"] == 0

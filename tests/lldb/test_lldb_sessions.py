@@ -1,0 +1,93 @@
+"""Real debugging sessions in LLDB: a core of a process that is still running, remote
+targets, a server killed mid-scan, partly optimized-out values, incomplete types."""
+
+import re
+import subprocess
+
+import pytest
+
+import lldb_harness
+import sessions_fixture
+from scan_fixture import Report
+from sessions_fixture import CORE_NUMBERS, KEPT_OUT, reader, sessions  # noqa: F401 (fixture)
+
+
+def test_a_core_of_a_running_process_reads_the_core(sessions, tmp_path):
+    """gcore leaves the process running with the core's pid and executable, and it changes
+    its numbers: the scan reports the core's, and the pages the core lacks as unreadable."""
+    with sessions_fixture.core_of_a_running_process(sessions, tmp_path) as (core, _):
+        run = lldb_harness.run(sessions, ["matrix scan live", KEPT_OUT], core=core, up=False)
+    run.assert_clean()
+    live = run.output("matrix scan live")
+    assert reader(live) == "reader: SBProcess.ReadMemory (core file)"
+    assert CORE_NUMBERS in live
+    report = Report(run.output(KEPT_OUT))
+    assert reader(report.lines) == "reader: SBProcess.ReadMemory (core file)"
+    assert report.counts["unreadable"] == sessions_fixture.KEPT_COUNT
+    assert report.counts["affine"] == 0
+
+
+def test_a_live_local_process_reads_proc_mem(sessions):
+    run = lldb_harness.run(sessions, ["matrix scan live"], up=True)
+    run.assert_clean()
+    line = reader(run.output("matrix scan live"))
+    assert re.match(r"reader: /proc/(\d+)/mem \(live process \1 on this host\)$", line), line
+
+
+def _lldb_server():
+    """The lldb-server of the LLDB under test: the wheel's beside it, else Debian's by name
+    (started by its absolute path, Debian's cannot launch processes)."""
+    server = lldb_harness.debugserver()
+    if server:
+        return [server]
+    if not lldb_harness.support.have("lldb-server-16"):
+        pytest.skip("no lldb-server-16 (apt-get install lldb-16)")
+    return ["lldb-server-16"]
+
+
+def _remote_server(sessions, size):
+    port = sessions_fixture.free_port()
+    arguments = _lldb_server() + ["gdbserver", "127.0.0.1:%d" % port, "--", sessions,
+                                  str(size)]
+    return port, sessions_fixture.started(arguments, stdout=subprocess.DEVNULL,
+                                          stderr=subprocess.DEVNULL)
+
+
+def test_an_lldb_server_we_did_not_start_reads_through_lldb(sessions):
+    port, server = _remote_server(sessions, 4096)
+    with server as process:
+        sessions_fixture.wait_listening(port)
+        sessions_fixture.remember_below(process)
+        run = lldb_harness.run(sessions, ["matrix scan live", "process kill"], stop=None, before=[
+            "gdb-remote 127.0.0.1:%d" % port, "breakpoint set -n stop_here", "continue"])
+    run.assert_clean()
+    live = run.output("matrix scan live")
+    assert re.match(r"reader: SBProcess\.ReadMemory \(remote target: pid \d+ is not traced by "
+                    r"an lldb-server this LLDB started\)$", reader(live)), live
+    assert CORE_NUMBERS in live
+
+
+def test_a_server_killed_mid_scan_stops_the_scan(sessions):
+    size = 1000000
+    port, server = _remote_server(sessions, size)
+    with server as process:
+        sessions_fixture.wait_listening(port)
+        sessions_fixture.remember_below(process)
+        arguments = [lldb_harness.LLDB, "--no-lldbinit", "-b", "-o", lldb_harness.IMPORT,
+                     "-o", "gdb-remote 127.0.0.1:%d" % port, "-o", "breakpoint set -n stop_here",
+                     "-o", "continue", "-o", "up", "-o", "matrix scan live",
+                     "-o", "script print('after')", sessions]
+        out, errors, _ = sessions_fixture.kill_server_mid_scan(
+            arguments, lldb_harness.environment(), lambda below: process.pid)
+    run = lldb_harness.Run(out, errors)
+    assert "Traceback" not in out + errors
+    lines = run.output("matrix scan live")
+    stopped = [line for line in lines if line.startswith("stopped: ")]
+    assert len(stopped) == 1, lines
+    match = re.match(r"stopped: lost connection to the process \(failed to send packet: .*\); "
+                     r"the counts cover elements 0 to (\d+) \((\d+) of %d\)$" % size, stopped[0])
+    assert match, stopped[0]
+    assert 0 < int(match.group(2)) < size
+    assert Report(lines).counts["affine"] == int(match.group(2))
+    assert Report(lines).counts["unreadable"] == 0
+    assert run.output("script print('after')") == ["after"]
