@@ -15,6 +15,8 @@ import lldb
 from debugger_common import catalog, readout, walker
 from debugger_common.settings import SETTINGS
 
+from . import locations
+
 _SCALAR_OF_BASIC_TYPE = {lldb.eBasicTypeFloat: "float", lldb.eBasicTypeDouble: "double"}
 _BASIC_TYPE_OF_SCALAR = {"float": lldb.eBasicTypeFloat, "double": lldb.eBasicTypeDouble}
 
@@ -175,6 +177,8 @@ def read_matrix(value, matrix_type, followed=None):
         error = lldb.SBError()
         raw = value.GetData().ReadRawData(error, 0, needed)
         if raw is not None and error.Success() and len(raw) >= needed:
+            if locations.missing(value, needed):  # LLDB shows missing DWARF pieces as zeros
+                raise readout.Unreadable("optimized out")
             return raw
     error = value.GetError()
     address = followed.GetValueAsUnsigned() if followed is not None else value.GetLoadAddress()

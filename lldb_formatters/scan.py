@@ -14,7 +14,7 @@ from matrix_decompose import diff
 from debugger_common import commands, readout, scan, walker
 from debugger_common.settings import SETTINGS
 
-from . import providers
+from . import locations, providers
 
 
 
@@ -172,6 +172,8 @@ def locate(value, count, process):
         data = value.GetData().ReadRawData(error, offset, size)
         if not error.Success() or data is None:
             raise readout.Unreadable(error.GetCString() or "value not readable")
+        if locations.missing(value, size, offset):  # empty DWARF pieces, shown as zeros
+            raise readout.Unreadable("optimized out")
         return data
     return walker.locate(providers.LldbTypes(process), value.GetType(),
                          None if address == lldb.LLDB_INVALID_ADDRESS else address, own, count)

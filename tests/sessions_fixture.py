@@ -30,6 +30,14 @@ def sessions():
     return build()
 
 
+@pytest.fixture(scope="module")
+def partly_optimized():
+    """partly_optimized.cpp from clang++ -g -O2 (empty DW_OP_pieces)."""
+    if not support.have("clang++"):
+        pytest.skip("clang++ not installed")
+    return support.build("partly_optimized.cpp", "clang++", ("-g", "-O2"))
+
+
 def build(compiler="clang++"):
     if not support.have(compiler):
         pytest.skip("%s not installed" % compiler)

@@ -8,7 +8,8 @@ import gdb_harness
 import sessions_fixture
 from gdb_harness import NO_TRACEBACK, run
 from scan_fixture import Report
-from sessions_fixture import CORE_NUMBERS, KEPT_OUT, reader, sessions  # noqa: F401 (fixture)
+from sessions_fixture import (CORE_NUMBERS, KEPT_OUT, partly_optimized,  # noqa: F401 (fixtures)
+                              reader, sessions)
 
 
 def _after(lines, command_output_start):
@@ -71,3 +72,14 @@ def test_a_server_killed_mid_scan_stops_the_scan(gdb, sessions):
     assert 0 < int(match.group(3)) < size
     assert report.counts["affine"] == int(match.group(3))
     assert report.counts["unreadable"] == 0
+
+
+def test_a_partly_optimized_out_matrix(gdb, partly_optimized):
+    lines, errors = run(gdb, partly_optimized, ["break stop_here", "run", "up", "print partly",
+                                                "print kept", "print held",
+                                                "matrix held.matrix"])
+    assert not NO_TRACEBACK.search(errors), errors
+    assert gdb_harness.history(lines) == {
+        1: "<matrix: optimized out>", 2: "T=(1, 2, 3) R[xyz]=(0°, 0°, 0°) S=(1, 1, 1)",
+        3: "{id = 5, matrix = <matrix: optimized out>}"}
+    assert lines[-1] == "<matrix: optimized out>"

@@ -9,7 +9,8 @@ import pytest
 import lldb_harness
 import sessions_fixture
 from scan_fixture import Report
-from sessions_fixture import CORE_NUMBERS, KEPT_OUT, reader, sessions  # noqa: F401 (fixture)
+from sessions_fixture import (CORE_NUMBERS, KEPT_OUT, partly_optimized,  # noqa: F401 (fixtures)
+                              reader, sessions)
 
 
 def test_a_core_of_a_running_process_reads_the_core(sessions, tmp_path):
@@ -91,3 +92,44 @@ def test_a_server_killed_mid_scan_stops_the_scan(sessions):
     assert Report(lines).counts["affine"] == int(match.group(2))
     assert Report(lines).counts["unreadable"] == 0
     assert run.output("script print('after')") == ["after"]
+
+
+def test_a_partly_optimized_out_matrix(partly_optimized):
+    """LLDB shows empty DWARF pieces as zeros (also with --raw); the formatters read the
+    variable's location (`image lookup -v`) and say optimized out, as GDB does."""
+    commands = ["frame variable partly kept held", "v partly", "matrix partly",
+                "matrix held.matrix", "expr partly"]
+    run = lldb_harness.run(partly_optimized, commands)
+    run.assert_clean()
+    assert run.output("frame variable partly kept held") == [
+        "(glm::mat4) partly = <matrix: optimized out>",
+        "(glm::mat4) kept = T=(1, 2, 3) R[xyz]=(0°, 0°, 0°) S=(1, 1, 1)",
+        "(Holder) held = (id = 5, matrix = <matrix: optimized out>)"]
+    assert run.output("v partly") == ["(glm::mat4) partly = <matrix: optimized out>"]
+    assert run.output("matrix partly") == ["<matrix: optimized out>"]
+    assert run.output("matrix held.matrix") == ["<matrix: optimized out>"]
+    # the known limit (README): an expression's result variable is a copy of LLDB's
+    # zero-filled bytes with no location left to ask, and reads as those zeros
+    copied = run.first("expr partly")
+    assert copied.startswith("(glm::mat4) $0 = T=(") and "R[xyz]=(0°, 0°, 0°)" in copied, copied
+
+
+def test_reading_a_location_as_lldb_prints_it():
+    """locations.py over the text `image lookup -v` prints, in LLDB's own Python."""
+    script = "; ".join([
+        "import sys", "sys.path.insert(0, %r)" % lldb_harness.ROOT,
+        "from lldb_formatters import locations as l",
+        "print(l.empty_pieces('DW_OP_constu 0x3f3504f3, DW_OP_stack_value, DW_OP_piece 0x4, "
+        "DW_OP_piece 0x10, DW_OP_reg17 XMM0, DW_OP_piece 0x4'))",
+        "print(l.empty_pieces('DW_OP_reg17 XMM0, DW_OP_bit_piece 0x4 0x0'))",
+        "print(l.empty_pieces('DW_OP_fbreg -72'))",
+        "print(l.location_at('[0x10, 0x20) -> DW_OP_reg0 RAX, [0x20, 0x30) -> DW_OP_piece 0x8, "
+        "DW_OP_reg1 RDX, DW_OP_piece 0x8', 0x24))",
+        "print(l.location_at('[0x10, 0x20) -> DW_OP_reg0 RAX', 0x30))",
+        "print(l.location_at('<empty>', 0x30))"])
+    completed = subprocess.run([lldb_harness.LLDB, "--no-lldbinit", "-b", "-o",
+                                "script " + script], capture_output=True, text=True,
+                               timeout=120, env=lldb_harness.environment())
+    assert completed.stdout.splitlines()[-6:] == [
+        "[(4, 20)]", "None", "[]", "DW_OP_piece 0x8, DW_OP_reg1 RDX, DW_OP_piece 0x8", "None",
+        "None"], completed.stdout + completed.stderr
