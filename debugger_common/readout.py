@@ -7,6 +7,7 @@ summary, the children, the ``matrix`` command's report, the error markers
 functions return a one-line ``<matrix: ...>`` marker instead.
 """
 
+import re
 import struct
 import sys
 import traceback
@@ -190,7 +191,34 @@ def _read_kind(kind, values, order, dtype):
                      "unknown kind %r" % (kind,))
 
 
-INCOMPLETE_MESSAGE = "incomplete type: build with -fstandalone-debug"
+INCOMPLETE_MESSAGE = "incomplete type: build with -fstandalone-debug"  # clang's hint
+INCOMPLETE_DECLARED = "incomplete type: only declared in this program (no definition in its " \
+    "debug info)"  # g++ writes every definition it compiles
+INCOMPLETE_UNKNOWN = "incomplete type: its definition is not in the debug info (clang: build " \
+    "with -fstandalone-debug; g++: it is only declared in this program)"
+
+_CLANG = re.compile(r"\bclang version\b")
+_GCC = re.compile(r"^GNU (?:C|C\+\+|Fortran|Objective)")
+
+
+def compiler(producers):
+    """"clang", "g++" or None (neither, or both) from DW_AT_producer texts."""
+    found = set()
+    for producer in producers:
+        if _CLANG.search(producer or ""):
+            found.add("clang")
+        elif _GCC.search(producer or ""):
+            found.add("g++")
+    return found.pop() if len(found) == 1 else None
+
+
+def incomplete_message(producers=()):
+    """The incomplete-type marker text with the hint for the compiler that wrote the debug
+    info: clang leaves out the bodies of classes whose key function is elsewhere
+    (-fno-standalone-debug); g++ writes every definition it compiles, so there the type is
+    only declared."""
+    return {"clang": INCOMPLETE_MESSAGE, "g++": INCOMPLETE_DECLARED}.get(
+        compiler(producers), INCOMPLETE_UNKNOWN)
 
 
 def summary_or_marker(matrix_type, data, settings=SETTINGS):

@@ -21,9 +21,12 @@ every method sees through typedefs and cv-qualifiers:
 - ``read(address, size)``: process memory, bytes; raises when it cannot
 - ``byte_order``: "little" or "big"
 - ``matrix_type(t)``: the catalog's MatrixType of ``t``, or None
+- ``incomplete_message(t)``: the marker text for a catalog type ``t`` whose
+  definition the debug info lacks (``readout.incomplete_message`` of the
+  producers of the debug info it comes from)
 """
 
-from . import scan
+from . import catalog, scan
 from .commands import UsageError
 from .readout import Unreadable, unreadable
 
@@ -186,7 +189,8 @@ def _pointer_at(types, pointer_type, address, own, offset):
 def element_matrix(types, container, field, command="matrix scan"):
     """(MatrixType, byte offset of the matrix in an element, description) of the
     elements, or of their member ``field`` ("local", "pose.world"); UsageError when
-    that member is missing or no matrix."""
+    that member is missing or no matrix, readout.Unreadable (the incomplete-type
+    marker) when it is a catalog type the debug info only declares."""
     element = container.element_type
     offset, matrix_place = 0, element
     if field:
@@ -196,6 +200,9 @@ def element_matrix(types, container, field, command="matrix scan"):
             raise UsageError(NO_MEMBER % (command, types.name(missing.owner), missing.name)) \
                 from None
     matrix_type = types.matrix_type(matrix_place)
+    if matrix_type is not None and matrix_type.kind == catalog.INCOMPLETE:
+        # its size is 0: say what print says, not "element size 0"
+        raise Unreadable(types.incomplete_message(matrix_place))
     if matrix_type is None:
         what = "member %s of %s" % (field, types.name(element)) if field else \
             "element type %s" % types.name(element)

@@ -157,7 +157,7 @@ def matrix_bytes(value, matrix_type):
     the address that member holds: one read there.
     """
     if matrix_type.kind == catalog.INCOMPLETE:
-        raise readout.Unreadable(readout.INCOMPLETE_MESSAGE)
+        raise readout.Unreadable(incomplete_message())
     needed = readout.bytes_needed(matrix_type)
     if matrix_type.pointer is not None:
         try:
@@ -169,6 +169,26 @@ def matrix_bytes(value, matrix_type):
             raise readout.Unreadable(str(error) or "value not readable") from None
         return value_bytes(target, needed)
     return value_bytes(value, min(needed, max(value.type.sizeof, 0)))
+
+
+def incomplete_message():
+    """readout.incomplete_message for the producer (``Symtab.producer``) of the selected
+    frame's compilation unit, else of main's."""
+    producers = []
+    try:
+        symtab = gdb.selected_frame().find_sal().symtab
+        if symtab is not None and symtab.producer:
+            producers.append(symtab.producer)
+    except (gdb.error, RuntimeError, AttributeError):
+        pass
+    if not producers:
+        try:
+            main = gdb.lookup_global_symbol("main")
+            if main is not None and main.symtab is not None and main.symtab.producer:
+                producers.append(main.symtab.producer)
+        except (gdb.error, RuntimeError, AttributeError):
+            pass
+    return readout.incomplete_message(producers)
 
 
 class MatrixPrinter:
@@ -444,6 +464,9 @@ class GdbTypes:
 
     def matrix_type(self, gdb_type):
         return _classify(gdb_type)
+
+    def incomplete_message(self, gdb_type):
+        return incomplete_message()
 
 
 GDB_TYPES = GdbTypes()

@@ -15,7 +15,7 @@ import lldb
 from debugger_common import catalog, readout, walker
 from debugger_common.settings import SETTINGS
 
-from . import locations
+from . import locations, producers
 
 _SCALAR_OF_BASIC_TYPE = {lldb.eBasicTypeFloat: "float", lldb.eBasicTypeDouble: "double"}
 _BASIC_TYPE_OF_SCALAR = {"float": lldb.eBasicTypeFloat, "double": lldb.eBasicTypeDouble}
@@ -124,6 +124,9 @@ class LldbTypes:
     def matrix_type(self, sbtype):
         return matrix_type_of(sbtype)
 
+    def incomplete_message(self, sbtype):
+        return producers.incomplete_message(self.process)
+
 
 TYPES = LldbTypes()
 
@@ -164,7 +167,8 @@ def read_matrix(value, matrix_type, followed=None):
     whose value is the address to name when the memory cannot be read.
     """
     if matrix_type.kind == catalog.INCOMPLETE:
-        raise readout.Unreadable(readout.INCOMPLETE_MESSAGE)
+        raise readout.Unreadable(producers.incomplete_message(
+            followed if followed is not None else value))  # (*pointer to it is no value)
     needed = readout.bytes_needed(matrix_type)
     if matrix_type.pointer is not None:  # the scalars live where a member points (Eigen::Map)
         return _read_pointed(value, matrix_type.pointer, needed)

@@ -195,8 +195,11 @@ def scan_command(debugger, text, exe_ctx, evaluate):
         container = locate(value, options["count"], exe_ctx.GetProcess())
     except readout.Unreadable as error:
         return str(error)
-    matrix_type, offset, description = walker.element_matrix(providers.TYPES, container,
-                                                             options["field"])
+    try:
+        matrix_type, offset, description = walker.element_matrix(
+            providers.LldbTypes(exe_ctx.GetProcess()), container, options["field"])
+    except readout.Unreadable as error:
+        return str(error)
     interpreter = debugger.GetCommandInterpreter()
     interrupted = getattr(debugger, "InterruptRequested", None) or interpreter.WasInterrupted
     _close_handles()

@@ -211,3 +211,17 @@ def wait_listening(port, timeout=30):
                 return
         time.sleep(0.1)
     raise AssertionError("nothing listens on 127.0.0.1:%d" % port)
+
+
+DECLARED_HINTS = {
+    "g++": "<matrix: incomplete type: only declared in this program (no definition in its "
+           "debug info)>",
+    "clang++": "<matrix: incomplete type: build with -fstandalone-debug>"}
+
+
+@pytest.fixture(scope="module", params=sorted(DECLARED_HINTS))
+def declared_only(request):
+    """(declared_only.cpp built by g++ and by clang++, the marker its producer calls for)."""
+    if not support.have(request.param):
+        pytest.skip("%s not installed" % request.param)
+    return support.build("declared_only.cpp", request.param), DECLARED_HINTS[request.param]

@@ -208,3 +208,36 @@ def test_catalog_members_resolve_through_the_walker():
     resolved = catalog.resolve(glm_quat,
                                lambda path: walker.member_offset(FakeTypes(), quaternion, path))
     assert resolved.elements == (12, 0, 4, 8)  # w, x, y, z
+
+
+def test_an_element_type_only_declared_is_the_incomplete_marker():
+    """A catalog type the debug info only declares has size 0: the scan says what print
+    says, with the hint for the compiler (its producer), not `element size 0`."""
+    from debugger_common import readout
+    declared = Type("osg::Matrixf", "struct", 0)
+
+    class Declared(FakeTypes):
+        def matrix_type(self, t):
+            return catalog.incomplete(catalog.classify("osg::Matrixf", None))
+
+        def incomplete_message(self, t):
+            return readout.incomplete_message(["GNU C++17 12.2.0 -mtune=generic -g -O0"])
+    pointer = Type("osg::Matrixf *", "pointer", 8, declared)
+    container = walker.locate(Declared({0x100: pointers(0x5000)}), pointer, 0x100,
+                              count=64)
+    with pytest.raises(Unreadable) as raised:
+        walker.element_matrix(Declared(), container, None)
+    assert str(raised.value) == "<matrix: %s>" % readout.INCOMPLETE_DECLARED
+
+
+@pytest.mark.parametrize("producers, expected", [
+    (["Debian clang version 14.0.6"], "incomplete type: build with -fstandalone-debug"),
+    (["GNU C++17 12.2.0 -mtune=generic -march=x86-64 -g -O0"],
+     "incomplete type: only declared in this program (no definition in its debug info)"),
+    (["GNU C17 12.2.0", "GNU C++17 12.2.0"], "incomplete type: only declared in this program "
+     "(no definition in its debug info)"),
+    (["clang version 16.0.6", "GNU C++17 12.2.0"], None),  # both: each one's cause
+    ([], None), (["rustc version 1.63.0"], None)])
+def test_the_incomplete_hint_follows_the_producer(producers, expected):
+    from debugger_common import readout
+    assert readout.incomplete_message(producers) == (expected or readout.INCOMPLETE_UNKNOWN)

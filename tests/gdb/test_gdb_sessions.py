@@ -8,8 +8,8 @@ import gdb_harness
 import sessions_fixture
 from gdb_harness import NO_TRACEBACK, run
 from scan_fixture import Report
-from sessions_fixture import (CORE_NUMBERS, KEPT_OUT, partly_optimized,  # noqa: F401 (fixtures)
-                              reader, sessions)
+from sessions_fixture import (CORE_NUMBERS, KEPT_OUT, declared_only,  # noqa: F401 (fixtures)
+                              partly_optimized, reader, sessions)
 
 
 def _after(lines, command_output_start):
@@ -83,3 +83,18 @@ def test_a_partly_optimized_out_matrix(gdb, partly_optimized):
         1: "<matrix: optimized out>", 2: "T=(1, 2, 3) R[xyz]=(0°, 0°, 0°) S=(1, 1, 1)",
         3: "{id = 5, matrix = <matrix: optimized out>}"}
     assert lines[-1] == "<matrix: optimized out>"
+
+
+def test_a_type_only_declared_says_so_everywhere(gdb, declared_only):
+    """scan, diff, $matrix_* and print give one marker, with the hint for the compiler in
+    the debug info (Symtab.producer), never `element size 0`."""
+    program, marker = declared_only
+    lines, errors = run(gdb, program, ["break stop_here", "run", "up", "print *bones",
+                                       "matrix scan bones --count 64",
+                                       "matrix diff *bones bones[1]",
+                                       "print $matrix_count_nonfinite(bones, 64)",
+                                       "matrix *bones"])
+    assert not NO_TRACEBACK.search(errors), errors
+    assert gdb_harness.history(lines) == {1: marker}
+    assert lines[-3:] == [marker, "*bones: " + marker, marker]
+    assert "$matrix_count_nonfinite: " + marker in errors

@@ -9,8 +9,8 @@ import pytest
 import lldb_harness
 import sessions_fixture
 from scan_fixture import Report
-from sessions_fixture import (CORE_NUMBERS, KEPT_OUT, partly_optimized,  # noqa: F401 (fixtures)
-                              reader, sessions)
+from sessions_fixture import (CORE_NUMBERS, KEPT_OUT, declared_only,  # noqa: F401 (fixtures)
+                              partly_optimized, reader, sessions)
 
 
 def test_a_core_of_a_running_process_reads_the_core(sessions, tmp_path):
@@ -133,3 +133,18 @@ def test_reading_a_location_as_lldb_prints_it():
     assert completed.stdout.splitlines()[-6:] == [
         "[(4, 20)]", "None", "[]", "DW_OP_piece 0x8, DW_OP_reg1 RDX, DW_OP_piece 0x8", "None",
         "None"], completed.stdout + completed.stderr
+
+
+def test_a_type_only_declared_says_so_everywhere(declared_only):
+    """The producer is read from the module's .debug_str (LLDB has no producer API)."""
+    program, marker = declared_only
+    commands = ["frame variable bones", "matrix scan bones --count 64", "matrix bones",
+                "matrix diff bones bones"]
+    run = lldb_harness.run(program, commands)
+    run.assert_clean()
+    assert run.output("frame variable bones") == [
+        "(osg::Matrixf *) ::bones = 0x%s %s" % (
+            run.first("frame variable bones").split(" 0x")[1].split()[0], marker)]
+    assert run.output("matrix scan bones --count 64") == [marker]
+    assert run.output("matrix bones") == [marker]
+    assert run.output("matrix diff bones bones") == ["bones: " + marker]
