@@ -1,7 +1,7 @@
 """Real debugging sessions for both debuggers' tests: a running process and its core.
 
 tests/fixtures/sessions.cpp writes "ready PID", waits for SIGUSR1, then changes every
-matrix to translate(7, 8, 9), writes "changed" and waits to be killed.  Every process
+matrix but live's first 64 to translate(7, 8, 9), writes "changed" and waits to be killed.  Every process
 started here runs in its own process group and is killed (the group, by its id) when
 the context ends, whatever happened.
 """
