@@ -184,9 +184,11 @@ Unreadable elements count.  e.g. break skin_update if $matrix_count_nonfinite(bo
             command = "$matrix_count_nonfinite"
             container = locate(value, None if count is None else int(count), command)
             matrix_type, offset, _ = element_matrix(container, None, command)
-            return scan.count_nonfinite(matrix_type, container.read, container.address + offset,
+            read = scan.watching(container.read, _lost) if container.read_is_process else \
+                container.read
+            return scan.count_nonfinite(matrix_type, read, container.address + offset,
                                         container.count, container.stride)
-        except scan.Garbage as error:
+        except (scan.Garbage, scan.Lost) as error:
             raise _error("$matrix_count_nonfinite: %s" % error) from None
         except (gdb.error, readout.Unreadable) as error:
             raise _error("$matrix_count_nonfinite: %s" % error) from None
