@@ -123,9 +123,9 @@ def _fast_reader(process, address, size):
     return read, "reader: /proc/%d/mem (%s)" % (pid, why)
 
 
+# (a crashed process is stopped at its signal, its memory still there)
 _GONE = {lldb.eStateExited: "the process exited", lldb.eStateDetached: "detached",
-         lldb.eStateInvalid: "no process", lldb.eStateUnloaded: "no process",
-         lldb.eStateCrashed: "the process crashed"}
+         lldb.eStateInvalid: "no process", lldb.eStateUnloaded: "no process"}
 
 
 def _lost(process, error):

@@ -172,13 +172,22 @@ def kill_pids(pids):
             pass
 
 
-def kill_server_mid_scan(arguments, env, server, timeout=240):
-    """Run a debugger until its scan prints progress, SIGKILL the server (``server()``: its
-    pid, asked then), and let the debugger finish; (stdout, stderr, what was killed).
+def no_core_files():
+    """For preexec_fn: no core file from this process or its children (a server that loses
+    its debugger may abort)."""
+    import resource
+    resource.setrlimit(resource.RLIMIT_CORE, (0, 0))
+
+
+def kill_server_mid_scan(arguments, env, server, cwd, timeout=240):
+    """Run a debugger in ``cwd`` until its scan prints progress, SIGKILL the server
+    (``server(pids below the debugger)``: its pid, asked then), and let the debugger finish;
+    (stdout, stderr, what was killed).
 
     Every process the debugger started is killed by pid at the end, whatever happened."""
     process = subprocess.Popen(arguments, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                               text=True, env=env, start_new_session=True)
+                               text=True, env=env, start_new_session=True, cwd=cwd,
+                               preexec_fn=no_core_files)
     below = []
     try:
         deadline = time.monotonic() + timeout

@@ -35,10 +35,11 @@ def _remote(sessions, size=None):
                                           "" if size is None else " %d" % size)
 
 
-def test_gdbserver_over_a_pipe_reads_through_gdb(gdb, sessions):
+def test_gdbserver_over_a_pipe_reads_through_gdb(gdb, sessions, tmp_path):
+    # (in tmp_path: a gdbserver that dies at the end of the session may leave a core file)
     lines, errors = run(gdb, sessions, [_remote(sessions), "break stop_here", "continue", "up",
                                         "matrix scan live", "kill"],
-                        before=["set sysroot /"], timeout=180)
+                        before=["set sysroot /"], timeout=180, cwd=str(tmp_path))
     assert not NO_TRACEBACK.search(errors), errors
     live = _after(lines, "matrix scan live:")
     assert reader(live[:4]) == "reader: GDB's read_memory (remote target %s)" % (
@@ -46,7 +47,7 @@ def test_gdbserver_over_a_pipe_reads_through_gdb(gdb, sessions):
     assert CORE_NUMBERS in live
 
 
-def test_a_server_killed_mid_scan_stops_the_scan(gdb, sessions):
+def test_a_server_killed_mid_scan_stops_the_scan(gdb, sessions, tmp_path):
     size = 400000
     arguments = [gdb, "-nx", "-batch", "-iex", "set debuginfod enabled off",
                  "-iex", "set sysroot /", "-iex", "source " + gdb_harness.LOAD,
@@ -58,7 +59,7 @@ def test_a_server_killed_mid_scan_stops_the_scan(gdb, sessions):
         assert found, "no gdbserver below GDB"
         return found[0]
     out, errors, _ = sessions_fixture.kill_server_mid_scan(arguments, gdb_harness.environment(),
-                                                           server)
+                                                           server, cwd=str(tmp_path))
     assert not NO_TRACEBACK.search(out + errors), errors
     lines = _after(out.splitlines(), "matrix scan live:")
     stopped = [line for line in lines if line.startswith("stopped: ")]

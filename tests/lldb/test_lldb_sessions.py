@@ -68,7 +68,7 @@ def test_an_lldb_server_we_did_not_start_reads_through_lldb(sessions):
     assert CORE_NUMBERS in live
 
 
-def test_a_server_killed_mid_scan_stops_the_scan(sessions):
+def test_a_server_killed_mid_scan_stops_the_scan(sessions, tmp_path):
     size = 1000000
     port, server = _remote_server(sessions, size)
     with server as process:
@@ -79,7 +79,7 @@ def test_a_server_killed_mid_scan_stops_the_scan(sessions):
                      "-o", "continue", "-o", "up", "-o", "matrix scan live",
                      "-o", "script print('after')", sessions]
         out, errors, _ = sessions_fixture.kill_server_mid_scan(
-            arguments, lldb_harness.environment(), lambda below: process.pid)
+            arguments, lldb_harness.environment(), lambda below: process.pid, cwd=str(tmp_path))
     run = lldb_harness.Run(out, errors)
     assert "Traceback" not in out + errors
     lines = run.output("matrix scan live")
