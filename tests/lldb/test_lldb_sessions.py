@@ -148,3 +148,36 @@ def test_a_type_only_declared_says_so_everywhere(declared_only):
     assert run.output("matrix scan bones --count 64") == [marker]
     assert run.output("matrix bones") == [marker]
     assert run.output("matrix diff bones bones") == ["bones: " + marker]
+
+
+@pytest.mark.skipif(not lldb_harness.support.have(lldb_harness.LLDB_VSCODE),
+                    reason="lldb-vscode-16 not found (apt-get install lldb-16)")
+def test_a_partly_optimized_out_matrix_in_the_ide(partly_optimized):
+    """lldb-vscode's Variables view (the location is read from inside the adapter too)."""
+    import os
+    import dap_client
+    client = dap_client.DapClient([lldb_harness.LLDB_VSCODE], cwd=lldb_harness.ROOT,
+                                  env=lldb_harness.environment())
+    try:
+        client.request("initialize", {"clientID": "vscode", "adapterID": "lldb-dap",
+                                      "linesStartAt1": True, "pathFormat": "path"})
+        launch = client.send("launch", {"program": partly_optimized, "cwd": lldb_harness.ROOT,
+                                        "initCommands": [lldb_harness.IMPORT]})
+        client.event("initialized")
+        source = "partly_optimized.cpp"
+        client.request("setBreakpoints", {
+            "source": {"path": os.path.join(lldb_harness.support.FIXTURES, source)},
+            "breakpoints": [{"line": lldb_harness.fixture_line(source, "// break here")}]})
+        client.request("configurationDone")
+        client.response(launch)
+        client.event("stopped", timeout=120)
+        thread = client.request("threads")["threads"][0]["id"]
+        frame = client.request("stackTrace", {"threadId": thread})["stackFrames"][0]
+        scopes = client.request("scopes", {"frameId": frame["id"]})["scopes"]
+        local = next(scope for scope in scopes if scope["name"].lower().startswith("local"))
+        shown = {variable["name"]: variable["value"].strip() for variable in client.request(
+            "variables", {"variablesReference": local["variablesReference"]})["variables"]}
+    finally:
+        client.close()
+    assert shown["partly"] == "<matrix: optimized out>", shown
+    assert shown["kept"] == "T=(1, 2, 3) R[xyz]=(0°, 0°, 0°) S=(1, 1, 1)", shown
