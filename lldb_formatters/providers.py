@@ -15,6 +15,8 @@ import lldb
 from debugger_common import catalog, readout, structure, walker
 from debugger_common.settings import SETTINGS
 
+from . import locations, producers
+
 _SCALAR_OF_BASIC_TYPE = {lldb.eBasicTypeFloat: "float", lldb.eBasicTypeDouble: "double"}
 _BASIC_TYPE_OF_SCALAR = {"float": lldb.eBasicTypeFloat, "double": lldb.eBasicTypeDouble}
 
@@ -133,6 +135,9 @@ class LldbTypes:
     def matrix_type(self, sbtype):
         return matrix_type_of(sbtype)
 
+    def incomplete_message(self, sbtype):
+        return producers.incomplete_message(self.process)
+
 
 TYPES = LldbTypes()
 
@@ -190,8 +195,12 @@ def read_matrix(value, matrix_type, followed=None):
     whose value is the address to name when the memory cannot be read.
     """
     if matrix_type.kind in _NO_NUMBERS:
+        incomplete = producers.incomplete_message(
+            followed if followed is not None else value  # (*pointer to it is no value)
+        ) if matrix_type.kind == catalog.INCOMPLETE else None
         raise readout.Unreadable(readout.kind_problem(
-            matrix_type, value.GetType().GetUnqualifiedType().GetCanonicalType().GetName()))
+            matrix_type, value.GetType().GetUnqualifiedType().GetCanonicalType().GetName(),
+            incomplete))
     needed = readout.bytes_needed(matrix_type)
     if matrix_type.pointer is not None:  # the scalars live where a member points (Eigen::Map)
         return _read_pointed(value, matrix_type.pointer, needed)
@@ -204,6 +213,8 @@ def read_matrix(value, matrix_type, followed=None):
         error = lldb.SBError()
         raw = value.GetData().ReadRawData(error, 0, needed)
         if raw is not None and error.Success() and len(raw) >= needed:
+            if locations.missing(value, needed):  # LLDB shows missing DWARF pieces as zeros
+                raise readout.Unreadable("optimized out")
             return raw
     error = value.GetError()
     address = followed.GetValueAsUnsigned() if followed is not None else value.GetLoadAddress()

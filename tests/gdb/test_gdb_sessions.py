@@ -1,0 +1,101 @@
+"""Real debugging sessions in GDB 13 and 18: a core of a process that is still running,
+gdbserver over a pipe (gdbserver listens on every interface whatever host it is given, so
+never on a port), a server killed mid-scan, partly optimized-out values, incomplete types."""
+
+import re
+
+import gdb_harness
+import sessions_fixture
+from gdb_harness import NO_TRACEBACK, run
+from scan_fixture import Report
+from sessions_fixture import (CORE_NUMBERS, KEPT_OUT, declared_only,  # noqa: F401 (fixtures)
+                              partly_optimized, reader, sessions)
+
+
+def _after(lines, command_output_start):
+    start = [i for i, line in enumerate(lines) if line.startswith(command_output_start)]
+    assert start, "\n".join(lines)
+    return lines[start[-1]:]
+
+
+def test_a_core_of_a_running_process_reads_the_core(gdb, sessions, tmp_path):
+    with sessions_fixture.core_of_a_running_process(sessions, tmp_path) as (core, _):
+        lines, errors = run(gdb, sessions, ["matrix scan live", KEPT_OUT], core=core)
+    assert not NO_TRACEBACK.search(errors), errors
+    live = _after(lines, "matrix scan live:")
+    assert reader(live[:4]) == "reader: GDB's read_memory (core file)"
+    assert CORE_NUMBERS in live
+    report = Report(_after(lines, "matrix scan kept_out:"))
+    assert report.counts["unreadable"] == sessions_fixture.KEPT_COUNT
+    assert report.counts["affine"] == 0
+
+
+def _remote(sessions, size=None):
+    return "target remote | %s - %s%s" % (sessions_fixture.gdbserver(), sessions,
+                                          "" if size is None else " %d" % size)
+
+
+def test_gdbserver_over_a_pipe_reads_through_gdb(gdb, sessions, tmp_path):
+    # (in tmp_path: a gdbserver that dies at the end of the session may leave a core file)
+    lines, errors = run(gdb, sessions, [_remote(sessions), "break stop_here", "continue", "up",
+                                        "matrix scan live", "kill"],
+                        before=["set sysroot /"], timeout=180, cwd=str(tmp_path))
+    assert not NO_TRACEBACK.search(errors), errors
+    live = _after(lines, "matrix scan live:")
+    assert reader(live[:4]) == "reader: GDB's read_memory (remote target %s)" % (
+        _remote(sessions)[len("target remote "):])
+    assert CORE_NUMBERS in live
+
+
+def test_a_server_killed_mid_scan_stops_the_scan(gdb, sessions, tmp_path):
+    size = 400000
+    arguments = [gdb, "-nx", "-batch", "-iex", "set debuginfod enabled off",
+                 "-iex", "set sysroot /", "-iex", "source " + gdb_harness.LOAD,
+                 "-ex", _remote(sessions, size), "-ex", "break stop_here", "-ex", "continue",
+                 "-ex", "up", "-ex", "matrix scan live", "-ex", "echo after\\n", sessions]
+
+    def server(below):
+        found = [pid for pid in below if "gdbserver - " in sessions_fixture.command_line(pid)]
+        assert found, "no gdbserver below GDB"
+        return found[0]
+    out, errors, _ = sessions_fixture.kill_server_mid_scan(arguments, gdb_harness.environment(),
+                                                           server, cwd=str(tmp_path))
+    assert not NO_TRACEBACK.search(out + errors), errors
+    lines = _after(out.splitlines(), "matrix scan live:")
+    stopped = [line for line in lines if line.startswith("stopped: ")]
+    assert len(stopped) == 1, out[-3000:]
+    match = re.match(r"stopped: (.*); the counts cover elements 0 to (\d+) \((\d+) of %d\)$"
+                     % size, stopped[0])
+    assert match, stopped[0]
+    assert "Remote connection closed" in match.group(1) or "Remote communication error" in \
+        match.group(1), stopped[0]
+    report = Report(lines)
+    assert 0 < int(match.group(3)) < size
+    assert report.counts["affine"] == int(match.group(3))
+    assert report.counts["unreadable"] == 0
+
+
+def test_a_partly_optimized_out_matrix(gdb, partly_optimized):
+    lines, errors = run(gdb, partly_optimized, ["break stop_here", "run", "up", "print partly",
+                                                "print kept", "print held",
+                                                "matrix held.matrix"])
+    assert not NO_TRACEBACK.search(errors), errors
+    assert gdb_harness.history(lines) == {
+        1: "<matrix: optimized out>", 2: "T=(1, 2, 3) R[xyz]=(0°, 0°, 0°) S=(1, 1, 1)",
+        3: "{id = 5, matrix = <matrix: optimized out>}"}
+    assert lines[-1] == "<matrix: optimized out>"
+
+
+def test_a_type_only_declared_says_so_everywhere(gdb, declared_only):
+    """scan, diff, $matrix_* and print give one marker, with the hint for the compiler in
+    the debug info (Symtab.producer), never `element size 0`."""
+    program, marker = declared_only
+    lines, errors = run(gdb, program, ["break stop_here", "run", "up", "print *bones",
+                                       "matrix scan bones --count 64",
+                                       "matrix diff *bones bones[1]",
+                                       "print $matrix_count_nonfinite(bones, 64)",
+                                       "matrix *bones"])
+    assert not NO_TRACEBACK.search(errors), errors
+    assert gdb_harness.history(lines) == {1: marker}
+    assert lines[-3:] == [marker, "*bones: " + marker, marker]
+    assert "$matrix_count_nonfinite: " + marker in errors
