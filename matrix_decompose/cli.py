@@ -139,6 +139,37 @@ class _OneLineErrorParser(argparse.ArgumentParser):
 
 
 def main(argv=None):
+    parser = _parser()
+    options, words = _split_words(sys.argv[1:] if argv is None else argv)
+    args, extra = parser.parse_known_args(options)
+    args.numbers = words + args.numbers
+    if extra:
+        print("matrix_decompose: unknown option %s" % extra[0], file=sys.stderr)
+        return 2
+    if not 1 <= args.precision <= 17:
+        print("matrix_decompose: --precision must be 1 to 17, not %d" % args.precision,
+              file=sys.stderr)
+        return 2
+    args.ascii = args.ascii or not _can_encode_degree(sys.stdout)
+    notes = []
+    try:
+        text = " ".join(args.numbers) if args.numbers else _read_stdin()
+        result = _decomposed(text, args, notes)
+    except ValueError as error:
+        print("matrix_decompose: %s" % error, file=sys.stderr)
+        return 2
+    for note in notes:
+        print("matrix_decompose: note: %s" % note, file=sys.stderr)
+    if args.json:
+        print(json.dumps(result.as_dict(), ensure_ascii=args.ascii))
+    elif args.report:
+        print(report(result, args.precision, args.ascii))
+    else:
+        print(result.summary(args.precision, args.ascii))
+    return 0
+
+
+def _parser():
     parser = _OneLineErrorParser(
         prog="python -m matrix_decompose",
         description="Show a 4x4 transform as translation, rotation (degrees) and scale.")
@@ -157,60 +188,46 @@ def main(argv=None):
     output = parser.add_mutually_exclusive_group()
     output.add_argument("--json", action="store_true", help="print as_dict() as JSON")
     output.add_argument("--report", action="store_true", help="print the full report")
-    # Words of a pasted matrix such as "-0.5", "-1," or "-nan(0x400000)" stay numbers, in
-    # their order, not options; an option's own value ("--precision 3") stays the option's.
+    return parser
+
+
+def _split_words(arguments):
+    """(options, words): words of a pasted matrix such as "-0.5", "-1," or "-nan(0x400000)"
+    stay numbers, in their order, not options; an option's own value ("--precision 3")
+    stays the option's."""
     options, words = [], []
-    for word in (sys.argv[1:] if argv is None else argv):
+    for word in arguments:
         if options and options[-1] in _VALUE_OPTIONS:
             options.append(word)
         elif word.startswith("-") and not _is_numbers(word):
             options.append(word)
         else:
             words.append(word)
-    args, extra = parser.parse_known_args(options)
-    args.numbers = words + args.numbers
-    if extra:
-        print("matrix_decompose: unknown option %s" % extra[0], file=sys.stderr)
-        return 2
-    if not 1 <= args.precision <= 17:
-        print("matrix_decompose: --precision must be 1 to 17, not %d" % args.precision,
-              file=sys.stderr)
-        return 2
-    args.ascii = args.ascii or not _can_encode_degree(sys.stdout)
-    text = " ".join(args.numbers) if args.numbers else _read_stdin()
-    notes = []
-    try:
-        numbers, short = _parse(text)
-        if len(numbers) not in (16, 12, 9):
-            raise ValueError("expected 16 numbers (or 12 or 9), got %d" % len(numbers))
-        layout = args.layout
-        if layout is None:
-            layout = "column-major"
-            if written_as_rows(text):
-                layout = "row-major"
-                notes.append("read as rows, as written (numpy, Eigen or a list of rows); "
-                             "--layout column-major reads them as memory")
-        dtype = args.dtype
-        if dtype is None:
-            dtype = "float64"
-            rounded = _as_float32(numbers) if short else None
-            if rounded is not None:
-                dtype, numbers = "float32", rounded  # the report's first line says float32
-        # pasted numbers have no type, so "auto" (the type's family) is OpenGL's range
-        depth = "gl" if args.depth == "auto" else args.depth
-        result = decompose(numbers, layout=layout, order=args.order, dtype=dtype, depth=depth)
-    except ValueError as error:
-        print("matrix_decompose: %s" % error, file=sys.stderr)
-        return 2
-    for note in notes:
-        print("matrix_decompose: note: %s" % note, file=sys.stderr)
-    if args.json:
-        print(json.dumps(result.as_dict(), ensure_ascii=args.ascii))
-    elif args.report:
-        print(report(result, args.precision, args.ascii))
-    else:
-        print(result.summary(args.precision, args.ascii))
-    return 0
+    return options, words
+
+
+def _decomposed(text, args, notes):
+    """The Decomposition of the numbers in ``text`` as ``args`` say; ``notes`` gets what was
+    assumed (rows as written).  ValueError says what is wrong with the input."""
+    numbers, short = _parse(text)
+    if len(numbers) not in (16, 12, 9):
+        raise ValueError("expected 16 numbers (or 12 or 9), got %d" % len(numbers))
+    layout = args.layout
+    if layout is None:
+        layout = "column-major"
+        if written_as_rows(text):
+            layout = "row-major"
+            notes.append("read as rows, as written (numpy, Eigen or a list of rows); "
+                         "--layout column-major reads them as memory")
+    dtype = args.dtype
+    if dtype is None:
+        dtype = "float64"
+        rounded = _as_float32(numbers) if short else None
+        if rounded is not None:
+            dtype, numbers = "float32", rounded  # the report's first line says float32
+    # pasted numbers have no type, so "auto" (the type's family) is OpenGL's range
+    depth = "gl" if args.depth == "auto" else args.depth
+    return decompose(numbers, layout=layout, order=args.order, dtype=dtype, depth=depth)
 
 
 # A matrix pasted from a debugger is a few kilobytes; more is refused before it is all read.

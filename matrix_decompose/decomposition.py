@@ -137,6 +137,7 @@ class Decomposition(namedtuple("Decomposition", _FIELDS)):  # type: ignore[misc]
     """
 
     __slots__ = ()
+    what = "matrix"  # what messages call a reading of this kind
 
     @property
     def matrix(self):

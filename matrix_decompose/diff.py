@@ -37,10 +37,6 @@ def _change(left, right, roundoff):
     return product
 
 
-_READING_NAMES = {"QuaternionReading": "quaternion", "RotatorReading": "rotator",
-                  "PlanarDecomposition": "2D transform"}
-
-
 def _coarser(first, second):
     return first if PRECISIONS[first].tolerance >= PRECISIONS[second].tolerance else second
 
@@ -56,51 +52,72 @@ def diff_report(a, b, names=("A", "B"), precision=6, ascii=False, order="xyz"):
     affine: no depth range applies to them.
     """
     name_a, name_b = names
-    for name, reading in ((name_a, a), (name_b, b)):
-        if not isinstance(reading, Decomposition):
-            return "<matrix: matrix diff takes two matrices: %s is a %s>" % (
-                name, _READING_NAMES.get(type(reading).__name__, "reading of another kind"))
-    if _canonical_shape(a) != _canonical_shape(b):
-        return "<matrix: %s is %s and %s is %s: no diff between different shapes>" % (
-            name_a, _canonical_shape(a), name_b, _canonical_shape(b))
+    refusal = _refusal(a, b, names)
+    if refusal is not None:
+        return refusal
     dtype = _coarser(a.dtype, b.dtype)
     digits = min(int(precision), PRECISIONS[dtype].digits)
     lines = ["matrix diff %s %s (%s, %s)" % (name_a, name_b, _canonical_shape(a), dtype),
              "  %s: %s" % (name_a, summary(a, precision, ascii)),
              "  %s: %s" % (name_b, summary(b, precision, ascii))]
-    rows_a, rows_b = a.matrix, b.matrix
-    largest, where = -1.0, (0, 0)
-    for r in range(4):
-        for c in range(4):
-            difference = abs(rows_b[r][c] - rows_a[r][c])
-            if difference > largest or difference != difference:
-                largest, where = difference, (r, c)
-                if difference != difference:
-                    break
-    scale = max(abs(v) for row in rows_a for v in row) or 1.0
-    inverse = invert(rows_a, 1e-12 * scale) if a.is_affine and b.is_affine else None
+    scale = max(abs(v) for row in a.matrix for v in row) or 1.0
+    inverse = invert(a.matrix, 1e-12 * scale) if a.is_affine and b.is_affine else None
     if not (a.is_affine and b.is_affine):
         lines.append("  no transform between them: %s is %s" % (
             (name_a, a.kind) if not a.is_affine else (name_b, b.kind)))
     elif inverse is None:
         lines.append("  no transform between them: %s is singular (%s)" % (name_a, a.kind))
     else:
-        degree = degree_sign(ascii)
-        for label, rows in (("%s*%s^-1 (parent frame)" % (name_b, name_a),
-                             _change(rows_b, inverse, PRECISIONS[dtype].roundoff)),
-                            ("%s^-1*%s (%s's frame)" % (name_a, name_b, name_a),
-                             _change(inverse, rows_b, PRECISIONS[dtype].roundoff))):
-            if _canonical_shape(a) == "3x3":
-                values = [rows[r][c] for c in range(3) for r in range(3)]
-            else:
-                values = memory_order(rows, COLUMN_MAJOR)
-            part = decompose(values, COLUMN_MAJOR, order, dtype)
-            lines.append("  %-26s %s" % (label + ":", summary(part, precision, ascii)))
-            if part.is_affine:
-                axis, angle = part.axis_angle
-                lines.append("  %-26s %s%s about %s" % (
-                    "", number(angle, digits, display_tolerances(part)[2]), degree,
-                    triple(axis, digits, part.precision.tolerance)))
+        lines += _changes(a, b, inverse, names, dtype, precision, ascii, order)
+    largest, (row, column) = _largest_difference(a.matrix, b.matrix)
     lines.append("  largest element difference: %s at row %d, column %d (%s - %s)" % (
-        number(largest, digits), where[0], where[1], name_b, name_a))
+        number(largest, digits), row, column, name_b, name_a))
     return "\n".join(lines)
+
+
+def _refusal(a, b, names):
+    """The marker when ``a`` and ``b`` cannot be compared (not two matrices of one shape)."""
+    for name, reading in zip(names, (a, b)):
+        if getattr(reading, "what", None) != Decomposition.what:
+            return "<matrix: matrix diff takes two matrices: %s is a %s>" % (
+                name, getattr(reading, "what", "reading of another kind"))
+    if _canonical_shape(a) != _canonical_shape(b):
+        return "<matrix: %s is %s and %s is %s: no diff between different shapes>" % (
+            names[0], _canonical_shape(a), names[1], _canonical_shape(b))
+    return None
+
+
+def _largest_difference(rows_a, rows_b):
+    """(the largest |b - a| of one element, (row, column)); a NaN difference wins."""
+    largest, where = -1.0, (0, 0)
+    for r in range(4):
+        for c in range(4):
+            difference = abs(rows_b[r][c] - rows_a[r][c])
+            if difference != difference:
+                return difference, (r, c)
+            if difference > largest:
+                largest, where = difference, (r, c)
+    return largest, where
+
+
+def _changes(a, b, inverse, names, dtype, precision, ascii, order):
+    """The report's lines for B A^-1 (in the parent's frame) and A^-1 B (in A's)."""
+    name_a, name_b = names
+    digits = min(int(precision), PRECISIONS[dtype].digits)
+    lines = []
+    for label, rows in (("%s*%s^-1 (parent frame)" % (name_b, name_a),
+                         _change(b.matrix, inverse, PRECISIONS[dtype].roundoff)),
+                        ("%s^-1*%s (%s's frame)" % (name_a, name_b, name_a),
+                         _change(inverse, b.matrix, PRECISIONS[dtype].roundoff))):
+        if _canonical_shape(a) == "3x3":
+            values = [rows[r][c] for c in range(3) for r in range(3)]
+        else:
+            values = memory_order(rows, COLUMN_MAJOR)
+        part = decompose(values, COLUMN_MAJOR, order, dtype)
+        lines.append("  %-26s %s" % (label + ":", summary(part, precision, ascii)))
+        if part.is_affine:
+            axis, angle = part.axis_angle
+            lines.append("  %-26s %s%s about %s" % (
+                "", number(angle, digits, display_tolerances(part)[2]), degree_sign(ascii),
+                triple(axis, digits, part.precision.tolerance)))
+    return lines

@@ -43,6 +43,7 @@ class PlanarDecomposition(Reading, namedtuple("PlanarDecomposition",
     """
 
     __slots__ = ()
+    what = "2D transform"
 
     @property
     def is_affine(self):

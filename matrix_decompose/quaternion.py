@@ -39,6 +39,7 @@ class QuaternionReading(Reading, namedtuple("QuaternionReading",
     """
 
     __slots__ = ()
+    what = "quaternion"
 
     @property
     def is_unit(self):
@@ -175,6 +176,7 @@ class RotatorReading(namedtuple("RotatorReading", "values dtype")):
     """Euler angles stored in degrees: shown as they are, in the library's own order."""
 
     __slots__ = ()
+    what = "rotator"
     kind = "rotator"
     translation = scale = determinant = None
     NAMES = ("pitch", "yaw", "roll")
