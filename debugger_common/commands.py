@@ -7,7 +7,7 @@ message is the one line to show.  ``help_text`` is ``help matrix``.
 import re
 import shlex
 
-from matrix_decompose.euler import convention
+from matrix_decompose.euler import angle_choice, convention
 from matrix_decompose.layout import normalize_layout
 from matrix_decompose.projection import normalize_depth
 
@@ -19,21 +19,25 @@ class UsageError(ValueError):
     """Bad arguments to a ``matrix`` command; the message is the one line to show."""
 
 
-_OPTION = re.compile(r"(?:^|\s)--(order|layout|depth)(?:\s+|=)(\S+)")
+_OPTION = re.compile(r"(?:^|\s)--(order|angles|layout|depth)(?:\s+|=)(\S+)")
+MATRIX_USAGE = ("usage: matrix EXPR [--order O] [--angles smallest|classic] [--layout L] "
+                "[--depth gl|d3d]")
 
 
 def parse_matrix_command(text):
-    """Split ``matrix EXPR [--order O] [--layout L] [--depth gl|d3d]`` arguments.
+    """Split ``matrix EXPR [--order O] [--angles A] [--layout L] [--depth gl|d3d]`` arguments.
 
-    Returns (expression, {"order", "layout", "depth"}) with values checked.
+    Returns (expression, {"order", "angles", "layout", "depth"}) with values checked.
     """
-    options = {"order": None, "layout": None, "depth": None}
+    options = {"order": None, "angles": None, "layout": None, "depth": None}
     try:
         for match in _OPTION.finditer(text):
             name, value = match.groups()
             if name == "order":
                 convention(value)
                 options[name] = value
+            elif name == "angles":
+                options[name] = angle_choice(value)
             elif name == "layout":
                 options[name] = normalize_layout(value)
             else:
@@ -42,7 +46,7 @@ def parse_matrix_command(text):
         raise UsageError(str(error)) from None
     expression = _OPTION.sub(" ", text).strip()
     if not expression:
-        raise UsageError("usage: matrix EXPR [--order O] [--layout L] [--depth gl|d3d]")
+        raise UsageError(MATRIX_USAGE)
     if expression.startswith("--"):
         raise UsageError("unknown option %s" % expression.split()[0])
     return expression, options
@@ -159,7 +163,7 @@ def help_text(set_form, show_form):
 _HELP_COMMANDS = """\
 Show 4x4 transforms as translation, rotation in degrees and scale.
 
-matrix EXPR [--order O] [--layout L] [--depth gl|d3d]
+matrix EXPR [--order O] [--angles smallest|classic] [--layout L] [--depth gl|d3d]
     Full report of the matrix EXPR: the numbers as stored, the canonical
     4x4, translation, rotation, scale, quaternion, axis-angle, shear,
     determinant, residual, flags and perspective parameters.

@@ -156,17 +156,20 @@ def is_transform(matrix_type, data, settings=SETTINGS):
     return _layout(matrix_type, unpack(matrix_type, data), settings) is not None
 
 
-def decompose_data(matrix_type, data, settings=SETTINGS, order=None, layout=None, depth=None):
+def decompose_data(matrix_type, data, settings=SETTINGS, order=None, layout=None, depth=None,
+                   angles=None):
     """The reading of the transform in ``data``, or None for an array that is no transform.
 
     A Decomposition for matrices; a QuaternionReading, PlanarDecomposition or
     RotatorReading for the other kinds.  ``depth`` (else the setting) "auto"
-    is the family's own (catalog.DEFAULT_DEPTH).
+    is the family's own (catalog.DEFAULT_DEPTH); ``order`` and ``angles`` default to the
+    settings'.
     """
     values = unpack(matrix_type, data)
     kind = matrix_type.kind
+    angles = angles or settings.angles
     if kind != catalog.MATRIX:
-        return _read_kind(kind, values, order or settings.order, matrix_type.dtype)
+        return _read_kind(kind, values, order or settings.order, matrix_type.dtype, angles)
     layout = layout or _layout(matrix_type, values, settings)
     if layout is None:
         return None
@@ -174,14 +177,14 @@ def decompose_data(matrix_type, data, settings=SETTINGS, order=None, layout=None
     if depth == "auto":
         depth = matrix_type.depth
     return decompose(values, layout=layout, order=order or settings.order,
-                     dtype=matrix_type.dtype, depth=depth)
+                     dtype=matrix_type.dtype, depth=depth, angles=angles)
 
 
-def _read_kind(kind, values, order, dtype):
+def _read_kind(kind, values, order, dtype, angles):
     if kind == catalog.QUATERNION:
-        return read_quaternion(values, order, dtype)
+        return read_quaternion(values, order, dtype, angles=angles)
     if kind == catalog.TRS:
-        return read_trs(values, order, dtype)
+        return read_trs(values, order, dtype, angles)
     if kind == catalog.PLANAR:
         return decompose_planar(values, dtype)
     if kind == catalog.ROTATOR:
@@ -261,13 +264,14 @@ def child_text(name, numbers, settings=SETTINGS):
     return triple(numbers, settings.precision, 0.0, unit)
 
 
-def report_or_marker(matrix_type, data, settings=SETTINGS, order=None, layout=None, depth=None):
+def report_or_marker(matrix_type, data, settings=SETTINGS, order=None, layout=None, depth=None,
+                     angles=None):
     """The ``matrix`` command's full report; a marker line when it cannot be made."""
     try:
         if layout is None:
             # the command reports any plain array, transform or not
             layout = _layout(matrix_type, unpack(matrix_type, data), settings) or "column-major"
-        result = decompose_data(matrix_type, data, settings, order, layout, depth)
+        result = decompose_data(matrix_type, data, settings, order, layout, depth, angles)
         return result.report(settings.precision, ascii_output(settings))
     except Exception as error:
         return error_marker(error)

@@ -348,7 +348,7 @@ def _chunk(result, matrix_type, state, settings, numpy, first, n, data, stride):
     np = numpy
     raw = _numpy_values(np, data, n, stride, scalar_offsets(matrix_type), matrix_type.scalar)
     canonical = [raw[source] if isinstance(source, int) else source for source in index_map]
-    batch = decompose_batch(np, canonical, matrix_type.dtype, order)
+    batch = decompose_batch(np, canonical, matrix_type.dtype, order, settings.angles)
     sure = batch.sure
     count = int(sure.sum())
     if count:

@@ -20,6 +20,7 @@ def _spelled_shapes():
 # name -> (default, one-line documentation), in the order help lists them
 SETTING_DOCS = {
     "order": READING_OPTIONS["order"],
+    "angles": READING_OPTIONS["angles"],
     "precision": READING_OPTIONS["precision"],
     "ascii": READING_OPTIONS["ascii"],
     "arrays": ("auto", "Plain float/double %s arrays: auto (only when the numbers form a "
@@ -39,7 +40,7 @@ CHILDREN_MODES = ("auto", "on", "off")
 # What each setting changes: "reading", the numbers a value reads as (its decomposition
 # and parts: whatever caches them keys them by these settings' values); "text", only how
 # the numbers are written; "view", what the debugger shows, not the numbers or their text.
-SETTING_EFFECTS = {"order": "reading", "precision": "text", "ascii": "text", "arrays": "reading",
+SETTING_EFFECTS = {"order": "reading", "angles": "reading", "precision": "text", "ascii": "text", "arrays": "reading",
                    "depth": "reading", "debug": "view", "children": "view"}
 READING_SETTINGS = tuple(name for name in SETTING_DOCS if SETTING_EFFECTS[name] == "reading")
 
@@ -94,7 +95,7 @@ def _children(value):
     return text
 
 
-_PARSERS = {"order": _order, "precision": _precision, "ascii": _boolean, "arrays": _arrays,
+_PARSERS = {"order": _order, "angles": euler.angle_choice, "precision": _precision, "ascii": _boolean, "arrays": _arrays,
             "depth": _depth, "debug": _boolean, "children": _children}
 
 

@@ -13,6 +13,7 @@ import gdb
 
 from debugger_common import commands, readout, registrations
 from debugger_common.catalog import ARRAY_MODES, FAMILIES
+from matrix_decompose.euler import ANGLE_CHOICES
 from matrix_decompose.projection import DEPTH_RANGES
 from debugger_common.settings import CHILDREN_MODES, SETTING_DOCS, SETTINGS
 
@@ -21,6 +22,7 @@ from . import printers
 # setting -> (gdb.Parameter class, enum values or None)
 _PARAMETER_KINDS = {
     "order": (gdb.PARAM_STRING, None),
+    "angles": (gdb.PARAM_ENUM, list(ANGLE_CHOICES)),
     "precision": (gdb.PARAM_ZUINTEGER, None),
     "ascii": (gdb.PARAM_BOOLEAN, None),
     "arrays": (gdb.PARAM_ENUM, list(ARRAY_MODES)),

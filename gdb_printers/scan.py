@@ -209,7 +209,8 @@ values ($1, $2), of any matrix types of the same shape."""
                 return
             results.append(result)
         gdb.write(diff.diff_report(results[0], results[1], names, SETTINGS.precision,
-                                   readout.ascii_output(SETTINGS), SETTINGS.order) + "\n")
+                                   readout.ascii_output(SETTINGS), SETTINGS.order,
+                                   SETTINGS.angles) + "\n")
 
 
 class CountNonfinite(gdb.Function):

@@ -240,4 +240,4 @@ def diff_command(text, exe_ctx, evaluate):
         results.append(readout.decompose_data(matrix_type, data, SETTINGS, layout=(
             None if matrix_type.layout is not None else "column-major")))
     return diff.diff_report(results[0], results[1], names, SETTINGS.precision,
-                            readout.ascii_output(SETTINGS), SETTINGS.order)
+                            readout.ascii_output(SETTINGS), SETTINGS.order, SETTINGS.angles)

@@ -60,9 +60,10 @@ def _decide(values, threshold, sure):
 _NORM_RANGE = (1e-150, 1e150)
 
 
-def decompose_batch(np, canonical, dtype, order):
+def decompose_batch(np, canonical, dtype, order, angles=euler.SMALLEST):
     """Take ``canonical`` apart as ``decompose`` does: 16 entries, those of M in column-major
-    order, each an (n,) float64 array (that entry of every element) or a float constant.
+    order, each an (n,) float64 array (that entry of every element) or a float constant;
+    ``angles`` the Euler triple to show (see ``euler``).
 
     Elements not ``sure`` (non-finite, projective, degenerate, mirrored,
     gimbal-locked, or any decision within MARGIN of its tolerance) have no
@@ -111,7 +112,8 @@ def decompose_batch(np, canonical, dtype, order):
                        + m02 * (m10 * m21 - m11 * m20))
         sure &= determinant > 0.0  # mirrored: decompose picks the axis
         rotation = ((x0, y0, z0), (x1, y1, z1), (x2, y2, z2))
-        angles = _angles_batch(np, rotation, order, lock_tolerance, tolerance, sure)
+        triple = _angles_batch(np, rotation, order, euler.angle_choice(angles),
+                               lock_tolerance, tolerance, sure)
         low = np.minimum(np.minimum(norm_x, scale_y), scale_z)  # all positive where sure
         high = maximum(maximum(norm_x, scale_y), scale_z)
         non_uniform = _decide((high - low) / high, tolerance, sure)
@@ -119,12 +121,13 @@ def decompose_batch(np, canonical, dtype, order):
     translation = [entry if not isinstance(entry, float) else np.full(sure.shape, entry)
                    for entry in (m03, m13, m23)]
     return Batch(sure, np.stack(translation), np.stack([norm_x, scale_y, scale_z]),
-                 np.degrees(np.stack(angles)), np.stack(shears), flags)
+                 np.degrees(np.stack(triple)), np.stack(shears), flags)
 
 
-def _angles_batch(np, rotation, order, lock_tolerance, tolerance, sure):
-    """``euler.angles_from_matrix`` on arrays, outer angles put in range as ``decompose``
-    does; clears ``sure`` near gimbal lock and near that range's rounding edge."""
+def _angles_batch(np, rotation, order, choice, lock_tolerance, tolerance, sure):
+    """``euler.angles_from_matrix`` on arrays, the triple ``choice`` picks and the angles put
+    in range as ``decompose`` does; clears ``sure`` near gimbal lock, near that range's
+    rounding edge and near a tie between the two triples."""
     plan = euler.solution(order)
     sign_n, _, is_proper, is_extrinsic, is_odd = plan[9:]
     entries = rotation[0] + rotation[1] + rotation[2]
@@ -145,16 +148,41 @@ def _angles_batch(np, rotation, order, lock_tolerance, tolerance, sure):
             b = np.where(flip, -b, b)
             a = np.where(flip, a + math.pi, a)
             c = np.where(flip, c + math.pi, c)
-    a = _half_turn(np, _wrap(np, a), tolerance, sure)
-    c = _half_turn(np, _wrap(np, c), tolerance, sure)
+    a, c = _wrap(np, a), _wrap(np, c)
+    if choice == euler.SMALLEST:
+        a, b, c = _smallest_batch(np, a, b, c, is_proper, tolerance, sure)
+    a = _half_turn(np, a, tolerance, sure)
+    c = _half_turn(np, c, tolerance, sure)
     return (a, b, c) if is_extrinsic else (c, b, a)
 
 
-def _half_turn(np, angle, tolerance, sure):
+def _smallest_batch(np, a, b, c, is_proper, tolerance, sure):
+    """The triple of smaller sum of absolute angles, as ``euler``'s reader picks it (a sum
+    within ``tolerance`` of the tie keeps the classic triple); near that edge, and where the
+    other triple's middle angle is within rounding of -pi, not sure."""
+    absolute = np.abs
+    if is_proper:
+        past_tie = absolute(a) + absolute(c) - (math.pi + tolerance)
+    else:
+        past_tie = absolute(a) + absolute(b) + absolute(c) - (1.5 * math.pi + tolerance)
+    sure &= ~(absolute(past_tie) <= tolerance * MARGIN)
+    other = past_tie > 0.0
+    if is_proper:
+        other_b = -b
+    else:
+        other_b = np.where(b >= 0.0, math.pi - b, -math.pi - b)
+        other_b = _half_turn(np, other_b, tolerance, sure, other)
+    return (np.where(other, np.where(a > 0.0, a - math.pi, a + math.pi), a),
+            np.where(other, other_b, b),
+            np.where(other, np.where(c > 0.0, c - math.pi, c + math.pi), c))
+
+
+def _half_turn(np, angle, tolerance, sure, where=True):
     """An angle within rounding of -pi reads pi, as in ``decompose``; near that edge the
-    element is not sure."""
+    element is not sure (only ``where`` it is used)."""
     past_minus_pi = angle + math.pi
-    sure &= ~((past_minus_pi > tolerance / MARGIN) & (past_minus_pi <= tolerance * MARGIN))
+    sure &= ~((past_minus_pi > tolerance / MARGIN) & (past_minus_pi <= tolerance * MARGIN)
+              & where)
     angle[past_minus_pi <= tolerance] = math.pi
     return angle
 

@@ -22,6 +22,7 @@ import re
 import sys
 
 from .decomposition import decompose
+from .euler import ANGLE_CHOICES
 from .formatting import encodes_degree_sign, report
 from .options import READING_OPTIONS
 
@@ -33,7 +34,7 @@ _NAME = re.compile(r"[A-Za-z_$][\w$:<>.*&]*")
 _SEPARATORS = re.compile(r"[\s,;{}\[\]()|]+")
 # GDB prints a float NaN with its payload: nan(0x400000), -nan(0x8000000000000)
 _GDB_NAN = re.compile(r"\b(nan)\(0x[0-9a-f]+\)", re.IGNORECASE)
-_VALUE_OPTIONS = ("--layout", "--order", "--dtype", "--depth", "--precision")
+_VALUE_OPTIONS = ("--layout", "--order", "--angles", "--dtype", "--depth", "--precision")
 # GDB: "0 <repeats 16 times>"
 _REPEATS = re.compile(r"(\S+?)\s*<repeats (\d+) times>")
 # a template argument list or base-class name: "<Eigen::PlainObjectBase<...> >", no numbers
@@ -148,6 +149,8 @@ def main(argv=None):
                              "or row-major; math rows (numpy, Eigen <<, lists of rows) "
                              "are read as rows")
     parser.add_argument("--order", default="xyz", help=READING_OPTIONS["order"][1])
+    parser.add_argument("--angles", default="smallest", choices=ANGLE_CHOICES,
+                        help=READING_OPTIONS["angles"][1])
     parser.add_argument("--dtype", default=None, choices=("float32", "float64"),
                         help="float32 when the numbers came from float32 memory (default: "
                              "float32 when every number has at most 9 significant digits)")
@@ -198,7 +201,8 @@ def main(argv=None):
                 dtype, numbers = "float32", rounded  # the report's first line says float32
         # pasted numbers have no type, so "auto" (the type's family) is OpenGL's range
         depth = "gl" if args.depth == "auto" else args.depth
-        result = decompose(numbers, layout=layout, order=args.order, dtype=dtype, depth=depth)
+        result = decompose(numbers, layout=layout, order=args.order, dtype=dtype, depth=depth,
+                           angles=args.angles)
     except ValueError as error:
         print("matrix_decompose: %s" % error, file=sys.stderr)
         return 2

@@ -57,7 +57,7 @@ from .kinds import AFFINE, DEGENERATE, NON_FINITE, PROJECTIVE, SHAPE_COUNTS
 from .layout import COLUMN_MAJOR, canonical_rows, flatten, memory_order, normalize_layout
 
 _new = tuple.__new__
-_READERS = euler.READERS
+_READERS = euler.READERS_BY_CHOICE
 _DEGREES = 180.0 / math.pi
 
 
@@ -249,7 +249,8 @@ def _result(kind, order, dtype, layout, shape, flat, read_as, translation=None, 
                                 layout, shape, flat, rotation_matrix, bad_element, read_as))
 
 
-def decompose(values, layout=COLUMN_MAJOR, order="xyz", dtype=None, depth="gl"):
+def decompose(values, layout=COLUMN_MAJOR, order="xyz", dtype=None, depth="gl",
+              angles="smallest"):
     """Take ``values`` apart into translation, rotation, scale and shear.
 
     ``values``: 16 numbers (4x4), 12 (Eigen's AffineCompact 3x4) or 9 (3x3),
@@ -258,6 +259,9 @@ def decompose(values, layout=COLUMN_MAJOR, order="xyz", dtype=None, depth="gl"):
     float32 memory (None: float32 for a float32 numpy array, else float64).
     ``depth`` is the clip-space depth range assumed for projection
     matrices, ``"gl"`` or ``"d3d"`` (used only where both readings are valid).
+    ``angles`` is which of the two equivalent Euler triples to show: ``"smallest"`` (the
+    smaller sum of absolute angles; a tie keeps the classic one) or ``"classic"`` (the
+    middle angle in [-90, 90] or [0, 180]), see ``euler``.
 
     >>> decompose([2, 0, 0, 0,  0, 3, 0, 0,  0, 0, 4, 0,  1, 2, 3, 1]).summary()
     'T=(1, 2, 3) R[xyz]=(0°, 0°, 0°) S=(2, 3, 4)'
@@ -269,9 +273,9 @@ def decompose(values, layout=COLUMN_MAJOR, order="xyz", dtype=None, depth="gl"):
     else:
         precision = PRECISIONS[dtype] if dtype in PRECISIONS else precision_for(dtype, values)
     try:
-        angles = _READERS[order]
+        read_angles = _READERS[angles][order]
     except KeyError:
-        angles = euler.reader(order)  # raises with the reason
+        read_angles = euler.reader(order, euler.angle_choice(angles))  # raises with the reason
     try:
         flat = tuple(map(float, values))
     except TypeError:
@@ -301,11 +305,11 @@ def decompose(values, layout=COLUMN_MAJOR, order="xyz", dtype=None, depth="gl"):
             or (-tolerance <= m30 <= tolerance and -tolerance <= m31 <= tolerance
                 and -tolerance <= m32 <= tolerance and -tolerance <= m33 - 1.0 <= tolerance)):
         return _non_finite_result(flat, order, stored, layout, shape) or \
-            _not_affine(flat, layout, order, depth, precision, shape, stored, read_as)
+            _not_affine(flat, layout, order, depth, precision, shape, stored, read_as, angles)
     norm_x, norm_y, norm_z = hypot(m00, m10, m20), hypot(m01, m11, m21), hypot(m02, m12, m22)
     if not norm_x + norm_y + norm_z < _HUGE:
         return _non_finite_result(flat, order, stored, layout, shape) or \
-            _huge_columns(flat, layout, order, depth, precision, stored, read_as)
+            _huge_columns(flat, layout, order, depth, precision, stored, read_as, angles)
     total = m03 + m13 + m23
     if total - total != 0.0:  # NaN or infinity (or an overflowing sum)
         non_finite = _non_finite_result(flat, order, stored, layout, shape)
@@ -330,7 +334,8 @@ def decompose(values, layout=COLUMN_MAJOR, order="xyz", dtype=None, depth="gl"):
         kind, determinant = DEGENERATE, 0.0
         ((x0, x1, x2), (y0, y1, y2), (z0, z1, z2)), scale, warnings = _degenerate((x, y, z),
                                                                                    scale)
-    a, b, c, locked = angles((x0, y0, z0, x1, y1, z1, x2, y2, z2), precision.lock_tolerance)
+    a, b, c, locked = read_angles((x0, y0, z0, x1, y1, z1, x2, y2, z2),
+                                  precision.lock_tolerance, tolerance)
     # the range (-180, 180] after rounding: an outer angle within rounding of -180 reads 180
     if a < _NEAR_MINUS_PI or c < _NEAR_MINUS_PI:
         a, c = _into_range(a, tolerance), _into_range(c, tolerance)
@@ -461,10 +466,10 @@ def _degenerate(axes, scale):
 _SHAPES = {count: shape for shape, count in SHAPE_COUNTS.items()}
 
 
-def _affine_part(rows, order, precision, depth):
+def _affine_part(rows, order, precision, depth, angles):
     """The decomposition of the affine matrix whose top three rows are ``rows``."""
     return decompose(memory_order(list(rows) + [[0.0, 0.0, 0.0, 1.0]], COLUMN_MAJOR),
-                     order=order, dtype=precision.name, depth=depth)
+                     order=order, dtype=precision.name, depth=depth, angles=angles)
 
 
 def _as_given(part, flat, layout, stored, read_as, **parts):
@@ -473,13 +478,13 @@ def _as_given(part, flat, layout, stored, read_as, **parts):
                          read_as=read_as, **parts)
 
 
-def _huge_columns(flat, layout, order, depth, precision, stored, read_as):
+def _huge_columns(flat, layout, order, depth, precision, stored, read_as, angles):
     """Columns long enough to overflow a product: take apart M . D with D = 2^-e per column
     (exact), whose shear and rotation are M's; only the scales take D back."""
     rows = canonical_rows(flat, layout)
     weights = [_power_of_two_below(max(abs(rows[r][c]) for r in range(3))) for c in range(3)]
     scaled = [[rows[r][c] * weights[c] for c in range(3)] + [rows[r][3]] for r in range(3)]
-    part = _affine_part(scaled, order, precision, depth)
+    part = _affine_part(scaled, order, precision, depth, angles)
     scale = tuple(s / w for s, w in zip(part.scale, weights))
     determinant = part.determinant
     for weight in weights:
@@ -496,13 +501,14 @@ def _huge_columns(flat, layout, order, depth, precision, stored, read_as):
                      warnings=warnings, projection=params)
 
 
-def _not_affine(flat, layout, order, depth, precision, shape, stored, read_as):
+def _not_affine(flat, layout, order, depth, precision, shape, stored, read_as, angles):
     """A bottom row other than (0, 0, 0, 1): homogeneous scale, a projection, all zeros, or
     just projective."""
     rows = canonical_rows(flat, layout)
     tolerance = precision.tolerance
     (m30, m31, m32, m33) = rows[3]
-    homogeneous = _homogeneous(rows, flat, layout, order, depth, precision, stored, read_as)
+    homogeneous = _homogeneous(rows, flat, layout, order, depth, precision, stored, read_as,
+                               angles)
     if homogeneous is not None:
         return homogeneous
     if not any(flat):
@@ -533,7 +539,7 @@ def _not_affine(flat, layout, order, depth, precision, shape, stored, read_as):
                    determinant=_determinant4(rows), projection=params, warnings=warnings)
 
 
-def _homogeneous(rows, flat, layout, order, depth, precision, stored, read_as):
+def _homogeneous(rows, flat, layout, order, depth, precision, stored, read_as, angles):
     """Bottom row (0, 0, 0, w), w not 0: the parts of M / w, flagged ``w=``; None when M / w
     is not affine or the bottom row is another."""
     tolerance = precision.tolerance
@@ -542,7 +548,7 @@ def _homogeneous(rows, flat, layout, order, depth, precision, stored, read_as):
             and -tolerance <= m32 <= tolerance) or m33 == 0.0:
         return None
     part = _affine_part([[value / m33 for value in row] for row in rows[:3]], order, precision,
-                        depth)
+                        depth, angles)
     if not part.is_affine:
         return None
     return _as_given(part, flat, layout, stored, read_as,

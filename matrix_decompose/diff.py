@@ -49,7 +49,8 @@ def _canonical_shape(result):
     return "3x3" if result.shape == (3, 3) else "4x4"
 
 
-def diff_report(a, b, names=("A", "B"), precision=6, ascii=False, order="xyz"):
+def diff_report(a, b, names=("A", "B"), precision=6, ascii=False, order="xyz",
+                angles="smallest"):
     """The text of ``matrix diff`` for the Decompositions ``a`` and ``b``.
 
     Only affine A and B are multiplied, and products of affine matrices are
@@ -94,7 +95,7 @@ def diff_report(a, b, names=("A", "B"), precision=6, ascii=False, order="xyz"):
                 values = [rows[r][c] for c in range(3) for r in range(3)]
             else:
                 values = memory_order(rows, COLUMN_MAJOR)
-            part = decompose(values, COLUMN_MAJOR, order, dtype)
+            part = decompose(values, COLUMN_MAJOR, order, dtype, angles=angles)
             lines.append("  %-26s %s" % (label + ":", summary(part, precision, ascii)))
             if part.is_affine:
                 axis, angle = part.axis_angle

@@ -10,9 +10,23 @@ angles (a, b, c):
 * intrinsic ``"XYZ"`` is R = Rx(a) . Ry(b) . Rz(c), the same as extrinsic
   ``"zyx"`` with the angles reversed.
 
-Twelve are Tait--Bryan (three different axes, middle angle in [-90, 90]
-degrees) and twelve proper Euler (first axis repeated, middle angle in
-[0, 180]).  First and third angles lie in (-180, 180].
+Twelve are Tait--Bryan (three different axes) and twelve proper Euler (first
+axis repeated).  Every rotation away from the poles has two triples in each
+convention: (a, b, c) and (a + 180, 180 - b, c + 180) for Tait--Bryan,
+(a + 180, -b, c + 180) for proper Euler (outer angles wrapped).  Which one is
+shown is the ``angles`` choice:
+
+* ``"smallest"`` (the default, as Blender's ``mat3_normalized_to_eulO``): the
+  triple with the smaller sum of absolute angles, so a turn about one axis
+  reads as that one angle in every order -- a turn of 120 degrees about Y
+  reads (0, 120, 0), not (180, 60, 180).  The middle angle is then in
+  (-180, 180].  Sums within ``tolerance`` of each other are a tie, and a tie
+  keeps the classic triple (a half turn about (1, 1, 0) reads (180, 0, 90) in
+  ``xyz``, never (0, 180, -90));
+* ``"classic"``: the middle angle in [-90, 90] (Tait--Bryan) or [0, 180]
+  (proper Euler), the range of scipy and transforms3d.
+
+First and third angles lie in (-180, 180] either way.
 
 Every convention reduces to one of two canonical extrinsic ones, ``xyz`` or
 ``xyx``, by relabelling the axes (Shoemake's encoding: first axis, parity,
@@ -33,6 +47,20 @@ import math
 from math import atan2, hypot
 
 _PI = math.pi
+# the sum |a| + |b| + |c| of a Tait--Bryan triple above which its other triple's, 3 pi less
+# that sum, is smaller
+_HALF_OF_THREE_PI = 1.5 * math.pi
+
+SMALLEST, CLASSIC = "smallest", "classic"
+ANGLE_CHOICES = (SMALLEST, CLASSIC)
+
+
+def angle_choice(name):
+    """``name`` as one of ANGLE_CHOICES; raise ValueError if it is none."""
+    text = str(name).strip().lower()
+    if text not in ANGLE_CHOICES:
+        raise ValueError("angles must be one of %s, got %r" % (", ".join(ANGLE_CHOICES), name))
+    return text
 
 AXIS_INDEX = {"x": 0, "y": 1, "z": 2}
 _EVEN_PERMUTATIONS = {(0, 1, 2), (1, 2, 0), (2, 0, 1)}
@@ -156,21 +184,23 @@ def solution(order):
     return SOLUTIONS.get(order) or Solution(convention(order))
 
 
-def _reader(plan):
-    """The function ``angles(r, lock_tolerance) -> (a, b, c, gimbal_lock)`` (radians, in the
-    user's order) for one convention's Solution ``plan``; ``r`` is the rotation's nine entries
-    flat by rows.
+def _reader(plan, choice=SMALLEST):
+    """The function ``angles(r, lock_tolerance, tolerance) -> (a, b, c, gimbal_lock)``
+    (radians, in the user's order) for one convention's Solution ``plan`` and angle
+    ``choice``; ``r`` is the rotation's nine entries flat by rows, ``tolerance`` how close
+    two sums of absolute angles are a tie (see the module docstring).
 
     The plan is unpacked once into the closure, so a call does no look-ups: it is
     decompose's measured hot path.  The pinned angle is always the user's first (the
     extrinsic first, the intrinsic first, which is the extrinsic sequence's last), and the
     odd relabelling and the wrap treat the first and third alike: the frame only chose the
-    plan's entries.
+    plan's entries.  At gimbal lock the pinned triple is kept whatever the choice.
     """
     (pole_p, pole_q, middle, middle_1, middle_2, num_a, num_b, den_c, den_d,
      sign_n, negated, is_proper, _, is_odd) = plan
+    smallest = angle_choice(choice) == SMALLEST
 
-    def angles(r, lock_tolerance):
+    def angles(r, lock_tolerance, tolerance):
         if negated:
             r += tuple([-value for value in r])
         p, q = r[pole_p], r[pole_q]
@@ -198,28 +228,72 @@ def _reader(plan):
             a = _wrap(a)
         if c <= -_PI or c > _PI:
             c = _wrap(c)
+        if smallest and not locked:
+            # the other triple's sum is 3 pi - this one's (Tait--Bryan), or differs by
+            # 2 pi - 2 (|a| + |c|) (proper Euler): only the sum decides
+            if is_proper:
+                if abs(a) + abs(c) > _PI + tolerance:
+                    return _other_proper(a, b, c)
+            elif abs(a) + abs(b) + abs(c) > _HALF_OF_THREE_PI + tolerance:
+                return _other_tait_bryan(a, b, c, tolerance)
         return a, b, c, locked
 
     return angles
 
 
+def _other_tait_bryan(a, b, c, tolerance):
+    """(a + pi, pi - b, c + pi) in range, not locked; a middle angle within ``tolerance`` of
+    -pi reads pi, as the outer ones do."""
+    b = _PI - b if b >= 0.0 else -_PI - b
+    if b <= -_PI + tolerance:
+        b = _PI
+    return a - _PI if a > 0.0 else a + _PI, b, c - _PI if c > 0.0 else c + _PI, False
+
+
+def _other_proper(a, b, c):
+    """(a + pi, -b, c + pi) in range, not locked."""
+    return a - _PI if a > 0.0 else a + _PI, -b, c - _PI if c > 0.0 else c + _PI, False
+
+
 READERS = {name: _reader(plan) for name, plan in SOLUTIONS.items()}
+CLASSIC_READERS = {name: _reader(plan, CLASSIC) for name, plan in SOLUTIONS.items()}
+READERS_BY_CHOICE = {SMALLEST: READERS, CLASSIC: CLASSIC_READERS}
 
 
-def reader(order):
-    """The angle reader (see ``_reader``) of convention ``order``; raise ValueError if there
-    is none."""
-    return READERS.get(order) or _reader(solution(order))
+def reader(order, choice=SMALLEST):
+    """The angle reader (see ``_reader``) of convention ``order`` and angle ``choice``; raise
+    ValueError if there is none."""
+    found = READERS_BY_CHOICE.get(choice, {}).get(order)
+    return found or _reader(solution(order), choice)
 
 
-def angles_from_matrix(rotation, order, lock_tolerance):
+def angles_from_matrix(rotation, order, lock_tolerance, tolerance=0.0, choice=SMALLEST):
     """Return ((a, b, c) in radians, gimbal_lock) for the proper rotation ``rotation``.
 
     ``rotation`` is 3x3, rows of the canonical (column-vector) matrix.  One body for every
     convention, read through its Solution (see ``_reader``).
     """
-    a, b, c, locked = reader(order)(rotation[0] + rotation[1] + rotation[2], lock_tolerance)
+    a, b, c, locked = reader(order, choice)(rotation[0] + rotation[1] + rotation[2],
+                                            lock_tolerance, tolerance)
     return (a, b, c), locked
+
+
+def other_angles(rotation, order):
+    """The other triple, in degrees, of the rotation whose angles ``rotation`` are in
+    degrees in ``order``, not at gimbal lock: (a + 180, 180 - b, c + 180) for Tait--Bryan,
+    (a + 180, -b, c + 180) for proper Euler, each in (-180, 180].
+
+    >>> other_angles((180.0, 60.0, 180.0), "xyz")
+    (0.0, 120.0, 0.0)
+    """
+    a, b, c = rotation
+    if (CONVENTIONS.get(order) or convention(order)).is_proper_euler:
+        b = -b
+    else:
+        b = 180.0 - b if b >= 0.0 else -180.0 - b
+    if b <= -180.0:
+        b = 180.0
+    return a - 180.0 if a > 0.0 else a + 180.0, b, c - 180.0 if c > 0.0 else c + 180.0
 
 
 def _axis_rotation(axis, angle):

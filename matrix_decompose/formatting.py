@@ -21,6 +21,7 @@ import math
 from math import hypot
 
 from . import kinds as _kinds
+from .euler import other_angles
 from .projection import DEPTH_RANGES
 
 
@@ -139,6 +140,16 @@ def distinct(value, digits, other):
     if value != other and float(text) == other:
         text = repr(value)
     return text
+
+
+def _other_rotation(result, digits, zero_angle, degree):
+    """The report's line with the rotation's other Euler triple (see ``euler``), none at
+    gimbal lock, where the first angle is pinned."""
+    if result.gimbal_lock:
+        return []
+    angles = [_into_range(angle, digits) for angle in other_angles(result.rotation, result.order)]
+    return ["  or:          %s %s (the same rotation)" % (
+        result.order, triple(angles, digits, zero_angle, degree))]
 
 
 def _into_range(angle, digits):
@@ -302,6 +313,7 @@ def report(result, precision=6, ascii=False):
             "  translation: " + triple(result.translation, digits, zero_translation),
             "  rotation:    " + result.order + " " + triple(result.rotation, digits, zero_angle,
                                                            degree),
+        ] + _other_rotation(result, digits, zero_angle, degree) + [
             "  scale:       " + triple(result.scale, digits, zero_scale),
             "  quaternion:  w=%s x=%s y=%s z=%s" % tuple(number(q, digits, result.precision.tolerance)
                                                      for q in quaternion),
@@ -449,6 +461,7 @@ def quaternion_report(result, precision=6, ascii=False):
         lines += [
             "  rotation:    " + result.order + " " + triple(result.rotation, digits, zero_angle,
                                                            degree),
+        ] + _other_rotation(result, digits, zero_angle, degree) + [
             "  unit:        w=%s x=%s y=%s z=%s" % tuple(
                 number(q, digits, result.precision.tolerance) for q in result.quaternion),
             "  axis-angle:  %s%s about %s" % (number(angle, digits, zero_angle), degree,

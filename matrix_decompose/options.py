@@ -7,6 +7,9 @@ shows them as ``--NAME``; the debuggers' settings add their own.
 READING_OPTIONS = {
     "order": ("xyz", "Euler convention of the rotation: xyz (default, extrinsic) ... ZYX; "
                      "lowercase extrinsic, uppercase intrinsic, all 24."),
+    "angles": ("smallest", "Which of the two equivalent Euler triples to show: smallest (the "
+                           "smaller sum of absolute angles: a turn about one axis reads as that "
+                           "angle) or classic (middle angle in [-90, 90], proper Euler [0, 180])."),
     "precision": (6, "Significant digits in summaries, 1 to 17 (float32 data prints at most 6)."),
     "ascii": (False, "Write 'deg' instead of the degree sign."),
     "depth": ("auto", "Clip-space depth range assumed for perspective matrices: auto (by type: "

@@ -91,8 +91,10 @@ def _finite(values):
     return total - total == 0.0 or all(value - value == 0.0 for value in values)
 
 
-def read_quaternion(values, order="xyz", dtype="float64", translation=None, scale=None):
-    """Read ``values`` = (w, x, y, z) as a rotation in Euler ``order``."""
+def read_quaternion(values, order="xyz", dtype="float64", translation=None, scale=None,
+                    angles="smallest"):
+    """Read ``values`` = (w, x, y, z) as a rotation in Euler ``order``, the triple ``angles``
+    chooses (see ``euler``)."""
     if order not in euler.CONVENTIONS:
         euler.convention(order)  # raises with the reason
     precision = PRECISIONS[dtype]
@@ -114,16 +116,17 @@ def read_quaternion(values, order="xyz", dtype="float64", translation=None, scal
         w, x, y, z = -w, -x, -y, -z
     unit = (w, x, y, z)
     (a, b, c), locked = euler.angles_from_matrix(rotation_matrix(unit), order,
-                                                 precision.lock_tolerance)
+                                                 precision.lock_tolerance,
+                                                 precision.tolerance, angles)
     return QuaternionReading(ROTATION, stored, unit, length * largest,
                              (a * _DEGREES, b * _DEGREES, c * _DEGREES), order, locked, dtype,
                              translation, scale)
 
 
-def read_trs(values, order="xyz", dtype="float64"):
+def read_trs(values, order="xyz", dtype="float64", angles="smallest"):
     """Read ``values`` = translation x, y, z, quaternion w, x, y, z, scale x, y, z."""
     values = tuple(float(value) for value in values)
-    return read_quaternion(values[3:7], order, dtype, values[:3], values[7:10])
+    return read_quaternion(values[3:7], order, dtype, values[:3], values[7:10], angles)
 
 
 def read_rotator(values, dtype="float64"):

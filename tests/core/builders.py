@@ -85,6 +85,38 @@ def angle_difference(first, second):
     return min(difference, 360.0 - difference)
 
 
+def wrapped_angle(angle):
+    """``angle`` in degrees moved into (-180, 180]."""
+    angle = math.fmod(angle, 360.0)
+    if angle <= -180.0:
+        angle += 360.0
+    elif angle > 180.0:
+        angle -= 360.0
+    return angle
+
+
+def twin_triple(order, triple):
+    """The other Euler triple of the same rotation, in degrees, from the identities of the two
+    solutions: Tait--Bryan (a + 180, 180 - b, c + 180), proper Euler (a + 180, -b, c + 180);
+    each angle in (-180, 180]."""
+    a, b, c = triple
+    proper = order[0].lower() == order[2].lower()
+    return tuple(wrapped_angle(angle) for angle in (a + 180.0, -b if proper else 180.0 - b,
+                                                    c + 180.0))
+
+
+def smallest_triples(order, triple, tie=1e-6):
+    """The triples a person would write for the rotation of ``triple``: of it and its twin,
+    the one with the smaller sum of absolute angles -- both when the sums are within ``tie``
+    degrees of each other."""
+    given = tuple(wrapped_angle(angle) for angle in triple)
+    twin = twin_triple(order, given)
+    sums = sum(abs(angle) for angle in given), sum(abs(angle) for angle in twin)
+    if abs(sums[0] - sums[1]) <= tie:
+        return [given, twin]
+    return [given] if sums[0] < sums[1] else [twin]
+
+
 def float32(value):
     """``value`` rounded to the nearest float32, through struct's 'f' packing."""
     import struct

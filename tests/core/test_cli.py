@@ -31,6 +31,20 @@ def test_arguments():
     assert (status, out, err) == (0, WORLD_SUMMARY + "\n", "")
 
 
+def test_angles_option_and_the_report_lists_both_triples():
+    # glm::rotate(120 degrees, Y): built as (0, 120, 0); its twin (180, 60, 180)
+    turned = numbers(column_major(affine(rotation=rotation_about("y", 120.0))))
+    assert run(*turned)[1] == "T=(0, 0, 0) R[xyz]=(0°, 120°, 0°) S=(1, 1, 1)\n"
+    assert run("--angles", "classic", *turned)[1] == \
+        "T=(0, 0, 0) R[xyz]=(180°, 60°, 180°) S=(1, 1, 1)\n"
+    report = run("--report", *turned)[1]
+    assert "  rotation:    xyz (0°, 120°, 0°)\n" in report
+    assert "  or:          xyz (180°, 60°, 180°) (the same rotation)\n" in report
+    assert "  or:          xyz (0°, 120°, 0°)" in run("--report", "--angles=classic", *turned)[1]
+    status, _, err = run("--angles", "largest", *turned)
+    assert status == 2 and "largest" in err
+
+
 def test_negative_numbers_as_arguments_are_numbers_not_options():
     status, out, _ = run(*MIRROR)
     assert status == 0 and out == "T=(0, 0, 0) R[xyz]=(0°, 0°, 0°) S=(1, 1, -1) mirrored\n"

@@ -125,17 +125,21 @@ def _pack(values, code="f"):
 
 
 # (MatrixType, bytes): a rotated, translated, scaled glm-like matrix; a plain array that
-# fits both layouts' tests only one way; a D3D-family perspective projection
+# fits both layouts' tests only one way; a D3D-family perspective projection; a turn of
+# 120 degrees about y (cos 120 = -0.5, sin 120 = 0.866), which reads differently in each angles
+# choice
+_TURNED_Y = [-0.5, 0.0, -0.866, 0.0, 0.0, 1.0, 0.0, 0.0, 0.866, 0.0, -0.5, 0.0, 0.0, 0.0, 0.0, 1.0]
 _ROTATED = [0.866, 0.5, 0.0, 0.0, -1.0, 1.732, 0.0, 0.0, 0.0, 0.0, 3.0, 0.0, 1.0, 2.0, 3.0, 1.0]
 _PERSPECTIVE = [1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 1.0, 0.0, 0.0, -0.5, 0.0]
 SAMPLES = [
     (catalog.classify("glm::mat<4, 4, float, (glm::qualifier)0>", 64), _pack(_ROTATED)),
     (catalog.array_type("float", (16,)), _pack(_ROTATED)),
     (catalog.classify("D3DMATRIX", 64), _pack(_PERSPECTIVE)),
+    (catalog.classify("glm::mat<4, 4, float, (glm::qualifier)0>", 64), _pack(_TURNED_Y)),
 ]
 # a value other than the default for each setting
-OTHER_VALUES = {"order": "zyx", "precision": "3", "ascii": "on", "arrays": "row-major",
-                "depth": "gl", "debug": "on", "children": "on"}
+OTHER_VALUES = {"order": "zyx", "angles": "classic", "precision": "3", "ascii": "on",
+                "arrays": "row-major", "depth": "gl", "debug": "on", "children": "on"}
 
 
 def _readings(settings):

@@ -13,7 +13,7 @@ import pytest
 from scipy.spatial.transform import Rotation
 from transforms3d import affines, euler as t3d_euler, taitbryan
 
-from builders import angle_difference, euler_rotation
+from builders import angle_difference, euler_rotation, twin_triple, wrapped_angle
 from matrix_decompose import CONVENTIONS, compose, decompose
 
 ORDERS = sorted(CONVENTIONS)
@@ -35,18 +35,75 @@ def is_locked(order, middle_degrees, margin=1e-3):
     return min(abs(middle_degrees - pole) for pole in poles) < margin
 
 
+def _scipy_triples(order):
+    """(rotation, scipy's as_euler in degrees) for the random rotations away from the poles."""
+    for rotation in RANDOM_ROTATIONS:
+        expected = rotation.as_euler(order, degrees=True)
+        if not is_locked(order, expected[1]):
+            yield rotation, expected
+
+
+def _assert_reads(rotation, order, expected, angles):
+    result = decompose(column_major_of(embed(rotation.as_matrix())), order=order, angles=angles)
+    for got, want in zip(result.rotation, expected):
+        assert angle_difference(got, want) < 1e-9, (order, result.rotation, expected)
+
+
 @pytest.mark.parametrize("order", ORDERS)
 def test_angles_agree_with_scipy_as_euler(order):
     compared = 0
-    for rotation in RANDOM_ROTATIONS:
-        expected = rotation.as_euler(order, degrees=True)
-        if is_locked(order, expected[1]):
-            continue
-        result = decompose(column_major_of(embed(rotation.as_matrix())), order=order)
-        for got, want in zip(result.rotation, expected):
-            assert angle_difference(got, want) < 1e-9, (order, result.rotation, expected)
+    for rotation, expected in _scipy_triples(order):
+        _assert_reads(rotation, order, expected, "classic")
         compared += 1
     assert compared > 150
+
+
+@pytest.mark.parametrize("order", ORDERS)
+def test_smallest_angles_are_scipys_triple_or_its_twin_whichever_sums_less(order):
+    compared = 0
+    for rotation, classic in _scipy_triples(order):
+        twin = twin_triple(order, classic)
+        # the twin is the same rotation: scipy says so
+        assert numpy.abs(Rotation.from_euler(order, twin, degrees=True).as_matrix()
+                         - rotation.as_matrix()).max() < 1e-12
+        sums = sum(abs(wrapped_angle(angle)) for angle in classic), sum(abs(a) for a in twin)
+        if abs(sums[0] - sums[1]) < 1e-6:
+            continue  # a tie (not in random rotations)
+        _assert_reads(rotation, order, classic if sums[0] < sums[1] else twin, "smallest")
+        compared += 1
+    assert compared > 150
+
+
+def test_a_tie_keeps_the_classic_triple():
+    # a half turn about (1, 1, 0) swaps x and y and negates z: Rz(90) . Rx(180), which is
+    # (180, 0, 90) in xyz; its twin (0, 180, -90) has the same sum of absolute angles
+    matrix = Rotation.from_rotvec(numpy.pi * numpy.array([1.0, 1.0, 0.0]) / numpy.sqrt(2.0))
+    assert numpy.abs(matrix.as_matrix() - Rotation.from_euler(
+        "xyz", (180.0, 0.0, 90.0), degrees=True).as_matrix()).max() < 1e-15
+    result = decompose(column_major_of(embed(matrix.as_matrix())))
+    assert all(angle_difference(g, w) < 1e-9 for g, w in zip(result.rotation, (180, 0, 90)))
+    assert result.summary() == "T=(0, 0, 0) R[xyz]=(180°, 0°, 90°) S=(1, 1, 1)"
+
+
+@pytest.mark.parametrize("order", ORDERS)
+@pytest.mark.parametrize("degrees", [-179.0, -120.0, -91.0, -45.0, 30.0, 90.5, 120.0, 150.0,
+                                     180.0])
+def test_a_turn_about_one_axis_reads_as_that_one_angle(order, degrees):
+    for axis in range(3):
+        rotvec = numpy.zeros(3)
+        rotvec[axis] = numpy.radians(degrees)
+        matrix = Rotation.from_rotvec(rotvec).as_matrix()
+        result = decompose(column_major_of(embed(matrix)), order=order)
+        letters = order.lower()
+        axis_name = "xyz"[axis]
+        if axis_name not in letters:
+            continue  # the proper Euler's third axis: no single angle names it
+        if letters[0] == letters[2] and axis_name == letters[0]:
+            expected = (0.0, 0.0, degrees)  # gimbal lock: the first angle pinned to 0
+        else:
+            expected = tuple(degrees if letter == axis_name else 0.0 for letter in letters)
+        assert all(angle_difference(g, w) < 1e-9 for g, w in zip(result.rotation, expected)), \
+            (order, axis_name, degrees, result.rotation)
 
 
 @pytest.mark.parametrize("order", ORDERS)
@@ -95,7 +152,7 @@ def test_scaled_rotation_agrees_with_scipy_from_matrix():
         matrix = embed(rotation.as_matrix() @ numpy.diag([2.0, 3.0, 4.0]))
         normalised = matrix[:3, :3] / numpy.array([2.0, 3.0, 4.0])
         expected = Rotation.from_matrix(normalised).as_euler("xyz", degrees=True)
-        result = decompose(column_major_of(matrix))
+        result = decompose(column_major_of(matrix), angles="classic")
         assert all(angle_difference(g, w) < 1e-9 for g, w in zip(result.rotation, expected))
 
 
@@ -116,7 +173,8 @@ def test_angles_agree_with_transforms3d_mat2euler(order):
         expected = numpy.degrees(t3d_euler.mat2euler(rotation.as_matrix(), axes))
         if is_locked(order, expected[1]):
             continue
-        result = decompose(column_major_of(embed(rotation.as_matrix())), order=order)
+        result = decompose(column_major_of(embed(rotation.as_matrix())), order=order,
+                           angles="classic")
         ours = numpy.array(euler_rotation(order, result.rotation))
         assert numpy.abs(ours - rotation.as_matrix()).max() < 1e-12
         if order[0].lower() == order[2].lower() and expected[1] < 0:
@@ -136,7 +194,8 @@ def test_taitbryan_is_our_extrinsic_zyx():
         < 1e-15
     for rotation in RANDOM_ROTATIONS[:100]:
         expected = numpy.degrees(taitbryan.mat2euler(rotation.as_matrix()))
-        result = decompose(column_major_of(embed(rotation.as_matrix())), order="zyx")
+        result = decompose(column_major_of(embed(rotation.as_matrix())), order="zyx",
+                           angles="classic")
         assert all(angle_difference(g, w) < 1e-9 for g, w in zip(result.rotation, expected))
 
 

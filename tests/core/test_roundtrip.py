@@ -11,7 +11,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from builders import affine, angle_difference, column_major, euler_rotation, relative_difference, \
-    rows_from_column_major
+    rows_from_column_major, smallest_triples
 from matrix_decompose import CONVENTIONS, compose, decompose
 
 ORDERS = sorted(CONVENTIONS)
@@ -77,12 +77,18 @@ def test_rotation_is_exact_at_and_near_the_poles_for_every_order(order_angles):
     result = decompose(column_major(affine(rotation=expected)), order=order)
     rebuilt = euler_rotation(order, result.rotation)
     assert max(abs(a - b) for ra, rb in zip(rebuilt, expected) for a, b in zip(ra, rb)) < 1e-12
-    proper = order[0].lower() == order[2].lower()
-    low, high = (0.0, 180.0) if proper else (-90.0, 90.0)
-    assert low <= result.rotation[1] <= high
-    assert -180.0 < result.rotation[0] <= 180.0 and -180.0 < result.rotation[2] <= 180.0
+    assert all(-180.0 < angle <= 180.0 for angle in result.rotation), result.rotation
     if result.gimbal_lock:
         assert result.rotation[0] == 0.0
+    classic = decompose(column_major(affine(rotation=expected)), order=order, angles="classic")
+    rebuilt = euler_rotation(order, classic.rotation)
+    assert max(abs(a - b) for ra, rb in zip(rebuilt, expected) for a, b in zip(ra, rb)) < 1e-12
+    proper = order[0].lower() == order[2].lower()
+    low, high = (0.0, 180.0) if proper else (-90.0, 90.0)
+    assert low <= classic.rotation[1] <= high
+    assert -180.0 < classic.rotation[0] <= 180.0 and -180.0 < classic.rotation[2] <= 180.0
+    if classic.gimbal_lock:
+        assert classic.rotation == result.rotation
 
 
 @SETTINGS
@@ -105,8 +111,10 @@ def test_decompose_of_compose_gives_the_parts_back(translation, order_angles, sc
         assert abs(got - want) <= 1e-12 * want
     for got, want in zip(result.shear, shear):
         assert abs(got - want) <= 1e-9
-    for got, want in zip(result.rotation, angles):
-        assert angle_difference(got, want) <= 1e-6
+    # the given angles, or their twin where its sum of absolute angles is smaller
+    assert any(all(angle_difference(got, want) <= 1e-6 for got, want in zip(result.rotation,
+                                                                           triple))
+               for triple in smallest_triples(order, angles)), (result.rotation, angles)
 
 
 @SETTINGS

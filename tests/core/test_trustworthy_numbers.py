@@ -11,7 +11,8 @@ import re
 
 import pytest
 
-from builders import affine, column_major, euler_rotation, float32, rotation_about, row_major
+from builders import affine, angle_difference, column_major, euler_rotation, float32, \
+    rotation_about, row_major, smallest_triples
 from glm_oracle import glm_matrices  # noqa: F401  (the fixture)
 from matrix_decompose import AFFINE, CONVENTIONS, DEGENERATE, PROJECTIVE, decompose
 from matrix_decompose.formatting import report
@@ -87,9 +88,13 @@ def test_random_float32_chains_show_every_real_component(glm_matrices):
         text = decompose(flat, dtype="float32").summary()
         assert not re.search("mirrored|shear|gimbal|degenerate", text), text
         length = math.sqrt(sum(float32(v) ** 2 for v in translation))
+        shown_angles = summary_numbers(text, "R[xyz]")
+        # the angles glm was given, or their twin when its sum of absolute angles is smaller
+        written = min(smallest_triples("xyz", [float32(v) for v in angles], 1e-3),
+                      key=lambda triple: max(map(angle_difference, triple, shown_angles)))
         for name, given, relative, absolute in (("T", translation, 1e-5, 8 * U32 * length),
                                                 ("S", scale, 1e-5, 0.0),
-                                                ("R[xyz]", angles, 0.0, 1e-3)):
+                                                ("R[xyz]", written, 0.0, 1e-3)):
             shown = summary_numbers(text, name)
             for got, want in zip(shown, (float32(v) for v in given)):
                 if abs(want) > absolute:  # larger than the data's rounding
@@ -127,12 +132,20 @@ def test_float32_infinite_far_plane_stays_infinite(glm_matrices):
 def test_float32_half_turns_read_in_range(glm_matrices, order):
     lines = ["f rotate 180 %s" % axis for axis in ("1 0 0", "0 1 0", "0 0 1")]
     proper = order[0].lower() == order[2].lower()
-    for flat in glm_matrices(lines):
+    for axis, flat in zip("xyz", glm_matrices(lines)):
         result = decompose(flat, dtype="float32", order=order)
-        first, middle, third = result.rotation
-        assert -180.0 < first <= 180.0 and -180.0 < third <= 180.0, result.rotation
-        assert (0.0 <= middle <= 180.0) if proper else (-90.0 <= middle <= 90.0)
+        assert all(-180.0 < angle <= 180.0 for angle in result.rotation), result.rotation
         assert "-180" not in result.summary()
+        if axis in order.lower() and not (proper and axis == order[0].lower()):
+            # the half turn as it was built: 180 about its axis, 0 about the others
+            built = tuple(180.0 if letter == axis else 0.0 for letter in order.lower())
+            assert max(map(angle_difference, result.rotation, built)) < 1e-5, \
+                (axis, result.rotation)
+        classic = decompose(flat, dtype="float32", order=order, angles="classic")
+        first, middle, third = classic.rotation
+        assert -180.0 < first <= 180.0 and -180.0 < third <= 180.0, classic.rotation
+        assert (0.0 <= middle <= 180.0) if proper else (-90.0 <= middle <= 90.0)
+        assert "-180" not in classic.summary()
 
 
 def test_float32_rotate_180_about_z_reads_180(glm_matrices):

@@ -172,7 +172,8 @@ def test_settings(gdb, matrices):
 
 def test_show_matrix_lists_every_setting(gdb, matrices):
     lines, _ = run(gdb, matrices, ["set matrix precision 4", "show matrix"])
-    assert lines == ["matrix order is xyz.", "matrix precision is 4.", "matrix ascii is off.",
+    assert lines == ["matrix order is xyz.", "matrix angles is smallest.",
+                     "matrix precision is 4.", "matrix ascii is off.",
                      "matrix arrays is auto.", "matrix depth is auto.", "matrix debug is off.",
                      "matrix children is auto."]
     # the same form as one setting's show
@@ -183,8 +184,8 @@ def test_help_matrix_documents_everything(gdb, matrices):
     lines, _ = run(gdb, matrices, ["help matrix"])
     text = "\n".join(lines)
     assert lines[0] == "Show 4x4 transforms as translation, rotation in degrees and scale."
-    for needle in ("matrix EXPR [--order O] [--layout L] [--depth gl|d3d]",
-                   "matrix register REGEX", "  order ", "  precision ", "  ascii ", "  arrays ",
+    for needle in ("matrix EXPR [--order O] [--angles smallest|classic] [--layout L] "
+                   "[--depth gl|d3d]", "matrix register REGEX", "  order ", "  angles ", "  precision ", "  ascii ", "  arrays ",
                    "  depth ", "  children ", "$matrix_finite(M)", "$matrix_rotation(M, I)",
                    "print/r M", "matrix register -- Show a type of your own as a matrix."):
         assert needle in text
@@ -205,6 +206,7 @@ matrix (4x4, float32, stored column-major)
   summary:     T=(1, 2, 3) R[zyx]=(30°, 0°, 0°) S=(2, 3, 4)
   translation: (1, 2, 3)
   rotation:    zyx (30°, 0°, 0°)
+  or:          zyx (-150°, 180°, 180°) (the same rotation)
   scale:       (2, 3, 4)
   quaternion:  w=0.965926 x=0 y=0 z=0.258819
   axis-angle:  30° about (0, 0, 1)
