@@ -79,9 +79,12 @@ PRECISIONS = {
     # 1e-12 round trip; rounding noise of float64 data is ~1e-16, far below either
     "float64": Precision("float64", 1e-13, 16 * 2.0 ** -53, 17, 2.0 ** -53),
     # glm float chains (translate . rotate . scale, rotate . translate) measured here: shear
-    # and Gram--Schmidt noise <= 3 u; lock at 2 u (a pole stored as cos(pi/2) is 0.73 u), so
-    # pinning the first angle moves the matrix by < 2 u: residuals near poles stay < 3 u
-    "float32": Precision("float32", 16 * 2.0 ** -24, 2 * 2.0 ** -24, 6, 2.0 ** -24),
+    # and Gram--Schmidt noise <= 3 u.  The middle angle is at its pole within tolerance, as
+    # any angle is zero: poles built through glm's float quaternions (mat4_cast) leave
+    # cos(middle) up to 6 u (glm::rotate and eulerAngle*: 0.73 u), and one float step off the
+    # pole adds 2 u; lock_tolerance 16 u covers both twice over, in float64 too (6.2 u
+    # measured).  Pinning then moves the matrix by at most about the band
+    "float32": Precision("float32", 16 * 2.0 ** -24, 16 * 2.0 ** -24, 6, 2.0 ** -24),
 }
 _FLOAT64 = PRECISIONS["float64"]
 _FLOAT32 = PRECISIONS["float32"]

@@ -2,11 +2,16 @@
 // Each input line: a type ("f": glm::mat4, "d": glm::dmat4, "fd": built as glm::mat4 and
 // converted with glm::dmat4(m)), then operations applied left to right as glm's
 // M = op(M, ...) does (translate/rotate/scale post-multiply); a projection replaces M by
-// M * P.  Prints the 16 numbers in memory (column-major) order, %.9g for float, %.17g for double.
+// M * P, and a rotation built another way (quat: glm::mat4_cast of glm::quat of Euler angles
+// in degrees; eulerXYZ/eulerYXZ/eulerZYX: glm::eulerAngle*, degrees; lookAt: eye, centre, up)
+// multiplies M by it.  Prints the 16 numbers in memory (column-major) order, %.9g for float, %.17g for double.
 #define GLM_FORCE_CTOR_INIT
+#define GLM_ENABLE_EXPERIMENTAL
 #include <glm/glm.hpp>
 #include <glm/ext/matrix_clip_space.hpp>
 #include <glm/ext/matrix_transform.hpp>
+#include <glm/gtc/quaternion.hpp>
+#include <glm/gtx/euler_angles.hpp>
 #include <cstdio>
 #include <iostream>
 #include <sstream>
@@ -15,7 +20,8 @@
 template <typename T>
 static bool apply(glm::mat<4, 4, T> &m, const std::string &op, std::istream &in) {
     typedef glm::vec<3, T> V;
-    T a[6] = {0, 0, 0, 0, 0, 0};
+    T a[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
+    auto r = [&](int i) { return glm::radians(a[i]); };
     auto read = [&](int n) { for (int i = 0; i < n; ++i) in >> a[i]; return bool(in); };
     if (op == "translate" && read(3)) m = glm::translate(m, V(a[0], a[1], a[2]));
     else if (op == "rotate" && read(4)) m = glm::rotate(m, glm::radians(a[0]), V(a[1], a[2], a[3]));
@@ -30,6 +36,12 @@ static bool apply(glm::mat<4, 4, T> &m, const std::string &op, std::istream &in)
     else if (op == "frustumLH_ZO" && read(6)) m = m * glm::frustumLH_ZO(a[0], a[1], a[2], a[3], a[4], a[5]);
     else if (op == "ortho" && read(6)) m = m * glm::ortho(a[0], a[1], a[2], a[3], a[4], a[5]);
     else if (op == "orthoLH_ZO" && read(6)) m = m * glm::orthoLH_ZO(a[0], a[1], a[2], a[3], a[4], a[5]);
+    else if (op == "quat" && read(3)) m = m * glm::mat4_cast(glm::qua<T>(V(r(0), r(1), r(2))));
+    else if (op == "eulerXYZ" && read(3)) m = m * glm::eulerAngleXYZ(r(0), r(1), r(2));
+    else if (op == "eulerYXZ" && read(3)) m = m * glm::eulerAngleYXZ(r(0), r(1), r(2));
+    else if (op == "eulerZYX" && read(3)) m = m * glm::eulerAngleZYX(r(0), r(1), r(2));
+    else if (op == "lookAt" && read(9))
+        m = m * glm::lookAt(V(a[0], a[1], a[2]), V(a[3], a[4], a[5]), V(a[6], a[7], a[8]));
     else if (op == "flipy") m[1][1] *= T(-1);  // Vulkan: proj[1][1] *= -1
     else if (op == "set" && read(3)) m[int(a[0])][int(a[1])] = a[2];  // m[column][row] = value
     else return false;

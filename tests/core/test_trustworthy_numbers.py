@@ -155,11 +155,91 @@ def test_float32_rotate_180_about_z_reads_180(glm_matrices):
 
 # --- inside the gimbal-lock band the angles still recompose the matrix --------------
 
+# the lock band is 16 u of cos(middle) (the tolerance of any angle); pinning the first angle
+# inside it moves a float32 matrix by at most 24 u (22.5 u measured over all 24 orders)
+LOCKED_RESIDUAL = 24 * U32
+
+
 @pytest.mark.parametrize("distance", [0.0, 1e-7, 3e-7, 1e-6, 3.9e-6, 1e-5])
 def test_near_the_pole_float32_angles_recompose_within_rounding(glm_matrices, distance):
     middle = 90.0 - math.degrees(distance)
     result = f32(glm_matrices, "rotate 20 0 0 1 rotate %r 0 1 0 rotate 10 1 0 0" % middle)
-    assert result.residual <= 3 * U32, (result.rotation, result.gimbal_lock)
+    bound = LOCKED_RESIDUAL if result.gimbal_lock else 3 * U32
+    assert result.residual <= bound, (result.rotation, result.gimbal_lock)
+
+
+# Poles built every common way: glm::rotate chains, glm::eulerAngle*, glm::quat's
+# mat4_cast (float32: cos(middle) up to 6 u at the pole) and lookAt, in float and double, at
+# the pole and one step of the builder's angle inside it (the next float or double towards
+# 0 of 90 degrees: about 2 u of cos more).  Each is locked, first angle pinned to 0.
+_POLE_BUILDS = [
+    # (glm line with the middle angle as {middle}, order the builder's angles are in)
+    ("rotate 35 0 0 1 rotate {middle} 0 1 0 rotate -144.578 1 0 0", "xyz", (-144.578, 35.0)),
+    ("quat -144.578 {middle} 35", "xyz", (-144.578, 35.0)),
+    ("quat 35 {middle} -144.578", "xyz", (35.0, -144.578)),
+    ("quat 120.5 {middle} -61.25", "xyz", (120.5, -61.25)),
+    ("quat -3 {middle} 177", "xyz", (-3.0, 177.0)),
+    ("eulerXYZ 35 {middle} -144.578", "XYZ", (35.0, -144.578)),
+    ("eulerYXZ 35 {middle} -144.578", "YXZ", (35.0, -144.578)),
+    ("eulerZYX 35 {middle} -144.578", "ZYX", (35.0, -144.578)),
+]
+
+
+def _one_step_inside(degrees, kind):
+    """The angle, in degrees, whose radians are one float (or double) step nearer 0 than
+    those of ``degrees`` -- glm takes radians(degrees) in the matrix's own type."""
+    import numpy
+    dtype = numpy.float32 if kind == "f" else numpy.float64
+    radians = dtype(degrees) * dtype(math.pi) / dtype(180.0)
+    inside = numpy.nextafter(radians, dtype(0.0))
+    return repr(float(numpy.float64(inside) * 180.0 / math.pi))
+
+
+@pytest.mark.parametrize("kind", ["f", "d"])
+@pytest.mark.parametrize("build, order, outer", _POLE_BUILDS)
+def test_poles_built_every_common_way_are_locked(glm_matrices, kind, build, order, outer):
+    lines, cases = [], []
+    for pole in (90.0, -90.0):
+        for middle in (repr(pole), _one_step_inside(pole, kind)):
+            lines.append("%s %s" % (kind, build.format(middle=middle)))
+            cases.append(middle)
+    dtype = "float32" if kind == "f" else "float64"
+    for middle, flat in zip(cases, glm_matrices(lines)):
+        result = decompose(flat, dtype=dtype, order=order)
+        assert result.gimbal_lock, (build, middle, result.rotation)
+        assert result.rotation[0] == 0.0 and "gimbal-lock" in result.summary()
+        assert abs(abs(result.rotation[1]) - 90.0) < 1e-4, result.rotation
+        # the whole turn, carried by the third angle: the same rotation as the builder's
+        # angles, by scipy
+        from scipy.spatial.transform import Rotation
+        first, third = outer
+        built = Rotation.from_euler(order, (first, float(middle), third), degrees=True)
+        shown = Rotation.from_euler(order, result.rotation, degrees=True)
+        assert (built.inv() * shown).magnitude() < 1e-5, (build, middle, result.rotation)
+
+
+@pytest.mark.parametrize("kind", ["f", "d"])
+def test_lookat_straight_along_the_middle_axis_is_locked(glm_matrices, kind):
+    # a camera at (1, 2, 3) looking along +x or -x, up +z or tilted: its view matrix has the
+    # world x axis as its third row, the pole of extrinsic xyz
+    lines = ["%s lookAt 1 2 3 %s 2 3 0 %s" % (kind, centre, up)
+             for centre in ("4", "-2.5") for up in ("0 1", "0.6 0.8", "-0.28 0.96")]
+    for line, flat in zip(lines, glm_matrices(lines)):
+        result = decompose(flat, dtype="float32" if kind == "f" else "float64")
+        assert result.gimbal_lock and result.rotation[0] == 0.0, (line, result.rotation)
+        assert abs(abs(result.rotation[1]) - 90.0) < 1e-4, (line, result.rotation)
+
+
+@pytest.mark.parametrize("kind", ["f", "d"])
+def test_just_outside_the_lock_band_is_not_locked(glm_matrices, kind):
+    # cos(middle) of 40 u (float32) or 64 u (float64): beyond the 16 u band with room for noise
+    u = U32 if kind == "f" else 2.0 ** -53
+    middle = repr(90.0 - math.degrees((40 if kind == "f" else 64) * u))
+    lines = ["%s rotate 35 0 0 1 rotate %s 0 1 0 rotate -144.578 1 0 0" % (kind, middle),
+             "%s quat -144.578 %s 35" % (kind, middle)]
+    for line, flat in zip(lines, glm_matrices(lines)):
+        result = decompose(flat, dtype="float32" if kind == "f" else "float64")
+        assert not result.gimbal_lock, (line, result.rotation)
 
 
 def test_float32_close_to_but_not_at_the_pole_is_not_locked(glm_matrices):
@@ -485,7 +565,10 @@ def test_near_the_pole_every_order_recomposes_within_rounding(order):
         angles = (generator.uniform(-170, 170), middle, generator.uniform(-170, 170))
         flat = [float32(v) for v in column_major(affine(rotation=euler_rotation(order, angles)))]
         result = decompose(flat, dtype="float32", order=order)
-        assert result.residual <= 3 * U32, (order, angles, result.rotation)
+        # off the lock band within the data's rounding; inside it (cos of the middle angle
+        # within 16 u of 0) pinning the first angle moves the matrix by up to about the band
+        bound = LOCKED_RESIDUAL if result.gimbal_lock else 3 * U32
+        assert result.residual <= bound, (order, angles, result.rotation)
 
 
 def test_diagonal_with_zero_y_scale_is_degenerate_not_orthographic():
