@@ -347,14 +347,31 @@ def decompose(values, layout=COLUMN_MAJOR, order="xyz", dtype=None, depth="gl",
             and m21 == 0.0 and m00 > 0.0 and m11 != 0.0 and len(flat) == 16 \
             and not m00 == abs(m11) == -m22 == 1.0:
         # a right-handed orthographic projection (glm::ortho): diagonal, z flipped
-        projected = projection.decode_orthographic(canonical_rows(flat, layout), "right", depth,
-                                                   precision.roundoff)
+        projected = _orthographic(flat, layout, "right", depth, precision, m11 > 0.0)
+    elif depth == "d3d" and m22 > 0.0 and m01 == 0.0 and m02 == 0.0 and m10 == 0.0 \
+            and m12 == 0.0 and m20 == 0.0 and m21 == 0.0 and m00 > 0.0 and m11 > 0.0 \
+            and len(flat) == 16 and not m00 == m11 == m22:
+        # Direct3D's left-handed orthographic (D3DXMatrixOrthoLH): an unmirrored T . S
+        projected = _orthographic(flat, layout, "left", depth, precision, True)
     degrees = _DEGREES
     return _new(Decomposition, (kind, (m03, m13, m23), scale,
                                 (a * degrees, b * degrees, c * degrees), order, shear,
                                 mirrored, locked, determinant, projected, warnings, stored,
                                 layout, shape, flat,
                                 ((x0, y0, z0), (x1, y1, z1), (x2, y2, z2)), None, read_as))
+
+
+def _orthographic(flat, layout, handedness, depth, precision, translate_scale):
+    """The orthographic reading of a diagonal-and-translation matrix, and which reading the
+    summary shows (``reading``): a right-handed one reads as the projection, a left-handed
+    one (any positive diagonal fits it) as the T . S it equally is.  ``translate_scale``: the
+    matrix is also a rotation-free T . S (mirrored when right-handed), which the summary
+    names as the other reading."""
+    params = projection.decode_orthographic(canonical_rows(flat, layout), handedness, depth,
+                                            precision.roundoff)
+    params["reading"] = "orthographic" if handedness == "right" else "affine"
+    params["also_translate_scale"] = translate_scale
+    return params
 
 
 def _shape_and_entries(flat, layout):
@@ -499,7 +516,8 @@ def _huge_columns(flat, layout, order, depth, precision, stored, read_as, angles
                      % " and ".join(overflowing),)
     params = part.projection
     if params is not None and params["type"] == "orthographic":
-        params = projection.decode_orthographic(rows, "right", depth, precision.roundoff)
+        params = dict(params, **projection.decode_orthographic(rows, params["handedness"], depth,
+                                                               precision.roundoff))
     return _as_given(part, flat, layout, stored, read_as, scale=scale, determinant=determinant,
                      warnings=warnings, projection=params)
 

@@ -87,8 +87,13 @@ def summary(result, precision=6, ascii=False):
         return "non-finite: %s at [%d] (row %d, column %d)" % (value, index, row, column)
     if result.kind == _kinds.PROJECTIVE:
         return _projective_summary(result, digits, degree)
-    if result.projection is not None and result.projection["type"] == "orthographic":
-        return _orthographic_summary(result.projection, digits)
+    params = result.projection
+    if params is not None and params["type"] == "orthographic" and \
+            params["reading"] == "orthographic":
+        text = _orthographic_summary(params, digits)
+        if params["also_translate_scale"]:
+            text += " (or %s)" % _translate_scale(result, digits)
+        return text
     zero_translation, zero_scale, zero_angle = display_tolerances(result)
     # one format operation for the nine numbers: this line is printed for
     # every element of a 10 000-matrix vector; 0.0 also turns -0.0 into 0
@@ -113,9 +118,20 @@ def summary(result, precision=6, ascii=False):
             result.order) + numbers)
     shear_xy, shear_xz, shear_yz = result.shear
     if (result.mirrored or result.gimbal_lock or shear_xy or shear_xz or shear_yz
-            or result.kind == _kinds.DEGENERATE or result.projection is not None):
-        text += " " + " ".join(flags(result, digits))
+            or result.kind == _kinds.DEGENERATE or params is not None):
+        found = flags(result, digits)
+        if params is not None and params["type"] == "orthographic":
+            found.append("(or orthographic)")  # left-handed: the report has its box
+        text += " " + " ".join(found)
     return text
+
+
+def _translate_scale(result, digits):
+    """``T=(…) S=(…) mirrored``: a diagonal matrix's reading as translate . scale."""
+    zero_translation, zero_scale, _ = display_tolerances(result)
+    return "T=%s S=%s%s" % (triple(result.translation, digits, zero_translation),
+                            triple(result.scale, digits, zero_scale),
+                            " mirrored" if result.mirrored else "")
 
 
 def flags(result, digits=6):
@@ -331,6 +347,12 @@ def report(result, precision=6, ascii=False):
     params = result.projection
     if params is not None and params["type"] == "orthographic":
         lines.append("  orthographic: " + _orthographic_box(params, digits))
+        if params["also_translate_scale"]:
+            lines.append("  readings:    both true: the orthographic projection above and "
+                         "translate . scale %s; the summary shows the %s" % (
+                             _translate_scale(result, digits),
+                             "projection" if params["reading"] == "orthographic"
+                             else "translate . scale"))
     if params is not None and params["type"] == "view-projection":
         lines.append("  camera:      eye=%s forward=%s up=%s" % (
             triple(params["eye"], digits), triple(params["forward"], digits,

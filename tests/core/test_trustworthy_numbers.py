@@ -453,12 +453,65 @@ def test_orthographic_projections(glm_matrices, kind, line, depth, window):
     text = result.summary()
     assert text.startswith("orthographic left=%s right=%s bottom=%s top=%s near=%s far=%s "
                            % tuple("%g" % v for v in window)), text
-    assert "mirrored" not in text and "R[" not in text
+    head, _, other = text.partition(" (or ")
+    assert "mirrored" not in head and "R[" not in text
+    left, right, bottom, top, near, far = window
+    if top > bottom:
+        # equally a mirrored translate . scale (glm::ortho's formulas), named after the box
+        assert other.endswith(" mirrored)"), text
+        translation = (-(right + left) / (right - left), -(top + bottom) / (top - bottom),
+                       -(far + near) / (far - near))
+        scale = (2.0 / (right - left), 2.0 / (top - bottom), -2.0 / (far - near))
+        for name, want in (("T", translation), ("S", scale)):
+            for got, value in zip(summary_numbers(other, name), want):
+                assert abs(got - value) <= 1e-5 * abs(value), (name, text)
+        assert "\n  readings:    both true:" in report(result)
+    else:  # y down: a T . S only with a half turn, no second reading
+        assert other == "", text
     assert result.as_dict()["translation"] is not None  # the T/R/S parts stay in as_dict
     # the report names the same box, under its own heading
     box = "left=%s right=%s bottom=%s top=%s near=%s far=%s (right-handed, " \
         % tuple("%g" % v for v in window)
     assert "\n  orthographic: " + box in report(result), report(result)
+
+
+@pytest.mark.parametrize("kind", ["f", "d"])
+def test_a_mirrored_translate_scale_is_also_named_where_it_reads_orthographic(glm_matrices,
+                                                                             kind):
+    # issue 18: translate . scale with one negative scale fits glm::ortho as well
+    flat = glm_one(glm_matrices, "%s translate -0.01356 0.005524 0.00112828 "
+                                 "scale 50.1 58.8 -0.0267" % kind)
+    result = decompose(flat, dtype="float32" if kind == "f" else "float64")
+    text = result.summary()
+    assert text.startswith("orthographic left="), text
+    assert text.endswith(" (or T=(-0.01356, 0.005524, 0.00112828) S=(50.1, 58.8, -0.0267) "
+                         "mirrored)"), text
+    assert "  readings:    both true: the orthographic projection above and translate . scale " \
+        "T=(-0.01356, 0.005524, 0.00112828) S=(50.1, 58.8, -0.0267) mirrored" in report(result)
+
+
+@pytest.mark.parametrize("kind", ["f", "d"])
+def test_a_left_handed_orthographic_is_named_beside_its_translate_scale(glm_matrices, kind):
+    # glm::orthoLH_ZO, Direct3D's D3DXMatrixOrthoOffCenterLH: a positive diagonal and a
+    # translation, an unmirrored T . S; in a Direct3D-family reading (depth d3d) it is named
+    window = (-4.0, 6.0, -3.0, 2.0, 1.0, 21.0)
+    flat = glm_one(glm_matrices, "%s orthoLH_ZO %r %r %r %r %r %r" % ((kind,) + window))
+    dtype = "float32" if kind == "f" else "float64"
+    result = decompose(flat, dtype=dtype, depth="d3d")
+    left, right, bottom, top, near, far = window
+    scale = (2.0 / (right - left), 2.0 / (top - bottom), 1.0 / (far - near))
+    text = result.summary()
+    assert text.startswith("T=(") and text.endswith(" (or orthographic)"), text
+    assert "mirrored" not in text
+    for got, want in zip(summary_numbers(text, "S"), scale):
+        assert abs(got - want) <= 1e-5 * want, text
+    box = "  orthographic: left=-4 right=6 bottom=-3 top=2 near=1 far=21 (left-handed, "
+    assert box in report(result) and "  readings:    both true:" in report(result)
+    # read with OpenGL's depth (not a Direct3D type) it is only the T . S
+    assert "(or" not in decompose(flat, dtype=dtype).summary()
+    # a uniform scale is no projection anyone builds
+    assert "(or" not in decompose([2.0, 0, 0, 0, 0, 2, 0, 0, 0, 0, 2, 0, 1, 2, 3, 1],
+                                  depth="d3d").summary()
 
 
 def test_d3dx_ortho_off_center_rh_reads_orthographic():
