@@ -20,8 +20,7 @@ class UsageError(ValueError):
 
 
 _OPTION = re.compile(r"(?:^|\s)--(order|angles|layout|depth)(?:\s+|=)(\S+)")
-MATRIX_USAGE = ("usage: matrix EXPR [--order O] [--angles smallest|classic] [--layout L] "
-                "[--depth gl|d3d]")
+MATRIX_USAGE = "usage: matrix EXPR [--order O] [--angles A] [--layout L] [--depth gl|d3d]"
 
 
 def parse_matrix_command(text):
@@ -163,9 +162,10 @@ def help_text(set_form, show_form):
 _HELP_COMMANDS = """\
 Show 4x4 transforms as translation, rotation in degrees and scale.
 
-matrix EXPR [--order O] [--angles smallest|classic] [--layout L] [--depth gl|d3d]
+matrix EXPR [--order O] [--angles A] [--layout L] [--depth gl|d3d]
     Full report of the matrix EXPR: the numbers as stored, the canonical
-    4x4, translation, rotation, scale, quaternion, axis-angle, shear,
+    4x4, translation, rotation (both Euler triples; --angles smallest or
+    classic picks the one shown first), scale, quaternion, axis-angle, shear,
     determinant, residual, flags and perspective parameters.
 matrix register REGEX [--layout column-major|row-major] [--scalar float|double] [--offset N]
                 [--shape 4x4|3x4|3x3] [--stride BYTES] [--components xyzw|wxyz]

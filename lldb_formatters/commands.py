@@ -1,6 +1,6 @@
 """The ``matrix`` command: the full report, the settings and user registrations.
 
-    matrix EXPR [--order O] [--angles smallest|classic] [--layout L] [--depth gl|d3d]
+    matrix EXPR [--order O] [--angles A] [--layout L] [--depth gl|d3d]
     matrix set NAME VALUE        matrix show [NAME]
     matrix register REGEX [--layout L] [--scalar float|double] [--offset N]
     matrix scan EXPR [--field MEMBER] [--count N] [--list KIND] [--limit K]

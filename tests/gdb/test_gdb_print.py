@@ -184,8 +184,8 @@ def test_help_matrix_documents_everything(gdb, matrices):
     lines, _ = run(gdb, matrices, ["help matrix"])
     text = "\n".join(lines)
     assert lines[0] == "Show 4x4 transforms as translation, rotation in degrees and scale."
-    for needle in ("matrix EXPR [--order O] [--angles smallest|classic] [--layout L] "
-                   "[--depth gl|d3d]", "matrix register REGEX", "  order ", "  angles ", "  precision ", "  ascii ", "  arrays ",
+    for needle in ("matrix EXPR [--order O] [--angles A] [--layout L] [--depth gl|d3d]",
+                   "matrix register REGEX", "  order ", "  angles ", "  precision ", "  ascii ", "  arrays ",
                    "  depth ", "  children ", "$matrix_finite(M)", "$matrix_rotation(M, I)",
                    "print/r M", "matrix register -- Show a type of your own as a matrix."):
         assert needle in text

@@ -85,8 +85,8 @@ def lldb(*commands):
 
 def test_every_setting_exists_with_its_default():
     rows = table_after(["setting", "values", "default"])
-    assert [code(row[0]) for row in rows] == ["order", "precision", "ascii", "arrays", "depth",
-                                              "debug", "children"]
+    assert [code(row[0]) for row in rows] == ["order", "angles", "precision", "ascii", "arrays",
+                                              "depth", "debug", "children"]
     for name_cell, values, default_cell in rows:
         name, default = code(name_cell), code(default_cell)
         assert "matrix %s is %s." % (name, default) in gdb("show matrix " + name).splitlines()
