@@ -229,30 +229,25 @@ def _reader(plan, choice=SMALLEST):
         if c <= -_PI or c > _PI:
             c = _wrap(c)
         if smallest and not locked:
-            # the other triple's sum is 3 pi - this one's (Tait--Bryan), or differs by
-            # 2 pi - 2 (|a| + |c|) (proper Euler): only the sum decides
+            # the other triple, (a + pi, pi - b, c + pi) for Tait--Bryan and (a + pi, -b,
+            # c + pi) for proper Euler (in range), sums 3 pi less this one's sum of absolute
+            # angles, or 2 pi - 2 (|a| + |c|) more: only the sum decides
+            outer = (a if a >= 0.0 else -a) + (c if c >= 0.0 else -c)
             if is_proper:
-                if abs(a) + abs(c) > _PI + tolerance:
-                    return _other_proper(a, b, c)
-            elif abs(a) + abs(b) + abs(c) > _HALF_OF_THREE_PI + tolerance:
-                return _other_tait_bryan(a, b, c, tolerance)
+                if outer > _PI + tolerance:
+                    b = -b
+                else:
+                    return a, b, c, False
+            elif outer + (b if b >= 0.0 else -b) > _HALF_OF_THREE_PI + tolerance:
+                b = _PI - b if b >= 0.0 else -_PI - b
+                if b <= -_PI + tolerance:  # within rounding of -pi reads pi, as a and c do
+                    b = _PI
+            else:
+                return a, b, c, False
+            return a - _PI if a > 0.0 else a + _PI, b, c - _PI if c > 0.0 else c + _PI, False
         return a, b, c, locked
 
     return angles
-
-
-def _other_tait_bryan(a, b, c, tolerance):
-    """(a + pi, pi - b, c + pi) in range, not locked; a middle angle within ``tolerance`` of
-    -pi reads pi, as the outer ones do."""
-    b = _PI - b if b >= 0.0 else -_PI - b
-    if b <= -_PI + tolerance:
-        b = _PI
-    return a - _PI if a > 0.0 else a + _PI, b, c - _PI if c > 0.0 else c + _PI, False
-
-
-def _other_proper(a, b, c):
-    """(a + pi, -b, c + pi) in range, not locked."""
-    return a - _PI if a > 0.0 else a + _PI, -b, c - _PI if c > 0.0 else c + _PI, False
 
 
 READERS = {name: _reader(plan) for name, plan in SOLUTIONS.items()}

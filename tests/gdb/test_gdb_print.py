@@ -227,7 +227,7 @@ def test_matrix_command_report(gdb, matrices):
     assert "  summary:     " + dict(EXPECTED)["projection"] in lines
     assert "matrix (4x4, float32, stored row-major)" in lines
     assert "matrix: Plain is no matrix type (see `help matrix`, `matrix register`)" in errors
-    assert "usage: matrix EXPR [--order O] [--layout L] [--depth gl|d3d]" in errors
+    assert "usage: matrix EXPR [--order O] [--angles A] [--layout L] [--depth gl|d3d]" in errors
     assert "unknown Euler convention 'abc': axes must be x, y, z" in errors
     assert 'No symbol "nosuchvariable" in current context.' in errors
     assert not NO_TRACEBACK.search(errors)
