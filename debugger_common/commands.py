@@ -7,7 +7,7 @@ message is the one line to show.  ``help_text`` is ``help matrix``.
 import re
 import shlex
 
-from matrix_decompose.euler import convention
+from matrix_decompose.euler import angle_choice, convention
 from matrix_decompose.layout import normalize_layout
 from matrix_decompose.projection import normalize_depth
 
@@ -19,26 +19,28 @@ class UsageError(ValueError):
     """Bad arguments to a ``matrix`` command; the message is the one line to show."""
 
 
-_OPTION = re.compile(r"(?:^|\s)--(order|layout|depth)(?:\s+|=)(\S+)")
+_OPTION = re.compile(r"(?:^|\s)--(order|angles|layout|depth)(?:\s+|=)(\S+)")
 # what is left of the arguments after the options: a word "--name" (or "--name=...") there is
 # an option this command does not take -- in C "--name" alone is no expression
 _LEFT_OPTION = re.compile(r"(?:^|\s)(--[A-Za-z][\w-]*)")
-MATRIX_USAGE = "usage: matrix EXPR [--order O] [--layout L] [--depth gl|d3d]"
+MATRIX_USAGE = "usage: matrix EXPR [--order O] [--angles A] [--layout L] [--depth gl|d3d]"
 
 
 def parse_matrix_command(text):
-    """Split ``matrix EXPR [--order O] [--layout L] [--depth gl|d3d]`` arguments.
+    """Split ``matrix EXPR [--order O] [--angles A] [--layout L] [--depth gl|d3d]`` arguments.
 
-    Returns (expression, {"order", "layout", "depth"}) with values checked.
+    Returns (expression, {"order", "angles", "layout", "depth"}) with values checked.
     Any other ``--option`` is an error that names it.
     """
-    options = {"order": None, "layout": None, "depth": None}
+    options = {"order": None, "angles": None, "layout": None, "depth": None}
     try:
         for match in _OPTION.finditer(text):
             name, value = match.groups()
             if name == "order":
                 convention(value)
                 options[name] = value
+            elif name == "angles":
+                options[name] = angle_choice(value)
             elif name == "layout":
                 options[name] = normalize_layout(value)
             else:
@@ -189,9 +191,10 @@ def help_text(set_form, show_form):
 _HELP_COMMANDS = """\
 Show 4x4 transforms as translation, rotation in degrees and scale.
 
-matrix EXPR [--order O] [--layout L] [--depth gl|d3d]
+matrix EXPR [--order O] [--angles A] [--layout L] [--depth gl|d3d]
     Full report of the matrix EXPR: the numbers as stored, the canonical
-    4x4, translation, rotation, scale, quaternion, axis-angle, shear,
+    4x4, translation, rotation (both Euler triples; --angles smallest or
+    classic picks the one shown first), scale, quaternion, axis-angle, shear,
     determinant, residual, flags and perspective parameters.
 matrix register REGEX [--layout column-major|row-major] [--scalar float|double] [--offset N]
                 [--shape 4x4|3x4|3x3] [--stride BYTES] [--components xyzw|wxyz]

@@ -45,7 +45,8 @@ def _canonical_shape(result):
     return "3x3" if result.shape == (3, 3) else "4x4"
 
 
-def diff_report(a, b, names=("A", "B"), precision=6, ascii=False, order="xyz"):
+def diff_report(a, b, names=("A", "B"), precision=6, ascii=False, order="xyz",
+                angles="smallest"):
     """The text of ``matrix diff`` for the Decompositions ``a`` and ``b``.
 
     Only affine A and B are multiplied, and products of affine matrices are
@@ -68,7 +69,7 @@ def diff_report(a, b, names=("A", "B"), precision=6, ascii=False, order="xyz"):
     elif inverse is None:
         lines.append("  no transform between them: %s is singular (%s)" % (name_a, a.kind))
     else:
-        lines += _changes(a, b, inverse, names, dtype, precision, ascii, order)
+        lines += _changes(a, b, inverse, names, dtype, precision, ascii, order, angles)
     largest, (row, column) = _largest_difference(a.matrix, b.matrix)
     lines.append("  largest element difference: %s at row %d, column %d (%s - %s)" % (
         number(largest, digits), row, column, name_b, name_a))
@@ -100,7 +101,7 @@ def _largest_difference(rows_a, rows_b):
     return largest, where
 
 
-def _changes(a, b, inverse, names, dtype, precision, ascii, order):
+def _changes(a, b, inverse, names, dtype, precision, ascii, order, angles):
     """The report's lines for B A^-1 (in the parent's frame) and A^-1 B (in A's)."""
     name_a, name_b = names
     digits = min(int(precision), PRECISIONS[dtype].digits)
@@ -113,7 +114,7 @@ def _changes(a, b, inverse, names, dtype, precision, ascii, order):
             values = [rows[r][c] for c in range(3) for r in range(3)]
         else:
             values = memory_order(rows, COLUMN_MAJOR)
-        part = decompose(values, COLUMN_MAJOR, order, dtype)
+        part = decompose(values, COLUMN_MAJOR, order, dtype, angles=angles)
         lines.append("  %-26s %s" % (label + ":", summary(part, precision, ascii)))
         if part.is_affine:
             axis, angle = part.axis_angle

@@ -21,6 +21,7 @@ import math
 from math import hypot
 
 from . import kinds as _kinds
+from .euler import other_angles
 from .projection import DEPTH_RANGES
 
 
@@ -101,8 +102,13 @@ def summary(result, precision=6, ascii=False):
         return "non-finite: %s at [%d] (row %d, column %d)" % (value, index, row, column)
     if result.kind == _kinds.PROJECTIVE:
         return _projective_summary(result, digits, degree)
-    if result.projection is not None and result.projection["type"] == "orthographic":
-        return _orthographic_summary(result.projection, digits)
+    params = result.projection
+    if params is not None and params["type"] == "orthographic" and \
+            params["reading"] == "orthographic":
+        text = _orthographic_summary(params, digits)
+        if params["also_translate_scale"]:
+            text += " (or %s)" % _translate_scale(result, digits)
+        return text
     zero_translation, zero_scale, zero_angle = display_tolerances(result)
     # one format operation for the nine numbers: this line is printed for
     # every element of a 10 000-matrix vector; 0.0 also turns -0.0 into 0
@@ -127,9 +133,20 @@ def summary(result, precision=6, ascii=False):
             result.order) + numbers)
     shear_xy, shear_xz, shear_yz = result.shear
     if (result.mirrored or result.gimbal_lock or shear_xy or shear_xz or shear_yz
-            or result.kind == _kinds.DEGENERATE or result.projection is not None):
-        text += " " + " ".join(flags(result, digits))
+            or result.kind == _kinds.DEGENERATE or params is not None):
+        found = flags(result, digits)
+        if params is not None and params["type"] == "orthographic":
+            found.append("(or orthographic)")  # left-handed: the report has its box
+        text += " " + " ".join(found)
     return text
+
+
+def _translate_scale(result, digits):
+    """``T=(…) S=(…) mirrored``: a diagonal matrix's reading as translate . scale."""
+    zero_translation, zero_scale, _ = display_tolerances(result)
+    return "T=%s S=%s%s" % (triple(result.translation, digits, zero_translation),
+                            triple(result.scale, digits, zero_scale),
+                            " mirrored" if result.mirrored else "")
 
 
 def flags(result, digits=6):
@@ -158,6 +175,16 @@ def distinct(value, digits, other):
     if value != other and float(text) == other:
         text = repr(value)
     return text
+
+
+def _other_rotation(result, digits, zero_angle, degree):
+    """The report's line with the rotation's other Euler triple (see ``euler``), none at
+    gimbal lock, where the first angle is pinned."""
+    if result.gimbal_lock:
+        return []
+    angles = [_into_range(angle, digits) for angle in other_angles(result.rotation, result.order)]
+    return ["  or:          %s %s (the same rotation)" % (
+        result.order, triple(angles, digits, zero_angle, degree))]
 
 
 def _into_range(angle, digits):
@@ -325,6 +352,7 @@ def report(result, precision=6, ascii=False):
             "  translation: " + triple(result.translation, digits, zero_translation),
             "  rotation:    " + result.order + " " + triple(result.rotation, digits, zero_angle,
                                                            degree),
+        ] + _other_rotation(result, digits, zero_angle, degree) + [
             "  scale:       " + triple(result.scale, digits, zero_scale),
             "  quaternion:  w=%s x=%s y=%s z=%s" % tuple(number(q, digits, result.precision.tolerance)
                                                      for q in quaternion),
@@ -342,6 +370,12 @@ def report(result, precision=6, ascii=False):
     params = result.projection
     if params is not None and params["type"] == "orthographic":
         lines.append("  orthographic: " + _orthographic_box(params, digits))
+        if params["also_translate_scale"]:
+            lines.append("  readings:    both true: the orthographic projection above and "
+                         "translate . scale %s; the summary shows the %s" % (
+                             _translate_scale(result, digits),
+                             "projection" if params["reading"] == "orthographic"
+                             else "translate . scale"))
     if params is not None and params["type"] == "view-projection":
         lines.append("  camera:      eye=%s forward=%s up=%s" % (
             triple(params["eye"], digits), triple(params["forward"], digits,
@@ -472,6 +506,7 @@ def quaternion_report(result, precision=6, ascii=False):
         lines += [
             "  rotation:    " + result.order + " " + triple(result.rotation, digits, zero_angle,
                                                            degree),
+        ] + _other_rotation(result, digits, zero_angle, degree) + [
             "  unit:        w=%s x=%s y=%s z=%s" % tuple(
                 number(q, digits, result.precision.tolerance) for q in result.quaternion),
             "  axis-angle:  %s%s about %s" % (number(angle, digits, zero_angle), degree,

@@ -92,8 +92,10 @@ def _finite(values):
     return total - total == 0.0 or all(value - value == 0.0 for value in values)
 
 
-def read_quaternion(values, order="xyz", dtype="float64", translation=None, scale=None):
-    """Read ``values`` = (w, x, y, z) as a rotation in Euler ``order``.
+def read_quaternion(values, order="xyz", dtype="float64", translation=None, scale=None,
+                    angles="smallest"):
+    """Read ``values`` = (w, x, y, z) as a rotation in Euler ``order``, the triple ``angles``
+    chooses (see ``euler``).
 
     A turn of 30 degrees about z is (cos 15, 0, 0, sin 15), the half angle's:
 
@@ -130,23 +132,24 @@ def read_quaternion(values, order="xyz", dtype="float64", translation=None, scal
         w, x, y, z = -w, -x, -y, -z
     unit = (w, x, y, z)
     (a, b, c), locked = euler.angles_from_matrix(rotation_matrix(unit), order,
-                                                 precision.lock_tolerance)
+                                                 precision.lock_tolerance,
+                                                 precision.tolerance, angles)
     return QuaternionReading(ROTATION, stored, unit, length * largest,
                              (a * _DEGREES, b * _DEGREES, c * _DEGREES), order, locked, dtype,
                              translation, scale)
 
 
-def read_trs(values, order="xyz", dtype="float64"):
+def read_trs(values, order="xyz", dtype="float64", angles="smallest"):
     """Read ``values`` = translation x, y, z, quaternion w, x, y, z, scale x, y, z.
 
     >>> read_trs((1, 2, 3,  1, 0, 0, 0,  2, 2, 2)).summary()
     'T=(1, 2, 3) R[xyz]=(0°, 0°, 0°) S=(2, 2, 2)'
     """
     values = tuple(float(value) for value in values)
-    return read_quaternion(values[3:7], order, dtype, values[:3], values[7:10])
+    return read_quaternion(values[3:7], order, dtype, values[:3], values[7:10], angles)
 
 
-def read_dual_quaternion(values, order="xyz", dtype="float64"):
+def read_dual_quaternion(values, order="xyz", dtype="float64", angles="smallest"):
     """Read a rigid transform stored as a dual quaternion: ``values`` = real w, x, y, z (the
     rotation), then dual w, x, y, z.  The translation is the vector part of
     2 dual conj(real) / |real|^2 (glm and the others build dual = t real / 2); it reads as a
@@ -164,7 +167,7 @@ def read_dual_quaternion(values, order="xyz", dtype="float64"):
         scale * (real_w * dual_y - dual_w * real_y - (dual_z * real_x - dual_x * real_z)),
         scale * (real_w * dual_z - dual_w * real_z - (dual_x * real_y - dual_y * real_x)))
     return read_trs(translation + (real_w, real_x, real_y, real_z) + (1.0, 1.0, 1.0), order,
-                    dtype)
+                    dtype, angles)
 
 
 def read_rotator(values, dtype="float64"):

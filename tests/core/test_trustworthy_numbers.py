@@ -11,7 +11,8 @@ import re
 
 import pytest
 
-from builders import affine, column_major, euler_rotation, float32, rotation_about, row_major
+from builders import affine, angle_difference, column_major, euler_rotation, float32, \
+    rotation_about, row_major, smallest_triples
 from glm_oracle import glm_matrices  # noqa: F401  (the fixture)
 from matrix_decompose import AFFINE, CONVENTIONS, DEGENERATE, PROJECTIVE, decompose
 from matrix_decompose.formatting import report
@@ -87,9 +88,13 @@ def test_random_float32_chains_show_every_real_component(glm_matrices):
         text = decompose(flat, dtype="float32").summary()
         assert not re.search("mirrored|shear|gimbal|degenerate", text), text
         length = math.sqrt(sum(float32(v) ** 2 for v in translation))
+        shown_angles = summary_numbers(text, "R[xyz]")
+        # the angles glm was given, or their twin when its sum of absolute angles is smaller
+        written = min(smallest_triples("xyz", [float32(v) for v in angles], 1e-3),
+                      key=lambda triple: max(map(angle_difference, triple, shown_angles)))
         for name, given, relative, absolute in (("T", translation, 1e-5, 8 * U32 * length),
                                                 ("S", scale, 1e-5, 0.0),
-                                                ("R[xyz]", angles, 0.0, 1e-3)):
+                                                ("R[xyz]", written, 0.0, 1e-3)):
             shown = summary_numbers(text, name)
             for got, want in zip(shown, (float32(v) for v in given)):
                 if abs(want) > absolute:  # larger than the data's rounding
@@ -127,12 +132,20 @@ def test_float32_infinite_far_plane_stays_infinite(glm_matrices):
 def test_float32_half_turns_read_in_range(glm_matrices, order):
     lines = ["f rotate 180 %s" % axis for axis in ("1 0 0", "0 1 0", "0 0 1")]
     proper = order[0].lower() == order[2].lower()
-    for flat in glm_matrices(lines):
+    for axis, flat in zip("xyz", glm_matrices(lines)):
         result = decompose(flat, dtype="float32", order=order)
-        first, middle, third = result.rotation
-        assert -180.0 < first <= 180.0 and -180.0 < third <= 180.0, result.rotation
-        assert (0.0 <= middle <= 180.0) if proper else (-90.0 <= middle <= 90.0)
+        assert all(-180.0 < angle <= 180.0 for angle in result.rotation), result.rotation
         assert "-180" not in result.summary()
+        if axis in order.lower() and not (proper and axis == order[0].lower()):
+            # the half turn as it was built: 180 about its axis, 0 about the others
+            built = tuple(180.0 if letter == axis else 0.0 for letter in order.lower())
+            assert max(map(angle_difference, result.rotation, built)) < 1e-5, \
+                (axis, result.rotation)
+        classic = decompose(flat, dtype="float32", order=order, angles="classic")
+        first, middle, third = classic.rotation
+        assert -180.0 < first <= 180.0 and -180.0 < third <= 180.0, classic.rotation
+        assert (0.0 <= middle <= 180.0) if proper else (-90.0 <= middle <= 90.0)
+        assert "-180" not in classic.summary()
 
 
 def test_float32_rotate_180_about_z_reads_180(glm_matrices):
@@ -142,11 +155,91 @@ def test_float32_rotate_180_about_z_reads_180(glm_matrices):
 
 # --- inside the gimbal-lock band the angles still recompose the matrix --------------
 
+# the lock band is 16 u of cos(middle) (the tolerance of any angle); pinning the first angle
+# inside it moves a float32 matrix by at most 24 u (22.5 u measured over all 24 orders)
+LOCKED_RESIDUAL = 24 * U32
+
+
 @pytest.mark.parametrize("distance", [0.0, 1e-7, 3e-7, 1e-6, 3.9e-6, 1e-5])
 def test_near_the_pole_float32_angles_recompose_within_rounding(glm_matrices, distance):
     middle = 90.0 - math.degrees(distance)
     result = f32(glm_matrices, "rotate 20 0 0 1 rotate %r 0 1 0 rotate 10 1 0 0" % middle)
-    assert result.residual <= 3 * U32, (result.rotation, result.gimbal_lock)
+    bound = LOCKED_RESIDUAL if result.gimbal_lock else 3 * U32
+    assert result.residual <= bound, (result.rotation, result.gimbal_lock)
+
+
+# Poles built every common way: glm::rotate chains, glm::eulerAngle*, glm::quat's
+# mat4_cast (float32: cos(middle) up to 6 u at the pole) and lookAt, in float and double, at
+# the pole and one step of the builder's angle inside it (the next float or double towards
+# 0 of 90 degrees: about 2 u of cos more).  Each is locked, first angle pinned to 0.
+_POLE_BUILDS = [
+    # (glm line with the middle angle as {middle}, order the builder's angles are in)
+    ("rotate 35 0 0 1 rotate {middle} 0 1 0 rotate -144.578 1 0 0", "xyz", (-144.578, 35.0)),
+    ("quat -144.578 {middle} 35", "xyz", (-144.578, 35.0)),
+    ("quat 35 {middle} -144.578", "xyz", (35.0, -144.578)),
+    ("quat 120.5 {middle} -61.25", "xyz", (120.5, -61.25)),
+    ("quat -3 {middle} 177", "xyz", (-3.0, 177.0)),
+    ("eulerXYZ 35 {middle} -144.578", "XYZ", (35.0, -144.578)),
+    ("eulerYXZ 35 {middle} -144.578", "YXZ", (35.0, -144.578)),
+    ("eulerZYX 35 {middle} -144.578", "ZYX", (35.0, -144.578)),
+]
+
+
+def _one_step_inside(degrees, kind):
+    """The angle, in degrees, whose radians are one float (or double) step nearer 0 than
+    those of ``degrees`` -- glm takes radians(degrees) in the matrix's own type."""
+    import numpy
+    dtype = numpy.float32 if kind == "f" else numpy.float64
+    radians = dtype(degrees) * dtype(math.pi) / dtype(180.0)
+    inside = numpy.nextafter(radians, dtype(0.0))
+    return repr(float(numpy.float64(inside) * 180.0 / math.pi))
+
+
+@pytest.mark.parametrize("kind", ["f", "d"])
+@pytest.mark.parametrize("build, order, outer", _POLE_BUILDS)
+def test_poles_built_every_common_way_are_locked(glm_matrices, kind, build, order, outer):
+    lines, cases = [], []
+    for pole in (90.0, -90.0):
+        for middle in (repr(pole), _one_step_inside(pole, kind)):
+            lines.append("%s %s" % (kind, build.format(middle=middle)))
+            cases.append(middle)
+    dtype = "float32" if kind == "f" else "float64"
+    for middle, flat in zip(cases, glm_matrices(lines)):
+        result = decompose(flat, dtype=dtype, order=order)
+        assert result.gimbal_lock, (build, middle, result.rotation)
+        assert result.rotation[0] == 0.0 and "gimbal-lock" in result.summary()
+        assert abs(abs(result.rotation[1]) - 90.0) < 1e-4, result.rotation
+        # the whole turn, carried by the third angle: the same rotation as the builder's
+        # angles, by scipy
+        from scipy.spatial.transform import Rotation
+        first, third = outer
+        built = Rotation.from_euler(order, (first, float(middle), third), degrees=True)
+        shown = Rotation.from_euler(order, result.rotation, degrees=True)
+        assert (built.inv() * shown).magnitude() < 1e-5, (build, middle, result.rotation)
+
+
+@pytest.mark.parametrize("kind", ["f", "d"])
+def test_lookat_straight_along_the_middle_axis_is_locked(glm_matrices, kind):
+    # a camera at (1, 2, 3) looking along +x or -x, up +z or tilted: its view matrix has the
+    # world x axis as its third row, the pole of extrinsic xyz
+    lines = ["%s lookAt 1 2 3 %s 2 3 0 %s" % (kind, centre, up)
+             for centre in ("4", "-2.5") for up in ("0 1", "0.6 0.8", "-0.28 0.96")]
+    for line, flat in zip(lines, glm_matrices(lines)):
+        result = decompose(flat, dtype="float32" if kind == "f" else "float64")
+        assert result.gimbal_lock and result.rotation[0] == 0.0, (line, result.rotation)
+        assert abs(abs(result.rotation[1]) - 90.0) < 1e-4, (line, result.rotation)
+
+
+@pytest.mark.parametrize("kind", ["f", "d"])
+def test_just_outside_the_lock_band_is_not_locked(glm_matrices, kind):
+    # cos(middle) of 40 u (float32) or 64 u (float64): beyond the 16 u band with room for noise
+    u = U32 if kind == "f" else 2.0 ** -53
+    middle = repr(90.0 - math.degrees((40 if kind == "f" else 64) * u))
+    lines = ["%s rotate 35 0 0 1 rotate %s 0 1 0 rotate -144.578 1 0 0" % (kind, middle),
+             "%s quat -144.578 %s 35" % (kind, middle)]
+    for line, flat in zip(lines, glm_matrices(lines)):
+        result = decompose(flat, dtype="float32" if kind == "f" else "float64")
+        assert not result.gimbal_lock, (line, result.rotation)
 
 
 def test_float32_close_to_but_not_at_the_pole_is_not_locked(glm_matrices):
@@ -360,12 +453,65 @@ def test_orthographic_projections(glm_matrices, kind, line, depth, window):
     text = result.summary()
     assert text.startswith("orthographic left=%s right=%s bottom=%s top=%s near=%s far=%s "
                            % tuple("%g" % v for v in window)), text
-    assert "mirrored" not in text and "R[" not in text
+    head, _, other = text.partition(" (or ")
+    assert "mirrored" not in head and "R[" not in text
+    left, right, bottom, top, near, far = window
+    if top > bottom:
+        # equally a mirrored translate . scale (glm::ortho's formulas), named after the box
+        assert other.endswith(" mirrored)"), text
+        translation = (-(right + left) / (right - left), -(top + bottom) / (top - bottom),
+                       -(far + near) / (far - near))
+        scale = (2.0 / (right - left), 2.0 / (top - bottom), -2.0 / (far - near))
+        for name, want in (("T", translation), ("S", scale)):
+            for got, value in zip(summary_numbers(other, name), want):
+                assert abs(got - value) <= 1e-5 * abs(value), (name, text)
+        assert "\n  readings:    both true:" in report(result)
+    else:  # y down: a T . S only with a half turn, no second reading
+        assert other == "", text
     assert result.as_dict()["translation"] is not None  # the T/R/S parts stay in as_dict
     # the report names the same box, under its own heading
     box = "left=%s right=%s bottom=%s top=%s near=%s far=%s (right-handed, " \
         % tuple("%g" % v for v in window)
     assert "\n  orthographic: " + box in report(result), report(result)
+
+
+@pytest.mark.parametrize("kind", ["f", "d"])
+def test_a_mirrored_translate_scale_is_also_named_where_it_reads_orthographic(glm_matrices,
+                                                                             kind):
+    # issue 18: translate . scale with one negative scale fits glm::ortho as well
+    flat = glm_one(glm_matrices, "%s translate -0.01356 0.005524 0.00112828 "
+                                 "scale 50.1 58.8 -0.0267" % kind)
+    result = decompose(flat, dtype="float32" if kind == "f" else "float64")
+    text = result.summary()
+    assert text.startswith("orthographic left="), text
+    assert text.endswith(" (or T=(-0.01356, 0.005524, 0.00112828) S=(50.1, 58.8, -0.0267) "
+                         "mirrored)"), text
+    assert "  readings:    both true: the orthographic projection above and translate . scale " \
+        "T=(-0.01356, 0.005524, 0.00112828) S=(50.1, 58.8, -0.0267) mirrored" in report(result)
+
+
+@pytest.mark.parametrize("kind", ["f", "d"])
+def test_a_left_handed_orthographic_is_named_beside_its_translate_scale(glm_matrices, kind):
+    # glm::orthoLH_ZO, Direct3D's D3DXMatrixOrthoOffCenterLH: a positive diagonal and a
+    # translation, an unmirrored T . S; in a Direct3D-family reading (depth d3d) it is named
+    window = (-4.0, 6.0, -3.0, 2.0, 1.0, 21.0)
+    flat = glm_one(glm_matrices, "%s orthoLH_ZO %r %r %r %r %r %r" % ((kind,) + window))
+    dtype = "float32" if kind == "f" else "float64"
+    result = decompose(flat, dtype=dtype, depth="d3d")
+    left, right, bottom, top, near, far = window
+    scale = (2.0 / (right - left), 2.0 / (top - bottom), 1.0 / (far - near))
+    text = result.summary()
+    assert text.startswith("T=(") and text.endswith(" (or orthographic)"), text
+    assert "mirrored" not in text
+    for got, want in zip(summary_numbers(text, "S"), scale):
+        assert abs(got - want) <= 1e-5 * want, text
+    box = "  orthographic: left=-4 right=6 bottom=-3 top=2 near=1 far=21 (left-handed, "
+    assert box in report(result) and "  readings:    both true:" in report(result)
+    # read with OpenGL's depth (not a Direct3D type) it is only the T . S
+    assert "(or" not in decompose(flat, dtype=dtype).summary()
+    # a uniform scale is no projection anyone builds
+    assert "(or" not in decompose([2.0, 0, 0, 0, 0, 2, 0, 0, 0, 0, 2, 0, 1, 2, 3, 1],
+                                  depth="d3d").summary()
 
 
 def test_d3dx_ortho_off_center_rh_reads_orthographic():
@@ -472,7 +618,10 @@ def test_near_the_pole_every_order_recomposes_within_rounding(order):
         angles = (generator.uniform(-170, 170), middle, generator.uniform(-170, 170))
         flat = [float32(v) for v in column_major(affine(rotation=euler_rotation(order, angles)))]
         result = decompose(flat, dtype="float32", order=order)
-        assert result.residual <= 3 * U32, (order, angles, result.rotation)
+        # off the lock band within the data's rounding; inside it (cos of the middle angle
+        # within 16 u of 0) pinning the first angle moves the matrix by up to about the band
+        bound = LOCKED_RESIDUAL if result.gimbal_lock else 3 * U32
+        assert result.residual <= bound, (order, angles, result.rotation)
 
 
 def test_diagonal_with_zero_y_scale_is_degenerate_not_orthographic():
