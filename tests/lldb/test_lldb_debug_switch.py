@@ -28,7 +28,7 @@ def test_a_recognizer_that_fails_leaves_a_trail_under_debug(matrices):
     result = run(matrices, ["matrix register " + USER_TYPE, PLANT_RECOGNIZER_BUG,
                             "matrix set debug on", "v user"])
     everything = result.stdout + result.stderr
-    assert "matrix debug: Traceback" in everything and "in is_user_type" in everything, \
-        everything
+    assert "matrix debug: Traceback" in everything and "in _family_of" in everything, \
+        everything  # the recognizers' shared step
     assert "ZeroDivisionError: division by zero" in everything
     assert not NO_TRACEBACK.search(everything.replace("matrix debug: Traceback", ""))
