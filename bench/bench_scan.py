@@ -13,7 +13,9 @@ command alone:
 2. the numpy path vs the pure-Python path (numpy hidden with tests/shims/no-numpy) in the same
    debugger (goal: numpy >= 20x faster);
 3. the debugger's peak extra resident memory during the scan (its high-water mark reset
-   through /proc/self/clear_refs just before) against the vector's byte size (goal <= 3x).
+   through /proc/self/clear_refs just before) against the vector's byte size (goal <= 3x);
+4. GDB: the same scan over the remote protocol (`target remote | gdbserver - PROG`, a pipe:
+   gdbserver listens on every interface when given a port) against the local one.
 
 Every run first scans a small array untimed, so numpy's one-time import is not counted.
 
@@ -25,6 +27,7 @@ ReadMemory works in lldb-server, outside it, but the scan of a live local proces
 
 import argparse
 import os
+import shutil
 import statistics
 import subprocess
 import sys
@@ -86,14 +89,23 @@ def _script(body, command):
     return handle.name
 
 
-def one_run(debugger, program, size, command, hide_numpy, settings=()):
+def _gdbserver():
+    for candidate in ("gdbserver", os.path.join(os.environ.get("MATRIX_GDB18_VENV", "/opt/gdb18"),
+                                                "bin", "gdbserver")):
+        if shutil.which(candidate):
+            return shutil.which(candidate)
+    return None
+
+
+def one_run(debugger, program, size, command, hide_numpy, settings=(), remote=False):
     env = dict(scan_fixture.HIDDEN if hide_numpy else scan_fixture.WITH_NUMPY)
     if debugger == "gdb":
         script = _script(GDB_RUN, command)
         arguments = [gdb_harness.gdb13(), "-nx", "-batch", "-iex", "set debuginfod enabled off",
-                     "-iex", "source " + gdb_harness.LOAD]
-        for line in list(settings) + ["break stop_here", "run %d" % size, "up",
-                                      "source " + script]:
+                     "-iex", "set sysroot /", "-iex", "source " + gdb_harness.LOAD]
+        start = ["target remote | %s - %s %d" % (_gdbserver(), program, size), "break stop_here",
+                 "continue"] if remote else ["break stop_here", "run %d" % size]
+        for line in list(settings) + start + ["up", "source " + script]:
             arguments += ["-ex", line]
         arguments.append(program)
         environment = gdb_harness.environment(env)
@@ -123,8 +135,8 @@ def median_runs(debugger, program, size, variants, repeat):
     process)} over ``repeat`` alternating runs."""
     runs = {name: [] for name in variants}
     for _ in range(repeat):
-        for name, (command, hide, settings) in variants.items():
-            runs[name].append(one_run(debugger, program, size, command, hide, settings))
+        for name, variant in variants.items():
+            runs[name].append(one_run(debugger, program, size, *variant))
     return {name: tuple(statistics.median(run[part] for run in found) for part in range(3))
             for name, found in runs.items()}
 
@@ -174,6 +186,12 @@ def main():
               "Python %.1f MB = %.2fx (goal <= 3x)" % (
                   numpy_memory / 1e6, numpy_memory / vector_bytes, pure_memory / 1e6,
                   pure_memory / vector_bytes))
+        if debugger == "gdb" and _gdbserver() is not None:
+            remote = median_runs(debugger, program, size, {
+                "remote": ("matrix scan big", False, [], True)}, options.repeat)["remote"]
+            print("  4. over gdbserver (a pipe) %.2f s vs locally %.2f s: ratio %.1f; CPU time "
+                  "of GDB %.2f s vs %.2f s" % (remote[0], numpy_seconds,
+                                               remote[0] / numpy_seconds, remote[2], numpy_cpu))
 
 
 if __name__ == "__main__":
