@@ -35,10 +35,9 @@ def test_a_registration_a_catalog_type_ignores_says_so(gdb, matrices):
 
 def test_an_unknown_option_of_matrix_is_an_error_naming_it(gdb, matrices):
     _, errors = run(gdb, matrices, STOP + ["matrix world --bogus", "matrix world --order"])
-    assert ("unknown option --bogus; usage: matrix EXPR [--order O] [--layout L] "
-            "[--depth gl|d3d]") in errors.splitlines()
-    assert "option --order needs a value; usage: matrix EXPR [--order O] [--layout L] " \
-        "[--depth gl|d3d]" in errors.splitlines()
+    usage = "usage: matrix EXPR [--order O] [--angles A] [--layout L] [--depth gl|d3d]"
+    assert "unknown option --bogus; " + usage in errors.splitlines()
+    assert "option --order needs a value; " + usage in errors.splitlines()
     assert "syntax error" not in errors
 
 
