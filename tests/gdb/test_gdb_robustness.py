@@ -62,8 +62,8 @@ def test_convenience_function_argument_errors_are_one_line(gdb, robustness):
 
 def test_show_matrix_rejects_an_unknown_name(gdb, robustness):
     lines, errors = run(gdb, robustness, ["show matrix bogus", "show matrix order"])
-    assert errors.strip() == "unknown setting 'bogus' (one of order, precision, ascii, arrays, " \
-        "depth, debug, children)"
+    assert errors.strip() == "unknown setting 'bogus' (one of order, angles, precision, ascii, " \
+        "arrays, depth, debug, children)"
     assert lines == ["matrix order is xyz."]
 
 

@@ -10,8 +10,8 @@ TRUST_START_DIRECTORY = ["settings set target.load-cwd-lldbinit true", lldb_harn
 
 WORLD = "T=(1, 2, 3) R[xyz]=(0°, 0°, 30°) S=(2, 3, 4)"
 USER = "T=(-4, 5.5, 0) R[xyz]=(10°, 20°, 30°) S=(1, 1, 1)"
-SETTINGS_SHOWN = ["order = xyz", "precision = 6", "ascii = off", "arrays = auto", "depth = auto",
-                  "debug = off", "children = auto"]
+SETTINGS_SHOWN = ["order = xyz", "angles = smallest", "precision = 6", "ascii = off",
+                  "arrays = auto", "depth = auto", "debug = off", "children = auto"]
 
 
 def test_matrix_prints_the_full_report(matrices):
@@ -76,7 +76,8 @@ def test_settings_change_every_summary(matrices):
     assert run.first("v array16") == "(float[16]) array16 = {"
     assert run.output("v not_a_matrix")[0].startswith("(float[16]) not_a_matrix = projective:")
     assert run.output("matrix show order") == ["order = ZYX"]
-    assert run.output("matrix show", 1) == ["order = ZYX", "precision = 3", "ascii = on",
+    assert run.output("matrix show", 1) == ["order = ZYX", "angles = smallest", "precision = 3",
+                                            "ascii = on",
                                             "arrays = on", "depth = auto", "debug = off",
                                             "children = auto"]
 
@@ -152,7 +153,8 @@ def test_help_matrix_documents_the_commands_and_settings(matrices):
     run = lldb_harness.run(matrices, ["help matrix"], stop=None, up=False)
     run.assert_clean()
     text = "\n".join(run.output("help matrix"))
-    for needle in ("matrix EXPR [--order O] [--layout L] [--depth gl|d3d]", "matrix register REGEX",
+    for needle in ("matrix EXPR [--order O] [--angles A] [--layout L] [--depth gl|d3d]",
+                   "matrix register REGEX",
                    "matrix set NAME VALUE", "matrix show [NAME]", "order", "precision", "ascii",
                    "arrays", "depth"):
         assert needle in text, needle
