@@ -22,7 +22,7 @@ from matrix_decompose.layout import COLUMN_MAJOR, ROW_MAJOR
 
 from .arrays import ARRAY_BASES, ARRAY_FAMILY, array_type
 from .model import (DUAL_QUATERNION, MATRIX, PLANAR, QUATERNION, ROTATOR, SCALAR_SIZES, TRS, MatrixType,
-                    quaternion_elements, strided)
+                    planar_elements, quaternion_elements, strided)
 
 def base_name(name: str) -> str:
     """The name before its template arguments: "glm::mat<4, 4, float, ...>" -> "glm::mat"."""
@@ -113,24 +113,10 @@ def _eigen_transform(arguments, size):
         return None
     layout = ROW_MAJOR if options & 1 else COLUMN_MAJOR
     if dimension == 2:  # Affine2f/d, Isometry2f/d, Projective2, AffineCompact2: a 2D transform
-        return _eigen_planar(scalar, 2 if mode == _EIGEN_AFFINE_COMPACT else 3, layout)
+        return MatrixType(None, scalar, None, COLUMN_MAJOR, 0, PLANAR, planar_elements(
+            scalar, 2 if mode == _EIGEN_AFFINE_COMPACT else 3, layout))
     shape = (3, 4) if mode == _EIGEN_AFFINE_COMPACT else (4, 4)
     return MatrixType(None, scalar, shape, layout, 0)
-
-
-# PLANAR's element order: (row, column) of m00, m10, m01, m11, m02, m12, then m20, m21, m22
-_PLANAR_PLACES = ((0, 0), (1, 0), (0, 1), (1, 1), (0, 2), (1, 2), (2, 0), (2, 1), (2, 2))
-
-
-def _eigen_planar(scalar, rows, layout):
-    """A 2D transform of ``rows`` x 3 (3: the whole 3x3; 2: compact, bottom row implied)."""
-    size = SCALAR_SIZES[scalar]
-    places = _PLANAR_PLACES[:3 * rows]
-    if layout == COLUMN_MAJOR:
-        elements = tuple((column * rows + row) * size for row, column in places)
-    else:
-        elements = tuple((row * 3 + column) * size for row, column in places)
-    return MatrixType(None, scalar, None, COLUMN_MAJOR, 0, PLANAR, elements)
 
 
 def _fixed(scalar, shape=(4, 4)):

@@ -123,6 +123,24 @@ def strided(family: Optional[str], scalar: str, shape: tuple, layout: str, row_s
     return MatrixType(family, scalar, shape, layout, start, MATRIX, elements)
 
 
+# PLANAR's element order: (row, column) of m00, m10, m01, m11, m02, m12, then m20, m21, m22
+PLANAR_PLACES = ((0, 0), (1, 0), (0, 1), (1, 1), (0, 2), (1, 2), (2, 0), (2, 1), (2, 2))
+
+
+def planar_elements(scalar: str, rows: int, layout: str, start: int = 0) -> tuple:
+    """Byte offsets, in PLANAR's order, of a 2D affine stored as ``rows`` x 3 in ``layout``
+    (2: six scalars, the bottom row (0, 0, 1) implied; 3: all nine).
+
+    >>> planar_elements("float", 2, "column-major")
+    (0, 4, 8, 12, 16, 20)
+    """
+    size = SCALAR_SIZES[scalar]
+    if layout == COLUMN_MAJOR:
+        return tuple(start + (column * rows + row) * size
+                     for row, column in PLANAR_PLACES[:3 * rows])
+    return tuple(start + (row * 3 + column) * size for row, column in PLANAR_PLACES[:3 * rows])
+
+
 def quaternion_elements(order: str, scalar: str, start: int = 0) -> tuple:
     """Byte offsets of (w, x, y, z) for components stored in ``order`` ("xyzw" or "wxyz").
 
@@ -180,5 +198,6 @@ def incomplete(matrix_type: MatrixType) -> MatrixType:
 __all__ = ["SCALAR_SIZES", "MATRIX", "QUATERNION", "TRS", "PLANAR", "ROTATOR", "INCOMPLETE",
            "DUAL_QUATERNION",
            "UNRESOLVED", "DEFAULT_DEPTH", "MatrixType", "grid", "strided", "quaternion_elements",
+           "PLANAR_PLACES", "planar_elements",
            "resolve", "missing_member", "unresolved", "incomplete", "COLUMN_MAJOR", "ROW_MAJOR",
            "USER"]

@@ -19,7 +19,7 @@ from matrix_decompose.kinds import SHAPE_COUNTS
 from matrix_decompose.layout import COLUMN_MAJOR, ROW_MAJOR, normalize_layout
 
 from .model import (MATRIX, PLANAR, QUATERNION, SCALAR_SIZES, TRS, USER, MatrixType,
-                    quaternion_elements, strided)
+                    planar_elements, quaternion_elements, strided)
 from .patterns import USER_NAME_LIMIT, safe_regex
 
 USER_FAMILY = USER
@@ -152,8 +152,6 @@ kind='matrix', elements=None, members=None, pointer=None)
 
 
 REGISTER_KINDS = (MATRIX, "basis-origin", QUATERNION, TRS, PLANAR)
-# the 2D kind's element order: (row, column) of m00, m10, m01, m11, m02, m12, m20, m21, m22
-_PLANAR_ORDER = ((0, 0), (1, 0), (0, 1), (1, 1), (0, 2), (1, 2), (2, 0), (2, 1), (2, 2))
 _KIND_MEMBERS = {MATRIX: (), "basis-origin": ("basis", "origin"), QUATERNION: ("w", "x", "y", "z"),
                  TRS: ("translation", "rotation", "scale"), PLANAR: ()}
 
@@ -169,7 +167,8 @@ def user_matrix_type(layout, scalar, offset, shape, kind, stride, components, me
         steps = (size, int(stride)) if layout == COLUMN_MAJOR else (int(stride), size)
         return strided(USER_FAMILY, scalar, shape, layout, steps[0], steps[1], offset)
     if kind == PLANAR:
-        return _user_planar(scalar, offset, shape[0], layout)
+        return MatrixType(USER_FAMILY, scalar, None, COLUMN_MAJOR, offset, PLANAR,
+                          planar_elements(scalar, shape[0], layout, offset))
     if kind == QUATERNION and not members:
         return MatrixType(USER_FAMILY, scalar, None, COLUMN_MAJOR, offset, QUATERNION,
                           quaternion_elements(components, scalar, offset))
@@ -206,17 +205,6 @@ def _checked_options(scalar, offset, shape, kind, stride, components, members):
     if stride is not None and (int(stride) < size or int(stride) % size):
         raise ValueError("stride must be a positive multiple of %d bytes, got %s" % (size, stride))
     return offset, shape
-
-
-def _user_planar(scalar, offset, rows, layout):
-    """A 2D affine of ``rows`` x 3 in ``layout`` (2: six scalars, the bottom row (0, 0, 1)
-    implied; 3: all nine), its elements in PLANAR's order."""
-    size = SCALAR_SIZES[scalar]
-    stored = [(r, c) for c in range(3) for r in range(rows)] if layout == COLUMN_MAJOR \
-        else [(r, c) for r in range(rows) for c in range(3)]
-    wanted = _PLANAR_ORDER[:6 if rows == 2 else 9]
-    return MatrixType(USER_FAMILY, scalar, None, COLUMN_MAJOR, offset, PLANAR,
-                      tuple(offset + stored.index(place) * size for place in wanted))
 
 
 def _user_members(kind, members, size, scalar, components, stride):
