@@ -154,13 +154,13 @@ def _layout(matrix_type, values, settings):
     return array_layout(values, settings.arrays)
 
 
-def _assumption(matrix_type, data, settings, layout=None):
-    """The layout a plain array's reading assumed (see catalog.assumed_layout), else None."""
+def _assumption(matrix_type, result, settings):
+    """The layout ``result``, the reading of a plain array, assumed (see
+    catalog.assumed_layout), else None: read off the reading, not decided again."""
     if matrix_type.layout is not None:
         return None
-    values = unpack(matrix_type, data)
-    layout = layout or _layout(matrix_type, values, settings)
-    return layout if assumed_layout(values, layout, settings.arrays) else None
+    return result.layout if assumed_layout(result.values, result.layout, settings.arrays) \
+        else None
 
 
 ASSUMED = " (%s assumed)"
@@ -282,7 +282,7 @@ def summary_and_children(matrix_type, data, settings=SETTINGS, with_children=Tru
             return None, []
         text = result.summary(settings.precision, ascii_output(settings))
         if matrix_type.layout is None:
-            assumed = _assumption(matrix_type, data, settings)
+            assumed = _assumption(matrix_type, result, settings)
             if assumed is not None:
                 text += ASSUMED % assumed
         return text, result.children() if with_children else []
@@ -341,12 +341,12 @@ def report_or_marker(matrix_type, data, settings=SETTINGS, order=None, layout=No
                      angles=None):
     """The ``matrix`` command's full report; a marker line when it cannot be made."""
     try:
-        assumed = None
+        asked = layout
         if layout is None:
             # the command reports any plain array, transform or not
             layout = _layout(matrix_type, unpack(matrix_type, data), settings) or "column-major"
-            assumed = _assumption(matrix_type, data, settings, layout)
         result = decompose_data(matrix_type, data, settings, order, layout, depth, angles)
+        assumed = _assumption(matrix_type, result, settings) if asked is None else None
         text = result.report(settings.precision, ascii_output(settings))
         return text + "\n" + ASSUMED_REPORT % assumed if assumed is not None else text
     except Exception as error:
