@@ -96,3 +96,12 @@ def printed(gdb, program, expressions, before=(), prelude=(), **options):
     lines, errors = run(gdb, program, STOP + commands, before=before, **options)
     values = history(lines)
     return [values.get(index + 1) for index in range(len(expressions))], errors, lines
+
+
+def assert_prints_expectations(gdb, program, expected, **options):
+    """`print NAME` shows TEXT for every (NAME, TEXT) of ``expected`` (a fixture's
+    `// expect:` lines), with no traceback."""
+    names = [name for name, _ in expected]
+    shown, errors, _ = printed(gdb, program, names, **options)
+    assert list(zip(names, shown)) == list(expected)
+    assert not NO_TRACEBACK.search(errors)

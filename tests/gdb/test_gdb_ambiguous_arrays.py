@@ -2,7 +2,7 @@
 
 import pytest
 
-from gdb_harness import NO_TRACEBACK, printed, support
+from gdb_harness import assert_prints_expectations, printed, support
 
 EXPECTED = support.expectations("ambiguous_arrays.cpp")
 ROW_MAJOR_ELEMENT = "T=(0, 0, 0) R[xyz]=(0°, 0°, 30°) S=(1, 1, 1)"  # Rz(30°), as built
@@ -14,10 +14,7 @@ def program():
 
 
 def test_an_assumed_layout_is_said(gdb, program):
-    names = [name for name, _ in EXPECTED]
-    shown, errors, _ = printed(gdb, program, names)
-    assert list(zip(names, shown)) == EXPECTED
-    assert not NO_TRACEBACK.search(errors)
+    assert_prints_expectations(gdb, program, EXPECTED)
 
 
 def test_a_layout_setting_decides_and_nothing_is_assumed(gdb, program):

@@ -5,7 +5,8 @@ import shutil
 
 from debugger_common import catalog
 
-from gdb_harness import LOAD, NO_TRACEBACK, ROOT, STOP, USER_TYPE, history, printed, run, support
+from gdb_harness import (LOAD, NO_TRACEBACK, ROOT, STOP, USER_TYPE, assert_prints_expectations,
+                         history, printed, run, support)
 
 EXPECTED = support.expectations("matrices.cpp")
 WORLD = dict(EXPECTED)["world"]
@@ -15,10 +16,7 @@ REGISTER = "matrix register " + USER_TYPE
 
 
 def test_every_fixture_value_prints_its_summary(gdb, matrices):
-    names = [name for name, _ in EXPECTED]
-    shown, errors, _ = printed(gdb, matrices, names, before=[REGISTER])
-    assert list(zip(names, shown)) == EXPECTED
-    assert not NO_TRACEBACK.search(errors)
+    assert_prints_expectations(gdb, matrices, EXPECTED, before=[REGISTER])
 
 
 def test_pointer_reference_array_and_vector(gdb, matrices):

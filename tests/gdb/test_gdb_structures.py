@@ -2,7 +2,7 @@
 
 import pytest
 
-from gdb_harness import NO_TRACEBACK, printed, support
+from gdb_harness import assert_prints_expectations, printed, support
 
 EXPECTED = support.expectations("structures.cpp")
 LOOK_ALIKES = ["plain_ints", "plain_numbers", "plain_axis_angle", "plain_parameters"]
@@ -14,10 +14,7 @@ def program():
 
 
 def test_every_structural_type_reads_as_built(gdb, program):
-    names = [name for name, _ in EXPECTED]
-    shown, errors, _ = printed(gdb, program, names)
-    assert list(zip(names, shown)) == EXPECTED
-    assert not NO_TRACEBACK.search(errors)
+    assert_prints_expectations(gdb, program, EXPECTED)
 
 
 def test_look_alikes_keep_gdbs_own_output(gdb, program):
