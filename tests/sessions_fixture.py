@@ -21,6 +21,10 @@ SOURCE = "sessions.cpp"
 KEPT_COUNT = 1024  # kept_out: matrices in MADV_DONTDUMP pages
 GDBSERVER_CANDIDATES = ("gdbserver", "/opt/gdb18/bin/gdbserver")
 CORE_NUMBERS = "  translation    min (1, 2, 3)  max (1, 2, 3)"  # before SIGUSR1: translate(1, 2, 3)
+# a connection that dies after its server has sent this many bytes (tests/cut_connection.py):
+# past the start of a session (tens of kB), well before the end of a 400000-element scan
+CUT_CONNECTION = os.path.join(os.path.dirname(os.path.abspath(__file__)), "cut_connection.py")
+CUT_AFTER = 2000000
 KEPT_OUT = "matrix scan kept_out --count %d --limit 1" % KEPT_COUNT
 
 
@@ -177,35 +181,6 @@ def no_core_files():
     its debugger may abort)."""
     import resource
     resource.setrlimit(resource.RLIMIT_CORE, (0, 0))
-
-
-def kill_server_mid_scan(arguments, env, server, cwd, timeout=240):
-    """Run a debugger in ``cwd`` until its scan prints progress, SIGKILL the server
-    (``server(pids below the debugger)``: its pid, asked then), and let the debugger finish;
-    (stdout, stderr, what was killed).
-
-    Every process the debugger started is killed by pid at the end, whatever happened."""
-    process = subprocess.Popen(arguments, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                               text=True, env=env, start_new_session=True, cwd=cwd,
-                               preexec_fn=no_core_files)
-    below = []
-    try:
-        deadline = time.monotonic() + timeout
-        line = ""
-        while "matrix scan: " not in line and time.monotonic() < deadline:
-            below = descendants(process.pid) or below
-            line = process.stderr.readline()
-            if not line and process.poll() is not None:
-                break
-        assert "matrix scan: " in line, "no progress line"
-        below = descendants(process.pid)
-        killed = server(below)
-        kill_pids([killed])
-        out, errors = process.communicate(timeout=timeout)
-        return out, line + errors, killed
-    finally:
-        kill_pids(below + descendants(process.pid))
-        kill_group(process)
 
 
 def wait_listening(port, timeout=30):

@@ -3,6 +3,7 @@ gdbserver over a pipe (gdbserver listens on every interface whatever host it is 
 never on a port), a server killed mid-scan, partly optimized-out values, incomplete types."""
 
 import re
+import sys
 
 import gdb_harness
 import sessions_fixture
@@ -48,18 +49,16 @@ def test_gdbserver_over_a_pipe_reads_through_gdb(gdb, sessions, tmp_path):
 
 
 def test_a_server_killed_mid_scan_stops_the_scan(gdb, sessions, tmp_path):
+    """The server dies after it has sent CUT_AFTER bytes: a few hundred kB serve the start
+    of the session, the scan reads 25.6 MB."""
     size = 400000
-    arguments = [gdb, "-nx", "-batch", "-iex", "set debuginfod enabled off",
-                 "-iex", "set sysroot /", "-iex", "source " + gdb_harness.LOAD,
-                 "-ex", _remote(sessions, size), "-ex", "break stop_here", "-ex", "continue",
-                 "-ex", "up", "-ex", "matrix scan live", "-ex", "echo after\\n", sessions]
-
-    def server(below):
-        found = [pid for pid in below if "gdbserver - " in sessions_fixture.command_line(pid)]
-        assert found, "no gdbserver below GDB"
-        return found[0]
-    out, errors, _ = sessions_fixture.kill_server_mid_scan(arguments, gdb_harness.environment(),
-                                                           server, cwd=str(tmp_path))
+    remote = "target remote | %s %s --after %d -- %s - %s %d" % (
+        sys.executable, sessions_fixture.CUT_CONNECTION, sessions_fixture.CUT_AFTER,
+        sessions_fixture.gdbserver(), sessions, size)
+    lines, errors = run(gdb, sessions, [remote, "break stop_here", "continue", "up",
+                                        "matrix scan live", "echo after\\n"],
+                        before=["set sysroot /"], timeout=240, cwd=str(tmp_path))
+    out = "\n".join(lines)
     assert not NO_TRACEBACK.search(out + errors), errors
     lines = _after(out.splitlines(), "matrix scan live:")
     stopped = [line for line in lines if line.startswith("stopped: ")]

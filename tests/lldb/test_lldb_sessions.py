@@ -3,6 +3,7 @@ targets, a server killed mid-scan, partly optimized-out values, incomplete types
 
 import re
 import subprocess
+import sys
 
 import pytest
 
@@ -69,17 +70,26 @@ def test_an_lldb_server_we_did_not_start_reads_through_lldb(sessions):
 
 
 def test_a_server_killed_mid_scan_stops_the_scan(sessions, tmp_path):
-    size = 1000000
+    """The server dies after it has sent CUT_AFTER bytes through tests/cut_connection.py."""
+    size = 400000
     port, server = _remote_server(sessions, size)
     with server as process:
         sessions_fixture.wait_listening(port)
         sessions_fixture.remember_below(process)
-        arguments = [lldb_harness.LLDB, "--no-lldbinit", "-b", "-o", lldb_harness.IMPORT,
-                     "-o", "gdb-remote 127.0.0.1:%d" % port, "-o", "breakpoint set -n stop_here",
-                     "-o", "continue", "-o", "up", "-o", "matrix scan live",
-                     "-o", "script print('after')", sessions]
-        out, errors, _ = sessions_fixture.kill_server_mid_scan(
-            arguments, lldb_harness.environment(), lambda below: process.pid, cwd=str(tmp_path))
+        cut_port = sessions_fixture.free_port()
+        proxy = sessions_fixture.started(
+            [sys.executable, sessions_fixture.CUT_CONNECTION, "--after",
+             str(sessions_fixture.CUT_AFTER), "--listen", str(cut_port), "--connect", str(port),
+             "--server-pid", str(process.pid)])
+        with proxy:
+            sessions_fixture.wait_listening(cut_port)
+            arguments = [lldb_harness.LLDB, "--no-lldbinit", "-b", "-o", lldb_harness.IMPORT,
+                         "-o", "gdb-remote 127.0.0.1:%d" % cut_port,
+                         "-o", "breakpoint set -n stop_here", "-o", "continue", "-o", "up",
+                         "-o", "matrix scan live", "-o", "script print('after')", sessions]
+            finished = subprocess.run(arguments, capture_output=True, text=True, timeout=240,
+                                      env=lldb_harness.environment(), cwd=str(tmp_path))
+            out, errors = finished.stdout, finished.stderr
     run = lldb_harness.Run(out, errors)
     assert "Traceback" not in out + errors
     lines = run.output("matrix scan live")
