@@ -51,6 +51,102 @@ def triple(values, digits=6, zero_below=0.0, unit=""):
         "0" if -zero_below <= c <= zero_below else "%.*g" % (digits, c), unit)
 
 
+# -- how many digits the data carries ------------------------------------------------------
+#
+# First order: the entries of a rotation, a shear and a unit quaternion (unit-size numbers)
+# are each known to NOISE u, u the data's unit roundoff (glm float chains measured here leave
+# at most 3 u, see decomposition.PRECISIONS), so an angle is known to NOISE u radians, a shear
+# factor and a quaternion component to NOISE u; an outer Euler angle to NOISE u over the
+# cosine of the middle angle (its sine in a proper Euler order), which tends to 0 at gimbal
+# lock; a scale to NOISE u of itself; an axis component to NOISE u over the sine of half the
+# angle.  A translation is read as stored, so every digit of it is the data's; which
+# components are 0 is decided as before (within 2 u of the translation's length).  A number
+# prints no digit whose place is finer than what it is known to, and is 0 when it is no
+# larger than that.
+NOISE = 4.0
+
+
+def known_digits(value, uncertainty, digits):
+    """The significant digits of ``value`` whose places are at least ``uncertainty`` (at
+    most ``digits``, at least 1); 0 when |value| <= uncertainty (it reads as 0).
+
+    >>> known_digits(0.00999439, 1.4e-5, 6), known_digits(179.990005, 1.4e-5, 6)
+    (2, 6)
+    >>> known_digits(2.79926e-05, 2.4e-7, 6), known_digits(5e-6, 1e-5, 6)
+    (2, 0)
+    """
+    magnitude = abs(value)
+    if not 0.0 < uncertainty < _INFINITY or not magnitude < _INFINITY:
+        return digits  # also nan
+    if magnitude <= uncertainty:
+        return 0
+    found = math.floor(math.log10(magnitude)) - math.ceil(math.log10(uncertainty)) + 1
+    return digits if found >= digits else (found if found > 1 else 1)
+
+
+def known(value, uncertainty, digits=6, zero_below=0.0):
+    """``value`` with the digits ``known_digits`` keeps; 0 within ``zero_below`` or its
+    uncertainty.
+
+    >>> known(0.00999439, 1.4e-5), known(-7.90056e-06, 2.4e-7), known(30.0000019, 1.4e-5)
+    ('0.01', '-8e-06', '30')
+    """
+    kept = known_digits(value, uncertainty, digits)
+    if kept == 0 or -zero_below <= value <= zero_below:
+        return "0"
+    return "%.*g" % (kept, value)
+
+
+def known_triple(values, uncertainties, digits=6, zero_below=0.0, unit=""):
+    """``(a, b, c)`` with every number formatted by ``known`` and followed by ``unit``."""
+    return "(" + ", ".join(known(value, uncertainty, digits, zero_below) + unit
+                           for value, uncertainty in zip(values, uncertainties)) + ")"
+
+
+def rounded_to_known(values, uncertainties, digits):
+    """``values`` as numbers rounded to the digits they carry (for the parts a debugger
+    shows itself): 0.0 where they read as 0."""
+    found = []
+    for value, uncertainty in zip(values, uncertainties):
+        kept = known_digits(value, uncertainty, digits)
+        found.append(0.0 if kept == 0 else float("%.*g" % (kept, value)))
+    return tuple(found)
+
+
+def angle_uncertainties(result):
+    """(first, middle, third) angle uncertainties in degrees of a reading's Euler triple."""
+    middle = NOISE * result.precision.roundoff * _DEGREES_PER_RADIAN
+    if result.gimbal_lock:
+        return middle, middle, middle
+    outer = _outer_over_middle(result)
+    return middle * outer, middle, middle * outer
+
+
+def _outer_over_middle(result):
+    """How much worse the data fixes an outer Euler angle than the middle one: 1 over the
+    middle angle's cosine (sine in a proper Euler order), infinite at the pole itself."""
+    order = result.order
+    angle = result.rotation[1] * _RADIANS_PER_DEGREE
+    spread = math.sin(angle) if order[0] == order[2] \
+        else math.cos(angle)
+    return 1.0 / abs(spread) if spread else _INFINITY
+
+
+def part_uncertainties(result):
+    """(translation, scale, shear, quaternion) uncertainties of an affine reading's parts:
+    a tuple of three, three, three and four numbers."""
+    noise = NOISE * result.precision.roundoff
+    return ((0.0,) * 3, tuple(noise * abs(s) for s in result.scale), (noise,) * 3, (noise,) * 4)
+
+
+def axis_angle_uncertainties(result, angle):
+    """(uncertainty of each axis component, of the angle in degrees) for an angle in
+    degrees."""
+    noise = NOISE * result.precision.roundoff
+    half = abs(math.sin(math.radians(angle) / 2.0))
+    return noise / half if half > 0.0 else _INFINITY, 2.0 * noise * _DEGREES_PER_RADIAN
+
+
 def degree_sign(ascii):
     return "deg" if ascii else "\N{DEGREE SIGN}"
 
@@ -78,6 +174,8 @@ def display_tolerances(result):
 
 
 _DEGREES_PER_RADIAN = 180.0 / math.pi
+_RADIANS_PER_DEGREE = math.pi / 180.0
+_INFINITY = math.inf
 
 
 _ROTATION_SCALE = "R[%s]=(%.*g%s, %.*g%s, %.*g%s) S=(%.*g, %.*g, %.*g)"
@@ -109,22 +207,20 @@ def summary(result, precision=6, ascii=False):
         if params["also_translate_scale"]:
             text += " (or %s)" % _translate_scale(result, digits)
         return text
-    zero_translation, zero_scale, zero_angle = display_tolerances(result)
     # one format operation for the nine numbers: this line is printed for
     # every element of a 10 000-matrix vector; 0.0 also turns -0.0 into 0
-    rx, ry, rz = result.rotation
-    if rx < -179.0 or rz < -179.0:  # (-180, 180] after rounding to the printed digits
-        rx, rz = _into_range(rx, digits), _into_range(rz, digits)
+    zero_translation, zero_scale, zero_angle = display_tolerances(result)
+    numbers = _angle_numbers(result, digits, zero_angle, degree)
     sx, sy, sz = result.scale
-    numbers = (digits, 0.0 if -zero_angle <= rx <= zero_angle else rx, degree,
-               digits, 0.0 if -zero_angle <= ry <= zero_angle else ry, degree,
-               digits, 0.0 if -zero_angle <= rz <= zero_angle else rz, degree,
-               digits, 0.0 if -zero_scale <= sx <= zero_scale else sx,
-               digits, 0.0 if -zero_scale <= sy <= zero_scale else sy,
-               digits, 0.0 if -zero_scale <= sz <= zero_scale else sz)
+    if NOISE * result.precision.roundoff * _POWERS_OF_TEN[digits] < 1.0:  # all digits known
+        numbers += (digits, 0.0 if -zero_scale <= sx <= zero_scale else sx,
+                    digits, 0.0 if -zero_scale <= sy <= zero_scale else sy,
+                    digits, 0.0 if -zero_scale <= sz <= zero_scale else sz)
+    else:
+        numbers += _known_numbers(result.scale, part_uncertainties(result)[1], digits)
     if result.shape == (3, 3):
         text = _ROTATION_SCALE % ((result.order,) + numbers)
-    else:
+    else:  # read as stored: every digit is the data's
         tx, ty, tz = result.translation
         text = _TRANSLATION_ROTATION_SCALE % ((
             digits, 0.0 if -zero_translation <= tx <= zero_translation else tx,
@@ -141,11 +237,51 @@ def summary(result, precision=6, ascii=False):
     return text
 
 
+def _known_numbers(values, uncertainties, digits, zero_below=0.0, unit=None):
+    """(digits, number[, unit]) for each of three values, for one ``%.*g`` format: the
+    digits each carries, 0.0 for one that reads as 0; an angle that rounds to -180 is 180."""
+    found = ()
+    full = _POWERS_OF_TEN[digits]
+    for index in (0, 1, 2):
+        value = values[index]
+        uncertainty = uncertainties[index]
+        if -zero_below <= value <= zero_below:
+            kept, value = 1, 0.0
+        elif value >= uncertainty * full or -value >= uncertainty * full:  # without logarithms
+            kept = digits
+        else:
+            kept = known_digits(value, uncertainty, digits)
+            if kept == 0:
+                kept, value = 1, 0.0
+        if value < -179.0 and unit is not None:  # (-180, 180] after rounding
+            value = _into_range(value, kept)
+        found += (kept, value) if unit is None else (kept, value, unit)
+    return found
+
+
+def _angle_numbers(result, digits, zero_angle, degree):
+    """``_known_numbers`` of a reading's Euler triple; at once when each angle is large
+    enough to keep all ``digits`` (most readings: this runs for every element of a vector)."""
+    rx, ry, rz = result.rotation
+    middle = NOISE * result.precision.roundoff * _DEGREES_PER_RADIAN
+    outer = middle if result.gimbal_lock else middle * _outer_over_middle(result)
+    full = _POWERS_OF_TEN[digits]
+    if (middle * full > zero_angle and (ry >= middle * full or ry <= -middle * full)
+            and (rx >= outer * full or rx <= -outer * full)
+            and (rz >= outer * full or rz <= -outer * full) and rx >= -179.0 and rz >= -179.0):
+        return digits, rx, degree, digits, ry, degree, digits, rz, degree
+    return _known_numbers(result.rotation, (outer, middle, outer), digits, zero_angle, degree)
+
+
+_POWERS_OF_TEN = tuple(10.0 ** n for n in range(18))  # digits: at most 17
+
+
 def _translate_scale(result, digits):
     """``T=(…) S=(…) mirrored``: a diagonal matrix's reading as translate . scale."""
-    zero_translation, zero_scale, _ = display_tolerances(result)
-    return "T=%s S=%s%s" % (triple(result.translation, digits, zero_translation),
-                            triple(result.scale, digits, zero_scale),
+    translation, scale, _, _ = part_uncertainties(result)
+    return "T=%s S=%s%s" % (known_triple(result.translation, translation, digits,
+                                         display_tolerances(result)[0]),
+                            known_triple(result.scale, scale, digits),
                             " mirrored" if result.mirrored else "")
 
 
@@ -155,7 +291,8 @@ def flags(result, digits=6):
     if result.mirrored:
         found.append("mirrored")
     if result.shear is not None and any(result.shear):
-        found.append("shear=" + triple(result.shear, digits))
+        found.append("shear=" + known_triple(result.shear, part_uncertainties(result)[2],
+                                             digits))
     if result.gimbal_lock:
         found.append("gimbal-lock")
     if result.kind == _kinds.DEGENERATE:
@@ -184,7 +321,27 @@ def _other_rotation(result, digits, zero_angle, degree):
         return []
     angles = [_into_range(angle, digits) for angle in other_angles(result.rotation, result.order)]
     return ["  or:          %s %s (the same rotation)" % (
-        result.order, triple(angles, digits, zero_angle, degree))]
+        result.order, known_triple(angles, angle_uncertainties(result), digits, zero_angle,
+                                   degree))]
+
+
+def _rotation(result, digits, zero_angle, degree):
+    """``(a°, b°, c°)``: a reading's Euler triple to the digits it carries."""
+    angles = [_into_range(angle, digits) for angle in result.rotation]
+    return known_triple(angles, angle_uncertainties(result), digits, zero_angle, degree)
+
+
+def _quaternion_and_axis(result, label, digits, degree):
+    """The report's quaternion and axis-angle lines, to the digits they carry."""
+    noise = NOISE * result.precision.roundoff
+    zero = result.precision.tolerance
+    axis, angle = result.axis_angle
+    axis_noise, angle_noise = axis_angle_uncertainties(result, angle)
+    return ["  %sw=%s x=%s y=%s z=%s" % ((label,) + tuple(
+                known(q, noise, digits, zero) for q in result.quaternion)),
+            "  axis-angle:  %s%s about %s" % (
+                known(angle, angle_noise, digits, zero * _DEGREES_PER_RADIAN), degree,
+                known_triple(axis, (axis_noise,) * 3, digits, zero))]
 
 
 def _into_range(angle, digits):
@@ -345,20 +502,17 @@ def report(result, precision=6, ascii=False):
         lines.append("    " + "  ".join("%12s" % number(v, digits) for v in row))
     lines.append("  summary:     " + summary(result, precision, ascii))
     if result.is_affine:
-        zero_translation, zero_scale, zero_angle = display_tolerances(result)
-        quaternion = result.quaternion
-        axis, angle = result.axis_angle
+        zero_translation, _, zero_angle = display_tolerances(result)
+        translation, scale, shear, _ = part_uncertainties(result)
         lines += [
-            "  translation: " + triple(result.translation, digits, zero_translation),
-            "  rotation:    " + result.order + " " + triple(result.rotation, digits, zero_angle,
-                                                           degree),
+            "  translation: " + known_triple(result.translation, translation, digits,
+                                             zero_translation),
+            "  rotation:    " + result.order + " " + _rotation(result, digits, zero_angle,
+                                                             degree),
         ] + _other_rotation(result, digits, zero_angle, degree) + [
-            "  scale:       " + triple(result.scale, digits, zero_scale),
-            "  quaternion:  w=%s x=%s y=%s z=%s" % tuple(number(q, digits, result.precision.tolerance)
-                                                     for q in quaternion),
-            "  axis-angle:  %s%s about %s" % (number(angle, digits, zero_angle), degree,
-                                             triple(axis, digits, result.precision.tolerance)),
-            "  shear:       " + triple(result.shear, digits) + " (xy, xz, yz)",
+            "  scale:       " + known_triple(result.scale, scale, digits),
+        ] + _quaternion_and_axis(result, "quaternion:  ", digits, degree) + [
+            "  shear:       " + known_triple(result.shear, shear, digits) + " (xy, xz, yz)",
         ]
     if result.determinant is not None:
         lines.append("  determinant: " + number(result.determinant, digits))
@@ -401,11 +555,13 @@ def children(result):
     ``rotation`` is in degrees in the result's order, ``quaternion`` is
     (w, x, y, z); rows are the canonical matrix's rows (column vectors), as
     stored.  In the parts, rounding noise is cleaned as in the summary: what
-    the summary prints as 0 is 0.0 (never -0.0), and a float64 part within a
+    the summary prints as 0 is 0.0 (never -0.0), a float64 part within a
     few units of roundoff of a shorter decimal is that decimal (10, not
-    10.000000000000002).  Float32 parts need no more: a debugger shows them
-    as float32, which rounds 1.9999999730 to 2.  Projective and non-finite
-    matrices have only their rows.
+    10.000000000000002), and float64 angles and quaternions are rounded to
+    the digits the data carries (``known_digits``).  Float32 parts need no
+    more: a debugger shows them as float32 with digits of its own (rounding
+    them to fewer digits would only move the float32 it shows off the
+    data's).  Projective and non-finite matrices have only their rows.
     """
     found = []
     if result.is_affine:
@@ -413,9 +569,13 @@ def children(result):
         noise = 0.0 if result.dtype == "float32" else 8.0 * result.precision.roundoff
         if result.shape != (3, 3):
             found.append(("translation", cleaned(result.translation, zero_translation, noise)))
-        found += [("rotation", cleaned(result.rotation, zero_angle, noise)),
-                  ("scale", cleaned(result.scale, zero_scale, noise)),
-                  ("quaternion", cleaned(result.quaternion, result.precision.tolerance, noise))]
+        rotation = cleaned(result.rotation, zero_angle, noise)
+        quaternion = cleaned(result.quaternion, result.precision.tolerance, noise)
+        if result.dtype != "float32":
+            rotation = rounded_to_known(rotation, angle_uncertainties(result), 17)
+            quaternion = rounded_to_known(quaternion, part_uncertainties(result)[3], 17)
+        found += [("rotation", rotation), ("scale", cleaned(result.scale, zero_scale, noise)),
+                  ("quaternion", quaternion)]
     found += [("row%d" % index, row) for index, row in enumerate(result.matrix)]
     return found
 
@@ -446,7 +606,7 @@ def _quaternion_rotation(result, digits, degree):
     if result.quaternion is None:
         return "zero quaternion: no rotation" if result.translation is None else "R=zero quaternion"
     zero_angle = result.precision.tolerance * _DEGREES_PER_RADIAN
-    return "R[%s]=%s" % (result.order, triple(result.rotation, digits, zero_angle, degree))
+    return "R[%s]=%s" % (result.order, _rotation(result, digits, zero_angle, degree))
 
 
 def _parts_tolerances(result, translation, scale):
@@ -502,16 +662,11 @@ def quaternion_report(result, precision=6, ascii=False):
     lines.append("  summary:     " + quaternion_summary(result, precision, ascii))
     if result.quaternion is not None:
         zero_angle = result.precision.tolerance * _DEGREES_PER_RADIAN
-        axis, angle = result.axis_angle
         lines += [
-            "  rotation:    " + result.order + " " + triple(result.rotation, digits, zero_angle,
-                                                           degree),
-        ] + _other_rotation(result, digits, zero_angle, degree) + [
-            "  unit:        w=%s x=%s y=%s z=%s" % tuple(
-                number(q, digits, result.precision.tolerance) for q in result.quaternion),
-            "  axis-angle:  %s%s about %s" % (number(angle, digits, zero_angle), degree,
-                                             triple(axis, digits, result.precision.tolerance)),
-        ]
+            "  rotation:    " + result.order + " " + _rotation(result, digits, zero_angle,
+                                                             degree),
+        ] + _other_rotation(result, digits, zero_angle, degree) + _quaternion_and_axis(
+            result, "unit:        ", digits, degree)
     if result.norm is not None:
         lines.append("  norm:        %s%s" % (
             number(result.norm, digits) if result.is_unit else distinct(result.norm, digits, 1.0),
@@ -575,10 +730,16 @@ def planar_summary(result, precision=6, ascii=False):
     zero_translation, zero_scale = _parts_tolerances(result, result.translation, result.scale)
     zero_angle = result.precision.tolerance * _DEGREES_PER_RADIAN
     text = "T=%s R=%s S=%s" % (triple(result.translation, digits, zero_translation),
-                               number(result.rotation[0], digits, zero_angle)
-                               + degree_sign(ascii),
+                               known(result.rotation[0], _planar_noise(result, True), digits,
+                                     zero_angle) + degree_sign(ascii),
                                triple(result.scale, digits, zero_scale))
     return with_flags(text, planar_flags(result, digits))
+
+
+def _planar_noise(result, angle):
+    """What a 2D reading's angle (in degrees) or shear factor is known to."""
+    noise = NOISE * result.precision.roundoff
+    return noise * _DEGREES_PER_RADIAN if angle else noise
 
 
 def planar_children(result):
@@ -595,7 +756,7 @@ def planar_flags(result, digits=6):
     if result.mirrored:
         found.append("mirrored")
     if result.shear is not None and result.shear[0]:
-        found.append("shear=" + number(result.shear[0], digits))
+        found.append("shear=" + known(result.shear[0], _planar_noise(result, False), digits))
     if result.kind == "degenerate":
         found.append("degenerate")
     return found
