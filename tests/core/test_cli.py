@@ -173,3 +173,13 @@ def test_depth_auto_reads_pasted_numbers_with_opengl_depth():
                          cwd=ROOT, timeout=60)
     assert run.returncode == 0, run.stderr
     assert "near=0.1 far=100" in run.stdout
+
+
+def test_numbers_pasted_with_six_digits_read_as_float32_unless_told():
+    """README, known limits: 6-digit numbers are the tool's float32 guess, where their
+    rounding is below what the digits rule prints; as float64 it shows."""
+    pasted = ["%.6g" % value for value in
+              column_major(affine((1, 2, 3), euler_rotation("xyz", (10, 20, 30))))]
+    assert run(*pasted)[1].strip() == "T=(1, 2, 3) R[xyz]=(10°, 20°, 30°) S=(1, 1, 1)"
+    as_double = run("--dtype", "float64", *pasted)[1].strip()
+    assert as_double.startswith("T=(1, 2, 3) R[xyz]=(9.99999°, 20°, 30°) S=(1, 1, 1) shear=(")
