@@ -11,7 +11,7 @@ from matrix_decompose.euler import angle_choice, convention
 from matrix_decompose.layout import normalize_layout
 from matrix_decompose.projection import normalize_depth
 
-from .catalog import FAMILIES, register_user_type
+from .catalog import FAMILIES, newest_user_type, register_user_type
 from .settings import SETTING_DOCS
 
 
@@ -130,6 +130,14 @@ def register_command(text):
 
 
 OVERRIDE_OPTION = "--override-catalog"
+
+
+def registered_message(matrix_type):
+    """What ``matrix register`` says it registered, ``matrix_type`` the newest (both
+    debuggers)."""
+    return "registered %s: %d %s values, %s, at offset %d" % (
+        newest_user_type().pattern, matrix_type.count, matrix_type.scalar, matrix_type.layout,
+        matrix_type.offset)
 
 
 def split_words(text):

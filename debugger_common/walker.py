@@ -32,6 +32,9 @@ from .readout import Unreadable, unreadable
 
 NOT_A_CONTAINER = "%s: %s is no array, std::array, std::vector or pointer"
 POINTER_NEEDS_COUNT = "%s: %s is a pointer: give the element count with --count N"
+# a convenience function takes the count as its second argument
+FUNCTION_POINTER_NEEDS_COUNT = ("%s: %s is a pointer: give the element count as the second "
+                                "argument, %s(V, N)")
 NO_MEMBER = "%s: %s has no member %s"
 NOT_A_MATRIX = ("%s: %s is no matrix type (see `help matrix`, `matrix register`; "
                 "--field MEMBER picks a member)")
@@ -116,6 +119,9 @@ def locate(types, value_type, address, own=None, count=None, command="matrix sca
     kind = types.kind(value_type)
     if kind == "pointer":
         if count is None:
+            if command.startswith("$"):
+                raise UsageError(FUNCTION_POINTER_NEEDS_COUNT % (
+                    command, types.name(value_type), command))
             raise UsageError(POINTER_NEEDS_COUNT % (command, types.name(value_type)))
         element = types.target(value_type)
         return Container(_pointer_at(types, value_type, address, own, 0), count, element,

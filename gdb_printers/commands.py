@@ -161,18 +161,21 @@ covers it), in the file $MATRIX_TYPES_FILE names, or in a file given to
         super().__init__("matrix register", gdb.COMMAND_DATA, gdb.COMPLETE_NONE)
 
     def invoke(self, argument, from_tty):
-        register_type(argument)
+        register_type(argument, say_registered=True)
 
 
-def register_type(text):
+def register_type(text, say_registered=False):
     """``matrix register`` from Python: the same arguments, as one string.
 
-    Writes the note when a catalog type the registration matches keeps its reading."""
+    Writes the note when a catalog type the registration matches keeps its reading (and,
+    for the command, what it registered first, as LLDB does)."""
     try:
         matrix_type = commands.register_command(text)
         note = _check_registration(matrix_type)
     except commands.UsageError as error:
         raise _error(str(error)) from None
+    if say_registered:
+        gdb.write(commands.registered_message(matrix_type) + "\n")
     if note:
         gdb.write("matrix: %s\n" % note)
     return matrix_type

@@ -183,6 +183,8 @@ Unreadable elements count.  e.g. break skin_update if $matrix_count_nonfinite(bo
     def invoke(self, value, count=None):
         try:
             command = "$matrix_count_nonfinite"
+            if count is None:
+                value = _decayed_array(value) or value
             container = locate(value, None if count is None else int(count), command)
             matrix_type, offset, _ = element_matrix(container, None, command)
             read = scan.watching(container.read, _lost) if container.read_is_process else \
@@ -193,6 +195,36 @@ Unreadable elements count.  e.g. break skin_update if $matrix_count_nonfinite(bo
             raise _error("$matrix_count_nonfinite: %s" % error) from None
         except (gdb.error, readout.Unreadable) as error:
             raise _error("$matrix_count_nonfinite: %s" % error) from None
+
+
+def _decayed_array(value):
+    """The C array GDB turned into ``value`` when it passed it to a function (a pointer that
+    is no lvalue), found as the one array variable of the selected frame's blocks and of the
+    program, of its element type, whose storage starts where it points; None otherwise."""
+    kind = value.type.strip_typedefs()
+    if kind.code != gdb.TYPE_CODE_PTR or value.address is not None:
+        return None
+    element = kind.target().strip_typedefs().unqualified()
+    address = int(value)
+    try:
+        frame = gdb.selected_frame()
+        block = frame.block()
+    except (gdb.error, RuntimeError):
+        frame, block = None, None
+    found = []
+    while block is not None:
+        for symbol in block:
+            if not (symbol.is_variable or symbol.is_argument):
+                continue
+            array = symbol.type.strip_typedefs()
+            if array.code != gdb.TYPE_CODE_ARRAY or \
+                    array.target().strip_typedefs().unqualified() != element:
+                continue
+            variable = symbol.value(frame) if symbol.needs_frame else symbol.value()
+            if variable.address is not None and int(variable.address) == address:
+                found.append(variable)
+        block = block.superblock
+    return found[0] if len(found) == 1 else None
 
 
 def install():

@@ -49,9 +49,7 @@ class MatrixCommand:
                 note = registration.check_registration(debugger, matrix_type)
                 pattern = catalog.newest_user_type().pattern  # the one just registered
                 registration.add_user_types(debugger, [pattern])
-                result.AppendMessage("registered %s: %d %s values, %s, at offset %d" % (
-                    pattern, matrix_type.count, matrix_type.scalar, matrix_type.layout,
-                    matrix_type.offset))
+                result.AppendMessage(commands.registered_message(matrix_type))
                 if note:
                     result.AppendMessage("matrix: " + note)
             elif verb in ("disable", "enable"):
