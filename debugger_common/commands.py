@@ -23,15 +23,19 @@ _OPTION = re.compile(r"(?:^|\s)--(order|angles|layout|depth)(?:\s+|=)(\S+)")
 # what is left of the arguments after the options: a word "--name" (or "--name=...") there is
 # an option this command does not take -- in C "--name" alone is no expression
 _LEFT_OPTION = re.compile(r"(?:^|\s)(--[A-Za-z][\w-]*)")
-MATRIX_USAGE = "usage: matrix EXPR [--order O] [--angles A] [--layout L] [--depth gl|d3d]"
+MATRIX_USAGE = ("usage: matrix EXPR [--order O] [--angles A] [--layout L] [--depth gl|d3d] "
+                "[--json]")
+_JSON_OPTION = re.compile(r"(?:^|\s)--json(?=\s|$)")
 
 
 def parse_matrix_command(text):
-    """Split ``matrix EXPR [--order O] [--angles A] [--layout L] [--depth gl|d3d]`` arguments.
+    """Split ``matrix EXPR [--order O] [--angles A] [--layout L] [--depth gl|d3d] [--json]``.
 
-    Returns (expression, {"order", "angles", "layout", "depth"}) with values checked.
-    Any other ``--option`` is an error that names it.
+    Returns (expression, {"order", "angles", "layout", "depth"}, as_json) with values
+    checked.  Any other ``--option`` is an error that names it.
     """
+    as_json = _JSON_OPTION.search(text) is not None
+    text = _JSON_OPTION.sub(" ", text)
     options = {"order": None, "angles": None, "layout": None, "depth": None}
     try:
         for match in _OPTION.finditer(text):
@@ -56,7 +60,7 @@ def parse_matrix_command(text):
         raise UsageError("unknown option %s; %s" % (word, MATRIX_USAGE))
     if not expression:
         raise UsageError(MATRIX_USAGE)
-    return expression, options
+    return expression, options, as_json
 
 
 REGISTER_USAGE = ("usage: matrix register REGEX [--layout L] [--scalar float|double] "
@@ -191,11 +195,12 @@ def help_text(set_form, show_form):
 _HELP_COMMANDS = """\
 Show 4x4 transforms as translation, rotation in degrees and scale.
 
-matrix EXPR [--order O] [--angles A] [--layout L] [--depth gl|d3d]
+matrix EXPR [--order O] [--angles A] [--layout L] [--depth gl|d3d] [--json]
     Full report of the matrix EXPR: the numbers as stored, the canonical
     4x4, translation, rotation (both Euler triples; --angles smallest or
     classic picks the one shown first), scale, quaternion, axis-angle, shear,
-    determinant, residual, flags and perspective parameters.
+    determinant, residual, flags and perspective parameters.  --json prints
+    the same reading as one JSON document (schema/matrix-reading.schema.json).
 matrix register REGEX [--layout column-major|row-major] [--scalar float|double] [--offset N]
                 [--shape 4x4|3x4|3x3] [--stride BYTES] [--components xyzw|wxyz]
                 [--kind matrix|basis-origin|quaternion|trs|2d] [--MEMBER NAME]
@@ -212,10 +217,12 @@ matrix load FILE
     directory (GDB: auto-load safe-path; LLDB: target.load-cwd-lldbinit), as is
     the file named by $MATRIX_TYPES_FILE.
 matrix scan EXPR [--field MEMBER] [--count N] [--list KIND] [--limit K]
-            [--layout L]
+            [--layout L] [--json]
     Every matrix of an array, std::array, std::vector or pointer (--count N):
     counts per kind and flag, the first K of each anomaly, ranges; --list KIND
-    lists every element of a kind or flag, --layout L reads plain arrays in L.
+    lists every element of a kind or flag, --layout L reads plain arrays in L;
+    --json prints JSON Lines: a header, every element by chunks, a summary
+    (schema/matrix-scan.schema.json).
 matrix diff EXPR_A EXPR_B
     The transform taking A to B, as B*A^-1 and A^-1*B.
 matrix disable FAMILY / matrix enable FAMILY

@@ -7,11 +7,13 @@ summary, the children, the ``matrix`` command's report, the error markers
 functions return a one-line ``<matrix: ...>`` marker instead.
 """
 
+import json
 import re
 import struct
 import sys
 import traceback
 
+from matrix_decompose import document
 from matrix_decompose.decomposition import decompose
 from matrix_decompose.formatting import degree_sign, encodes_degree_sign, triple
 from matrix_decompose.planar import decompose_planar
@@ -337,17 +339,106 @@ def child_text(name, numbers, settings=SETTINGS):
     return triple(numbers, settings.precision, 0.0, unit)
 
 
+def _command_reading(matrix_type, data, settings, order, layout, depth, angles):
+    """(reading, layout assumed or None) of the ``matrix`` command: it reads any plain array,
+    transform or not (column-major where no layout fits)."""
+    asked = layout
+    if layout is None:
+        layout = _layout(matrix_type, unpack(matrix_type, data), settings) or "column-major"
+    result = decompose_data(matrix_type, data, settings, order, layout, depth, angles)
+    return result, _assumption(matrix_type, result, settings) if asked is None else None
+
+
 def report_or_marker(matrix_type, data, settings=SETTINGS, order=None, layout=None, depth=None,
                      angles=None):
     """The ``matrix`` command's full report; a marker line when it cannot be made."""
     try:
-        asked = layout
-        if layout is None:
-            # the command reports any plain array, transform or not
-            layout = _layout(matrix_type, unpack(matrix_type, data), settings) or "column-major"
-        result = decompose_data(matrix_type, data, settings, order, layout, depth, angles)
-        assumed = _assumption(matrix_type, result, settings) if asked is None else None
+        result, assumed = _command_reading(matrix_type, data, settings, order, layout, depth,
+                                           angles)
         text = result.report(settings.precision, ascii_output(settings))
         return text + "\n" + ASSUMED_REPORT % assumed if assumed is not None else text
     except Exception as error:
         return error_marker(error)
+
+
+# -- matrix EXPR --json: schema/matrix-reading.schema.json ------------------------------
+
+_SCALARS = {"float": "float32", "double": "float64"}
+_READ_KINDS = (catalog.MATRIX, catalog.QUATERNION, catalog.TRS, catalog.PLANAR, catalog.ROTATOR,
+               catalog.DUAL_QUATERNION)
+
+
+def _type_part(matrix_type, type_name, result=None, assumed=None):
+    """The document's ``type``: what the value is and how its numbers are stored."""
+    if matrix_type is None:
+        return {"name": type_name, "kind": None, "layout": None, "scalar": None,
+                "read_as": None, "shape": None, "layout_assumed": False}
+    layout = getattr(result, "layout", None) or matrix_type.layout
+    matrix = matrix_type.kind == catalog.MATRIX
+    return {"name": type_name, "kind": matrix_type.kind if matrix_type.kind in
+            _READ_KINDS else None, "layout": layout if matrix else None,
+            "scalar": _SCALARS.get(matrix_type.scalar), "read_as": getattr(
+                result, "read_as", None) or getattr(result, "dtype", None),
+            "shape": list(matrix_type.shape) if matrix and matrix_type.shape else None,
+            "layout_assumed": assumed is not None}
+
+
+def marker_kind(text):
+    """The document's marker kind for a marker's or error's ``text``."""
+    for words, kind in (("optimized out", "optimized-out"), ("cannot read", "unreadable"),
+                        ("incomplete type", "incomplete"), ("non-finite", "non-finite")):
+        if words in text:
+            return kind
+    return "error"
+
+
+def marker_document(expression, text, kind=None, matrix_type=None, type_name=None):
+    """The document where there is no reading: ``text`` (a marker, or the reason) says why;
+    ``kind`` (else read off the text: ``marker_kind``) is the schema's marker kind."""
+    found = dict.fromkeys(document.PART_KEYS)
+    found.update(schema=document.SCHEMA, expression=expression, summary=text, flags=[],
+                 notes=[], type=_type_part(matrix_type, type_name),
+                 marker={"kind": kind or marker_kind(text), "text": text})
+    return found
+
+
+def document_or_marker(matrix_type, data, expression, type_name, settings=SETTINGS, order=None,
+                       layout=None, depth=None, angles=None):
+    """``matrix EXPR --json``'s document (a dict) of the reading the report comes from; a
+    marker document when there is none.  Never raises."""
+    try:
+        result, assumed = _command_reading(matrix_type, data, settings, order, layout, depth,
+                                           angles)
+        found = result.document(settings.precision, settings.ascii)
+        if assumed is not None:
+            found["summary"] += ASSUMED % assumed
+            found["notes"].append(ASSUMED_REPORT.split(":", 1)[1].strip() % assumed)
+        found.update(schema=document.SCHEMA, expression=expression,
+                     type=_type_part(matrix_type, type_name, result, assumed))
+        return found
+    except Exception as error:
+        return marker_document(expression, error_marker(error), matrix_type=matrix_type,
+                               type_name=type_name)
+
+
+def value_document(expression, type_name, matrix_type, read, settings=SETTINGS, **options):
+    """The document of a value the adapter evaluated: ``matrix_type`` None (no matrix type) or
+    ``read()`` raising Unreadable give a marker document.  Never raises."""
+    if matrix_type is None:
+        return marker_document(expression, marker("%s is no matrix type (see `matrix register`)"
+                                                  % type_name), "not-a-matrix",
+                               type_name=type_name)
+    try:
+        data = read()
+    except Unreadable as error:
+        return marker_document(expression, str(error), matrix_type=matrix_type,
+                               type_name=type_name)
+    except Exception as error:
+        return marker_document(expression, error_marker(error), matrix_type=matrix_type,
+                               type_name=type_name)
+    return document_or_marker(matrix_type, data, expression, type_name, settings, **options)
+
+
+def json_text(found):
+    """One document as the commands print it: one line, keys sorted, no NaN."""
+    return json.dumps(found, sort_keys=True, allow_nan=False)

@@ -22,11 +22,13 @@ through ``decompose``.  Elements whose type has no canonical index map
 take apart can be scanned.
 """
 
+import json
 import math
 import struct
 import time
 
 from matrix_decompose.batch import FLAG_BITS, FLAGS, classify, decompose_batch, numpy_or_reason
+from matrix_decompose.document import json_ready
 from matrix_decompose.decomposition import AFFINE, DEGENERATE, NON_FINITE, PROJECTIVE
 from matrix_decompose.formatting import degree_sign, summary, triple
 from matrix_decompose.layout import canonical_rows, normalize_layout
@@ -159,6 +161,16 @@ class Scan:
         self.engine = None   # "numpy 1.24.2" when the numpy path ran
         self.layout = None   # the layout the elements were read in
         self.plain = False   # plain arrays: the layout was decided from their numbers
+        self.records = None  # --json: [element record] of the chunk in hand (else None)
+        self.has_translation = True  # False for 3x3 elements: records say null
+
+    def record(self, index, kind, flag_names, parts):
+        """--json: one element's record (see schema/matrix-scan.schema.json)."""
+        if self.records is not None:
+            self.records.append({
+                "index": index, "kind": kind, "flags": list(flag_names),
+                "translation": list(parts[:3]) if parts and self.has_translation else None,
+                "scale": list(parts[3:6]) if parts else None})
 
     def add(self, index, kind, flag_names, parts, text_of):
         """One element; ``text_of()`` gives its summary, asked only when it is shown."""
@@ -175,6 +187,8 @@ class Scan:
             self.flags[name] += 1
         if shown:
             self._list(index, text, text_of)
+        if self.records is not None:
+            self.record(index, kind, flag_names, parts)
         if parts is not None:
             low, high = self.low, self.high
             for position, value in enumerate(parts):
@@ -207,6 +221,8 @@ class Scan:
 
     def restore(self, saved):
         """Back to a checkpoint: a chunk that Ctrl-C cut short is not counted at all."""
+        if self.records is not None:
+            del self.records[:]
         (self.kinds, self.flags, lengths, listed, self.low, self.high, self.done,
          self.unlisted) = saved
         for name, length in lengths.items():
@@ -217,6 +233,8 @@ class Scan:
         """``count`` elements of ``kind`` with no flags and no parts from ``index`` on."""
         room = MAX_LISTED - len(self.listing) if self.listed in ("all", kind) else 0
         shown = min(count, max(0, self.limit - self.kinds[kind], room))
+        if self.records is not None:  # each element its record, even those not shown
+            shown = count
         for position in range(index, index + shown):
             self.add(position, kind, (), None, lambda position=position: text_of(position))
         self.kinds[kind] += count - shown
@@ -225,7 +243,8 @@ class Scan:
 
 
 def scan(matrix_type, read, address, count, stride, settings, limit=5, listed=None,
-         layout=None, use_numpy=True, progress=None, interrupted=None, clock=time.monotonic):
+         layout=None, use_numpy=True, progress=None, interrupted=None, clock=time.monotonic,
+         on_chunk=None):
     """Scan ``count`` matrices of ``matrix_type``, the first at ``address``, ``stride`` apart.
 
     ``read(address, size)`` returns bytes or raises (unreadable memory);
@@ -233,11 +252,17 @@ def scan(matrix_type, read, address, count, stride, settings, limit=5, listed=No
     chunks, ends the scan keeping what was scanned; so does Lost from it (the
     session is gone), whose message the report gives.  ``layout`` is the
     layout of plain arrays (None: the first element that fits decides).
+    ``on_chunk(result, records)``, when given, gets each chunk's element records (at most
+    CHUNK_ELEMENTS, in index order) once the chunk is counted (``matrix scan --json``).
     Raises Garbage for a container that cannot be one.  Returns a Scan.
     """
     check_container(address, count, stride)
     numpy, reason = numpy_or_reason() if use_numpy else (None, "switched off")
     result = Scan(count, limit, listed, settings.precision, ascii_output(settings))
+    if on_chunk is not None:
+        result.records = []
+        result.has_translation = matrix_type.kind != catalog.MATRIX or \
+            matrix_type.shape != (3, 3)
     if numpy is not None:
         result.engine = "numpy " + numpy.__version__
     else:
@@ -265,14 +290,18 @@ def scan(matrix_type, read, address, count, stride, settings, limit=5, listed=No
                            _read(read, start, (readable - 1) * stride + span), stride)
                     index += readable
                 bad = _unreadable_run(read, address, index, count, stride, span)
+                if on_chunk is not None:  # records: one chunk's worth at a time
+                    bad = min(bad, per_chunk - readable)
                 result.add_run(index, bad, UNREADABLE, lambda position: "cannot read %d bytes "
                                "at 0x%x" % (span, address + position * stride))
                 index += bad
                 result.done = index
+                _hand_over(result, on_chunk)
                 continue
             _chunk(result, matrix_type, state, settings, numpy, index, n, data, stride)
             index += n
             result.done = index
+            _hand_over(result, on_chunk)
             now = clock()
             if progress is not None and now - started > PROGRESS_AFTER and \
                     now - last_report > PROGRESS_AFTER and index < count:
@@ -287,6 +316,17 @@ def scan(matrix_type, read, address, count, stride, settings, limit=5, listed=No
     result.layout = state["layout"]
     result.plain = matrix_type.layout is None
     return result
+
+
+def _hand_over(result, on_chunk):
+    """Give the chunk's records, in index order, to ``on_chunk``; start the next chunk's."""
+    if on_chunk is not None and result.records:
+        records, result.records = sorted(result.records, key=_index_of), []
+        on_chunk(result, records)
+
+
+def _index_of(record):
+    return record["index"]
 
 
 def _read(read, address, size):
@@ -386,6 +426,8 @@ def _chunk(result, matrix_type, state, settings, numpy, first, n, data, stride):
             values = values if every else values[sure]
             result.low[position] = min(result.low[position], float(values.min()))
             result.high[position] = max(result.high[position], float(values.max()))
+    if result.records is not None:
+        _sure_records(np, result, batch, first)
     everything = result.listed in ("all", AFFINE)
     one_by_one = np.ones(n, dtype=bool) if everything else ~sure | (batch.flags != 0)
     flags = batch.flags
@@ -397,6 +439,20 @@ def _chunk(result, matrix_type, state, settings, numpy, first, n, data, stride):
         result.add_flags(first + position, [name for name in FLAGS if bits & FLAG_BITS[name]],
                          lambda position=position: summary(scalar(position), settings.precision,
                                                            ascii_output(settings)))
+
+
+def _sure_records(np, result, batch, first):
+    """--json: the records of the elements the vectorised path decided alone."""
+    positions = np.nonzero(batch.sure)[0]
+    translations = np.asarray(batch.translation)[:, positions].T.tolist()
+    scales = np.asarray(batch.scale)[:, positions].T.tolist()
+    names = {}
+    for position, bits, translation, scale in zip(positions.tolist(),
+                                                  batch.flags[positions].tolist(),
+                                                  translations, scales):
+        if bits not in names:
+            names[bits] = [name for name in FLAGS if bits & FLAG_BITS[name]]
+        result.record(first + position, AFFINE, names[bits], translation + scale)
 
 
 def _numpy_values(np, data, n, stride, offsets, scalar):
@@ -460,6 +516,70 @@ def report(result, description, expression, order):
     return "\n".join(lines)
 
 
+# -- matrix scan --json: schema/matrix-scan.schema.json -----------------------------------
+
+SCAN_SCHEMA = "matrix-scan/1"
+
+
+def json_line(found):
+    """One JSON Lines line: keys sorted, no NaN (non-finite numbers as "nan", "inf", "-inf")."""
+    try:
+        return json.dumps(found, sort_keys=True, allow_nan=False)
+    except ValueError:
+        return json.dumps(json_ready(found), sort_keys=True, allow_nan=False)
+
+
+def marker_line(expression, text, kind):
+    """The one line of a scan that cannot start."""
+    return json_line({"schema": SCAN_SCHEMA, "line": "marker", "expression": expression,
+                      "marker": {"kind": kind, "text": text}})
+
+
+class JsonLines:
+    """``matrix scan --json``'s lines, each handed to ``write(line)`` as soon as it is made:
+    the header (before the first chunk), one line per chunk (``chunk``, scan's ``on_chunk``),
+    the summary (``finish``).  ``notes`` are the adapter's (what the scan reads)."""
+
+    def __init__(self, write, expression, description, notes=()):
+        self.write, self.expression, self.description = write, expression, description
+        self.notes = list(notes)
+        self.started = False
+
+    def _start(self, result):
+        if not self.started:
+            self.started = True
+            self.write(json_line({
+                "schema": SCAN_SCHEMA, "line": "header", "expression": self.expression,
+                "description": self.description, "total": result.total,
+                "engine": result.engine, "notes": result.notes + self.notes}))
+
+    def chunk(self, result, records):
+        self._start(result)
+        self.write(json_line({
+            "schema": SCAN_SCHEMA, "line": "chunk", "first": records[0]["index"],
+            "count": len(records), "done": result.done, "total": result.total,
+            "progress": result.done / result.total if result.total else 1.0,
+            "elements": records}))
+
+    def finish(self, result, order):
+        self._start(result)
+        counts = dict(result.kinds, **result.flags)
+        ranges = None
+        if result.low[0] <= result.high[0]:
+            ranges = {name: {"min": result.low[start:start + 3],
+                             "max": result.high[start:start + 3]}
+                      for name, start in (("translation", 0), ("scale", 3), ("rotation", 6))}
+        self.write(json_line({
+            "schema": SCAN_SCHEMA, "line": "summary", "total": result.total,
+            "done": result.done, "complete": result.done == result.total,
+            "interrupted": result.interrupted, "lost": result.lost, "layout": result.layout,
+            "order": order, "kinds": dict(result.kinds), "flags": dict(result.flags),
+            "examples": {name: [{"index": index, "summary": text}
+                                for index, text in result.examples[name]]
+                         for name in ANOMALIES if counts[name]},
+            "ranges": ranges}))
+
+
 def covered(result):
     """"elements 0 to 99 (100 of 1000)", or "no element (0 of 1000)"."""
     if not result.done:
@@ -504,18 +624,24 @@ def count_nonfinite(matrix_type, read, address, count, stride):
     return found
 
 
-SCAN_USAGE = "usage: matrix scan EXPR [--field MEMBER] [--count N] [--list KIND] [--limit K]"
+SCAN_USAGE = ("usage: matrix scan EXPR [--field MEMBER] [--count N] [--list KIND] [--limit K] "
+              "[--layout L] [--json]")
 
 
 def parse_scan_command(text):
-    """``EXPR [--field MEMBER] [--count N] [--list KIND] [--limit K]`` ->
-    (expression, {"field", "count", "list", "limit", "layout"}); UsageError with the reason."""
-    options = {"field": None, "count": None, "list": None, "limit": 5, "layout": None}
+    """``EXPR [--field MEMBER] [--count N] [--list KIND] [--limit K] [--layout L] [--json]``
+    -> (expression, {"field", "count", "list", "limit", "layout", "json"}); UsageError with
+    the reason."""
+    options = {"field": None, "count": None, "list": None, "limit": 5, "layout": None,
+               "json": False}
     words, expression = text.split(), []
     while words:
         word = words.pop(0)
         if not word.startswith("--"):
             expression.append(word)
+            continue
+        if word == "--json":
+            options["json"] = True
             continue
         name, _, value = word[2:].partition("=")
         if name not in options:

@@ -126,6 +126,20 @@ def _matrix_data(expression):
     return matrix_type, printers.matrix_bytes(value, matrix_type)
 
 
+def _document(expression, options):
+    """``matrix EXPR --json``'s document: a marker document when EXPR cannot be evaluated."""
+    try:
+        evaluated = gdb.parse_and_eval(expression)
+        type_name = str(evaluated.type)
+        value, matrix_type = printers.lookup_matrix(evaluated)
+    except Exception as error:  # gdb.error: no such symbol, a syntax error
+        return readout.marker_document(expression, readout.marker(readout.error_text(error)),
+                                       "cannot-evaluate")
+    return readout.value_document(expression, type_name, matrix_type,
+                                  lambda: printers.matrix_bytes(value, matrix_type), SETTINGS,
+                                  **options)
+
+
 class MatrixCommand(gdb.Command):
     """(documentation set from help_text() at registration)"""
 
@@ -134,9 +148,12 @@ class MatrixCommand(gdb.Command):
 
     def invoke(self, argument, from_tty):
         try:
-            expression, options = commands.parse_matrix_command(argument)
+            expression, options, as_json = commands.parse_matrix_command(argument)
         except commands.UsageError as error:
             raise _error(str(error)) from None
+        if as_json:
+            gdb.write(readout.json_text(_document(expression, options)) + "\n")
+            return
         found = printers.read_or_say_why(_matrix_data, expression)
         if found is None:
             return

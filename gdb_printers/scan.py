@@ -90,25 +90,63 @@ def _scan(expression, options):
     """(the scan's result, what was scanned) of ``matrix scan EXPR OPTIONS``."""
     container = locate(gdb.parse_and_eval(expression), options["count"])
     matrix_type, offset, description = element_matrix(container, options["field"])
+    return _scan_elements(container, matrix_type, offset, options), description
+
+
+def _scan_elements(container, matrix_type, offset, options, lines=None):
+    """The Scan of the elements of ``container``; ``lines`` (scan.JsonLines) gets each chunk
+    and then the summary."""
     if container.read_is_process:
         container.read = scan.watching(container.read, _lost)
     result = scan.scan(matrix_type, container.read, container.address + offset,
                        container.count, container.stride, SETTINGS, limit=options["limit"],
-                       listed=options["list"], layout=options["layout"], progress=_progress)
+                       listed=options["list"], layout=options["layout"], progress=_progress,
+                       on_chunk=None if lines is None else lines.chunk)
+    if lines is not None:
+        lines.finish(result, SETTINGS.order)
     result.notes.append(reader_line(container.read_is_process))
-    return result, description
+    return result
+
+
+def _write_line(line):
+    gdb.write(line + "\n")
+    gdb.flush()
+
+
+def json_scan(expression, options):
+    """``matrix scan EXPR --json``: JSON Lines, or one marker line saying why there are none."""
+    kind = "cannot-evaluate"
+    try:
+        value = gdb.parse_and_eval(expression)
+        kind = "not-a-container"
+        container = locate(value, options["count"])
+        kind = "not-a-matrix"
+        matrix_type, offset, description = element_matrix(container, options["field"])
+        kind = "error"
+        lines = scan.JsonLines(_write_line, expression, description,
+                               [reader_line(container.read_is_process)])
+        _scan_elements(container, matrix_type, offset, options, lines)
+    except scan.Garbage as error:
+        _write_line(scan.marker_line(expression, readout.marker(str(error)), "not-a-container"))
+    except readout.Unreadable as error:
+        _write_line(scan.marker_line(expression, str(error), readout.marker_kind(str(error))))
+    except Exception as error:  # gdb.error, GdbError: one line, never a traceback
+        _write_line(scan.marker_line(expression, readout.marker(readout.error_text(error)),
+                                     kind))
 
 
 class ScanCommand(gdb.Command):
     """Scan an array or vector of matrices: counts per kind and flag, the first anomalies, ranges.
 
-Usage: matrix scan EXPR [--field MEMBER] [--count N] [--list KIND] [--limit K]
+Usage: matrix scan EXPR [--field MEMBER] [--count N] [--list KIND] [--limit K] [--layout L]
+                       [--json]
 EXPR: a C array, std::array, std::vector (libstdc++ or libc++), *p@N, or a
 pointer with --count N.  --field MEMBER scans the matrix member of each struct
 element; --limit K shows the first K (default 5) of each anomaly; --list KIND
 lists every element of a kind or flag (affine degenerate projective non-finite
 unreadable perspective mirrored sheared non-uniform-scale gimbal-lock all);
---layout column-major|row-major reads plain float[16] arrays in that layout.
+--layout column-major|row-major reads plain float[16] arrays in that layout;
+--json prints JSON Lines (a header, every element by chunks, a summary).
 Uses numpy when the debugger's Python has it; Ctrl-C stops and keeps the counts."""
 
     def __init__(self):
@@ -119,6 +157,9 @@ Uses numpy when the debugger's Python has it; Ctrl-C stops and keeps the counts.
             expression, options = scan.parse_scan_command(argument)
         except commands.UsageError as error:
             raise _error(str(error)) from None
+        if options["json"]:
+            json_scan(expression, options)
+            return
         try:
             found = printers.read_or_say_why(_scan, expression, options)
         except scan.Garbage as error:

@@ -1,6 +1,6 @@
 """The ``matrix`` command: the full report, the settings and user registrations.
 
-    matrix EXPR [--order O] [--angles A] [--layout L] [--depth gl|d3d]
+    matrix EXPR [--order O] [--angles A] [--layout L] [--depth gl|d3d] [--json]
     matrix set NAME VALUE        matrix show [NAME]
     matrix register REGEX [--layout L] [--scalar float|double] [--offset N]
     matrix scan EXPR [--field MEMBER] [--count N] [--list KIND] [--limit K]
@@ -100,8 +100,11 @@ class MatrixCommand:
             result.AppendMessage("%s = %s" % (each, shown))
 
     def report(self, command, exe_ctx, result):
-        expression, options = commands.parse_matrix_command(command)
+        expression, options, as_json = commands.parse_matrix_command(command)
         value = _evaluate(exe_ctx, expression)
+        if as_json:
+            result.AppendMessage(readout.json_text(_document(expression, value, options)))
+            return
         if not value.IsValid() or not value.GetType().IsValid():
             raise commands.UsageError("cannot evaluate %s: %s" % (
                 expression, _first_error(value.GetError().GetCString())))
@@ -115,6 +118,19 @@ class MatrixCommand:
             result.AppendMessage(str(error))
             return
         result.AppendMessage(readout.report_or_marker(matrix_type, data, SETTINGS, **options))
+
+
+def _document(expression, value, options):
+    """``matrix EXPR --json``'s document of the evaluated ``value``: a marker document when it
+    could not be evaluated."""
+    if not value.IsValid() or not value.GetType().IsValid():
+        return readout.marker_document(expression, readout.marker("cannot evaluate %s: %s" % (
+            expression, _first_error(value.GetError().GetCString()))), "cannot-evaluate")
+    type_name = value.GetTypeName()
+    value, matrix_type, followed = providers.matrix_value(value)
+    return readout.value_document(expression, type_name, matrix_type,
+                                  lambda: providers.read_matrix(value, matrix_type, followed),
+                                  SETTINGS, **options)
 
 
 def _evaluate(exe_ctx, expression):

@@ -14,14 +14,13 @@ definitions.
 import math
 
 from . import euler
-from .decomposition import AFFINE, PRECISIONS, PROJECTIVE
+from .decomposition import PRECISIONS
+from .kinds import (FLAG_BITS, FLAGS, GIMBAL, MIRRORED, NON_UNIFORM, PERSPECTIVE,  # noqa: F401
+                    SHEARED, classify)
 
 MARGIN = 8.0  # how far from a threshold the vectorised path decides alone
 
-PERSPECTIVE, MIRRORED, SHEARED, NON_UNIFORM, GIMBAL = (
-    "perspective", "mirrored", "sheared", "non-uniform-scale", "gimbal-lock")
-FLAGS = (PERSPECTIVE, MIRRORED, SHEARED, NON_UNIFORM, GIMBAL)
-FLAG_BITS = {name: 1 << bit for bit, name in enumerate(FLAGS)}
+# the flags, and classify (one element the pure-Python way), are in kinds: re-exported here
 
 
 def numpy_or_reason():
@@ -192,27 +191,3 @@ def _wrap(np, angle):
     angle[angle <= -math.pi] += 2.0 * math.pi
     angle[angle > math.pi] -= 2.0 * math.pi
     return angle
-
-
-# -- one element, the pure-Python way ------------------------------------------------
-
-def classify(result):
-    """(kind, flag names) of one Decomposition -- the definitions the report counts."""
-    found = []
-    if result.kind == PROJECTIVE and result.projection is not None:
-        found.append(PERSPECTIVE)
-    if result.mirrored:
-        found.append(MIRRORED)
-    if result.shear is not None and any(result.shear):
-        found.append(SHEARED)
-    if result.kind == AFFINE and _non_uniform(result.scale, result.precision.tolerance):
-        found.append(NON_UNIFORM)
-    if result.gimbal_lock:
-        found.append(GIMBAL)
-    return result.kind, found
-
-
-def _non_uniform(scale, tolerance):
-    magnitudes = [abs(value) for value in scale]
-    largest = max(magnitudes)
-    return (largest - min(magnitudes)) / largest > tolerance

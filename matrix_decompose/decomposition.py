@@ -52,7 +52,7 @@ import math
 from collections import namedtuple
 from math import hypot
 
-from . import euler, formatting, projection
+from . import document, euler, formatting, projection
 from .kinds import AFFINE, DEGENERATE, NON_FINITE, PROJECTIVE, SHAPE_COUNTS
 from .layout import COLUMN_MAJOR, canonical_rows, flatten, memory_order, normalize_layout
 
@@ -210,6 +210,7 @@ class Decomposition(namedtuple("Decomposition", _FIELDS)):  # type: ignore[misc]
     report = formatting.report
     children = formatting.children
     as_dict = formatting.as_dict
+    document = document.matrix_document
 
 
 def _power_of_two_below(value):

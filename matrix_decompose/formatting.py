@@ -278,7 +278,12 @@ def _perspective_parameters(params, digits, degree):
     return window
 
 
-def _json_number(value):
+def json_number(value):
+    """``value`` as JSON can carry it: a float, or "nan", "inf", "-inf"; None stays None.
+
+    >>> json_number(1.5), json_number(float("nan")), json_number(-float("inf")), json_number(None)
+    (1.5, 'nan', '-inf', None)
+    """
     if value is None:
         return None
     if value != value:
@@ -291,12 +296,12 @@ def _json_number(value):
 def as_dict(result):
     """A JSON-ready dict of a Decomposition (non-finite numbers as strings)."""
     def numbers(values):
-        return None if values is None else [_json_number(v) for v in values]
+        return None if values is None else [json_number(v) for v in values]
 
     axis_angle = result.axis_angle
     projection = None
     if result.projection is not None:
-        projection = {key: _json_number(value) if isinstance(value, float) else value
+        projection = {key: json_number(value) if isinstance(value, float) else value
                       for key, value in result.projection.items()}
     bad = _kinds.first_bad_element(result)
     return {
@@ -316,11 +321,11 @@ def as_dict(result):
         "shear": numbers(result.shear),
         "mirrored": result.mirrored,
         "gimbal_lock": result.gimbal_lock,
-        "determinant": _json_number(result.determinant),
-        "residual": _json_number(result.residual),
+        "determinant": json_number(result.determinant),
+        "residual": json_number(result.residual),
         "projection": projection,
         "bad_element": None if bad is None else
-        {"index": bad[0], "row": bad[1], "column": bad[2], "value": _json_number(bad[3])},
+        {"index": bad[0], "row": bad[1], "column": bad[2], "value": json_number(bad[3])},
         "warnings": list(result.warnings),
     }
 
@@ -449,7 +454,7 @@ def _quaternion_rotation(result, digits, degree):
     return "R[%s]=%s" % (result.order, triple(result.rotation, digits, zero_angle, degree))
 
 
-def _parts_tolerances(result, translation, scale):
+def parts_tolerances(result, translation, scale):
     """(translation, scale) thresholds below which a TRS or 2D part prints as 0."""
     tolerance = result.precision.tolerance
     scale_reference = max(abs(value) for value in scale) if scale else 0.0
@@ -470,7 +475,7 @@ def quaternion_summary(result, precision=6, ascii=False):
         return "non-finite: %s in %s" % (value, name)
     text = _quaternion_rotation(result, digits, degree_sign(ascii))
     if result.translation is not None:
-        zero_translation, zero_scale = _parts_tolerances(result, result.translation, result.scale)
+        zero_translation, zero_scale = parts_tolerances(result, result.translation, result.scale)
         text = "T=%s %s S=%s" % (triple(result.translation, digits, zero_translation), text,
                                  triple(result.scale, digits, zero_scale))
     return with_flags(text, quaternion_flags(result, digits))
@@ -572,7 +577,7 @@ def planar_summary(result, precision=6, ascii=False):
                     return "non-finite: %s at row %d, column %d" % (value, row, column)
     if result.kind == "projective":
         return "projective 2D: bottom row %s, not (0, 0, 1)" % triple(result.matrix[2], digits)
-    zero_translation, zero_scale = _parts_tolerances(result, result.translation, result.scale)
+    zero_translation, zero_scale = parts_tolerances(result, result.translation, result.scale)
     zero_angle = result.precision.tolerance * _DEGREES_PER_RADIAN
     text = "T=%s R=%s S=%s" % (triple(result.translation, digits, zero_translation),
                                number(result.rotation[0], digits, zero_angle)

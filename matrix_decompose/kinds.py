@@ -7,6 +7,11 @@ importing the decomposer that, in turn, formats its results.
 from .layout import memory_index
 
 AFFINE, DEGENERATE, PROJECTIVE, NON_FINITE = "affine", "degenerate", "projective", "non-finite"
+# the flags a matrix reading has (the scan counts them; the JSON documents list them)
+PERSPECTIVE, MIRRORED, SHEARED, NON_UNIFORM, GIMBAL = (
+    "perspective", "mirrored", "sheared", "non-uniform-scale", "gimbal-lock")
+FLAGS = (PERSPECTIVE, MIRRORED, SHEARED, NON_UNIFORM, GIMBAL)
+FLAG_BITS = {name: 1 << bit for bit, name in enumerate(FLAGS)}
 SHAPE_COUNTS = {(4, 4): 16, (3, 4): 12, (3, 3): 9}
 
 
@@ -21,3 +26,27 @@ def first_bad_element(result):
             if memory_index(row, column, result.layout, count) == result.bad_element:
                 return result.bad_element, row, column, result.matrix[row][column]
     return None
+
+
+# -- one element, the pure-Python way ------------------------------------------------
+
+def classify(result):
+    """(kind, flag names) of one Decomposition -- the definitions the report counts."""
+    found = []
+    if result.kind == PROJECTIVE and result.projection is not None:
+        found.append(PERSPECTIVE)
+    if result.mirrored:
+        found.append(MIRRORED)
+    if result.shear is not None and any(result.shear):
+        found.append(SHEARED)
+    if result.kind == AFFINE and _non_uniform(result.scale, result.precision.tolerance):
+        found.append(NON_UNIFORM)
+    if result.gimbal_lock:
+        found.append(GIMBAL)
+    return result.kind, found
+
+
+def _non_uniform(scale, tolerance):
+    magnitudes = [abs(value) for value in scale]
+    largest = max(magnitudes)
+    return (largest - min(magnitudes)) / largest > tolerance

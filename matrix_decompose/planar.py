@@ -26,7 +26,7 @@ with the bottom row m20, m21, m22 after them, or four: x, y, sin, cos
 import math
 from collections import namedtuple
 
-from . import formatting
+from . import document, formatting
 from .decomposition import PRECISIONS
 from .kinds import AFFINE, DEGENERATE, NON_FINITE, PROJECTIVE
 from .readings import Reading
@@ -57,6 +57,7 @@ class PlanarDecomposition(Reading, namedtuple("PlanarDecomposition",
     summary = formatting.planar_summary
     report = formatting.planar_report
     children = formatting.planar_children
+    document = document.planar_document
 
 
 def canonical(values):

@@ -19,7 +19,7 @@ yaw about Z, roll about X, applied roll, pitch, yaw).
 import math
 from collections import namedtuple
 
-from . import euler, formatting
+from . import document, euler, formatting
 from .decomposition import PRECISIONS
 from .readings import Reading
 
@@ -64,6 +64,18 @@ class QuaternionReading(Reading, namedtuple("QuaternionReading",
         return self.scale[0] * self.scale[1] * self.scale[2]
 
     @property
+    def matrix(self):
+        """The 4x4 T . R . S it stands for (rows, column vectors; no T or S: none); None
+        without a rotation."""
+        if self.quaternion is None:
+            return None
+        rows = rotation_matrix(self.quaternion)
+        scale = self.scale or (1.0, 1.0, 1.0)
+        translation = self.translation or (0.0, 0.0, 0.0)
+        return tuple(tuple(rows[row][column] * scale[column] for column in range(3)) +
+                     (translation[row],) for row in range(3)) + ((0.0, 0.0, 0.0, 1.0),)
+
+    @property
     def bad_component(self):
         """The name of the first non-finite number, or None."""
         names = ("w", "x", "y", "z") if self.translation is None else \
@@ -77,6 +89,7 @@ class QuaternionReading(Reading, namedtuple("QuaternionReading",
     summary = formatting.quaternion_summary
     report = formatting.quaternion_report
     children = formatting.quaternion_children
+    document = document.quaternion_document
 
 
 def rotation_matrix(quaternion):
@@ -191,3 +204,4 @@ class RotatorReading(namedtuple("RotatorReading", "values dtype")):
     summary = formatting.rotator_summary
     report = formatting.rotator_report
     children = formatting.rotator_children
+    document = document.rotator_document

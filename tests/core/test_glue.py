@@ -55,7 +55,9 @@ def test_matrix_command_errors_are_one_line(text, message):
 
 def test_matrix_command_options():
     assert commands.parse_matrix_command("nodes[2].local --order zyx --depth d3d") == (
-        "nodes[2].local", {"order": "zyx", "angles": None, "layout": None, "depth": "d3d"})
+        "nodes[2].local", {"order": "zyx", "angles": None, "layout": None, "depth": "d3d"},
+        False)
+    assert commands.parse_matrix_command("m --json --order zyx")[::2] == ("m", True)
     assert commands.parse_matrix_command("m --angles=classic")[1]["angles"] == "classic"
     with pytest.raises(commands.UsageError, match="angles must be one of"):
         commands.parse_matrix_command("m --angles largest")

@@ -362,7 +362,8 @@ def test_canonical_map_follows_the_layouts():
 def test_scan_arguments():
     assert scan.parse_scan_command("nodes --field local --limit=3 --list mirrored") == (
         "nodes", {"field": "local", "count": None, "list": "mirrored", "limit": 3,
-                  "layout": None})
+                  "layout": None, "json": False})
+    assert scan.parse_scan_command("nodes --json --limit 2")[1]["json"] is True
     assert scan.parse_scan_command("*p @ 4 --count 0x10")[1]["count"] == 16
     for bad, reason in (("", "usage"), ("v --list wobbly", "--list takes one of"),
                         ("v --count", "needs a value"), ("v --limit -1", ">= 0"),

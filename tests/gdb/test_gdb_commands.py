@@ -35,7 +35,7 @@ def test_a_registration_a_catalog_type_ignores_says_so(gdb, matrices):
 
 def test_an_unknown_option_of_matrix_is_an_error_naming_it(gdb, matrices):
     _, errors = run(gdb, matrices, STOP + ["matrix world --bogus", "matrix world --order"])
-    usage = "usage: matrix EXPR [--order O] [--angles A] [--layout L] [--depth gl|d3d]"
+    usage = "usage: matrix EXPR [--order O] [--angles A] [--layout L] [--depth gl|d3d] [--json]"
     assert "unknown option --bogus; " + usage in errors.splitlines()
     assert "option --order needs a value; " + usage in errors.splitlines()
     assert "syntax error" not in errors

@@ -217,7 +217,7 @@ def test_a_registration_a_catalog_type_ignores_says_so(matrices):
 def test_an_unknown_option_of_matrix_is_an_error_naming_it(matrices):
     run = lldb_harness.run(matrices, ["matrix world --bogus"])
     assert run.stderr == ("error: unknown option --bogus; usage: matrix EXPR [--order O] "
-                          "[--angles A] [--layout L] [--depth gl|d3d]\n")
+                          "[--angles A] [--layout L] [--depth gl|d3d] [--json]\n")
 
 
 def test_matrix_disable_and_enable_one_family(matrices):
