@@ -163,10 +163,14 @@ class Scan:
         self.plain = False   # plain arrays: the layout was decided from their numbers
         self.records = None  # --json: [element record] of the chunk in hand (else None)
         self.has_translation = True  # False for 3x3 elements: records say null
+        self.float32 = False  # float32 elements: records' numbers rounded to float32
 
     def record(self, index, kind, flag_names, parts):
-        """--json: one element's record (see schema/matrix-scan.schema.json)."""
+        """--json: one element's record (see schema/matrix-scan.schema.json); ``parts``:
+        translation and scale (and more), or None."""
         if self.records is not None:
+            if parts is not None and self.float32:
+                parts = [_as_float32(value) for value in parts[:6]]
             self.records.append({
                 "index": index, "kind": kind, "flags": list(flag_names),
                 "translation": list(parts[:3]) if parts and self.has_translation else None,
@@ -263,6 +267,7 @@ def scan(matrix_type, read, address, count, stride, settings, limit=5, listed=No
         result.records = []
         result.has_translation = matrix_type.kind != catalog.MATRIX or \
             matrix_type.shape != (3, 3)
+        result.float32 = matrix_type.scalar == "float"
     if numpy is not None:
         result.engine = "numpy " + numpy.__version__
     else:
@@ -316,6 +321,18 @@ def scan(matrix_type, read, address, count, stride, settings, limit=5, listed=No
     result.layout = state["layout"]
     result.plain = matrix_type.layout is None
     return result
+
+
+_FLOAT32 = struct.Struct("=f")
+
+
+def _as_float32(value):
+    """The float32 nearest ``value`` (float32 data's parts carry no more), or ``value`` itself
+    beyond float32's range."""
+    try:
+        return _FLOAT32.unpack(_FLOAT32.pack(value))[0]
+    except (OverflowError, struct.error):
+        return value
 
 
 def _hand_over(result, on_chunk):
@@ -444,8 +461,13 @@ def _chunk(result, matrix_type, state, settings, numpy, first, n, data, stride):
 def _sure_records(np, result, batch, first):
     """--json: the records of the elements the vectorised path decided alone."""
     positions = np.nonzero(batch.sure)[0]
-    translations = np.asarray(batch.translation)[:, positions].T.tolist()
-    scales = np.asarray(batch.scale)[:, positions].T.tolist()
+    parts = np.concatenate((np.asarray(batch.translation)[:, positions],
+                            np.asarray(batch.scale)[:, positions]))
+    if result.float32:
+        with np.errstate(over="ignore"):
+            rounded = parts.astype(np.float32).astype(np.float64)
+        parts = np.where(np.isfinite(rounded), rounded, parts)  # beyond float32: unrounded
+    translations, scales = parts[:3].T.tolist(), parts[3:].T.tolist()
     names = {}
     for position, bits, translation, scale in zip(positions.tolist(),
                                                   batch.flags[positions].tolist(),

@@ -107,7 +107,7 @@ class MatrixCommand:
             return
         if not value.IsValid() or not value.GetType().IsValid():
             raise commands.UsageError("cannot evaluate %s: %s" % (
-                expression, _first_error(value.GetError().GetCString())))
+                expression, providers.evaluation_error(value)))
         value, matrix_type, followed = providers.matrix_value(value)
         if matrix_type is None:
             raise commands.UsageError("%s is of type %s, which is not a matrix type "
@@ -125,7 +125,7 @@ def _document(expression, value, options):
     could not be evaluated."""
     if not value.IsValid() or not value.GetType().IsValid():
         return readout.marker_document(expression, readout.marker("cannot evaluate %s: %s" % (
-            expression, _first_error(value.GetError().GetCString()))), "cannot-evaluate")
+            expression, providers.evaluation_error(value))), "cannot-evaluate")
     type_name = value.GetTypeName()
     value, matrix_type, followed = providers.matrix_value(value)
     return readout.value_document(expression, type_name, matrix_type,
@@ -145,10 +145,3 @@ def _evaluate(exe_ctx, expression):
     if target.IsValid():
         return target.EvaluateExpression(expression)
     return lldb.SBValue()
-
-
-def _first_error(text):
-    """The reason in LLDB's multi-line expression error: "use of undeclared identifier 'x'"."""
-    reasons = [line.split(": ")[-1] for line in (text or "").splitlines()
-               if line.startswith("error:") and not line.endswith(":")]
-    return reasons[-1] if reasons else (text or "no value").strip()

@@ -431,3 +431,12 @@ def refers_to_matrix(sbtype):
         return False
     return matrix_type is not None and matrix_type.family != catalog.ARRAY_FAMILY and \
         matrix_type.family not in disabled_families
+
+
+def evaluation_error(value):
+    """Why LLDB could not evaluate ``value``, in one line: the reason in its multi-line
+    expression error ("use of undeclared identifier 'x'")."""
+    text = value.GetError().GetCString()
+    reasons = [line.split(": ")[-1] for line in (text or "").splitlines()
+               if line.startswith("error:") and not line.endswith(":")]
+    return reasons[-1] if reasons else (text or "no value").strip()

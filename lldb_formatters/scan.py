@@ -185,21 +185,48 @@ def _progress(done, total):
 
 
 def scan_command(debugger, text, exe_ctx, evaluate):
-    """``matrix scan ...``: the report's text (a marker line for a garbage container)."""
+    """``matrix scan ...``: the report's text (a marker line for a garbage container); with
+    --json, its JSON Lines (a marker line where the scan cannot start)."""
     expression, options = scan.parse_scan_command(text)
     value = evaluate(exe_ctx, expression)
-    if not value.IsValid() or not value.GetType().IsValid():
-        raise commands.UsageError("cannot evaluate %s: %s" % (
-            expression, value.GetError().GetCString()))
+    lines = [] if options["json"] else None
+    kind = "cannot-evaluate"
     try:
+        if not value.IsValid() or not value.GetType().IsValid():
+            raise commands.UsageError("cannot evaluate %s: %s" % (
+                expression, providers.evaluation_error(value)))
+        kind = "not-a-container"
         container = locate(value, options["count"], exe_ctx.GetProcess())
-    except readout.Unreadable as error:
-        return str(error)
-    try:
+        kind = "not-a-matrix"
         matrix_type, offset, description = walker.element_matrix(
             providers.LldbTypes(exe_ctx.GetProcess()), container, options["field"])
+        kind = "not-a-container"
+        result = _scan(debugger, exe_ctx, container, matrix_type, offset, options, expression,
+                       description, lines)
+    except commands.UsageError as error:
+        if lines is None:
+            raise
+        return scan.marker_line(expression, readout.marker(str(error)), kind)
+    except scan.Garbage as error:
+        text = readout.marker(str(error))
+        return text if lines is None else scan.marker_line(expression, text, "not-a-container")
     except readout.Unreadable as error:
-        return str(error)
+        text = str(error)
+        return text if lines is None else \
+            scan.marker_line(expression, text, readout.marker_kind(text))
+    text = "\n".join(lines) if lines is not None else \
+        scan.report(result, description, expression, SETTINGS.order)
+    if result.interrupted:
+        # LLDB drops an interrupted command's result ("... Interrupted."): what was scanned
+        # goes straight to the debugger's output
+        _write_output(debugger, text + "\n")
+        return None
+    return text
+
+
+def _scan(debugger, exe_ctx, container, matrix_type, offset, options, expression, description,
+          lines):
+    """The Scan of ``container``'s elements; with ``lines`` (a list), --json's lines too."""
     interpreter = debugger.GetCommandInterpreter()
     interrupted = getattr(debugger, "InterruptRequested", None) or interpreter.WasInterrupted
     _close_handles()
@@ -211,22 +238,18 @@ def scan_command(debugger, text, exe_ctx, evaluate):
             container.read = _falling_back(fast, container.read)
         container.read = scan.watching(
             container.read, lambda error: _lost(exe_ctx.GetProcess(), error))
-    try:
-        result = scan.scan(matrix_type, container.read, container.address + offset,
-                           container.count, container.stride, SETTINGS,
-                           limit=options["limit"], listed=options["list"],
-                           layout=options["layout"], progress=_progress,
-                           interrupted=interrupted)
-    except scan.Garbage as error:
-        return readout.marker(str(error))
+    json_lines = None if lines is None else \
+        scan.JsonLines(lines.append, expression, description, [reader])
+    result = scan.scan(matrix_type, container.read, container.address + offset,
+                       container.count, container.stride, SETTINGS,
+                       limit=options["limit"], listed=options["list"],
+                       layout=options["layout"], progress=_progress,
+                       interrupted=interrupted,
+                       on_chunk=None if json_lines is None else json_lines.chunk)
+    if json_lines is not None:
+        json_lines.finish(result, SETTINGS.order)
     result.notes.append(reader)
-    text = scan.report(result, description, expression, SETTINGS.order)
-    if result.interrupted:
-        # LLDB drops an interrupted command's result ("... Interrupted."): what was scanned
-        # goes straight to the debugger's output
-        _write_output(debugger, text + "\n")
-        return None
-    return text
+    return result
 
 
 def _write_output(debugger, text):
@@ -247,7 +270,7 @@ def diff_command(text, exe_ctx, evaluate):
         value = evaluate(exe_ctx, name)
         if not value.IsValid() or not value.GetType().IsValid():
             raise commands.UsageError("cannot evaluate %s: %s" % (
-                name, value.GetError().GetCString()))
+                name, providers.evaluation_error(value)))
         value, matrix_type, followed = providers.matrix_value(value)
         if matrix_type is None:
             raise commands.UsageError(walker.NOT_A_MATRIX_VALUE % (
