@@ -467,3 +467,103 @@ def test_a_lost_session_stops_the_scan_with_the_debuggers_words(monkeypatch):
     alive = scan.watching(read, lambda error: None)
     result = scan.scan(matrix_type, alive, 0x10000, 1000, 64, Settings(), use_numpy=False)
     assert result.lost is None and result.kinds["unreadable"] == 450
+
+
+# -- matrix scan --json: JSON Lines ---------------------------------------------------------
+
+SCAN_SCHEMA = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(
+    os.path.abspath(__file__)))), "schema", "matrix-scan.schema.json")
+
+
+def _json_scan(memory, matrix_type, count, stride, use_numpy, **options):
+    """(the Scan, its --json lines parsed)."""
+    import json
+    lines = []
+    writer = scan.JsonLines(lines.append, "v", "glm::mat4 (float32, column-major)", ["reader"])
+    result = _scan(memory, matrix_type, count, stride, use_numpy, on_chunk=writer.chunk,
+                   **options)
+    writer.finish(result, "xyz")
+    return result, [json.loads(line) for line in lines], lines
+
+
+@pytest.mark.parametrize("use_numpy", [True, False], ids=["numpy", "pure"])
+def test_json_lines_give_every_element_once_by_chunks(use_numpy, monkeypatch):
+    matrix_type, values = _planted()
+    memory = _memory(values, matrix_type, 64)
+    monkeypatch.setattr(scan, "CHUNK_ELEMENTS", 300)
+    holes = ((600 * 64 + 10, 650 * 64 - 10), (950 * 64, 1000 * 64))
+    result, parsed, lines = _json_scan(memory, matrix_type, 1000, 64, use_numpy,
+                                       memory_options={"holes": holes})
+    assert [line["line"] for line in parsed[:1] + parsed[-1:]] == ["header", "summary"]
+    chunks = parsed[1:-1]
+    assert {line["line"] for line in chunks} == {"chunk"}
+    assert all(0 < line["count"] == len(line["elements"]) <= 300 for line in chunks)
+    elements = [element for line in chunks for element in line["elements"]]
+    assert [element["index"] for element in elements] == list(range(1000))
+    assert [line["progress"] for line in chunks] == sorted(line["progress"] for line in chunks)
+    assert chunks[-1]["progress"] == 1.0 and chunks[-1]["done"] == 1000
+    kinds = {element["index"]: element["kind"] for element in elements}
+    assert kinds[17] == "non-finite" and kinds[123] == "degenerate" and kinds[777] == "projective"
+    assert {index for index, kind in kinds.items() if kind == "unreadable"} == \
+        set(range(600, 650)) | set(range(950, 1000))
+    flags = {element["index"]: element["flags"] for element in elements}
+    assert "mirrored" in flags[400] and "sheared" in flags[401] and "perspective" in flags[777]
+    assert "non-uniform-scale" in flags[900]
+    for element in elements:  # the planted translations, to float32
+        i = element["index"]
+        if element["kind"] == "affine" and i not in (123, 400, 401, 900):
+            assert element["translation"] == pytest.approx([i, 2.0 * i, -i], rel=1e-6, abs=1e-6)
+            assert element["scale"] == pytest.approx([1.0, 1.0, 1.0], rel=1e-6)
+        if element["kind"] in ("non-finite", "unreadable", "projective"):
+            assert element["translation"] is None and element["scale"] is None
+    summary = parsed[-1]
+    assert summary["kinds"] == result.kinds and summary["flags"] == result.flags
+    assert summary["complete"] and summary["done"] == 1000 and not summary["interrupted"]
+    assert [example["index"] for example in summary["examples"]["non-finite"]] == [17]
+    assert all("NaN" not in line and "Infinity" not in line for line in lines)
+    jsonschema = pytest.importorskip("jsonschema", reason="jsonschema not installed "
+                                     "(scripts/install-deps.sh --test)")
+    import json
+    with open(SCAN_SCHEMA, encoding="utf-8") as handle:
+        schema = json.load(handle)
+    for line in parsed:
+        jsonschema.validate(line, schema)
+
+
+def test_json_lines_of_an_interrupted_scan_cover_what_it_counted(monkeypatch):
+    matrix_type, values = _planted()
+    memory = _memory(values, matrix_type, 64)
+    monkeypatch.setattr(scan, "CHUNK_ELEMENTS", 300)
+    calls = []
+    real = scan.summary
+
+    def summary(*arguments):  # interrupted in the second chunk, as above
+        calls.append(1)
+        if len(calls) == 4:
+            raise KeyboardInterrupt
+        return real(*arguments)
+    monkeypatch.setattr(scan, "summary", summary)
+    result, parsed, _ = _json_scan(memory, matrix_type, 1000, 64, False)
+    elements = [element for line in parsed if line["line"] == "chunk"
+                for element in line["elements"]]
+    assert [element["index"] for element in elements] == list(range(300)) == \
+        list(range(result.done))
+    assert parsed[-1]["interrupted"] and not parsed[-1]["complete"]
+
+
+def test_numpy_and_pure_json_lines_agree(monkeypatch):
+    matrix_type, values = _planted()
+    memory = _memory(values, matrix_type, 64)
+    _, fast, _ = _json_scan(memory, matrix_type, 1000, 64, True)
+    _, slow, _ = _json_scan(memory, matrix_type, 1000, 64, False)
+    fast_elements = [e for line in fast[1:-1] for e in line["elements"]]
+    slow_elements = [e for line in slow[1:-1] for e in line["elements"]]
+    for one, other in zip(fast_elements, slow_elements):
+        assert (one["index"], one["kind"], one["flags"]) == \
+            (other["index"], other["kind"], other["flags"])
+        for part in ("translation", "scale"):
+            assert (one[part] is None) == (other[part] is None)
+            if one[part] is not None:
+                assert one[part] == pytest.approx(other[part], rel=1e-6, abs=1e-6)
+    assert len(fast_elements) == len(slow_elements) == 1000
+    assert fast[-1]["kinds"] == slow[-1]["kinds"]
