@@ -587,9 +587,9 @@ class JsonLines:
         self._start(result)
         counts = dict(result.kinds, **result.flags)
         ranges = None
-        if result.low[0] <= result.high[0]:
-            ranges = {name: {"min": result.low[start:start + 3],
-                             "max": result.high[start:start + 3]}
+        if result.low[0] <= result.high[0]:  # to the digits the text report shows
+            ranges = {name: {"min": _rounded(result.low[start:start + 3], result.precision),
+                             "max": _rounded(result.high[start:start + 3], result.precision)}
                       for name, start in (("translation", 0), ("scale", 3), ("rotation", 6))}
         self.write(json_line({
             "schema": SCAN_SCHEMA, "line": "summary", "total": result.total,
@@ -600,6 +600,11 @@ class JsonLines:
                                 for index, text in result.examples[name]]
                          for name in ANOMALIES if counts[name]},
             "ranges": ranges}))
+
+
+def _rounded(values, digits):
+    """``values`` to ``digits`` significant digits, -0 as 0."""
+    return [float("%.*g" % (digits, value)) + 0.0 for value in values]
 
 
 def covered(result):

@@ -56,8 +56,9 @@ install_vscode_tools() {
 }
 
 if [ "${1:-}" = "--test" ]; then
-    python3 -c "import pytest, hypothesis, numpy, scipy, transforms3d" 2>/dev/null ||
-        python3 -m pip install -q pytest hypothesis numpy scipy transforms3d
+    # jsonschema: tests validate matrix --json's output against schema/*.schema.json
+    python3 -c "import pytest, hypothesis, numpy, scipy, transforms3d, jsonschema" 2>/dev/null ||
+        python3 -m pip install -q pytest hypothesis numpy scipy transforms3d jsonschema
     # the linter and the type checker scripts/test.sh runs first (pinned: new rules, new errors)
     [ "$(python3 -m ruff --version 2>/dev/null)" = "ruff 0.17.7" ] ||
         python3 -m pip install -q ruff==0.17.7
