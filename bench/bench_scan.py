@@ -15,7 +15,9 @@ command alone:
 3. the debugger's peak extra resident memory during the scan (its high-water mark reset
    through /proc/self/clear_refs just before) against the vector's byte size (goal <= 3x);
 4. GDB: the same scan over the remote protocol (`target remote | gdbserver - PROG`, a pipe:
-   gdbserver listens on every interface when given a port) against the local one.
+   gdbserver listens on every interface when given a port) against the local one;
+5. `matrix scan big --json` (every element's record, JSON Lines) against `matrix scan big`,
+   both with numpy (no goal yet: what the Transform view pays for every element).
 
 Every run first scans a small array untimed, so numpy's one-time import is not counted.
 
@@ -163,6 +165,7 @@ def main():
             "numpy": ("matrix scan big", False, []),
             "pure": ("matrix scan big", True, []),
             "print": printing,
+            "json": ("matrix scan big --json", False, []),
         }, options.repeat)
         numpy_seconds, numpy_memory, numpy_cpu = figures["numpy"]
         pure_seconds, pure_memory, pure_cpu = figures["pure"]
@@ -186,6 +189,10 @@ def main():
               "Python %.1f MB = %.2fx (goal <= 3x)" % (
                   numpy_memory / 1e6, numpy_memory / vector_bytes, pure_memory / 1e6,
                   pure_memory / vector_bytes))
+        json_seconds, _, json_cpu = figures["json"]
+        print("  5. matrix scan --json %.2f s vs matrix scan %.2f s: ratio %.1f; CPU time "
+              "%.2f s vs %.2f s" % (json_seconds, numpy_seconds, json_seconds / numpy_seconds,
+                                    json_cpu, numpy_cpu))
         if debugger == "gdb" and _gdbserver() is not None:
             remote = median_runs(debugger, program, size, {
                 "remote": ("matrix scan big", False, [], True)}, options.repeat)["remote"]

@@ -171,10 +171,14 @@ class Scan:
         if self.records is not None:
             if parts is not None and self.float32:
                 parts = [_as_float32(value) for value in parts[:6]]
-            self.records.append({
-                "index": index, "kind": kind, "flags": list(flag_names),
-                "translation": list(parts[:3]) if parts and self.has_translation else None,
-                "scale": list(parts[3:6]) if parts else None})
+            self.append_record(index, kind, flag_names, parts)
+
+    def append_record(self, index, kind, flag_names, parts):
+        """``record`` of ``parts`` already to the data's precision."""
+        self.records.append({
+            "index": index, "kind": kind, "flags": list(flag_names),
+            "translation": list(parts[:3]) if parts and self.has_translation else None,
+            "scale": list(parts[3:6]) if parts else None})
 
     def add(self, index, kind, flag_names, parts, text_of):
         """One element; ``text_of()`` gives its summary, asked only when it is shown."""
@@ -474,7 +478,7 @@ def _sure_records(np, result, batch, first):
                                                   translations, scales):
         if bits not in names:
             names[bits] = [name for name in FLAGS if bits & FLAG_BITS[name]]
-        result.record(first + position, AFFINE, names[bits], translation + scale)
+        result.append_record(first + position, AFFINE, names[bits], translation + scale)
 
 
 def _numpy_values(np, data, n, stride, offsets, scalar):
