@@ -10,8 +10,9 @@ The rules, written once here:
 * angles are degrees; matrices are lists of rows acting on column vectors;
 * JSON has no NaN: a non-finite number is the string ``"nan"``, ``"inf"`` or
   ``"-inf"`` (``json_number``); ``None`` (null) means the part does not exist;
-* parts are cleaned as the expanded children are (``formatting.cleaned``):
-  what the summary prints as 0 is 0.0, float64 rounding noise is dropped.
+* ``values`` and ``matrix`` are the stored numbers exactly; the parts are given to the
+  data's precision (``formatting.cleaned``): what the summary prints as 0 is 0.0, and
+  rounding noise of the precision the numbers were read at is dropped.
 """
 
 import math
@@ -31,16 +32,9 @@ _PROJECTION_KEYS = ("type", "fovy", "aspect", "left", "right", "bottom", "top", 
                     "also_translate_scale", "eye", "forward", "up", "view", "w")
 
 
-def json_numbers(values):
-    """A sequence (or nested rows) of numbers through ``json_number``; None stays None."""
-    if values is None:
-        return None
-    return [json_numbers(value) if isinstance(value, (list, tuple)) else json_number(value)
-            for value in values]
-
-
 def json_ready(found):
-    """``found`` (dicts, lists, numbers) with every float through ``json_number``."""
+    """``found`` (dicts, lists, tuples, numbers; None stays None) as JSON can carry it: every
+    float through ``json_number``, tuples as lists."""
     if isinstance(found, dict):
         return {key: json_ready(value) for key, value in found.items()}
     if isinstance(found, (list, tuple)):
@@ -52,7 +46,7 @@ def _blank(result, precision, ascii):
     """The parts every reading has, the others None/empty: filled in by each kind."""
     found = dict.fromkeys(PART_KEYS)
     found.update(kind=result.kind, summary=result.summary(precision, ascii), flags=[], notes=[],
-                 values=json_numbers(result.values))
+                 values=json_ready(result.values))
     if result.kind == NON_FINITE:
         found["marker"] = {"kind": "non-finite", "text": found["summary"]}
     return found
@@ -67,10 +61,10 @@ def _rotation(order, euler, quaternion, axis_angle, gimbal_lock, noise_of):
     axis-angle."""
     axis, angle = axis_angle if axis_angle is not None else (None, None)
     other = None if gimbal_lock else other_angles(euler, order)
-    return {"order": order, "euler": json_numbers(noise_of(euler, "angle")),
-            "other_euler": json_numbers(other if other is None else noise_of(other, "angle")),
-            "quaternion": json_numbers(noise_of(quaternion, "unit")),
-            "axis": json_numbers(None if axis is None else noise_of(axis, "unit")),
+    return {"order": order, "euler": json_ready(noise_of(euler, "angle")),
+            "other_euler": json_ready(other if other is None else noise_of(other, "angle")),
+            "quaternion": json_ready(noise_of(quaternion, "unit")),
+            "axis": json_ready(None if axis is None else noise_of(axis, "unit")),
             "angle": None if angle is None else json_number(noise_of((angle,), "angle")[0])}
 
 
@@ -104,9 +98,9 @@ def _projection(params, clean, digits):
         elif isinstance(value, float):
             found[key] = json_number(clean((value,), "plain")[0])
         elif key == "view":
-            found[key] = json_numbers(value)
+            found[key] = json_ready(value)
         elif isinstance(value, (list, tuple)):
-            found[key] = json_numbers(clean(value, "unit"))
+            found[key] = json_ready(clean(value, "unit"))
     if "depth" in found:
         found["depth_range"] = _DEPTH_RANGES[found["depth"]]
     return found
@@ -117,7 +111,7 @@ def matrix_document(result, precision=6, ascii=False):
     found = _blank(result, precision, ascii)
     zero_translation, zero_scale, _ = formatting.display_tolerances(result)
     clean = _cleaner(result, zero_translation, zero_scale)
-    found.update(matrix=json_numbers(result.matrix), precision=_precision(result),
+    found.update(matrix=json_ready(result.matrix), precision=_precision(result),
                  determinant=json_number(result.determinant),
                  residual=json_number(result.residual),
                  projection=_projection(result.projection, clean, result.precision.digits),
@@ -130,14 +124,13 @@ def matrix_document(result, precision=6, ascii=False):
         found["flags"].append("homogeneous")
     bad = first_bad_element(result)
     if bad is not None:
-        found["bad_element"] = {"index": bad[0], "row": bad[1], "column": bad[2], "name": None,
-                                "value": json_number(bad[3])}
+        found["bad_element"] = _bad_element(bad[0], bad[3], bad[1], bad[2])
     if result.is_affine:
         found.update(
             translation=None if result.shape == (3, 3) else
-            json_numbers(clean(result.translation, "translation")),
-            scale=json_numbers(clean(result.scale, "scale")),
-            shear=json_numbers(clean(result.shear, "shear")),
+            json_ready(clean(result.translation, "translation")),
+            scale=json_ready(clean(result.scale, "scale")),
+            shear=json_ready(clean(result.shear, "shear")),
             rotation=_rotation(result.order, result.rotation, result.quaternion,
                                result.axis_angle, result.gimbal_lock, clean))
     return found
@@ -150,8 +143,8 @@ def quaternion_document(result, precision=6, ascii=False):
                  determinant=json_number(result.determinant))
     bad = result.bad_component
     if bad is not None:
-        found["bad_element"] = {"index": _first_non_finite(result.values), "row": None,
-                                "column": None, "name": bad[0], "value": json_number(bad[1])}
+        found["bad_element"] = _bad_element(_first_non_finite(result.values), bad[1],
+                                            name=bad[0])
         return found
     if result.mirrored:
         found["flags"].append("mirrored")
@@ -165,11 +158,11 @@ def quaternion_document(result, precision=6, ascii=False):
     else:
         zero_translation = zero_scale = 0.0
     clean = _cleaner(result, zero_translation, zero_scale)
-    found.update(translation=json_numbers(clean(translation, "translation")),
-                 scale=json_numbers(clean(scale, "scale")))
+    found.update(translation=json_ready(clean(translation, "translation")),
+                 scale=json_ready(clean(scale, "scale")))
     if result.quaternion is None:
         return found
-    found["matrix"] = json_numbers(result.matrix)
+    found["matrix"] = json_ready(result.matrix)
     found["rotation"] = _rotation(result.order, result.rotation, result.quaternion,
                                   result.axis_angle, result.gimbal_lock, clean)
     return found
@@ -177,6 +170,12 @@ def quaternion_document(result, precision=6, ascii=False):
 
 def _first_non_finite(values):
     return next(index for index, value in enumerate(values) if value - value != 0.0)
+
+
+def _bad_element(index, value, row=None, column=None, name=None):
+    """The first non-finite number: its memory index, place and (a component's) name."""
+    return {"index": index, "row": row, "column": column, "name": name,
+            "value": json_number(value)}
 
 
 def rotator_document(result, precision=6, ascii=False):
@@ -187,10 +186,9 @@ def rotator_document(result, precision=6, ascii=False):
         bad = _first_non_finite(result.values)
         found["kind"] = NON_FINITE
         found["marker"] = {"kind": "non-finite", "text": found["summary"]}
-        found["bad_element"] = {"index": bad, "row": None, "column": None,
-                                "name": result.NAMES[bad], "value": json_number(result.values[bad])}
+        found["bad_element"] = _bad_element(bad, result.values[bad], name=result.NAMES[bad])
         return found
-    found["rotation"] = {"order": ",".join(result.NAMES), "euler": json_numbers(result.values),
+    found["rotation"] = {"order": ",".join(result.NAMES), "euler": json_ready(result.values),
                          "other_euler": None, "quaternion": None, "axis": None, "angle": None}
     return found
 
@@ -201,16 +199,15 @@ def planar_document(result, precision=6, ascii=False):
     found = _blank(result, precision, ascii)
     (a, c, tx), (b, d, ty), (p, q, w) = result.matrix
     found.update(precision=_precision(result),
-                 matrix=json_numbers([[a, c, 0.0, tx], [b, d, 0.0, ty], [0.0, 0.0, 1.0, 0.0],
-                                      [p, q, 0.0, w]]),
+                 matrix=json_ready([[a, c, 0.0, tx], [b, d, 0.0, ty], [0.0, 0.0, 1.0, 0.0],
+                                    [p, q, 0.0, w]]),
                  flags=(["mirrored"] if result.mirrored else []) +
                  (["degenerate"] if result.kind == DEGENERATE else []))
-    planar = {"matrix": json_numbers(result.matrix), "translation": None, "rotation": None,
+    planar = {"matrix": json_ready(result.matrix), "translation": None, "rotation": None,
               "scale": None, "shear": None}
     if result.kind == NON_FINITE:
         bad = _first_non_finite(result.values)
-        found["bad_element"] = {"index": bad, "row": None, "column": None, "name": None,
-                                "value": json_number(result.values[bad])}
+        found["bad_element"] = _bad_element(bad, result.values[bad])
     if result.is_affine:
         found["determinant"] = json_number(result.determinant)
         zero_translation, zero_scale = formatting.parts_tolerances(
@@ -218,9 +215,9 @@ def planar_document(result, precision=6, ascii=False):
         clean = _cleaner(result, zero_translation, zero_scale)
         if result.shear[0]:
             found["flags"].append("sheared")
-        planar.update(translation=json_numbers(clean(result.translation, "translation")),
+        planar.update(translation=json_ready(clean(result.translation, "translation")),
                       rotation=json_number(clean(result.rotation, "angle")[0]),
-                      scale=json_numbers(clean(result.scale, "scale")),
+                      scale=json_ready(clean(result.scale, "scale")),
                       shear=json_number(result.shear[0]))
     found["planar"] = planar
     return found

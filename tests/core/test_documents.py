@@ -158,3 +158,15 @@ def _unreadable():
 
 def _optimized_out():
     raise readout.Unreadable("optimized out")
+
+
+def test_a_plain_array_that_fits_both_layouts_says_which_it_assumed():
+    plain = MatrixType("arrays", "float", (4, 4), None, 0)
+    rows = builders.affine((0, 0, 0), builders.euler_rotation("xyz", (0, 0, 30)), (1, 1, 1))
+    data = struct.pack("=16f", *builders.column_major(rows))
+    found = readout.document_or_marker(plain, data, "a", "float [16]", Settings())
+    jsonschema.validate(found, SCHEMA)
+    assert found["summary"] == readout.summary_or_marker(plain, data, Settings())
+    assert found["summary"].endswith("(column-major assumed)")
+    assert found["type"]["layout"] == "column-major" and found["type"]["layout_assumed"]
+    assert any("the other layout fits too" in note for note in found["notes"])
