@@ -170,3 +170,19 @@ def test_a_plain_array_that_fits_both_layouts_says_which_it_assumed():
     assert found["summary"].endswith("(column-major assumed)")
     assert found["type"]["layout"] == "column-major" and found["type"]["layout_assumed"]
     assert any("the other layout fits too" in note for note in found["notes"])
+
+
+def test_the_examples_in_schema_validate():
+    """schema/examples/: what the real GDB printed on tests/fixtures/json_readings.cpp, kept
+    for readers of the schema (the VS Code view among them)."""
+    folder = os.path.join(ROOT, "schema", "examples")
+    with open(os.path.join(ROOT, "schema", "matrix-scan.schema.json"), encoding="utf-8") as file:
+        scan_schema = json.load(file)
+    names = sorted(os.listdir(folder))
+    assert len(names) >= 8
+    for name in names:
+        with open(os.path.join(folder, name), encoding="utf-8") as handle:
+            documents = [json.loads(line) for line in handle] if name.endswith(".jsonl") \
+                else [json.load(handle)]
+        for found in documents:
+            jsonschema.validate(found, SCHEMA if name.startswith("reading-") else scan_schema)

@@ -31,7 +31,9 @@ Rotation = pytest.importorskip("scipy.spatial.transform",
                                reason="scipy not installed (scripts/install-deps.sh --test)"
                                ).Rotation
 
-NAMES = ("world", "mirror", "projection", "rotation", "sheet", "broken", "nosuch")
+NAMES = ("world", "mirror", "projection", "rotation", "sheet", "broken", "nosuch", "*dangling",
+         "crowd")
+MARKERS = {"nosuch": "cannot-evaluate", "*dangling": "unreadable", "crowd": "not-a-matrix"}
 SCANS = ("crowd", "trio", "world")
 SCHEMAS = {name: os.path.join(support.ROOT, "schema", "matrix-%s.schema.json" % name)
            for name in ("reading", "scan")}
@@ -203,8 +205,18 @@ def test_a_nan_matrix_is_a_marker_with_its_numbers(debugger):
     expected[index] = "nan"
     assert found["values"] == expected
     assert found["translation"] is found["rotation"] is found["scale"] is None
-    missing = documents["nosuch"]
-    assert missing["marker"]["kind"] == "cannot-evaluate" and missing["kind"] is None
+
+
+
+@pytest.mark.parametrize("debugger", DEBUGGERS)
+def test_what_has_no_reading_is_a_marker_document(debugger):
+    documents = _printed(debugger)[0]
+    for name, kind in MARKERS.items():
+        found = documents[name]
+        assert found["marker"]["kind"] == kind, (name, found["marker"])
+        assert found["kind"] is None and found["matrix"] is None and found["values"] is None
+        assert found["summary"] == found["marker"]["text"].strip() and \
+            found["summary"].startswith("<matrix: ")
 
 
 @pytest.mark.parametrize("debugger", DEBUGGERS)
@@ -238,7 +250,9 @@ def test_a_scan_gives_every_element_as_built(debugger):
 def test_every_debugger_prints_the_same_documents(debugger):
     first, other = _printed(DEBUGGERS[0]), _printed(debugger)
     for name in NAMES:
-        if name != "nosuch":  # the reason is each debugger's own words
+        if name in MARKERS:  # the reason is in each debugger's own words
+            assert other[0][name]["marker"]["kind"] == first[0][name]["marker"]["kind"]
+        else:
             assert other[0][name] == first[0][name], name
     for name in SCANS[:2]:
         for mine, theirs in zip(other[1][name], first[1][name]):
