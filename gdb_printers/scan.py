@@ -100,7 +100,8 @@ def _scan_elements(container, matrix_type, offset, options, lines=None):
         container.read = scan.watching(container.read, _lost)
     result = scan.scan(matrix_type, container.read, container.address + offset,
                        container.count, container.stride, SETTINGS, limit=options["limit"],
-                       listed=options["list"], layout=options["layout"], progress=_progress,
+                       listed=options["list"], layout=options["layout"],
+                       progress=_progress if lines is None else None,  # --json: its own
                        on_chunk=None if lines is None else lines.chunk)
     if lines is not None:
         lines.finish(result, SETTINGS.order)

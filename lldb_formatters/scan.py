@@ -243,7 +243,8 @@ def _scan(debugger, exe_ctx, container, matrix_type, offset, options, expression
     result = scan.scan(matrix_type, container.read, container.address + offset,
                        container.count, container.stride, SETTINGS,
                        limit=options["limit"], listed=options["list"],
-                       layout=options["layout"], progress=_progress,
+                       layout=options["layout"],
+                       progress=_progress if json_lines is None else None,  # --json: its own
                        interrupted=interrupted,
                        on_chunk=None if json_lines is None else json_lines.chunk)
     if json_lines is not None:
