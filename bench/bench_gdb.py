@@ -9,7 +9,10 @@
 2. The lookup's cost on values that are no matrix: `print plain_array`, 10 000
    plain structs (30 000 values GDB asks the lookup about), with the
    collection in gdb.pretty_printers vs without it (goal: <= 1.02), timed
-   inside one GDB, 15 rounds alternating, in each of N GDB processes.
+   inside one GDB, 15 rounds alternating, in each of N GDB processes; and our
+   lookup's cost against libstdc++'s own printers' on the same values (each
+   alone, less the time with neither; issue 17.8: 0.43-0.47 before structural
+   recognition).
 
 For scale, (1) is also measured with a minimal one-read printer (one
 read_memory, struct.unpack, the translation only): the floor any printer
@@ -72,20 +75,34 @@ class DoNothing(gdb.printing.PrettyPrinter):
 def do_nothing(value):
     return None
 ours = [printer for printer in gdb.pretty_printers if getattr(printer, "name", None) == "matrix"][0]
-variants = {"without": None, "loaded": ours, "do-nothing": DoNothing("do-nothing"),
-            "do-nothing function": do_nothing}
+# libstdc++'s own printers, registered on the objfiles GDB auto-loaded them for
+theirs = [(holder, printer) for holder in gdb.objfiles() + gdb.progspaces()
+          for printer in holder.pretty_printers
+          if (getattr(printer, "name", None) or "").startswith("libstdc++")]
+variants = {"without": (None, True), "loaded": (ours, True),
+            "do-nothing": (DoNothing("do-nothing"), True),
+            "do-nothing function": (do_nothing, True),
+            "neither": (None, False), "ours alone": (ours, False)}
+if not theirs:
+    del variants["neither"], variants["ours alone"]
 times = {name: ([], []) for name in variants}
 gdb.pretty_printers.remove(ours)
 for _ in range(ROUNDS):
-    for name, printer in variants.items():
+    for name, (printer, with_theirs) in variants.items():
         if printer is not None:
             gdb.pretty_printers.insert(0, printer)
+        if not with_theirs:
+            for holder, their_printer in theirs:
+                holder.pretty_printers.remove(their_printer)
         start, cpu = time.perf_counter(), time.process_time()
         gdb.execute("print plain_array", to_string=True)
         times[name][0].append(time.perf_counter() - start)
         times[name][1].append(time.process_time() - cpu)
         if printer is not None:
             gdb.pretty_printers.remove(printer)
+        if not with_theirs:
+            for holder, their_printer in theirs:
+                holder.pretty_printers.insert(0, their_printer)
 for name, (wall, cpu) in times.items():
     print("lookup-rounds %s %.5f %.5f" % (name, statistics.median(wall), statistics.median(cpu)))
 """
@@ -161,6 +178,14 @@ def main():
             print("    %-19s %.4f s vs %.4f s: ratio %.3f (CPU %.3f)"
                   % (name, plain[name][0], plain["without"][0],
                      plain[name][0] / plain["without"][0], plain[name][1] / plain["without"][1]))
+        if "neither" in plain:
+            # issue 17.8: our lookup's cost against libstdc++'s own on the same values
+            ours_cost = [plain["ours alone"][i] - plain["neither"][i] for i in (0, 1)]
+            their_cost = [plain["without"][i] - plain["neither"][i] for i in (0, 1)]
+            print("    our lookup against libstdc++'s (each alone, less neither): ratio %.2f "
+                  "(CPU %.2f)" % (ours_cost[0] / their_cost[0], ours_cost[1] / their_cost[1]))
+        else:
+            print("    libstdc++'s printers are not loaded here: no comparison with them")
 
 
 def lookup_cost(gdb, program, script, repeat):
