@@ -44,3 +44,21 @@ def test_the_structure_family_switch_turns_the_rule_off(program):
     disabled.assert_clean()
     for command in commands:
         assert disabled.output(command) == bare.output(command), command
+
+
+COUNT_CALLS = (
+    "script import lldb_formatters.registration as r; calls = {}; original = "
+    "r.is_structural_type; r.is_structural_type = lambda t, d=None: (calls.__setitem__("
+    "t.GetName(), calls.get(t.GetName(), 0) + 1), original(t, d))[1]")
+
+
+def test_lldb_asks_the_structural_recognizer_once_per_type():
+    """Issue 17.8: the recognizer runs per type, never per value -- LLDB keeps its answer
+    (10 000 plain structs printed twice: one call for each of the four types)."""
+    program = support.build("bench.cpp")
+    run = lldb_harness.run(program, [COUNT_CALLS, "frame variable plain_array",
+                                     "frame variable plain_array",
+                                     "script print('calls', sorted(calls.items()))"])
+    run.assert_clean()
+    calls = run.output("script print('calls', sorted(calls.items()))")
+    assert calls == ["calls [('Plain', 1), ('Plain[10000]', 1), ('float', 1), ('int', 1)]"], calls
