@@ -264,13 +264,21 @@ def _angle_numbers(result, digits, zero_angle, degree):
     enough to keep all ``digits`` (most readings: this runs for every element of a vector)."""
     rx, ry, rz = result.rotation
     middle = NOISE * result.precision.roundoff * _DEGREES_PER_RADIAN
-    outer = middle if result.gimbal_lock else middle * _outer_over_middle(result)
-    full = _POWERS_OF_TEN[digits]
-    if (middle * full > zero_angle and (ry >= middle * full or ry <= -middle * full)
-            and (rx >= outer * full or rx <= -outer * full)
-            and (rz >= outer * full or rz <= -outer * full) and rx >= -179.0 and rz >= -179.0):
-        return digits, rx, degree, digits, ry, degree, digits, rz, degree
-    return _known_numbers(result.rotation, (outer, middle, outer), digits, zero_angle, degree)
+    limit = middle * _POWERS_OF_TEN[digits]
+    if limit > zero_angle and (ry >= limit or ry <= -limit) and rx >= -179.0 and rz >= -179.0:
+        if result.gimbal_lock:
+            spread = 1.0
+        else:
+            order = result.order
+            spread = math.sin(ry * _RADIANS_PER_DEGREE) if order[0] == order[2] else \
+                math.cos(ry * _RADIANS_PER_DEGREE)
+            spread = spread if spread >= 0.0 else -spread
+        # |angle| >= outer uncertainty * 10**digits, the outer uncertainty middle / spread
+        if (rx * spread >= limit or -rx * spread >= limit) and \
+                (rz * spread >= limit or -rz * spread >= limit):
+            return digits, rx, degree, digits, ry, degree, digits, rz, degree
+    return _known_numbers(result.rotation, angle_uncertainties(result), digits, zero_angle,
+                          degree)
 
 
 _POWERS_OF_TEN = tuple(10.0 ** n for n in range(18))  # digits: at most 17
