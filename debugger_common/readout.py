@@ -202,6 +202,8 @@ def _read_kind(kind, values, order, dtype, angles):
         return read_quaternion(values, order, dtype, angles=angles)
     if kind == catalog.TRS:
         return read_trs(values, order, dtype, angles)
+    if kind == catalog.RIGID:  # a pose: a TRS of scale 1
+        return read_trs(tuple(values) + (1.0, 1.0, 1.0), order, dtype, angles)
     if kind == catalog.PLANAR:
         return decompose_planar(values, dtype)
     if kind == catalog.ROTATOR:

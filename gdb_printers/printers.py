@@ -418,12 +418,18 @@ def value_type_is_text_candidate(array_type):
 
 
 def _classify(value_type):
-    """The core's verdict on a struct, union or typedef type."""
+    """The core's verdict on a struct, union or typedef type: a typedef's own name first
+    (catalog.classify_typedef), then the type it names."""
     stripped = value_type.strip_typedefs().unqualified()
+    found = _classify_stripped(stripped)
     if value_type.code == gdb.TYPE_CODE_TYPEDEF:
-        found = catalog.classify_typedef(value_type.name, stripped.sizeof)
-        if found is not None:
-            return found
+        named = catalog.classify_typedef(value_type.name, stripped.sizeof, found)
+        if named is not None:
+            return _resolved(named, stripped)
+    return found
+
+
+def _classify_stripped(stripped):
     if stripped.code == gdb.TYPE_CODE_ARRAY:
         return array_matrix_type(stripped)
     if stripped.code not in _STRUCT_CODES:
@@ -437,10 +443,14 @@ def _classify(value_type):
     found = catalog.classify(name, stripped.sizeof)
     if found is None:
         return structure.classify(GDB_TYPES, stripped, name)
-    if found.members is not None:
-        found = catalog.resolve(found,
-                                lambda path: walker.member_offset(GDB_TYPES, stripped, path))
-    return found
+    return _resolved(found, stripped)
+
+
+def _resolved(found, stripped):
+    """``found`` with its member paths turned into offsets in ``stripped`` (catalog.resolve)."""
+    if found.members is None:
+        return found
+    return catalog.resolve(found, lambda path: walker.member_offset(GDB_TYPES, stripped, path))
 
 
 class GdbTypes:

@@ -46,10 +46,25 @@ def matrix_type_of(sbtype):
     """
     unqualified = sbtype.GetUnqualifiedType()
     canonical = unqualified.GetCanonicalType()
-    if sbtype.IsTypedefType():  # (GetUnqualifiedType() strips a typedef of an array)
-        found = catalog.classify_typedef(sbtype.GetName(), canonical.GetByteSize())
-        if found is not None:
-            return found
+    found = _canonical_matrix_type(canonical)
+    # a typedef's own name first (GetUnqualifiedType() strips a typedef of an array)
+    typedef = sbtype if sbtype.IsTypedefType() else unqualified if \
+        unqualified.IsTypedefType() else None
+    if typedef is not None:
+        named = catalog.classify_typedef(typedef.GetName(), canonical.GetByteSize(), found)
+        if named is not None:
+            found = named
+    if found is not None and found.members is not None:
+        found = catalog.resolve(found, lambda path: walker.member_offset(TYPES, canonical, path))
+    if found is not None and isinstance(found.pointer, str):
+        # read the pointer from the value's own bytes: its member's byte offset
+        offset = walker.member_offset(TYPES, canonical, found.pointer)
+        found = found._replace(pointer=offset) if offset is not None else None
+    return found
+
+
+def _canonical_matrix_type(canonical):
+    """The MatrixType of a canonical type (members still named), or None."""
     if canonical.IsArrayType():
         return array_matrix_type(canonical)
     size = canonical.GetByteSize()
@@ -57,17 +72,8 @@ def matrix_type_of(sbtype):
         known = catalog.classify(canonical.GetName(), None)
         return catalog.incomplete(known) if known is not None else None
     found = catalog.classify(canonical.GetName(), size)
-    if found is None and unqualified.IsTypedefType():
-        # a user type registered by its typedef name
-        found = catalog.classify(unqualified.GetName(), size)
     if found is None and canonical.GetTypeClass() & _STRUCT_CLASSES:
         return structure.classify(TYPES, canonical, canonical.GetName())
-    if found is not None and found.members is not None:
-        found = catalog.resolve(found, lambda path: walker.member_offset(TYPES, canonical, path))
-    if found is not None and isinstance(found.pointer, str):
-        # read the pointer from the value's own bytes: its member's byte offset
-        offset = walker.member_offset(TYPES, canonical, found.pointer)
-        found = found._replace(pointer=offset) if offset is not None else None
     return found
 
 

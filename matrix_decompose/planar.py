@@ -19,8 +19,8 @@ bottom row other than (0, 0, 1) is ``projective`` and is not taken apart.
 
 Input orders (the catalog's): six numbers m00, m10, m01, m11, m02, m12
 (cairo's xx, yx, xy, yy, x0, y0; Qt's m11, m12, m21, m22, dx, dy), nine
-with the bottom row m20, m21, m22 after them, or four: x, y, sin, cos
-(Box2D's b2Transform).
+with the bottom row m20, m21, m22 after them, four: x, y, sin, cos
+(Box2D's b2Transform), or two: sin, cos (a rotation alone, KDL's Rotation2).
 """
 
 import math
@@ -60,7 +60,9 @@ class PlanarDecomposition(Reading, namedtuple("PlanarDecomposition",
 
 
 def canonical(values):
-    """The 3x3 rows of M from the 4, 6 or 9 numbers of a 2D transform (see the module doc)."""
+    """The 3x3 rows of M from the 2, 4, 6 or 9 numbers of a 2D transform (see the module doc)."""
+    if len(values) == 2:
+        values = (0.0, 0.0) + tuple(values)
     if len(values) == 4:
         x, y, sine, cosine = values
         return ((cosine, -sine, x), (sine, cosine, y), (0.0, 0.0, 1.0))
@@ -68,7 +70,7 @@ def canonical(values):
         m00, m10, m01, m11, m02, m12 = values[:6]
         bottom = tuple(values[6:9]) if len(values) == 9 else (0.0, 0.0, 1.0)
         return ((m00, m01, m02), (m10, m11, m12), bottom)
-    raise ValueError("expected 4, 6 or 9 numbers, got %d" % len(values))
+    raise ValueError("expected 2, 4, 6 or 9 numbers, got %d" % len(values))
 
 
 def decompose_planar(values, dtype="float64"):

@@ -39,7 +39,20 @@ LIBRARIES = {
             "box2d/box2d.h": "libbox2d-dev"}),
     "cglm": ("lib_cglm.cpp", (), (), {"cglm/cglm.h": "libcglm-dev"}),
     "layouts": ("lib_layouts.cpp", (), (), {"glm/glm.hpp": "libglm-dev"}),
+    "vtk": ("lib_vtk.cpp", ("-I/usr/include/vtk-9.1",),
+            ("-lvtkCommonTransforms-9.1", "-lvtkCommonMath-9.1", "-lvtkCommonCore-9.1"),
+            {"vtk-9.1/vtkMatrix4x4.h": "libvtk9-dev"}),
+    "kdl": ("lib_kdl.cpp", (), ("-lorocos-kdl",), {"kdl/frames.hpp": "liborocos-kdl-dev"}),
+    "tf2": ("lib_tf2.cpp", (), (), {"tf2/LinearMath/Transform.h": "libtf2-dev",
+                                    "geometry_msgs/Pose.h": "libgeometry-msgs-dev",
+                                    "tf2_geometry_msgs/tf2_geometry_msgs.h":
+                                    "libtf2-geometry-msgs-dev"}),
+    "ode": ("lib_ode.cpp", (), ("-lode",), {"ode/ode.h": "libode-dev"}),
 }
+
+# flags one compiler needs for a library: g++ writes the body of a class with a vtable only
+# where the vtable is (VTK's are in its library) unless told to write it everywhere
+COMPILER_FLAGS = {("vtk", "g++"): ("-femit-class-debug-always",)}
 
 
 def missing(name):
@@ -52,7 +65,8 @@ def missing(name):
 def build(name, compiler, flags=("-g", "-O0")):
     """The compiled fixture of library ``name``."""
     source, extra, libraries, _ = LIBRARIES[name]
-    return support.build(source, compiler, tuple(flags) + tuple(extra), libraries=libraries)
+    extra = tuple(extra) + COMPILER_FLAGS.get((name, os.path.basename(compiler)), ())
+    return support.build(source, compiler, tuple(flags) + extra, libraries=libraries)
 
 
 def expectations(name):

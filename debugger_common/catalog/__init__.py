@@ -29,8 +29,8 @@ from .arrays import (ARRAY_CLASS_PATTERNS, ARRAY_FAMILY, ARRAY_MODES, ARRAY_PATT
                      decayed_array_dimensions)
 from .builtin import (BUILTIN, BUILTIN_PATTERNS, PATTERN_FAMILIES, TABLE, TYPEDEF_PATTERNS,
                       TYPEDEF_TABLE, TYPEDEFS, base_name, template_arguments)
-from .model import (DEFAULT_DEPTH, DUAL_QUATERNION, INCOMPLETE, MATRIX, PLANAR, QUATERNION, ROTATOR,
-                    SCALAR_SIZES, TRS, UNRESOLVED, MatrixType, grid, incomplete,
+from .model import (DEFAULT_DEPTH, DUAL_QUATERNION, INCOMPLETE, MATRIX, PLANAR, QUATERNION, RIGID,
+                    ROTATOR, SCALAR_SIZES, TRS, UNRESOLVED, MatrixType, grid, incomplete,
                     missing_member, quaternion_elements, resolve, unresolved)
 from .patterns import PATTERN_LIMIT, USER_NAME_LIMIT, anchored, check_pattern, compile_pattern
 from .registry import (REGISTER_KINDS, REGISTRATIONS, USER_FAMILY, CatalogCache, UserType,
@@ -127,13 +127,34 @@ def builtin_families_matching(regex) -> list:
     return [family for family in FAMILIES if family in found]
 
 
-def classify_typedef(name: str, size: int) -> Optional[MatrixType]:
-    """The MatrixType a typedef's own name tells (cglm's ``versor``, ``mat3``), or None."""
+def classify_typedef(name: str, size: int,
+                     underlying: Optional[MatrixType] = None) -> Optional[MatrixType]:
+    """The MatrixType a typedef's own name tells, or None (the type it names decides).
+
+    Asked before the typedef is stripped: a TYPEDEFS entry (cglm's ``versor``, ODE's
+    ``dMatrix3``), a built-in name when the type it names is none, or a user registration
+    of the typedef's name (``matrix register ^dMatrix4$ ...``).  ``underlying`` is the
+    MatrixType of the type the typedef names, if any: a registration shadows a catalog type
+    there, or a TYPEDEFS entry, only with --override-catalog, as for a type's own name.
+
+    >>> classify_typedef("versor", 16).family, classify_typedef("NoSuchName", 16) is None
+    ('cglm', True)
+    """
     entry = TYPEDEFS.get(name)
-    if entry is None:
-        return None
-    found = entry[1](size)
-    return found._replace(family=entry[0]) if found is not None else None
+    found = entry[1](size) if entry is not None else None
+    if found is not None:
+        found = found._replace(family=entry[0])
+    elif underlying is None:  # a struct known by its typedef's name (C's typedef struct {...} T)
+        found = _builtin(name, size)
+    in_catalog = found is not None or (underlying is not None and
+                                       underlying.family not in _READ_WITHOUT_ENTRY)
+    user = REGISTRATIONS.match(name, in_catalog)
+    return user.matrix_type if user is not None else found
+
+
+# families whose types no catalog entry names (plain arrays, structure, registrations): a
+# registration of a typedef's name is read instead of them
+_READ_WITHOUT_ENTRY = (ARRAY_FAMILY, STRUCTURE_FAMILY, USER_FAMILY)
 
 
 __all__ = [
@@ -141,7 +162,7 @@ __all__ = [
     "ARRAY_SHAPES", "BUILTIN", "BUILTIN_PATTERNS", "CatalogCache", "DEFAULT_DEPTH",
     "DUAL_QUATERNION", "FAMILIES",
     "INCOMPLETE", "MATRIX", "MatrixType", "PATTERN_FAMILIES", "PATTERN_LIMIT", "PLANAR",
-    "QUATERNION", "REGISTER_KINDS", "REGISTRATIONS", "ROTATOR", "SCALAR_SIZES",
+    "QUATERNION", "REGISTER_KINDS", "RIGID", "REGISTRATIONS", "ROTATOR", "SCALAR_SIZES",
     "STRUCTURE_FAMILY", "TABLE", "TRS", "TYPEDEF_PATTERNS", "TYPEDEF_TABLE", "TYPEDEFS",
     "UNRESOLVED", "USER_FAMILY", "USER_NAME_LIMIT", "UserType", "anchored", "array_layout",
     "array_type", "assumed_layout", "base_name", "builtin_families_matching", "builtin_family",

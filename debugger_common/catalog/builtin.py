@@ -21,8 +21,8 @@ from matrix_decompose.kinds import SHAPE_COUNTS
 from matrix_decompose.layout import COLUMN_MAJOR, ROW_MAJOR
 
 from .arrays import ARRAY_BASES, ARRAY_FAMILY, array_type
-from .model import (DUAL_QUATERNION, MATRIX, PLANAR, QUATERNION, ROTATOR, SCALAR_SIZES, TRS, MatrixType,
-                    planar_elements, quaternion_elements, strided)
+from .model import (DUAL_QUATERNION, MATRIX, PLANAR, QUATERNION, RIGID, ROTATOR, SCALAR_SIZES, TRS,
+                    MatrixType, planar_elements, quaternion_elements, strided)
 
 def base_name(name: str) -> str:
     """The name before its template arguments: "glm::mat<4, 4, float, ...>" -> "glm::mat"."""
@@ -310,6 +310,81 @@ _REAL_MATRIX3 = {36: "float", 72: "double"}
 _REAL_QUATERNION = {16: "float", 32: "double"}
 
 
+# -- VTK, Orocos KDL, ROS (tf2, geometry_msgs) and ODE: their members name the numbers --
+
+def _member_matrix(scalar, shape, layout, member):
+    """A matrix whose numbers are the array member ``member`` (VTK's ``double Element[4][4]``,
+    stored row by row: the layout is the library's, never guessed)."""
+    element = SCALAR_SIZES[scalar]
+    members = tuple((member, index * element) for index in range(SHAPE_COUNTS[shape]))
+
+    def classify(arguments, size):
+        return MatrixType(None, scalar, shape, layout, 0, MATRIX, None, members)
+    return classify
+
+
+def _member_quaternion(order, scalars, member=None):
+    """A quaternion stored in ``order``: in the array member ``member`` (vtkQuaternion's
+    ``Data``, w, x, y, z), or, ``member`` None, as members named x, y, z, w; the scalar from
+    the template argument, else from the size (``scalars``: size -> scalar)."""
+    def classify(arguments, size):
+        scalar = (_scalar(arguments[0]) if arguments else None) or scalars.get(size)
+        if scalar is None:
+            return None
+        if member is None:
+            return MatrixType(None, scalar, None, COLUMN_MAJOR, 0, QUATERNION, None,
+                              tuple((axis, 0) for axis in "wxyz"))
+        element = SCALAR_SIZES[scalar]
+        return MatrixType(None, scalar, None, COLUMN_MAJOR, 0, QUATERNION, None,
+                          tuple((member, order.index(axis) * element) for axis in "wxyz"))
+    return classify
+
+
+def _kdl_frame(arguments, size):
+    """KDL::Frame: Vector p (double data[3]), Rotation M (double data[9], row by row)."""
+    return MatrixType(None, "double", (3, 4), ROW_MAJOR, 0, MATRIX, None,
+                      tuple(("M.data", (3 * r + c) * 8) if c < 3 else ("p.data", r * 8)
+                            for r in range(3) for c in range(4)))
+
+
+def _kdl_planar(members):
+    """KDL's 2D types, in PLANAR's short orders: Frame2 x, y, sin, cos; Rotation2 sin, cos."""
+    def classify(arguments, size):
+        return MatrixType(None, "double", None, COLUMN_MAJOR, 0, PLANAR, None, members)
+    return classify
+
+
+def _rigid(translation, rotation):
+    """A pose of a point ``translation`` (x, y, z members) and a quaternion ``rotation``
+    (x, y, z, w members), in double (ROS messages)."""
+    members = tuple(("%s.%s" % (translation, axis), 0) for axis in "xyz") + \
+        tuple(("%s.%s" % (rotation, axis), 0) for axis in "wxyz")
+
+    def classify(arguments, size):
+        return MatrixType(None, "double", None, COLUMN_MAJOR, 0, RIGID, None, members)
+    return classify
+
+
+def _ode_rotation(size):
+    """ODE's dMatrix3: dReal[12], three rows of four, the fourth of each row padding (no
+    translation): a row-major 3x3 whose rows are four scalars apart."""
+    scalar = {48: "float", 96: "double"}.get(size)
+    if scalar is None:
+        return None
+    element = SCALAR_SIZES[scalar]
+    return strided(None, scalar, (3, 3), ROW_MAJOR, 4 * element, element)
+
+
+def _ode_quaternion(size):
+    """ODE's dQuaternion: dReal[4], w, x, y, z."""
+    scalar = _REAL_QUATERNION.get(size)
+    if scalar is None:
+        return None
+    return MatrixType(None, scalar, None, COLUMN_MAJOR, 0, QUATERNION,
+                      quaternion_elements("wxyz", scalar))
+
+
+
 
 
 # family -> {base name -> classifier(template arguments, byte size)}
@@ -391,6 +466,29 @@ TABLE = {
     },
     # std::array<float, 16> and the like: read with the plain arrays' options
     ARRAY_FAMILY: {base: _std_array for base in ARRAY_BASES},
+    "vtk": {
+        "vtkMatrix4x4": _member_matrix("double", (4, 4), ROW_MAJOR, "Element"),
+        "vtkMatrix3x3": _member_matrix("double", (3, 3), ROW_MAJOR, "Element"),
+        "vtkQuaternion": _member_quaternion("wxyz", {}, "Data"),
+        "vtkQuaternionf": _member_quaternion("wxyz", {16: "float"}, "Data"),
+        "vtkQuaterniond": _member_quaternion("wxyz", {32: "double"}, "Data"),
+    },
+    "kdl": {
+        "KDL::Frame": _kdl_frame,
+        "KDL::Rotation": _matrix_at((3, 3), ROW_MAJOR, {72: "double", None: "double"}),
+        "KDL::Frame2": _kdl_planar((("p.data", 0), ("p.data", 8), ("M.s", 0), ("M.c", 0))),
+        "KDL::Rotation2": _kdl_planar((("s", 0), ("c", 0))),
+    },
+    "tf2": {  # Bullet's LinearMath, in tf2Scalar (double)
+        "tf2::Matrix3x3": _bullet_matrix3x3,
+        "tf2::Transform": _bullet_transform,
+        "tf2::Quaternion": _quaternion("xyzw", _REAL_QUATERNION),
+    },
+    "ros": {  # geometry_msgs: Pose_<Allocator> and the others, in double
+        "geometry_msgs::Pose_": _rigid("position", "orientation"),
+        "geometry_msgs::Transform_": _rigid("translation", "rotation"),
+        "geometry_msgs::Quaternion_": _member_quaternion("xyzw", {32: "double"}),
+    },
 }
 
 # family -> {typedef name -> classifier(byte size)}: typedef names that say more than the
@@ -404,6 +502,9 @@ TYPEDEF_TABLE = {
         "mat3": lambda size: MatrixType(None, "float", (3, 3), COLUMN_MAJOR, 0)
         if size == 36 else None,
     },
+    # dMatrix4 has no entry: ODE fixes no layout for it (no ODE function builds one), so it
+    # reads as the plain dReal[16] it is, the numbers deciding and the summary saying so
+    "ode": {"dMatrix3": _ode_rotation, "dQuaternion": _ode_quaternion},
 }
 
 

@@ -17,7 +17,10 @@ and their element order:
 ``trs``        translation x, y, z; rotation quaternion w, x, y, z; scale x, y, z;
 ``2d``         a 2D affine: m00, m10, m01, m11, m02, m12 (cairo's order), and
                optionally the bottom row m20, m21, m22; or x, y, sin, cos (Box2D);
+               or sin, cos (a rotation alone: KDL's Rotation2);
 ``rotator``    Unreal's FRotator: pitch, yaw, roll in degrees;
+``rigid``      a pose: translation x, y, z; rotation quaternion w, x, y, z (scale 1 --
+               ROS geometry_msgs' Pose and Transform);
 ``dual-quaternion`` a rigid transform as a unit dual quaternion: real w, x, y, z (the
                rotation), then dual w, x, y, z (the translation, t = 2 dual conj(real));
 ``incomplete`` a type the debugger knows by name only (no body in the debug info);
@@ -41,6 +44,7 @@ SCALAR_SIZES = {"float": 4, "double": 8}
 MATRIX, QUATERNION, TRS, PLANAR, ROTATOR, INCOMPLETE, UNRESOLVED = (
     "matrix", "quaternion", "trs", "2d", "rotator", "incomplete", "unresolved")
 DUAL_QUATERNION = "dual-quaternion"  # real w, x, y, z, then dual w, x, y, z
+RIGID = "rigid"  # translation x, y, z, then rotation w, x, y, z
 # clip-space depth of the projections each family's own builders write
 DEFAULT_DEPTH = {"directx": "d3d", "unreal": "d3d", "irrlicht": "d3d"}
 USER = "user"  # the family of user registrations (registry.USER_FAMILY)
@@ -196,7 +200,7 @@ def incomplete(matrix_type: MatrixType) -> MatrixType:
 
 
 __all__ = ["SCALAR_SIZES", "MATRIX", "QUATERNION", "TRS", "PLANAR", "ROTATOR", "INCOMPLETE",
-           "DUAL_QUATERNION",
+           "DUAL_QUATERNION", "RIGID",
            "UNRESOLVED", "DEFAULT_DEPTH", "MatrixType", "grid", "strided", "quaternion_elements",
            "PLANAR_PLACES", "planar_elements",
            "resolve", "missing_member", "unresolved", "incomplete", "COLUMN_MAJOR", "ROW_MAJOR",

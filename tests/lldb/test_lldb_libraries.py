@@ -2,6 +2,8 @@
 value, inside a struct, through a pointer and in a std::vector; and the marker for a type
 whose body clang's default debug info leaves out."""
 
+import re
+
 import pytest
 
 import lldb_harness
@@ -28,11 +30,19 @@ def library(request):
     return request.param, _library(request.param)
 
 
+# typedef'd arrays the fixtures show (cglm's mat4, ODE's dMatrix4): their line shows LLDB's own
+# children after the summary, as plain float[16] do
+ARRAY_TYPEDEFS = ("(mat4)", "(dMatrix4)", "(std::array<")
+
+
 def _shown(line):
-    """``name = summary`` of a value line; arrays (cglm's mat4, std::array) keep their own
-    children after the summary, as plain float[16] do, so their line ends in " {"."""
+    """``name = summary`` of a value line; arrays keep their own children after the summary,
+    so their line ends in " {"; LLDB writes a reference's address before its summary (VTK's
+    matrices, vtkObjects, are held by reference)."""
     text = value_line(line)
-    array = line.startswith(("(mat4)", "(std::array<")) or line.split(")")[0].endswith("]")
+    array = line.startswith(ARRAY_TYPEDEFS) or line.split(")")[0].endswith("]")
+    if line.split(")")[0].endswith("&"):
+        text = re.sub(r" = 0x[0-9a-f]+ ", " = ", text, count=1)
     return text[:-2] if array and text.endswith(" {") else text
 
 
