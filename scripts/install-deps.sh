@@ -10,6 +10,9 @@ if [ "${1:-}" = "--test" ]; then
     # the libraries whose real headers the per-library fixtures (tests/fixtures/lib_*.cpp) build on
     packages+=(qtbase5-dev libassimp-dev libbullet-dev libopenscenegraph-dev libogre-1.12-dev
                libirrlicht-dev libopencv-core-dev libsfml-dev libcglm-dev libcairo2-dev libbox2d-dev)
+    # VTK, Orocos KDL, ROS tf2 and geometry_msgs (with tf2_geometry_msgs' toMsg), ODE
+    packages+=(libvtk9-dev liborocos-kdl-dev libtf2-dev libgeometry-msgs-dev libtf2-geometry-msgs-dev
+               libode-dev)
     # the VS Code test (tests/vscode): Chromium, and Kerberos headers for code-server's build
     packages+=(chromium libkrb5-dev)
     # bench/bench_core.py's oracles in the Python GDB and LLDB embed

@@ -211,6 +211,34 @@ def test_typedef_names_and_std_array():
     assert catalog.classify("std::array<std::array<float, 4>, 4>", 64).scalar == "float"
 
 
+def test_a_registration_of_a_typedef_name_shadows_no_catalog_reading_unasked():
+    plain = catalog.array_type("double", (16,))
+    known = catalog.classify("KDL::Rotation", 72)
+    try:
+        catalog.register_user_type("^dMatrix4$", layout="row-major", scalar="double")
+        catalog.register_user_type("^dMatrix3$", shape=(3, 3), scalar="double")
+        catalog.register_user_type("^Rot$", shape=(3, 3), scalar="double")
+        assert catalog.classify_typedef("dMatrix4", 128, plain).layout == "row-major"
+        assert catalog.classify_typedef("dMatrix3", 96, None).family == "ode"  # the catalog's
+        assert catalog.classify_typedef("Rot", 72, known) is None  # KDL::Rotation's reading
+        catalog.register_user_type("^dMatrix3$", shape=(3, 3), scalar="double",
+                                   overrides=True)
+        assert catalog.classify_typedef("dMatrix3", 96, None).family == "user"
+    finally:
+        catalog.clear_user_types()
+    assert catalog.classify_typedef("dMatrix4", 128, plain) is None  # a plain array, then
+
+
+def test_a_pose_and_a_lone_2d_turn_read_from_their_parts():
+    half = math.sqrt(0.5)
+    pose = catalog.MatrixType("ros", "double", None, "column-major", 0, catalog.RIGID,
+                              tuple(range(0, 56, 8)))
+    data = struct.pack("=7d", 1, 2, 3, half, 0, 0, half)  # a quarter turn about z
+    assert readout.summary_or_marker(pose, data) == "T=(1, 2, 3) R[xyz]=(0°, 0°, 90°) S=(1, 1, 1)"
+    sine, cosine = math.sin(math.radians(-45)), math.cos(math.radians(-45))
+    assert decompose_planar((sine, cosine)).summary() == "T=(0, 0) R=-45° S=(1, 1)"
+
+
 def test_quantities_of_the_new_kinds():
     quaternion = catalog.classify("Ogre::Quaternion", 16)
     half = math.sqrt(0.5)

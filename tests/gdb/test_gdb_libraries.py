@@ -123,3 +123,34 @@ def test_a_type_without_its_body_says_so(gdb):
     assert history(lines) == {1: marker, 2: "0"}
     assert marker in lines
     assert not NO_TRACEBACK.search(errors)
+
+
+def test_a_registration_matches_a_typedef_name(gdb):
+    """ODE fixes no layout for dMatrix4 (a dReal[16]): registering the typedef's name gives
+    it one, where the array's numbers fit both; a typedef the catalog reads keeps its reading
+    (dMatrix3) unless the registration overrides it."""
+    if libraries.missing("ode"):
+        pytest.skip("ODE headers not installed (apt-get install libode-dev)")
+    program = libraries.build("ode", "g++")
+    expected = dict(libraries.expectations("ode"))
+    shown, errors, lines = printed(gdb, program, ["turned", "placed", "basis"], prelude=[
+        "matrix register ^dMatrix4$ --layout row-major --scalar double",
+        "matrix register ^dMatrix3$ --shape 3x3 --scalar double"])
+    # spin turns 30 degrees about z; ODE names the 4x4's elements row by row (dM4E_XO: row x,
+    # the origin's column)
+    assert shown == ["T=(0, 0, 0) R[xyz]=(0°, 0°, 30°) S=(1, 1, 1)", expected["placed"],
+                     expected["basis"]]
+    assert not NO_TRACEBACK.search(errors)
+
+
+def test_a_vtk_transform_reads_through_its_matrix_once_updated(gdb):
+    """vtkTransform has no entry: its Matrix is a cache that Update() refreshes, so before
+    it, after RotateZ(30), it still holds the identity (what the README says to do)."""
+    if libraries.missing("vtk"):
+        pytest.skip("VTK headers not installed (apt-get install libvtk9-dev)")
+    program = libraries.build("vtk", "g++")
+    lines, errors = run(gdb, program, STOP + [
+        "print *pending->Matrix", "call pending->Update()", "print *pending->Matrix"])
+    assert history(lines) == {1: "T=(0, 0, 0) R[xyz]=(0°, 0°, 0°) S=(1, 1, 1)",
+                              2: "T=(0, 0, 0) R[xyz]=(0°, 0°, 30°) S=(1, 1, 1)"}
+    assert not NO_TRACEBACK.search(errors)

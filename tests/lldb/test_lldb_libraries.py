@@ -136,3 +136,33 @@ def test_a_quaternion_reads_in_the_order_set():
     run = lldb_harness.run(program, ["matrix set order YXZ", "frame variable euler"])
     run.assert_clean()
     assert value_line(run.first("frame variable euler")) == "euler = R[YXZ]=(20°, 10°, 30°)"
+
+
+def test_a_registration_matches_a_typedef_name():
+    """ODE fixes no layout for dMatrix4 (a dReal[16]): registering the typedef's name gives
+    it one, where the array's numbers fit both; a typedef the catalog reads keeps its reading
+    (dMatrix3) unless the registration overrides it."""
+    program = _library("ode")
+    expected = dict(libraries.expectations("ode"))
+    commands = ["frame variable turned", "frame variable placed", "frame variable basis"]
+    run = lldb_harness.run(program, [
+        "matrix register ^dMatrix4$ --layout row-major --scalar double",
+        "matrix register ^dMatrix3$ --shape 3x3 --scalar double"] + commands)
+    run.assert_clean()
+    # spin turns 30 degrees about z; ODE names the 4x4's elements row by row (dM4E_XO: row x,
+    # the origin's column)
+    assert [_shown(run.first(command)) for command in commands] == [
+        "turned = T=(0, 0, 0) R[xyz]=(0°, 0°, 30°) S=(1, 1, 1)",
+        "placed = " + expected["placed"], "basis = " + expected["basis"]]
+
+
+def test_a_vtk_transform_reads_through_its_matrix_once_updated():
+    """vtkTransform has no entry: its Matrix is a cache that Update() refreshes, so before
+    it, after RotateZ(30), it still holds the identity (what the README says to do)."""
+    program = _library("vtk")
+    matrix = "frame variable *pending->Matrix"
+    run = lldb_harness.run(program, [matrix, "expr pending->Update()", matrix])
+    run.assert_clean()
+    assert [value_line(run.first(matrix, occurrence)) for occurrence in (0, 1)] == [
+        "*pending->Matrix = T=(0, 0, 0) R[xyz]=(0°, 0°, 0°) S=(1, 1, 1)",
+        "*pending->Matrix = T=(0, 0, 0) R[xyz]=(0°, 0°, 30°) S=(1, 1, 1)"]
