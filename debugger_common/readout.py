@@ -215,10 +215,14 @@ def _read_kind(kind, values, order, dtype, angles):
 
 
 INCOMPLETE_MESSAGE = "incomplete type: build with -fstandalone-debug"  # clang's hint
-INCOMPLETE_DECLARED = "incomplete type: only declared in this program (no definition in its " \
-    "debug info)"  # g++ writes every definition it compiles
+# g++ writes every definition it compiles, except a class with a vtable, whose body it writes
+# only where the vtable is (VTK's classes: in the library) unless -femit-class-debug-always
+INCOMPLETE_DECLARED = "incomplete type: no definition in its debug info (g++ writes a class " \
+    "with a vtable only where its vtable is: build with -femit-class-debug-always; else the " \
+    "program only declares it)"
 INCOMPLETE_UNKNOWN = "incomplete type: its definition is not in the debug info (clang: build " \
-    "with -fstandalone-debug; g++: it is only declared in this program)"
+    "with -fstandalone-debug; g++: build with -femit-class-debug-always, or it is only " \
+    "declared in this program)"
 
 _CLANG = re.compile(r"\bclang version\b")
 _GCC = re.compile(r"^GNU (?:C|C\+\+|Fortran|Objective)")
@@ -238,8 +242,9 @@ def compiler(producers):
 def incomplete_message(producers=()):
     """The incomplete-type marker text with the hint for the compiler that wrote the debug
     info: clang leaves out the bodies of classes whose key function is elsewhere
-    (-fno-standalone-debug); g++ writes every definition it compiles, so there the type is
-    only declared."""
+    (-fno-standalone-debug); g++ writes every definition it compiles but those of classes
+    whose vtable is elsewhere (without -femit-class-debug-always), so there the type has a
+    vtable in a library, or is only declared."""
     return {"clang": INCOMPLETE_MESSAGE, "g++": INCOMPLETE_DECLARED}.get(
         compiler(producers), INCOMPLETE_UNKNOWN)
 

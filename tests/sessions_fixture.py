@@ -16,6 +16,7 @@ import time
 import pytest
 
 import support
+from debugger_common import readout
 
 SOURCE = "sessions.cpp"
 KEPT_COUNT = 1024  # kept_out: matrices in MADV_DONTDUMP pages
@@ -223,8 +224,7 @@ def wait_listening(port, timeout=30):
 
 
 DECLARED_HINTS = {
-    "g++": "<matrix: incomplete type: only declared in this program (no definition in its "
-           "debug info)>",
+    "g++": "<matrix: %s>" % readout.INCOMPLETE_DECLARED,
     "clang++": "<matrix: incomplete type: build with -fstandalone-debug>"}
 
 

@@ -233,9 +233,12 @@ def test_an_element_type_only_declared_is_the_incomplete_marker():
 @pytest.mark.parametrize("producers, expected", [
     (["Debian clang version 14.0.6"], "incomplete type: build with -fstandalone-debug"),
     (["GNU C++17 12.2.0 -mtune=generic -march=x86-64 -g -O0"],
-     "incomplete type: only declared in this program (no definition in its debug info)"),
-    (["GNU C17 12.2.0", "GNU C++17 12.2.0"], "incomplete type: only declared in this program "
-     "(no definition in its debug info)"),
+     "incomplete type: no definition in its debug info (g++ writes a class with a vtable only "
+     "where its vtable is: build with -femit-class-debug-always; else the program only "
+     "declares it)"),
+    (["GNU C17 12.2.0", "GNU C++17 12.2.0"], "incomplete type: no definition in its debug info "
+     "(g++ writes a class with a vtable only where its vtable is: build with "
+     "-femit-class-debug-always; else the program only declares it)"),
     (["clang version 16.0.6", "GNU C++17 12.2.0"], None),  # both: each one's cause
     ([], None), (["rustc version 1.63.0"], None)])
 def test_the_incomplete_hint_follows_the_producer(producers, expected):

@@ -154,3 +154,20 @@ def test_a_vtk_transform_reads_through_its_matrix_once_updated(gdb):
     assert history(lines) == {1: "T=(0, 0, 0) R[xyz]=(0°, 0°, 0°) S=(1, 1, 1)",
                               2: "T=(0, 0, 0) R[xyz]=(0°, 0°, 30°) S=(1, 1, 1)"}
     assert not NO_TRACEBACK.search(errors)
+
+
+def test_a_class_whose_vtable_is_in_its_library_names_gs_flag(gdb):
+    """g++ writes VTK's classes (their vtables are in libvtkCommon*) only with
+    -femit-class-debug-always: without it the marker says so, and with it (the other tests'
+    build) they read."""
+    if libraries.missing("vtk"):
+        pytest.skip("VTK headers not installed (apt-get install libvtk9-dev)")
+    source, extra, linked, _ = libraries.LIBRARIES["vtk"]
+    program = libraries.support.build(source, "g++", ("-g", "-O0") + tuple(extra),
+                                      libraries=linked)
+    shown, errors, _ = printed(gdb, program, ["world", "turn"])
+    assert shown == ["<matrix: incomplete type: no definition in its debug info (g++ writes a "
+                     "class with a vtable only where its vtable is: build with "
+                     "-femit-class-debug-always; else the program only declares it)>",
+                     dict(libraries.expectations("vtk"))["turn"]]
+    assert not NO_TRACEBACK.search(errors)
