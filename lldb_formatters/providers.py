@@ -109,6 +109,13 @@ class LldbTypes:
         return sbtype.GetByteSize()
 
     def target(self, sbtype):
+        # the type's own pointee or element keeps its typedef's name (ODE's dMatrix3 *, a
+        # dMatrix3[4]), which the catalog may read; the canonical type's has lost it, and so
+        # has the unqualified type's (LLDB 16: dMatrix3 * -> dReal[12])
+        if sbtype.IsPointerType():
+            return sbtype.GetPointeeType()
+        if sbtype.IsArrayType():
+            return sbtype.GetArrayElementType()
         canonical = sbtype.GetCanonicalType()
         if canonical.IsPointerType():
             return canonical.GetPointeeType()

@@ -171,3 +171,20 @@ def test_a_class_whose_vtable_is_in_its_library_names_gs_flag(gdb):
                      "-femit-class-debug-always; else the program only declares it)>",
                      dict(libraries.expectations("vtk"))["turn"]]
     assert not NO_TRACEBACK.search(errors)
+
+
+def test_matrix_scan_reads_typedefd_arrays_by_their_name(gdb):
+    """A pointer to a dMatrix3 and an array of them: the element type keeps its typedef's
+    name, which says how the dReal[12] reads.  g++ writes `dMatrix3 rotations[2]` as a
+    dReal[2][12] (the typedef's name is not in its debug info): a cast names it."""
+    if libraries.missing("ode"):
+        pytest.skip("ODE headers not installed (apt-get install libode-dev)")
+    program = libraries.build("ode", "g++")
+    lines, errors = run(gdb, program, STOP + ["matrix scan through --count 1",
+                                              "matrix scan (dMatrix3 *)rotations --count 2"])
+    found = [line.split(", numpy")[0] for line in lines if line.startswith("matrix scan")]
+    assert found == ["matrix scan through: 1 elements of dMatrix3 (float64, row-major)",
+                     "matrix scan (dMatrix3 *)rotations: 2 elements of dMatrix3 (float64, "
+                     "row-major)"]
+    assert "  rotation[xyz]  min (0°, 0°, 30°)  max (10°, 20°, 30°)" in lines
+    assert not NO_TRACEBACK.search(errors)

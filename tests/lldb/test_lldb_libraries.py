@@ -166,3 +166,20 @@ def test_a_vtk_transform_reads_through_its_matrix_once_updated():
     assert [value_line(run.first(matrix, occurrence)) for occurrence in (0, 1)] == [
         "*pending->Matrix = T=(0, 0, 0) R[xyz]=(0°, 0°, 0°) S=(1, 1, 1)",
         "*pending->Matrix = T=(0, 0, 0) R[xyz]=(0°, 0°, 30°) S=(1, 1, 1)"]
+
+
+def test_matrix_scan_reads_typedefd_arrays_by_their_name():
+    """A pointer to a dMatrix3 and an array of them: the element type keeps its typedef's
+    name, which says how the dReal[12] reads."""
+    program = _library("ode")
+    commands = ["matrix scan through --count 1", "matrix scan rotations"]
+    run = lldb_harness.run(program, commands)
+    run.assert_clean()
+    through, rotations = (run.output(command) for command in commands)
+    # (", numpy N" follows where the debugger's Python has numpy: LLDB 23's)
+    assert through[0].split(", numpy")[0] == \
+        "matrix scan through: 1 elements of dMatrix3 (float64, row-major)"
+    assert "  rotation[xyz]  min (10°, 20°, 30°)  max (10°, 20°, 30°)" in through
+    assert rotations[0].split(", numpy")[0] == \
+        "matrix scan rotations: 2 elements of dMatrix3 (float64, row-major)"
+    assert "  rotation[xyz]  min (0°, 0°, 30°)  max (10°, 20°, 30°)" in rotations
