@@ -484,7 +484,7 @@ TABLE = {
         "tf2::Transform": _bullet_transform,
         "tf2::Quaternion": _quaternion("xyzw", _REAL_QUATERNION),
     },
-    "ros": {  # geometry_msgs: Pose_<Allocator> and the others, in double
+    "geometry_msgs": {  # ROS messages: Pose_<Allocator> and the others, in double
         "geometry_msgs::Pose_": _rigid("position", "orientation"),
         "geometry_msgs::Transform_": _rigid("translation", "rotation"),
         "geometry_msgs::Quaternion_": _member_quaternion("xyzw", {32: "double"}),

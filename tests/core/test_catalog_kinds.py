@@ -231,7 +231,7 @@ def test_a_registration_of_a_typedef_name_shadows_no_catalog_reading_unasked():
 
 def test_a_pose_and_a_lone_2d_turn_read_from_their_parts():
     half = math.sqrt(0.5)
-    pose = catalog.MatrixType("ros", "double", None, "column-major", 0, catalog.RIGID,
+    pose = catalog.MatrixType("geometry_msgs", "double", None, "column-major", 0, catalog.RIGID,
                               tuple(range(0, 56, 8)))
     data = struct.pack("=7d", 1, 2, 3, half, 0, 0, half)  # a quarter turn about z
     assert readout.summary_or_marker(pose, data) == "T=(1, 2, 3) R[xyz]=(0°, 0°, 90°) S=(1, 1, 1)"
