@@ -2,6 +2,8 @@
 value, inside a struct, through a pointer and in a std::vector; and the marker for a type
 whose body clang's default debug info leaves out."""
 
+import re
+
 import pytest
 
 import lldb_harness
@@ -28,11 +30,19 @@ def library(request):
     return request.param, _library(request.param)
 
 
+# typedef'd arrays the fixtures show (cglm's mat4, ODE's dMatrix4): their line shows LLDB's own
+# children after the summary, as plain float[16] do
+ARRAY_TYPEDEFS = ("(mat4)", "(dMatrix4)", "(std::array<")
+
+
 def _shown(line):
-    """``name = summary`` of a value line; arrays (cglm's mat4, std::array) keep their own
-    children after the summary, as plain float[16] do, so their line ends in " {"."""
+    """``name = summary`` of a value line; arrays keep their own children after the summary,
+    so their line ends in " {"; LLDB writes a reference's address before its summary (VTK's
+    matrices, vtkObjects, are held by reference)."""
     text = value_line(line)
-    array = line.startswith(("(mat4)", "(std::array<")) or line.split(")")[0].endswith("]")
+    array = line.startswith(ARRAY_TYPEDEFS) or line.split(")")[0].endswith("]")
+    if line.split(")")[0].endswith("&"):
+        text = re.sub(r" = 0x[0-9a-f]+ ", " = ", text, count=1)
     return text[:-2] if array and text.endswith(" {") else text
 
 
@@ -126,3 +136,50 @@ def test_a_quaternion_reads_in_the_order_set():
     run = lldb_harness.run(program, ["matrix set order YXZ", "frame variable euler"])
     run.assert_clean()
     assert value_line(run.first("frame variable euler")) == "euler = R[YXZ]=(20°, 10°, 30°)"
+
+
+def test_a_registration_matches_a_typedef_name():
+    """ODE fixes no layout for dMatrix4 (a dReal[16]): registering the typedef's name gives
+    it one, where the array's numbers fit both; a typedef the catalog reads keeps its reading
+    (dMatrix3) unless the registration overrides it."""
+    program = _library("ode")
+    expected = dict(libraries.expectations("ode"))
+    commands = ["frame variable turned", "frame variable placed", "frame variable basis"]
+    run = lldb_harness.run(program, [
+        "matrix register ^dMatrix4$ --layout row-major --scalar double",
+        "matrix register ^dMatrix3$ --shape 3x3 --scalar double"] + commands)
+    run.assert_clean()
+    # spin turns 30 degrees about z; ODE names the 4x4's elements row by row (dM4E_XO: row x,
+    # the origin's column)
+    assert [_shown(run.first(command)) for command in commands] == [
+        "turned = T=(0, 0, 0) R[xyz]=(0°, 0°, 30°) S=(1, 1, 1)",
+        "placed = " + expected["placed"], "basis = " + expected["basis"]]
+
+
+def test_a_vtk_transform_reads_through_its_matrix_once_updated():
+    """vtkTransform has no entry: its Matrix is a cache that Update() refreshes, so before
+    it, after RotateZ(30), it still holds the identity (what the README says to do)."""
+    program = _library("vtk")
+    matrix = "frame variable *pending->Matrix"
+    run = lldb_harness.run(program, [matrix, "expr pending->Update()", matrix])
+    run.assert_clean()
+    assert [value_line(run.first(matrix, occurrence)) for occurrence in (0, 1)] == [
+        "*pending->Matrix = T=(0, 0, 0) R[xyz]=(0°, 0°, 0°) S=(1, 1, 1)",
+        "*pending->Matrix = T=(0, 0, 0) R[xyz]=(0°, 0°, 30°) S=(1, 1, 1)"]
+
+
+def test_matrix_scan_reads_typedefd_arrays_by_their_name():
+    """A pointer to a dMatrix3 and an array of them: the element type keeps its typedef's
+    name, which says how the dReal[12] reads."""
+    program = _library("ode")
+    commands = ["matrix scan through --count 1", "matrix scan rotations"]
+    run = lldb_harness.run(program, commands)
+    run.assert_clean()
+    through, rotations = (run.output(command) for command in commands)
+    # (", numpy N" follows where the debugger's Python has numpy: LLDB 23's)
+    assert through[0].split(", numpy")[0] == \
+        "matrix scan through: 1 elements of dMatrix3 (float64, row-major)"
+    assert "  rotation[xyz]  min (10°, 20°, 30°)  max (10°, 20°, 30°)" in through
+    assert rotations[0].split(", numpy")[0] == \
+        "matrix scan rotations: 2 elements of dMatrix3 (float64, row-major)"
+    assert "  rotation[xyz]  min (0°, 0°, 30°)  max (10°, 20°, 30°)" in rotations
