@@ -167,8 +167,8 @@ class RegisterCommand(gdb.Command):
 
 Usage: matrix register REGEX [--layout column-major|row-major] [--scalar float|double] [--offset N]
                        [--override-catalog]
-Every type whose whole name (unqualified, typedefs stripped) REGEX matches --
-^...$ is added where missing -- is shown as 16 scalars starting N bytes into
+Every type whose whole name (unqualified, typedefs stripped; or a typedef's own
+name) REGEX matches -- ^...$ is added where missing -- is shown as 16 scalars starting N bytes into
 the value; a catalog type keeps its reading unless --override-catalog.  Lines
 like this in .matrix-types (current directory, when auto-load safe-path
 covers it), in the file $MATRIX_TYPES_FILE names, or in a file given to
