@@ -11,6 +11,7 @@ import re
 
 import pytest
 
+from glm_oracle import glm_matrices  # noqa: F401 (fixture)
 from matrix_decompose.decomposition import decompose
 
 np = pytest.importorskip("numpy", reason="numpy builds the float32 scenes")
@@ -91,10 +92,35 @@ def _cases():
     return [_scene(rng) for _ in range(SCENES)]
 
 
+def _glm_cases(glm_matrices):
+    """Held-out scenes built by glm itself (float): translate . rotate z . rotate y . rotate x
+    . scale, glm's post-multiplying calls, so extrinsic xyz angles (x, y, z)."""
+    rng = random.Random(SEED + 2)
+    scenes = []
+    for _ in range(SCENES):
+        angles = (_angle(rng), rng.uniform(-80, 80), _angle(rng))
+        scenes.append(("f translate %r %r %r rotate %r 0 0 1 rotate %r 0 1 0 rotate %r 1 0 0 "
+                       "scale %r %r %r" % (tuple(rng.uniform(-100, 100) for _ in range(3))
+                                           + angles[::-1]
+                                           + tuple(rng.uniform(0.5, 4) for _ in range(3))),
+                       angles))
+    built = glm_matrices([line for line, _ in scenes])
+    return [(np.array(flat, dtype=np.float32).reshape(4, 4).T, angles, (0.0, 0.0, 0.0))
+            for flat, (_, angles) in zip(built, scenes)]
+
+
 def test_every_printed_digit_is_above_the_spread_and_true():
+    _check_scenes(_cases())
+
+
+def test_held_out_glm_scenes_print_only_true_digits(glm_matrices):
+    _check_scenes(_glm_cases(glm_matrices))
+
+
+def _check_scenes(scenes):
     rng = random.Random(SEED + 1)
     checked = reduced = 0
-    for rows, angles, shear in _cases():
+    for rows, angles, shear in scenes:
         reading = _read(rows)
         if reading.gimbal_lock or reading.kind != "affine":
             continue
