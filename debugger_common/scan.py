@@ -266,17 +266,8 @@ def scan(matrix_type, read, address, count, stride, settings, limit=5, listed=No
     """
     check_container(address, count, stride)
     numpy, reason = numpy_or_reason() if use_numpy else (None, "switched off")
-    result = Scan(count, limit, listed, settings.precision, ascii_output(settings))
-    if on_chunk is not None:
-        result.records = []
-        result.has_translation = matrix_type.kind != catalog.MATRIX or \
-            matrix_type.shape != (3, 3)
-        result.float32 = matrix_type.scalar == "float"
-    if numpy is not None:
-        result.engine = "numpy " + numpy.__version__
-    else:
-        result.notes.append("numpy is not importable in this debugger's Python (%s): "
-                            "pure-Python scan" % reason)
+    result = _new_scan(matrix_type, count, limit, listed, settings, numpy, reason,
+                       on_chunk is not None)
     span = matrix_type.bytes_needed
     per_chunk = max(1, min(CHUNK_ELEMENTS, (CHUNK_BYTES - span) // stride + 1))
     started = last_report = clock()
@@ -291,20 +282,12 @@ def scan(matrix_type, read, address, count, stride, settings, limit=5, listed=No
             start = address + index * stride
             data = _read(read, start, (n - 1) * stride + span)
             if data is None:
-                readable = _readable_prefix(read, start, n, stride, span)
-                if readable == n:  # it read this time
+                after = _around_unreadable(result, matrix_type, state, settings, numpy, read,
+                                           address, index, n, count, stride,
+                                           per_chunk if on_chunk is not None else None)
+                if after == index:  # it read this time
                     continue
-                if readable:
-                    _chunk(result, matrix_type, state, settings, numpy, index, readable,
-                           _read(read, start, (readable - 1) * stride + span), stride)
-                    index += readable
-                bad = _unreadable_run(read, address, index, count, stride, span)
-                if on_chunk is not None:  # records: one chunk's worth at a time
-                    bad = min(bad, per_chunk - readable)
-                result.add_run(index, bad, UNREADABLE, lambda position: "cannot read %d bytes "
-                               "at 0x%x" % (span, address + position * stride))
-                index += bad
-                result.done = index
+                index = result.done = after
                 _hand_over(result, on_chunk)
                 continue
             _chunk(result, matrix_type, state, settings, numpy, index, n, data, stride)
@@ -325,6 +308,44 @@ def scan(matrix_type, read, address, count, stride, settings, limit=5, listed=No
     result.layout = state["layout"]
     result.plain = matrix_type.layout is None
     return result
+
+
+def _new_scan(matrix_type, count, limit, listed, settings, numpy, reason, with_records):
+    """The empty Scan, with the engine it will use said (and where its records go)."""
+    result = Scan(count, limit, listed, settings.precision, ascii_output(settings))
+    if with_records:
+        result.records = []
+        result.has_translation = matrix_type.kind != catalog.MATRIX or \
+            matrix_type.shape != (3, 3)
+        result.float32 = matrix_type.scalar == "float"
+    if numpy is not None:
+        result.engine = "numpy " + numpy.__version__
+    else:
+        result.notes.append("numpy is not importable in this debugger's Python (%s): "
+                            "pure-Python scan" % reason)
+    return result
+
+
+def _around_unreadable(result, matrix_type, state, settings, numpy, read, address, index, n,
+                       count, stride, per_chunk):
+    """A chunk of ``n`` elements from ``index`` that could not be read whole: its readable
+    start scanned, then the run of unreadable elements after it counted (at most the rest of
+    one chunk when records are kept: ``per_chunk``); the index after them."""
+    span = matrix_type.bytes_needed
+    start = address + index * stride
+    readable = _readable_prefix(read, start, n, stride, span)
+    if readable == n:  # it read this time
+        return index
+    if readable:
+        _chunk(result, matrix_type, state, settings, numpy, index, readable,
+               _read(read, start, (readable - 1) * stride + span), stride)
+        index += readable
+    bad = _unreadable_run(read, address, index, count, stride, span)
+    if per_chunk is not None:  # records: one chunk's worth at a time
+        bad = min(bad, per_chunk - readable)
+    result.add_run(index, bad, UNREADABLE, lambda position: "cannot read %d bytes "
+                   "at 0x%x" % (span, address + position * stride))
+    return index + bad
 
 
 _FLOAT32 = struct.Struct("=f")
@@ -400,6 +421,23 @@ def _unreadable_run(read, address, index, count, stride, span):
     return low - index
 
 
+def _count_sure(result, batch, n):
+    """Count the elements of ``batch`` (of ``n``) numpy took apart for sure -- every one is
+    affine, counted at once and taken one by one only when shown -- into the kinds and the
+    ranges."""
+    sure = batch.sure
+    count = int(sure.sum())
+    if not count:
+        return
+    result.kinds[AFFINE] += count
+    every = count == n
+    for position, values in enumerate(tuple(batch.translation) + tuple(batch.scale)
+                                      + tuple(batch.rotation)):
+        values = values if every else values[sure]
+        result.low[position] = min(result.low[position], float(values.min()))
+        result.high[position] = max(result.high[position], float(values.max()))
+
+
 def _chunk(result, matrix_type, state, settings, numpy, first, n, data, stride):
     """Take ``n`` elements apart; ``data`` starts at element ``first``'s matrix."""
     if state["layout"] is None:
@@ -437,16 +475,7 @@ def _chunk(result, matrix_type, state, settings, numpy, first, n, data, stride):
     canonical = [raw[source] if isinstance(source, int) else source for source in index_map]
     batch = decompose_batch(np, canonical, matrix_type.dtype, order, settings.angles)
     sure = batch.sure
-    count = int(sure.sum())
-    if count:
-        # every sure element is affine: counted at once, taken one by one only when shown
-        result.kinds[AFFINE] += count
-        every = count == n
-        for position, values in enumerate(tuple(batch.translation) + tuple(batch.scale)
-                                          + tuple(batch.rotation)):
-            values = values if every else values[sure]
-            result.low[position] = min(result.low[position], float(values.min()))
-            result.high[position] = max(result.high[position], float(values.max()))
+    _count_sure(result, batch, n)
     if result.records is not None:
         _sure_records(np, result, batch, first)
     everything = result.listed in ("all", AFFINE)

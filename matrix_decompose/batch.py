@@ -72,7 +72,7 @@ def decompose_batch(np, canonical, dtype, order, angles=euler.SMALLEST):
     tolerance, lock_tolerance = precision.tolerance, precision.lock_tolerance
     (m00, m10, m20, m30, m01, m11, m21, m31,
      m02, m12, m22, m32, m03, m13, m23, m33) = canonical
-    absolute, sqrt, maximum = np.abs, np.sqrt, np.maximum
+    absolute, maximum = np.abs, np.maximum
     arrays = [entry for entry in canonical if not isinstance(entry, float)]
     with np.errstate(all="ignore"):
         sure = np.isfinite(arrays[0])
@@ -81,26 +81,9 @@ def decompose_batch(np, canonical, dtype, order, angles=euler.SMALLEST):
         bottom = maximum(maximum(absolute(m30), absolute(m31)),
                          maximum(absolute(m32), absolute(m33 - 1.0)))
         sure &= bottom <= tolerance / MARGIN
-        norm_x = sqrt(m00 * m00 + m10 * m10 + m20 * m20)
-        norm_y = sqrt(m01 * m01 + m11 * m11 + m21 * m21)
-        norm_z = sqrt(m02 * m02 + m12 * m12 + m22 * m22)
-        largest = maximum(maximum(norm_x, norm_y), norm_z)
-        sure &= (largest > _NORM_RANGE[0]) & (largest < _NORM_RANGE[1])
-        zero_limit = (tolerance * MARGIN) * largest
-        sure &= norm_x > zero_limit
-        x0, x1, x2 = m00 / norm_x, m10 / norm_x, m20 / norm_x
-        u_xy = x0 * m01 + x1 * m11 + x2 * m21
-        y0, y1, y2 = m01 - u_xy * x0, m11 - u_xy * x1, m21 - u_xy * x2
-        u_xz = x0 * m02 + x1 * m12 + x2 * m22
-        z0, z1, z2 = m02 - u_xz * x0, m12 - u_xz * x1, m22 - u_xz * x2
-        scale_y = sqrt(y0 * y0 + y1 * y1 + y2 * y2)
-        sure &= scale_y > zero_limit
-        y0, y1, y2 = y0 / scale_y, y1 / scale_y, y2 / scale_y
-        u_yz = y0 * z0 + y1 * z1 + y2 * z2
-        z0, z1, z2 = z0 - u_yz * y0, z1 - u_yz * y1, z2 - u_yz * y2
-        scale_z = sqrt(z0 * z0 + z1 * z1 + z2 * z2)
-        sure &= scale_z > zero_limit
-        z0, z1, z2 = z0 / scale_z, z1 / scale_z, z2 / scale_z
+        (x0, y0, z0), (x1, y1, z1), (x2, y2, z2), (norm_x, scale_y, scale_z), \
+            (u_xy, u_xz, u_yz), sure = _gram_schmidt_batch(
+                np, (m00, m10, m20), (m01, m11, m21), (m02, m12, m22), tolerance, sure)
         shears = []
         sheared = np.zeros(sure.shape, dtype=bool)
         for value in (u_xy / scale_y, u_xz / scale_z, u_yz / scale_z):
@@ -121,6 +104,36 @@ def decompose_batch(np, canonical, dtype, order, angles=euler.SMALLEST):
                    for entry in (m03, m13, m23)]
     return Batch(sure, np.stack(translation), np.stack([norm_x, scale_y, scale_z]),
                  np.degrees(np.stack(triple)), np.stack(shears), flags)
+
+
+def _gram_schmidt_batch(np, x, y, z, tolerance, sure):
+    """The columns ``x``, ``y``, ``z`` of every element made orthonormal, as ``decompose``'s
+    Gram--Schmidt does: (rows of Q, scales, projections (xy, xz, yz), ``sure`` less the
+    elements whose largest column is out of range or any column within MARGIN of zero)."""
+    sqrt, maximum = np.sqrt, np.maximum
+    (m00, m10, m20), (m01, m11, m21), (m02, m12, m22) = x, y, z
+    norm_x = sqrt(m00 * m00 + m10 * m10 + m20 * m20)
+    norm_y = sqrt(m01 * m01 + m11 * m11 + m21 * m21)
+    norm_z = sqrt(m02 * m02 + m12 * m12 + m22 * m22)
+    largest = maximum(maximum(norm_x, norm_y), norm_z)
+    sure = sure & (largest > _NORM_RANGE[0]) & (largest < _NORM_RANGE[1])
+    zero_limit = (tolerance * MARGIN) * largest
+    sure &= norm_x > zero_limit
+    x0, x1, x2 = m00 / norm_x, m10 / norm_x, m20 / norm_x
+    u_xy = x0 * m01 + x1 * m11 + x2 * m21
+    y0, y1, y2 = m01 - u_xy * x0, m11 - u_xy * x1, m21 - u_xy * x2
+    u_xz = x0 * m02 + x1 * m12 + x2 * m22
+    z0, z1, z2 = m02 - u_xz * x0, m12 - u_xz * x1, m22 - u_xz * x2
+    scale_y = sqrt(y0 * y0 + y1 * y1 + y2 * y2)
+    sure &= scale_y > zero_limit
+    y0, y1, y2 = y0 / scale_y, y1 / scale_y, y2 / scale_y
+    u_yz = y0 * z0 + y1 * z1 + y2 * z2
+    z0, z1, z2 = z0 - u_yz * y0, z1 - u_yz * y1, z2 - u_yz * y2
+    scale_z = sqrt(z0 * z0 + z1 * z1 + z2 * z2)
+    sure &= scale_z > zero_limit
+    z0, z1, z2 = z0 / scale_z, z1 / scale_z, z2 / scale_z
+    return ((x0, y0, z0), (x1, y1, z1), (x2, y2, z2), (norm_x, scale_y, scale_z),
+            (u_xy, u_xz, u_yz), sure)
 
 
 def _angles_batch(np, rotation, order, choice, lock_tolerance, tolerance, sure):
