@@ -77,12 +77,13 @@ def test_a_server_killed_mid_scan_stops_the_scan(gdb, sessions, tmp_path):
 def test_a_partly_optimized_out_matrix(gdb, partly_optimized):
     lines, errors = run(gdb, partly_optimized, ["break stop_here", "run", "up", "print partly",
                                                 "print kept", "print held",
-                                                "matrix held.matrix"])
+                                                "matrix held.matrix", "print $matrix_finite(partly)",
+                                                "print $matrix_translation(partly, 0)"])
     assert not NO_TRACEBACK.search(errors), errors
     assert gdb_harness.history(lines) == {
         1: "<matrix: optimized out>", 2: "T=(1, 2, 3) R[xyz]=(0°, 0°, 0°) S=(1, 1, 1)",
-        3: "{id = 5, matrix = <matrix: optimized out>}"}
-    assert lines[-1] == "<matrix: optimized out>"
+        3: "{id = 5, matrix = <matrix: optimized out>}", 4: "0", 5: "nan(0x8000000000000)"}
+    assert lines[-3] == "<matrix: optimized out>"
 
 
 def test_a_type_only_declared_says_so_everywhere(gdb, declared_only):
