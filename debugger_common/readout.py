@@ -18,7 +18,7 @@ from matrix_decompose.planar import decompose_planar
 from matrix_decompose.quaternion import (read_dual_quaternion, read_quaternion, read_rotator,
                                          read_trs)
 
-from . import catalog
+from . import catalog, structure
 from .catalog import array_layout, assumed_layout
 from .settings import SETTINGS
 
@@ -164,13 +164,18 @@ def _assumption(matrix_type, result, settings):
 
 
 ASSUMED = " (%s assumed)"
+RECOGNISED_REPORT = "  recognised:  by its structure: %s"
 ASSUMED_REPORT = ("  assumed:     %s (the other layout fits too and reads differently; "
                   "the arrays setting picks one)")
 
 
 def is_transform(matrix_type, data, settings=SETTINGS):
-    """False for a plain array whose numbers form no transform (it keeps the debugger's output)."""
-    return _layout(matrix_type, unpack(matrix_type, data), settings) is not None
+    """False for a plain array, or a type recognised by its structure, whose numbers form no
+    transform (it keeps the debugger's output)."""
+    values = unpack(matrix_type, data)
+    if matrix_type.rule is not None and matrix_type.layout is not None:
+        return structure.forms_transform(matrix_type, values)
+    return _layout(matrix_type, values, settings) is not None
 
 
 def decompose_data(matrix_type, data, settings=SETTINGS, order=None, layout=None, depth=None,
@@ -277,6 +282,8 @@ def summary_and_children(matrix_type, data, settings=SETTINGS, with_children=Tru
     data cannot be taken apart; no children unless ``with_children``.  Never raises.
     """
     try:
+        if matrix_type.rule is not None and not is_transform(matrix_type, data, settings):
+            return None, []
         result = decompose_data(matrix_type, data, settings)
         if result is None:
             return None, []
@@ -348,6 +355,8 @@ def report_or_marker(matrix_type, data, settings=SETTINGS, order=None, layout=No
         result = decompose_data(matrix_type, data, settings, order, layout, depth, angles)
         assumed = _assumption(matrix_type, result, settings) if asked is None else None
         text = result.report(settings.precision, ascii_output(settings))
+        if matrix_type.rule is not None:
+            text += "\n" + RECOGNISED_REPORT % matrix_type.rule
         return text + "\n" + ASSUMED_REPORT % assumed if assumed is not None else text
     except Exception as error:
         return error_marker(error)

@@ -319,7 +319,8 @@ class MatrixCollection(gdb.printing.PrettyPrinter):
             stripped = value_type.strip_typedefs()
             if stripped.code == gdb.TYPE_CODE_ARRAY:
                 return self._array(value, stripped)
-        if matrix_type.layout is None:  # std::array: a plain array in a struct
+        if matrix_type.layout is None or matrix_type.rule is not None:
+            # std::array (a plain array in a struct), a type recognised by its structure
             return self._checked(value, matrix_type)
         return self._printer(value, matrix_type)
 
@@ -347,7 +348,7 @@ class MatrixCollection(gdb.printing.PrettyPrinter):
     def _checked(self, value, matrix_type):
         """A plain array's printer, only when its numbers form a transform."""
         if matrix_type is None or not self._families[matrix_type.family].enabled or \
-                SETTINGS.arrays == "off":
+                (SETTINGS.arrays == "off" and matrix_type.layout is None):
             return None
         try:
             data = matrix_bytes(value, matrix_type)
@@ -397,7 +398,8 @@ def _lookup_function(collection):
                 matrix_type = collection._by_name.get(value_type.name, _UNSEEN)
                 if matrix_type is None:
                     return None
-                if matrix_type is not _UNSEEN and matrix_type.layout is not None:
+                if matrix_type is not _UNSEEN and matrix_type.layout is not None and \
+                        matrix_type.rule is None:
                     # a struct seen before to be a matrix: what _lookup would decide
                     if not collection._families[matrix_type.family].enabled:
                         return None

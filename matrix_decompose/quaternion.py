@@ -140,13 +140,17 @@ def read_quaternion(values, order="xyz", dtype="float64", translation=None, scal
 
 
 def read_trs(values, order="xyz", dtype="float64", angles="smallest"):
-    """Read ``values`` = translation x, y, z, quaternion w, x, y, z, scale x, y, z.
+    """Read ``values`` = translation x, y, z, quaternion w, x, y, z, scale x, y, z; without
+    the scale (a pose: seven numbers) the scale is 1.
 
     >>> read_trs((1, 2, 3,  1, 0, 0, 0,  2, 2, 2)).summary()
     'T=(1, 2, 3) R[xyz]=(0°, 0°, 0°) S=(2, 2, 2)'
+    >>> read_trs((1, 2, 3,  1, 0, 0, 0)).summary()
+    'T=(1, 2, 3) R[xyz]=(0°, 0°, 0°) S=(1, 1, 1)'
     """
     values = tuple(float(value) for value in values)
-    return read_quaternion(values[3:7], order, dtype, values[:3], values[7:10], angles)
+    scale = values[7:10] if len(values) > 7 else (1.0, 1.0, 1.0)
+    return read_quaternion(values[3:7], order, dtype, values[:3], scale, angles)
 
 
 def read_dual_quaternion(values, order="xyz", dtype="float64", angles="smallest"):

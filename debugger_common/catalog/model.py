@@ -47,8 +47,8 @@ USER = "user"  # the family of user registrations (registry.USER_FAMILY)
 
 
 class MatrixType(namedtuple("MatrixType",
-                            "family scalar shape layout offset kind elements members pointer",
-                            defaults=(MATRIX, None, None, None))):
+                            "family scalar shape layout offset kind elements members pointer "
+                            "rule", defaults=(MATRIX, None, None, None, None))):
     """Where a transform's numbers are: ``layout`` None means "decide from the numbers" (arrays).
 
     ``family``: the catalog family that reads it (its sub-printer's name);
@@ -56,7 +56,10 @@ class MatrixType(namedtuple("MatrixType",
     ``members``: (member path, bytes after it) per scalar, still to be resolved;
     ``pointer``: the member holding the address the scalars live at (Eigen::Map's
     m_data; an adapter may replace the name by the member's byte offset), read
-    there in one read, else None (the scalars are in the value).
+    there in one read, else None (the scalars are in the value);
+    ``rule``: for a type recognised by its structure (debugger_common.structure), the rule
+    that matched, said in the ``matrix`` report; such a type with a ``layout`` is shown only
+    when its numbers form a transform (structure.forms_transform), else None.
     """
 
     __slots__ = ()

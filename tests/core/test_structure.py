@@ -116,3 +116,59 @@ def test_a_2d_affine_needs_its_libraries_names_or_an_array():
 ])
 def test_no_candidate(name, struct_type):
     assert classify(name, struct_type) is None
+
+
+VEC3 = named("", "xyz")
+
+
+def test_a_basis_of_rows_beside_an_origin_is_a_3x4_row_by_row():
+    godot = struct(("basis", struct(("rows", array(VEC3, 3)))), ("origin", VEC3))
+    found = classify("Transform3D", godot)
+    assert found.kind == catalog.MATRIX and found.shape == (3, 4) and found.layout == "row-major"
+    # row r: the basis's row r, then origin[r] (at 36 + 4 r)
+    assert found.elements == (0, 4, 8, 36, 12, 16, 20, 40, 24, 28, 32, 44)
+    assert "basis (3x3 as rows) + origin (translation)" in found.rule
+    columns = struct(("m_rotation", struct(("columns", array(VEC3, 3)))), ("mOrigin", VEC3))
+    assert classify("Placement", columns).elements[:3] == (0, 12, 24)
+
+
+def test_a_quaternion_beside_a_position_and_a_scale_is_a_trs():
+    pose = struct(("position", named("", "xyz", DOUBLE)), ("orientation", named("", "xyzw",
+                                                                                 DOUBLE)))
+    found = classify("Pose", pose)
+    assert found.kind == catalog.TRS and found.elements == (0, 8, 16, 48, 24, 32, 40)
+    node = struct(("t", VEC3), ("q", named("", "wxyz")), ("s", VEC3))
+    assert classify("Node", node).elements == tuple(range(0, 40, 4))
+
+
+def test_a_2d_rotation_stored_as_sine_and_cosine():
+    flat = struct(("s", FLOAT), ("c", FLOAT), ("t", named("", "xy")))
+    assert classify("Rigid", flat).elements == (8, 12, 0, 4)
+    nested = struct(("p", named("", "xy")), ("q", named("", ["c", "s"])))
+    found = classify("Frame2", nested)
+    assert found.kind == catalog.PLANAR and found.elements == (0, 4, 12, 8)
+
+
+@pytest.mark.parametrize("struct_type", [
+    struct(("position", VEC3), ("velocity", VEC3)),  # no rotation's name
+    struct(("position", VEC3), ("orientation", named("", "xyzw")), ("fov", FLOAT)),  # more
+    struct(("basis", struct(("m", array(FLOAT, 9)))), ("origin", VEC3)),  # layout unknown
+    struct(("position", named("", "xyz", INT)), ("orientation", named("", "xyzw", INT))),
+    struct(("position", named("", "xyz", DOUBLE)), ("orientation", named("", "xyzw"))),
+    struct(("basis", struct(("rows", array(VEC3, 3)))), ("origin", VEC3), ("scale", VEC3)),
+])
+def test_no_composite(struct_type):
+    assert classify("Frame", struct_type) is None
+
+
+def test_a_composite_must_form_a_transform():
+    pose = classify("Pose", struct(("p", VEC3), ("q", named("", "wxyz"))))
+    assert structure.forms_transform(pose, (1, 2, 3, 1, 0, 0, 0))
+    assert not structure.forms_transform(pose, (1, 2, 3, 0, 0, 0, 0))
+    assert not structure.forms_transform(pose, (1, 2, 3, 2, 0, 0, 0))
+    assert not structure.forms_transform(pose, (float("nan"), 2, 3, 1, 0, 0, 0))
+    rigid = classify("Rigid", struct(("s", FLOAT), ("c", FLOAT), ("t", named("", "xy"))))
+    assert structure.forms_transform(rigid, (5, 6, 0.5, 0.75 ** 0.5))
+    assert not structure.forms_transform(rigid, (5, 6, 3, 4))
+    quaternion = classify("Quaternion", named("", "wxyz"))
+    assert structure.forms_transform(quaternion, (0, 0, 0, 0))  # its name says: it reads

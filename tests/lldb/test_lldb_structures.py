@@ -1,19 +1,24 @@
-"""Types no catalog entry names read by their structure (tests/fixtures/structures.cpp)."""
+"""Types no catalog entry names read by their structure (tests/fixtures/structures.cpp) or by
+their members, as a transform's parts (tests/fixtures/composites.cpp)."""
 
 import pytest
 
 import lldb_harness
 from lldb_harness import support, value_line
 
-EXPECTED = support.expectations("structures.cpp")
-LOOK_ALIKES = ["plain_ints", "plain_numbers", "plain_axis_angle", "plain_parameters"]
+# each fixture -> the values in it that only look like transforms
+LOOK_ALIKES = {
+    "structures.cpp": ["plain_ints", "plain_numbers", "plain_axis_angle", "plain_parameters"],
+    "composites.cpp": ["plain_body", "plain_camera", "plain_ints", "plain_raw", "plain_mixed",
+                       "plain_zero_pose", "plain_sheared", "plain_unrotated"],
+}
 
 
 @pytest.fixture(scope="module", params=["clang++", "g++"])
-def program(request):
+def compiler(request):
     if not support.have(request.param):
         pytest.skip("%s not installed" % request.param)
-    return support.build("structures.cpp", request.param)
+    return request.param
 
 
 def _summary(result, name):
@@ -22,25 +27,38 @@ def _summary(result, name):
     return text[:-2] if text.endswith(" {") else text
 
 
-def test_every_structural_type_reads_as_built(program):
-    result = lldb_harness.run(program, ["frame variable %s" % name for name, _ in EXPECTED])
-    result.assert_clean()
-    assert [(name, _summary(result, name)) for name, _ in EXPECTED] == EXPECTED
-
-
-def test_look_alikes_keep_lldbs_own_output(program):
-    commands = ["frame variable %s" % name for name in LOOK_ALIKES]
-    loaded = lldb_harness.run(program, commands)
+def _same_as_bare(program, commands, before=()):
+    loaded = lldb_harness.run(program, list(before) + commands)
     bare = lldb_harness.run(program, commands, load=False)
     loaded.assert_clean()
     for command in commands:
         assert loaded.output(command) == bare.output(command), command
 
 
-def test_the_structure_family_switch_turns_the_rule_off(program):
-    commands = ["frame variable ray", "frame variable orientation"]
-    disabled = lldb_harness.run(program, ["matrix disable structure"] + commands)
-    bare = lldb_harness.run(program, commands, load=False)
-    disabled.assert_clean()
-    for command in commands:
-        assert disabled.output(command) == bare.output(command), command
+@pytest.mark.parametrize("source", sorted(LOOK_ALIKES))
+def test_every_structural_type_reads_as_built(compiler, source):
+    expected = support.expectations(source)
+    result = lldb_harness.run(support.build(source, compiler),
+                              ["frame variable %s" % name for name, _ in expected])
+    result.assert_clean()
+    assert [(name, _summary(result, name)) for name, _ in expected] == expected
+
+
+@pytest.mark.parametrize("source", sorted(LOOK_ALIKES))
+def test_look_alikes_keep_lldbs_own_output(compiler, source):
+    _same_as_bare(support.build(source, compiler),
+                  ["frame variable %s" % name for name in LOOK_ALIKES[source]])
+
+
+@pytest.mark.parametrize("source,names", [("structures.cpp", ["ray", "orientation"]),
+                                          ("composites.cpp", ["godot", "pose"])])
+def test_the_structure_family_switch_turns_the_rule_off(compiler, source, names):
+    _same_as_bare(support.build(source, compiler), ["frame variable %s" % name for name in names],
+                  before=["matrix disable structure"])
+
+
+def test_the_report_names_the_rule_that_matched(compiler):
+    result = lldb_harness.run(support.build("composites.cpp", compiler), ["matrix godot"])
+    result.assert_clean()
+    assert "  recognised:  by its structure: composite, members basis (3x3 as rows) + origin " \
+        "(translation)" in result.output("matrix godot")
