@@ -62,7 +62,8 @@ _DEGREES = 180.0 / math.pi
 
 
 
-class Precision(namedtuple("Precision", "name tolerance lock_tolerance digits roundoff")):
+class Precision(namedtuple("Precision",
+                           "name tolerance lock_tolerance digits roundoff summary_shear")):
     """How noisy numbers of one storage type are.
 
     ``tolerance`` (relative to the magnitudes that entered a part, see the
@@ -70,21 +71,31 @@ class Precision(namedtuple("Precision", "name tolerance lock_tolerance digits ro
     components and angles, and the bottom row; ``lock_tolerance`` when the
     middle Euler angle counts as at its pole (pinning the first angle there
     moves the matrix by at most this much); ``digits`` caps printed
-    precision; ``roundoff`` is the unit roundoff of one stored number.
+    precision; ``roundoff`` is the unit roundoff of one stored number;
+    ``summary_shear`` the largest shear factor the one-line summary leaves out (the
+    report shows every one).
     """
 
 
 PRECISIONS = {
     # float64 keeps a scale of 1e-6 beside 1e6 (ratio 1e-12): zeroing it would break the
     # 1e-12 round trip; rounding noise of float64 data is ~1e-16, far below either
-    "float64": Precision("float64", 1e-13, 16 * 2.0 ** -53, 17, 2.0 ** -53),
+    #
+    # The summary's shear floor for float64 is float32's tolerance, 16 float32 units: libraries
+    # build double transforms through float32 steps (OpenCV's Affine3<T>::rotate(Vec3) goes
+    # through Affine3f), which leave a non-orthogonality of a few float32 units -- measured
+    # 1.5e-9 to 3.5e-8 in cv::Affine3d -- far above float64's own rounding (1e-16), so
+    # float64's tolerance would print it as a shear nobody built.  Below the floor a shear is
+    # not told from such a step; it is below the summary's six printed digits too.
+    "float64": Precision("float64", 1e-13, 16 * 2.0 ** -53, 17, 2.0 ** -53, 16 * 2.0 ** -24),
     # glm float chains (translate . rotate . scale, rotate . translate) measured here: shear
     # and Gram--Schmidt noise <= 3 u.  The middle angle is at its pole within tolerance, as
     # any angle is zero: poles built through glm's float quaternions (mat4_cast) leave
     # cos(middle) up to 6 u (glm::rotate and eulerAngle*: 0.73 u), and one float step off the
     # pole adds 2 u; lock_tolerance 16 u covers both twice over, in float64 too (6.2 u
     # measured).  Pinning then moves the matrix by at most about the band
-    "float32": Precision("float32", 16 * 2.0 ** -24, 16 * 2.0 ** -24, 6, 2.0 ** -24),
+    "float32": Precision("float32", 16 * 2.0 ** -24, 16 * 2.0 ** -24, 6, 2.0 ** -24,
+                         16 * 2.0 ** -24),
 }
 _FLOAT64 = PRECISIONS["float64"]
 _FLOAT32 = PRECISIONS["float32"]

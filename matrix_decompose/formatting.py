@@ -131,10 +131,10 @@ def summary(result, precision=6, ascii=False):
             digits, 0.0 if -zero_translation <= ty <= zero_translation else ty,
             digits, 0.0 if -zero_translation <= tz <= zero_translation else tz,
             result.order) + numbers)
-    shear_xy, shear_xz, shear_yz = result.shear
-    if (result.mirrored or result.gimbal_lock or shear_xy or shear_xz or shear_yz
+    floor = result.precision.summary_shear
+    if (result.mirrored or result.gimbal_lock or _sheared(result.shear, floor)
             or result.kind == _kinds.DEGENERATE or params is not None):
-        found = flags(result, digits)
+        found = flags(result, digits, floor)
         if params is not None and params["type"] == "orthographic":
             found.append("(or orthographic)")  # left-handed: the report has its box
         text += " " + " ".join(found)
@@ -149,12 +149,18 @@ def _translate_scale(result, digits):
                             " mirrored" if result.mirrored else "")
 
 
-def flags(result, digits=6):
-    """The short flags that apply, in summary order."""
+def _sheared(shear, floor):
+    """Whether a shear factor is larger than ``floor`` (see Precision.summary_shear)."""
+    return shear is not None and any(not -floor <= factor <= floor for factor in shear)
+
+
+def flags(result, digits=6, shear_floor=0.0):
+    """The short flags that apply, in summary order; a shear only with a factor above
+    ``shear_floor`` (the summary's: Precision.summary_shear; the report's: 0)."""
     found = []
     if result.mirrored:
         found.append("mirrored")
-    if result.shear is not None and any(result.shear):
+    if _sheared(result.shear, shear_floor):
         found.append("shear=" + triple(result.shear, digits))
     if result.gimbal_lock:
         found.append("gimbal-lock")
@@ -578,7 +584,7 @@ def planar_summary(result, precision=6, ascii=False):
                                number(result.rotation[0], digits, zero_angle)
                                + degree_sign(ascii),
                                triple(result.scale, digits, zero_scale))
-    return with_flags(text, planar_flags(result, digits))
+    return with_flags(text, planar_flags(result, digits, result.precision.summary_shear))
 
 
 def planar_children(result):
@@ -590,11 +596,12 @@ def planar_children(result):
     return found + [("row%d" % index, row) for index, row in enumerate(result.matrix)]
 
 
-def planar_flags(result, digits=6):
+def planar_flags(result, digits=6, shear_floor=0.0):
+    """A 2D transform's flags; a shear only above ``shear_floor`` (see ``flags``)."""
     found = []
     if result.mirrored:
         found.append("mirrored")
-    if result.shear is not None and result.shear[0]:
+    if _sheared(result.shear, shear_floor):
         found.append("shear=" + number(result.shear[0], digits))
     if result.kind == "degenerate":
         found.append("degenerate")

@@ -277,6 +277,16 @@ def test_shear_below_tolerance_is_exactly_zero():
     assert abs(result.shear[0] - 1e-6) < 1e-15
 
 
+def test_a_double_shear_below_float32s_tolerance_is_left_out_of_the_summary_only():
+    # a double transform built through float32 steps (OpenCV's Affine3d::rotate(Vec3)) keeps
+    # shear factors of a few float32 units: the report says so, the summary does not
+    result = decompose(column_major(affine(scale=(2.0, 3.0, 4.0), shear=(3e-8, -1.5e-9, 0.0))))
+    assert result.shear[0] != 0.0 and "shear" not in result.summary()
+    assert "shear=(3e-08, -1.5e-09, 0)" in result.report()
+    result = decompose(column_major(affine(scale=(2.0, 3.0, 4.0), shear=(2e-6, 0.0, 0.0))))
+    assert result.summary().endswith("shear=(2e-06, 0, 0)")
+
+
 def test_shear_with_a_mirror_recomposes():
     rows = affine((0.0, 0.0, 0.0), rotation_about("z", 30.0), (1.0, -2.0, 3.0), (0.5, 0.25, -0.5))
     result = decompose(column_major(rows))
