@@ -18,8 +18,11 @@ from matrix_decompose.planar import decompose_planar
 from matrix_decompose.quaternion import (read_dual_quaternion, read_quaternion, read_rotator,
                                          read_trs)
 
+from matrix_decompose.layout import COLUMN_MAJOR, ROW_MAJOR
+
 from . import catalog, structure
 from .catalog import array_layout, assumed_layout
+from .catalog.model import strided
 from .settings import SETTINGS
 
 
@@ -89,6 +92,66 @@ def _hex(address):
         return "0x%x" % int(address)
     except (TypeError, ValueError):
         return str(address)
+
+
+class RuntimeBytes(bytes):
+    """The numbers of a DYNAMIC value (a matrix whose shape lives in the value), read where
+    its data pointer points; ``matrix_type`` is theirs, None when the value's shape or type
+    is no transform's (the debugger's own display is kept)."""
+
+    matrix_type = None
+
+
+def runtime_bytes(raw, matrix_type):
+    """RuntimeBytes of ``raw`` for ``matrix_type`` (see runtime_type)."""
+    found = RuntimeBytes(raw)
+    found.matrix_type = matrix_type
+    return found
+
+
+RUNTIME_SHAPES = ((4, 4), (3, 4), (3, 3))
+_CV_DEPTHS = {5: "float", 6: "double"}  # CV_32F, CV_64F (flags & CV_MAT_DEPTH_MASK)
+
+
+def runtime_type(matrix_type, header):
+    """(the MatrixType of a DYNAMIC value's numbers, their address) from ``header`` (role ->
+    the number the adapter read off the value, see catalog.model), or (None, None) when
+    its shape (4x4, 3x4 or 3x3), scalar (cv::Mat: float or double, one channel) or
+    dimensions are no transform's.  Unreadable for a null data pointer or a step that does
+    not fit a row (a column, column-major) of its scalars.
+
+    >>> runtime_type(catalog.classify("cv::Mat"), {"data": 64, "rows": 3, "cols": 3,
+    ...     "row-major": 1, "dims": 2, "flags": 0x42FF4006, "step": 32})[0].elements[:4]
+    (0, 8, 16, 32)
+    """
+    rows, columns = header["rows"], header["cols"]
+    scalar = matrix_type.scalar
+    if "flags" in header:
+        flags = header["flags"]
+        scalar = _CV_DEPTHS.get(flags & 7) if (flags >> 3) & 511 == 0 else None
+    if (rows, columns) not in RUNTIME_SHAPES or scalar is None or header.get("dims", 2) != 2:
+        return None, None
+    address = header["data"]
+    if not address:
+        raise Unreadable("%dx%d matrix whose data pointer is null" % (rows, columns))
+    size = catalog.SCALAR_SIZES[scalar]
+    layout = ROW_MAJOR if header["row-major"] else COLUMN_MAJOR
+    inner = columns if header["row-major"] else rows
+    step = header["step"] if "step" in header else (header.get("outer") or inner) * size
+    if step < inner * size or step % size:
+        raise Unreadable("a step of %d bytes does not fit %d %ss" % (step, inner, scalar))
+    strides = (step, size) if header["row-major"] else (size, step)
+    found = strided(matrix_type.family, scalar, (rows, columns), layout, *strides)
+    return found, address
+
+
+def _at_run_time(matrix_type, data):
+    """(the MatrixType and bytes to unpack): a DYNAMIC value's are those its bytes carry."""
+    if matrix_type.kind == catalog.DYNAMIC:
+        if getattr(data, "matrix_type", None) is None:
+            raise ValueError("no transform's shape")
+        return data.matrix_type, data
+    return matrix_type, data
 
 
 def unpack(matrix_type, data):
@@ -172,6 +235,8 @@ ASSUMED_REPORT = ("  assumed:     %s (the other layout fits too and reads differ
 def is_transform(matrix_type, data, settings=SETTINGS):
     """False for a plain array, or a type recognised by its structure, whose numbers form no
     transform (it keeps the debugger's output)."""
+    if matrix_type.kind == catalog.DYNAMIC:
+        return getattr(data, "matrix_type", None) is not None
     values = unpack(matrix_type, data)
     if matrix_type.rule is not None and matrix_type.layout is not None:
         return structure.forms_transform(matrix_type, values)
@@ -187,6 +252,7 @@ def decompose_data(matrix_type, data, settings=SETTINGS, order=None, layout=None
     is the family's own (catalog.DEFAULT_DEPTH); ``order`` and ``angles`` default to the
     settings'.
     """
+    matrix_type, data = _at_run_time(matrix_type, data)
     values = unpack(matrix_type, data)
     kind = matrix_type.kind
     angles = angles or settings.angles
@@ -282,8 +348,10 @@ def summary_and_children(matrix_type, data, settings=SETTINGS, with_children=Tru
     data cannot be taken apart; no children unless ``with_children``.  Never raises.
     """
     try:
-        if matrix_type.rule is not None and not is_transform(matrix_type, data, settings):
+        if (matrix_type.rule is not None or matrix_type.kind == catalog.DYNAMIC) and \
+                not is_transform(matrix_type, data, settings):
             return None, []
+        matrix_type, data = _at_run_time(matrix_type, data)
         result = decompose_data(matrix_type, data, settings)
         if result is None:
             return None, []
@@ -315,6 +383,7 @@ def quantity(matrix_type, data, name, index=0, settings=SETTINGS):
     if name in ("translation", "rotation", "scale") and index not in (0, 1, 2):
         raise ValueError("index must be 0, 1 or 2, got %r" % (index,))
     try:
+        matrix_type, data = _at_run_time(matrix_type, data)
         values = unpack(matrix_type, data)
     except ValueError:
         return 0.0 if name == "finite" else float("nan")
@@ -348,6 +417,7 @@ def report_or_marker(matrix_type, data, settings=SETTINGS, order=None, layout=No
                      angles=None):
     """The ``matrix`` command's full report; a marker line when it cannot be made."""
     try:
+        matrix_type, data = _at_run_time(matrix_type, data)
         asked = layout
         if layout is None:
             # the command reports any plain array, transform or not

@@ -169,6 +169,8 @@ def matrix_bytes(value, matrix_type):
         incomplete = incomplete_message() if matrix_type.kind == catalog.INCOMPLETE else None
         raise readout.Unreadable(readout.kind_problem(matrix_type, _type_name(value.type),
                                                       incomplete))
+    if matrix_type.kind == catalog.DYNAMIC:
+        return _runtime_bytes(value, matrix_type)
     needed = readout.bytes_needed(matrix_type)
     if matrix_type.pointer is not None:
         try:
@@ -180,6 +182,35 @@ def matrix_bytes(value, matrix_type):
             raise readout.Unreadable(str(error) or "value not readable") from None
         return value_bytes(target, needed)
     return value_bytes(value, min(needed, max(value.type.sizeof, 0)))
+
+
+def _runtime_bytes(value, matrix_type):
+    """A DYNAMIC value's numbers (readout.RuntimeBytes), read where its data pointer points
+    with the shape and step its members hold."""
+    try:
+        header = {role: where if isinstance(where, int) else int(_member_at(value, where))
+                  for role, where in matrix_type.pointer}
+    except gdb.error as error:
+        raise readout.Unreadable(str(error) or "value not readable") from None
+    found, address = readout.runtime_type(matrix_type, header)
+    if found is None:
+        return readout.runtime_bytes(b"", None)
+    needed = readout.bytes_needed(found)
+    try:
+        raw = bytes(gdb.selected_inferior().read_memory(address, needed))
+    except (gdb.MemoryError, gdb.error, ValueError, OverflowError):
+        raise readout.unreadable(needed, address) from None
+    return readout.runtime_bytes(raw, found)
+
+
+def _member_at(value, path):
+    """The member ``path`` ("step.buf[0]") of ``value``."""
+    for name in path.split("."):
+        name, _, index = name.partition("[")
+        value = value[name]
+        if index:
+            value = value[int(index.rstrip("]"))]
+    return value
 
 
 def incomplete_message():
@@ -320,7 +351,8 @@ class MatrixCollection(gdb.printing.PrettyPrinter):
             if stripped.code == gdb.TYPE_CODE_ARRAY:
                 return self._array(value, stripped)
         if matrix_type.layout is None or matrix_type.rule is not None:
-            # std::array (a plain array in a struct), a type recognised by its structure
+            # std::array (a plain array in a struct), a type recognised by its structure, a
+            # matrix whose shape lives in the value (DYNAMIC)
             return self._checked(value, matrix_type)
         return self._printer(value, matrix_type)
 
@@ -348,11 +380,14 @@ class MatrixCollection(gdb.printing.PrettyPrinter):
     def _checked(self, value, matrix_type):
         """A plain array's printer, only when its numbers form a transform."""
         if matrix_type is None or not self._families[matrix_type.family].enabled or \
-                (SETTINGS.arrays == "off" and matrix_type.layout is None):
+                (SETTINGS.arrays == "off" and matrix_type.layout is None and
+                 matrix_type.kind == catalog.MATRIX):
             return None
         try:
             data = matrix_bytes(value, matrix_type)
-        except readout.Unreadable:
+        except readout.Unreadable as error:
+            if matrix_type.kind == catalog.DYNAMIC:  # a null or dangling data pointer
+                return TextPrinter(str(error))
             return None  # GDB's own output says what is wrong with a plain array
         try:
             if not readout.is_transform(matrix_type, data, SETTINGS):

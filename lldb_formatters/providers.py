@@ -201,6 +201,8 @@ def read_matrix(value, matrix_type, followed=None):
         raise readout.Unreadable(readout.kind_problem(
             matrix_type, value.GetType().GetUnqualifiedType().GetCanonicalType().GetName(),
             incomplete))
+    if matrix_type.kind == catalog.DYNAMIC:
+        return _runtime_bytes(value, matrix_type)
     needed = readout.bytes_needed(matrix_type)
     if matrix_type.pointer is not None:  # the scalars live where a member points (Eigen::Map)
         return _read_pointed(value, matrix_type.pointer, needed)
@@ -221,6 +223,30 @@ def read_matrix(value, matrix_type, followed=None):
     if address == lldb.LLDB_INVALID_ADDRESS:  # optimized out, in registers, ...
         raise readout.Unreadable(error.GetCString() or "value not available")
     raise readout.unreadable(needed, address)
+
+
+def _runtime_bytes(value, matrix_type):
+    """A DYNAMIC value's numbers (readout.RuntimeBytes), read where its data pointer points
+    with the shape and step its members hold."""
+    header = {}
+    for role, where in matrix_type.pointer:
+        if isinstance(where, int):
+            header[role] = where
+            continue
+        member = value.GetNonSyntheticValue().GetValueForExpressionPath("." + where)
+        if not member.IsValid() or not member.GetError().Success():
+            raise readout.Unreadable("%s has no member %s" % (value.GetTypeName(), where))
+        header[role] = member.GetValueAsUnsigned() if role in ("data", "step", "flags") \
+            else member.GetValueAsSigned()
+    found, address = readout.runtime_type(matrix_type, header)
+    if found is None:
+        return readout.runtime_bytes(b"", None)
+    needed = readout.bytes_needed(found)
+    error = lldb.SBError()
+    raw = value.GetProcess().ReadMemory(address, needed, error)
+    if raw is None or not error.Success() or len(raw) < needed:
+        raise readout.unreadable(needed, address)
+    return readout.runtime_bytes(raw, found)
 
 
 def _read_pointed(value, offset, needed):

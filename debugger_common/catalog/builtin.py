@@ -21,8 +21,8 @@ from matrix_decompose.kinds import SHAPE_COUNTS
 from matrix_decompose.layout import COLUMN_MAJOR, ROW_MAJOR
 
 from .arrays import ARRAY_BASES, ARRAY_FAMILY, array_type
-from .model import (DUAL_QUATERNION, MATRIX, PLANAR, QUATERNION, ROTATOR, SCALAR_SIZES, TRS, MatrixType,
-                    planar_elements, quaternion_elements, strided)
+from .model import (DUAL_QUATERNION, DYNAMIC, MATRIX, PLANAR, QUATERNION, ROTATOR, SCALAR_SIZES, TRS,
+                    MatrixType, planar_elements, quaternion_elements, strided)
 
 def base_name(name: str) -> str:
     """The name before its template arguments: "glm::mat<4, 4, float, ...>" -> "glm::mat"."""
@@ -90,11 +90,18 @@ def _glm_mat(arguments, size):
     return strided(None, scalar, (rows, columns), COLUMN_MAJOR, element, column_stride)
 
 
+_EIGEN_DYNAMIC = -1
+
+
 def _eigen_matrix(arguments, size):
     if len(arguments) < 3:
         return None
     scalar, rows, columns = _scalar(arguments[0]), _integer(arguments[1]), _integer(arguments[2])
     options = _integer(arguments[3]) if len(arguments) > 3 else 0
+    if scalar is not None and rows == columns == _EIGEN_DYNAMIC and options is not None:
+        # Matrix<T, Dynamic, Dynamic>: DenseStorage's m_data, m_rows, m_cols
+        return _dynamic(scalar, options & 1, "m_storage.m_data", "m_storage.m_rows",
+                        "m_storage.m_cols")
     if scalar is None or (rows, columns) not in SHAPE_COUNTS or options is None:
         return None
     return MatrixType(None, scalar, (rows, columns), ROW_MAJOR if options & 1 else COLUMN_MAJOR,
@@ -186,11 +193,20 @@ def _glm_dual_quaternion(arguments, size):
                             for axis in "wxyz"))
 
 
+def _dynamic(scalar, row_major, data, rows, columns, **more):
+    """A DYNAMIC type: its header's roles (see model), each a member path or a number."""
+    header = (("data", data), ("rows", rows), ("cols", columns),
+              ("row-major", 1 if row_major else 0)) + tuple(sorted(more.items()))
+    return MatrixType(None, scalar, None, None, 0, DYNAMIC, pointer=header)
+
+
 def _eigen_map(arguments, size):
     """Eigen::Map<Matrix4f> (and the other fixed matrices), Map<Quaternionf>: the numbers
     are where m_data points (a quaternion's: m_coeffs.m_data).
 
-    Only with the default stride (inner and outer 0: the matrix's own packing).
+    With the default stride (inner and outer 0: the matrix's own packing) a fixed matrix
+    is read as one; a dynamic one (Map<MatrixXf>), or any with an outer stride
+    (OuterStride<>, Stride<N, 0>), is DYNAMIC: its rows, columns and stride are the Map's.
     """
     mapped = arguments[0].replace("const ", "").replace(" const", "").strip() if arguments else ""
     if base_name(mapped) == "Eigen::Quaternion":
@@ -198,10 +214,41 @@ def _eigen_map(arguments, size):
         return quaternion._replace(pointer="m_coeffs.m_data") if quaternion is not None else None
     if base_name(mapped) != "Eigen::Matrix":
         return None
-    if len(arguments) > 2 and template_arguments(arguments[2]) not in ([], ["0", "0"]):
+    stride = _eigen_outer_stride(arguments[2] if len(arguments) > 2 else "")
+    if stride is None:
         return None
-    plain = _eigen_matrix(template_arguments(mapped), None)
-    return plain._replace(pointer="m_data") if plain is not None else None
+    matrix = template_arguments(mapped)
+    plain = _eigen_matrix(matrix, None)
+    if plain is None:
+        return None
+    if plain.kind == DYNAMIC or stride != 0:
+        rows, columns = _integer(matrix[1]), _integer(matrix[2])
+        return _dynamic(plain.scalar, plain.layout == ROW_MAJOR if plain.kind == MATRIX else
+                        dict(plain.pointer)["row-major"], "m_data",
+                        "m_rows.m_value" if rows == _EIGEN_DYNAMIC else rows,
+                        "m_cols.m_value" if columns == _EIGEN_DYNAMIC else columns,
+                        outer="m_stride.m_outer.m_value" if stride == _EIGEN_DYNAMIC else stride)
+    return plain._replace(pointer="m_data")
+
+
+def _eigen_outer_stride(argument):
+    """A Map's outer stride from its Stride argument: 0 (packed), a number, -1 (dynamic: in
+    the value); None for an inner stride (not one scalar after another)."""
+    if not argument:
+        return 0
+    base, values = base_name(argument).strip(), template_arguments(argument)
+    if base == "Eigen::OuterStride":
+        return _integer(values[0]) if values else _EIGEN_DYNAMIC
+    if base == "Eigen::Stride" and len(values) == 2 and _integer(values[1]) in (0, 1):
+        return _integer(values[0])
+    return None
+
+
+def _opencv_mat(arguments, size):
+    """cv::Mat: a 2D matrix of any type at ``data``, ``step.buf[0]`` bytes per row, its
+    type in ``flags`` (read per value: CV_32F or CV_64F, one channel, 2 dims)."""
+    return _dynamic(None, True, "data", "rows", "cols", step="step.buf[0]", flags="flags",
+                    dims="dims")
 
 
 def _bullet_matrix3x3(arguments, size):
@@ -379,6 +426,7 @@ TABLE = {
     "opencv": {
         "cv::Matx": _opencv_matx,
         "cv::Affine3": _templated_matrix((4, 4), ROW_MAJOR),
+        "cv::Mat": _opencv_mat,
     },
     "sfml": {"sf::Transform": _planar("float", _SFML_PLANAR)},
     "cairo": {

@@ -20,6 +20,14 @@ and their element order:
 ``rotator``    Unreal's FRotator: pitch, yaw, roll in degrees;
 ``dual-quaternion`` a rigid transform as a unit dual quaternion: real w, x, y, z (the
                rotation), then dual w, x, y, z (the translation, t = 2 dual conj(real));
+``dynamic``    a matrix whose shape lives in the value (Eigen's Matrix<T, Dynamic, Dynamic>,
+               a Map with an outer stride, cv::Mat): ``pointer`` holds (role, member path
+               or fixed number) pairs that an adapter reads off the value -- ``data`` (the
+               address of the numbers), ``rows``, ``cols``, ``row-major`` (1 or 0),
+               optionally ``outer`` (Eigen's outer stride, in scalars; 0: packed),
+               ``step`` (bytes from one row to the next), ``flags`` (cv::Mat's type:
+               depth and channels) and ``dims``; readout.runtime_type turns them into the
+               MatrixType of the numbers at ``data`` (``layout`` None: each value decides);
 ``incomplete`` a type the debugger knows by name only (no body in the debug info);
 ``unresolved`` a registered type that lacks a member its registration names
                (``members`` holds that member's path alone).
@@ -41,6 +49,7 @@ SCALAR_SIZES = {"float": 4, "double": 8}
 MATRIX, QUATERNION, TRS, PLANAR, ROTATOR, INCOMPLETE, UNRESOLVED = (
     "matrix", "quaternion", "trs", "2d", "rotator", "incomplete", "unresolved")
 DUAL_QUATERNION = "dual-quaternion"  # real w, x, y, z, then dual w, x, y, z
+DYNAMIC = "dynamic"  # the shape lives in the value: see the module
 # clip-space depth of the projections each family's own builders write
 DEFAULT_DEPTH = {"directx": "d3d", "unreal": "d3d", "irrlicht": "d3d"}
 USER = "user"  # the family of user registrations (registry.USER_FAMILY)
@@ -199,7 +208,7 @@ def incomplete(matrix_type: MatrixType) -> MatrixType:
 
 
 __all__ = ["SCALAR_SIZES", "MATRIX", "QUATERNION", "TRS", "PLANAR", "ROTATOR", "INCOMPLETE",
-           "DUAL_QUATERNION",
+           "DUAL_QUATERNION", "DYNAMIC",
            "UNRESOLVED", "DEFAULT_DEPTH", "MatrixType", "grid", "strided", "quaternion_elements",
            "PLANAR_PLACES", "planar_elements",
            "resolve", "missing_member", "unresolved", "incomplete", "COLUMN_MAJOR", "ROW_MAJOR",
