@@ -123,3 +123,19 @@ def test_a_type_without_its_body_says_so(gdb):
     assert history(lines) == {1: marker, 2: "0"}
     assert marker in lines
     assert not NO_TRACEBACK.search(errors)
+
+
+# values whose shape or type lives in the value and is no transform's (tests/fixtures)
+RUN_TIME_LOOK_ALIKES = {"eigen": ["vector3", "empty"],
+                        "opencv": ["plain_wide", "plain_bytes", "plain_color", "plain_empty"]}
+
+
+@pytest.mark.parametrize("name", sorted(RUN_TIME_LOOK_ALIKES))
+def test_a_run_time_shape_that_is_no_transform_keeps_gdbs_output(gdb, name):
+    if libraries.missing(name):
+        pytest.skip("%s headers not installed" % name)
+    program, variables = libraries.build(name, "g++"), RUN_TIME_LOOK_ALIKES[name]
+    shown, errors, _ = printed(gdb, program, variables)
+    raw, _, _ = printed(gdb, program, ["/r " + variable for variable in variables])
+    assert shown == raw and all(text.startswith("{") for text in shown), shown
+    assert not NO_TRACEBACK.search(errors)

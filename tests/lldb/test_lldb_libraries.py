@@ -126,3 +126,19 @@ def test_a_quaternion_reads_in_the_order_set():
     run = lldb_harness.run(program, ["matrix set order YXZ", "frame variable euler"])
     run.assert_clean()
     assert value_line(run.first("frame variable euler")) == "euler = R[YXZ]=(20°, 10°, 30°)"
+
+
+# values whose shape or type lives in the value and is no transform's (tests/fixtures)
+RUN_TIME_LOOK_ALIKES = {"eigen": ["vector3", "empty"],
+                        "opencv": ["plain_wide", "plain_bytes", "plain_color", "plain_empty"]}
+
+
+@pytest.mark.parametrize("name", sorted(RUN_TIME_LOOK_ALIKES))
+def test_a_run_time_shape_that_is_no_transform_keeps_lldbs_output(name):
+    program = _library(name)
+    commands = ["frame variable " + variable for variable in RUN_TIME_LOOK_ALIKES[name]]
+    loaded = lldb_harness.run(program, commands)
+    bare = lldb_harness.run(program, commands, load=False)
+    loaded.assert_clean()
+    for command in commands:
+        assert loaded.output(command) == bare.output(command), command
