@@ -35,6 +35,8 @@ POINTER_NEEDS_COUNT = "%s: %s is a pointer: give the element count with --count 
 NO_MEMBER = "%s: %s has no member %s"
 NOT_A_MATRIX = ("%s: %s is no matrix type (see `help matrix`, `matrix register`; "
                 "--field MEMBER picks a member)")
+NOT_IN_PLACE = ("%s: the numbers of %s are where its data pointer points, not in the "
+                "element: print each one")
 NOT_A_MATRIX_VALUE = "%s: %s is of type %s, which is no matrix type (see `help matrix`)"
 
 
@@ -207,5 +209,7 @@ def element_matrix(types, container, field, command="matrix scan"):
         what = "member %s of %s" % (field, types.name(element)) if field else \
             "element type %s" % types.name(element)
         raise UsageError(NOT_A_MATRIX % (command, what))
+    if matrix_type.kind == catalog.DYNAMIC or matrix_type.pointer is not None:
+        raise UsageError(NOT_IN_PLACE % (command, types.name(matrix_place)))
     name = types.name(element) if field else types.name(matrix_place)
     return matrix_type, offset, scan.describe(name, field, matrix_type)
