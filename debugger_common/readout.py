@@ -15,8 +15,8 @@ import traceback
 from matrix_decompose.decomposition import decompose
 from matrix_decompose.formatting import degree_sign, encodes_degree_sign, triple
 from matrix_decompose.planar import decompose_planar
-from matrix_decompose.quaternion import (read_dual_quaternion, read_quaternion, read_rotator,
-                                         read_trs)
+from matrix_decompose.quaternion import (read_axis_angle, read_dual_quaternion,
+                                         read_quaternion, read_rotator, read_trs)
 
 from matrix_decompose.layout import COLUMN_MAJOR, ROW_MAJOR
 
@@ -279,6 +279,8 @@ def _read_kind(kind, values, order, dtype, angles):
         return read_rotator(values, dtype)
     if kind == catalog.DUAL_QUATERNION:
         return read_dual_quaternion(values, order, dtype, angles)
+    if kind == catalog.AXIS_ANGLE:
+        return read_axis_angle(values, order, dtype, angles)
     raise ValueError(INCOMPLETE_MESSAGE if kind == catalog.INCOMPLETE else
                      "unknown kind %r" % (kind,))
 

@@ -19,8 +19,9 @@ bottom row other than (0, 0, 1) is ``projective`` and is not taken apart.
 
 Input orders (the catalog's): six numbers m00, m10, m01, m11, m02, m12
 (cairo's xx, yx, xy, yy, x0, y0; Qt's m11, m12, m21, m22, dx, dy), nine
-with the bottom row m20, m21, m22 after them, or four: x, y, sin, cos
-(Box2D's b2Transform).
+with the bottom row m20, m21, m22 after them, four: x, y, sin, cos
+(Box2D's b2Transform), one: an angle in radians (Eigen's Rotation2D), or two: a
+translation x, y (Eigen's Translation2).
 """
 
 import math
@@ -60,7 +61,15 @@ class PlanarDecomposition(Reading, namedtuple("PlanarDecomposition",
 
 
 def canonical(values):
-    """The 3x3 rows of M from the 4, 6 or 9 numbers of a 2D transform (see the module doc)."""
+    """The 3x3 rows of M from the 1, 2, 4, 6 or 9 numbers of a 2D transform (see the module
+    doc)."""
+    if len(values) == 1:  # an angle in radians
+        angle = values[0]
+        cosine, sine = (math.cos(angle), math.sin(angle)) if angle - angle == 0.0 else \
+            (angle - angle, angle - angle)  # (inf has no cosine: NaN, read as non-finite)
+        return ((cosine, -sine, 0.0), (sine, cosine, 0.0), (0.0, 0.0, 1.0))
+    if len(values) == 2:  # a translation
+        return ((1.0, 0.0, values[0]), (0.0, 1.0, values[1]), (0.0, 0.0, 1.0))
     if len(values) == 4:
         x, y, sine, cosine = values
         return ((cosine, -sine, x), (sine, cosine, y), (0.0, 0.0, 1.0))
@@ -68,7 +77,7 @@ def canonical(values):
         m00, m10, m01, m11, m02, m12 = values[:6]
         bottom = tuple(values[6:9]) if len(values) == 9 else (0.0, 0.0, 1.0)
         return ((m00, m01, m02), (m10, m11, m12), bottom)
-    raise ValueError("expected 4, 6 or 9 numbers, got %d" % len(values))
+    raise ValueError("expected 1, 2, 4, 6 or 9 numbers, got %d" % len(values))
 
 
 def decompose_planar(values, dtype="float64"):

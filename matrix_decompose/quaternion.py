@@ -9,6 +9,8 @@ than its data's rounding (16 units of float32's, 9.5e-7; 1e-13 for float64) is
 flagged ``norm=N``, its rotation still shown, normalised; the zero
 quaternion has no rotation and says so.
 
+An axis and an angle (Eigen's AngleAxis) read as their quaternion.
+
 A TRS struct (translation, rotation quaternion, scale as separate members:
 Unreal's FTransform, glTF-style nodes) reads straight from its parts,
 M = T . R(q) . S: nothing is recomputed from a product.  FRotator-style
@@ -141,7 +143,8 @@ def read_quaternion(values, order="xyz", dtype="float64", translation=None, scal
 
 def read_trs(values, order="xyz", dtype="float64", angles="smallest"):
     """Read ``values`` = translation x, y, z, quaternion w, x, y, z, scale x, y, z; without
-    the scale (a pose: seven numbers) the scale is 1.
+    the scale (a pose: seven numbers) the scale is 1; a translation alone (three numbers,
+    Eigen's Translation3) has the rotation (1, 0, 0, 0) too.
 
     >>> read_trs((1, 2, 3,  1, 0, 0, 0,  2, 2, 2)).summary()
     'T=(1, 2, 3) R[xyz]=(0°, 0°, 0°) S=(2, 2, 2)'
@@ -150,7 +153,23 @@ def read_trs(values, order="xyz", dtype="float64", angles="smallest"):
     """
     values = tuple(float(value) for value in values)
     scale = values[7:10] if len(values) > 7 else (1.0, 1.0, 1.0)
-    return read_quaternion(values[3:7], order, dtype, values[:3], scale, angles)
+    rotation = values[3:7] if len(values) > 3 else (1.0, 0.0, 0.0, 0.0)
+    return read_quaternion(rotation, order, dtype, values[:3], scale, angles)
+
+
+def read_axis_angle(values, order="xyz", dtype="float64", angles="smallest"):
+    """Read ``values`` = axis x, y, z, angle in radians (Eigen's AngleAxis) as the quaternion
+    (cos a/2, sin a/2 axis): an axis whose length is not 1 shows in its norm flag.
+
+    >>> read_axis_angle((0, 0, 1, math.pi / 6)).summary()
+    'R[xyz]=(0°, 0°, 30°)'
+    """
+    x, y, z, angle = (float(value) for value in values)
+    if angle - angle != 0.0:
+        return read_quaternion((angle, x, y, z), order, dtype, angles=angles)  # non-finite
+    half_sine = math.sin(angle / 2.0)
+    return read_quaternion((math.cos(angle / 2.0), half_sine * x, half_sine * y, half_sine * z),
+                           order, dtype, angles=angles)
 
 
 def read_dual_quaternion(values, order="xyz", dtype="float64", angles="smallest"):

@@ -29,7 +29,8 @@ from .arrays import (ARRAY_CLASS_PATTERNS, ARRAY_FAMILY, ARRAY_MODES, ARRAY_PATT
                      decayed_array_dimensions)
 from .builtin import (BUILTIN, BUILTIN_PATTERNS, PATTERN_FAMILIES, TABLE, TYPEDEF_PATTERNS,
                       TYPEDEF_TABLE, TYPEDEFS, base_name, template_arguments)
-from .model import (DEFAULT_DEPTH, DUAL_QUATERNION, DYNAMIC, INCOMPLETE, MATRIX, PLANAR, QUATERNION, ROTATOR,
+from .model import (AXIS_ANGLE, DEFAULT_DEPTH, DUAL_QUATERNION, DYNAMIC, INCOMPLETE, MATRIX,
+                    PLANAR, QUATERNION, ROTATOR,
                     SCALAR_SIZES, TRS, UNRESOLVED, MatrixType, grid, incomplete,
                     missing_member, quaternion_elements, resolve, unresolved)
 from .patterns import PATTERN_LIMIT, USER_NAME_LIMIT, anchored, check_pattern, compile_pattern
@@ -139,7 +140,7 @@ def classify_typedef(name: str, size: int) -> Optional[MatrixType]:
 __all__ = [
     "ARRAY_CLASS_PATTERNS", "ARRAY_FAMILY", "ARRAY_MODES", "ARRAY_PATTERNS", "ARRAY_RANK",
     "ARRAY_SHAPES", "BUILTIN", "BUILTIN_PATTERNS", "CatalogCache", "DEFAULT_DEPTH",
-    "DUAL_QUATERNION", "DYNAMIC", "FAMILIES",
+    "AXIS_ANGLE", "DUAL_QUATERNION", "DYNAMIC", "FAMILIES",
     "INCOMPLETE", "MATRIX", "MatrixType", "PATTERN_FAMILIES", "PATTERN_LIMIT", "PLANAR",
     "QUATERNION", "REGISTER_KINDS", "REGISTRATIONS", "ROTATOR", "SCALAR_SIZES",
     "STRUCTURE_FAMILY", "TABLE", "TRS", "TYPEDEF_PATTERNS", "TYPEDEF_TABLE", "TYPEDEFS",

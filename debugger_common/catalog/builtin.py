@@ -21,8 +21,8 @@ from matrix_decompose.kinds import SHAPE_COUNTS
 from matrix_decompose.layout import COLUMN_MAJOR, ROW_MAJOR
 
 from .arrays import ARRAY_BASES, ARRAY_FAMILY, array_type
-from .model import (DUAL_QUATERNION, DYNAMIC, MATRIX, PLANAR, QUATERNION, ROTATOR, SCALAR_SIZES, TRS,
-                    MatrixType, planar_elements, quaternion_elements, strided)
+from .model import (AXIS_ANGLE, DUAL_QUATERNION, DYNAMIC, MATRIX, PLANAR, QUATERNION, ROTATOR,
+                    SCALAR_SIZES, TRS, MatrixType, planar_elements, quaternion_elements, strided)
 
 def base_name(name: str) -> str:
     """The name before its template arguments: "glm::mat<4, 4, float, ...>" -> "glm::mat"."""
@@ -251,6 +251,29 @@ def _opencv_mat(arguments, size):
                     dims="dims")
 
 
+def _eigen_members(kind, parts):
+    """An Eigen type read from its members: ``parts`` (member path, scalars in it) in the
+    kind's order; the scalar is the first template argument."""
+    def classify(arguments, size):
+        scalar = _scalar(arguments[0]) if arguments else None
+        if scalar is None:
+            return None
+        element = SCALAR_SIZES[scalar]
+        members = tuple((path, index * element) for path, count in parts
+                        for index in range(count))
+        return MatrixType(None, scalar, None, COLUMN_MAJOR, 0, kind, None, members)
+    return classify
+
+
+def _eigen_translation(arguments, size):
+    """Translation<T, Dim>: m_coeffs, a 3D translation (TRS of three numbers) or a 2D one."""
+    dimension = _integer(arguments[1]) if len(arguments) > 1 else None
+    if dimension not in (2, 3):
+        return None
+    return _eigen_members(PLANAR if dimension == 2 else TRS,
+                          (("m_coeffs", dimension),))(arguments, size)
+
+
 def _bullet_matrix3x3(arguments, size):
     scalar = {48: "float", 96: "double"}.get(size)
     if scalar is None:
@@ -376,6 +399,9 @@ TABLE = {
         "Eigen::Transform": _eigen_transform,
         "Eigen::Quaternion": _eigen_quaternion,
         "Eigen::Map": _eigen_map,
+        "Eigen::Rotation2D": _eigen_members(PLANAR, (("m_angle", 1),)),
+        "Eigen::AngleAxis": _eigen_members(AXIS_ANGLE, (("m_axis", 3), ("m_angle", 1))),
+        "Eigen::Translation": _eigen_translation,
     },
     "directx": {name: _fixed("float") for name in (
         "D3DMATRIX", "_D3DMATRIX", "D3DXMATRIX", "D3DXMATRIXA16", "DirectX::XMFLOAT4X4",

@@ -14,10 +14,13 @@ and their element order:
 
 ``matrix``     the 16/12/9 numbers of M in ``layout`` memory order;
 ``quaternion`` w, x, y, z (each library's storage order is in ``elements``);
-``trs``        translation x, y, z; rotation quaternion w, x, y, z; scale x, y, z;
+``trs``        translation x, y, z; rotation quaternion w, x, y, z; scale x, y, z (the
+               scale may be left out, then the rotation too: 1 and no turn);
 ``2d``         a 2D affine: m00, m10, m01, m11, m02, m12 (cairo's order), and
-               optionally the bottom row m20, m21, m22; or x, y, sin, cos (Box2D);
+               optionally the bottom row m20, m21, m22; or x, y, sin, cos (Box2D); or an
+               angle in radians (Eigen's Rotation2D); or a translation x, y;
 ``rotator``    Unreal's FRotator: pitch, yaw, roll in degrees;
+``axis-angle`` axis x, y, z, then the angle in radians (Eigen's AngleAxis);
 ``dual-quaternion`` a rigid transform as a unit dual quaternion: real w, x, y, z (the
                rotation), then dual w, x, y, z (the translation, t = 2 dual conj(real));
 ``dynamic``    a matrix whose shape lives in the value (Eigen's Matrix<T, Dynamic, Dynamic>,
@@ -50,6 +53,7 @@ MATRIX, QUATERNION, TRS, PLANAR, ROTATOR, INCOMPLETE, UNRESOLVED = (
     "matrix", "quaternion", "trs", "2d", "rotator", "incomplete", "unresolved")
 DUAL_QUATERNION = "dual-quaternion"  # real w, x, y, z, then dual w, x, y, z
 DYNAMIC = "dynamic"  # the shape lives in the value: see the module
+AXIS_ANGLE = "axis-angle"  # axis x, y, z, angle in radians
 # clip-space depth of the projections each family's own builders write
 DEFAULT_DEPTH = {"directx": "d3d", "unreal": "d3d", "irrlicht": "d3d"}
 USER = "user"  # the family of user registrations (registry.USER_FAMILY)
@@ -208,7 +212,7 @@ def incomplete(matrix_type: MatrixType) -> MatrixType:
 
 
 __all__ = ["SCALAR_SIZES", "MATRIX", "QUATERNION", "TRS", "PLANAR", "ROTATOR", "INCOMPLETE",
-           "DUAL_QUATERNION", "DYNAMIC",
+           "DUAL_QUATERNION", "DYNAMIC", "AXIS_ANGLE",
            "UNRESOLVED", "DEFAULT_DEPTH", "MatrixType", "grid", "strided", "quaternion_elements",
            "PLANAR_PLACES", "planar_elements",
            "resolve", "missing_member", "unresolved", "incomplete", "COLUMN_MAJOR", "ROW_MAJOR",
