@@ -118,7 +118,8 @@ def runtime_type(matrix_type, header):
     the number the adapter read off the value, see catalog.model), or (None, None) when
     its shape (4x4, 3x4 or 3x3), scalar (cv::Mat: float or double, one channel) or
     dimensions are no transform's.  Unreadable for a null data pointer or a step that does
-    not fit a row (a column, column-major) of its scalars.
+    not fit a row (a column, column-major) of its scalars, or that takes the rows past the
+    data's ``end`` (cv::Mat's dataend).
 
     >>> runtime_type(catalog.classify("cv::Mat"), {"data": 64, "rows": 3, "cols": 3,
     ...     "row-major": 1, "dims": 2, "flags": 0x42FF4006, "step": 32})[0].elements[:4]
@@ -142,6 +143,9 @@ def runtime_type(matrix_type, header):
         raise Unreadable("a step of %d bytes does not fit %d %ss" % (step, inner, scalar))
     strides = (step, size) if header["row-major"] else (size, step)
     found = strided(matrix_type.family, scalar, (rows, columns), layout, *strides)
+    end = header.get("end")
+    if end is not None and address + found.bytes_needed > end:
+        raise Unreadable("a step of %d bytes takes %d rows past the data's end" % (step, rows))
     return found, address
 
 

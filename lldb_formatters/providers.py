@@ -236,7 +236,7 @@ def _runtime_bytes(value, matrix_type):
         member = value.GetNonSyntheticValue().GetValueForExpressionPath("." + where)
         if not member.IsValid() or not member.GetError().Success():
             raise readout.Unreadable("%s has no member %s" % (value.GetTypeName(), where))
-        header[role] = member.GetValueAsUnsigned() if role in ("data", "step", "flags") \
+        header[role] = member.GetValueAsUnsigned() if role in ("data", "step", "flags", "end") \
             else member.GetValueAsSigned()
     found, address = readout.runtime_type(matrix_type, header)
     if found is None:

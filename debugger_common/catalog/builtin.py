@@ -246,9 +246,10 @@ def _eigen_outer_stride(argument):
 
 def _opencv_mat(arguments, size):
     """cv::Mat: a 2D matrix of any type at ``data``, ``step.buf[0]`` bytes per row, its
-    type in ``flags`` (read per value: CV_32F or CV_64F, one channel, 2 dims)."""
+    type in ``flags`` (read per value: CV_32F or CV_64F, one channel, 2 dims), its numbers
+    before ``dataend``."""
     return _dynamic(None, True, "data", "rows", "cols", step="step.buf[0]", flags="flags",
-                    dims="dims")
+                    dims="dims", end="dataend")
 
 
 def _eigen_members(kind, parts):

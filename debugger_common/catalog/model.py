@@ -29,7 +29,8 @@ and their element order:
                address of the numbers), ``rows``, ``cols``, ``row-major`` (1 or 0),
                optionally ``outer`` (Eigen's outer stride, in scalars; 0: packed),
                ``step`` (bytes from one row to the next), ``flags`` (cv::Mat's type:
-               depth and channels) and ``dims``; readout.runtime_type turns them into the
+               depth and channels), ``dims`` and ``end`` (the address past the last
+               number); readout.runtime_type turns them into the
                MatrixType of the numbers at ``data`` (``layout`` None: each value decides);
 ``incomplete`` a type the debugger knows by name only (no body in the debug info);
 ``unresolved`` a registered type that lacks a member its registration names
