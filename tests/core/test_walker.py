@@ -241,3 +241,15 @@ def test_an_element_type_only_declared_is_the_incomplete_marker():
 def test_the_incomplete_hint_follows_the_producer(producers, expected):
     from debugger_common import readout
     assert readout.incomplete_message(producers) == (expected or readout.INCOMPLETE_UNKNOWN)
+
+
+def test_matrices_behind_a_data_pointer_are_not_scanned():
+    mat = Type("cv::Mat", "struct", 96)
+
+    class Mats(FakeTypes):
+        def matrix_type(self, t):
+            return catalog.classify("cv::Mat", 96)
+    with pytest.raises(UsageError) as raised:
+        walker.element_matrix(Mats(), container_of(mat), None)
+    assert str(raised.value) == ("matrix scan: the numbers of cv::Mat are where its data "
+                                 "pointer points, not in the element: print each one")
