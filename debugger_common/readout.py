@@ -17,11 +17,14 @@ from matrix_decompose import document
 from matrix_decompose.decomposition import decompose
 from matrix_decompose.formatting import degree_sign, encodes_degree_sign, triple
 from matrix_decompose.planar import decompose_planar
-from matrix_decompose.quaternion import (read_dual_quaternion, read_quaternion, read_rotator,
-                                         read_trs)
+from matrix_decompose.quaternion import (read_axis_angle, read_dual_quaternion,
+                                         read_quaternion, read_rotator, read_trs)
 
-from . import catalog
+from matrix_decompose.layout import COLUMN_MAJOR, ROW_MAJOR
+
+from . import catalog, structure
 from .catalog import array_layout, assumed_layout
+from .catalog.model import strided
 from .settings import SETTINGS
 
 
@@ -91,6 +94,70 @@ def _hex(address):
         return "0x%x" % int(address)
     except (TypeError, ValueError):
         return str(address)
+
+
+class RuntimeBytes(bytes):
+    """The numbers of a DYNAMIC value (a matrix whose shape lives in the value), read where
+    its data pointer points; ``matrix_type`` is theirs, None when the value's shape or type
+    is no transform's (the debugger's own display is kept)."""
+
+    matrix_type = None
+
+
+def runtime_bytes(raw, matrix_type):
+    """RuntimeBytes of ``raw`` for ``matrix_type`` (see runtime_type)."""
+    found = RuntimeBytes(raw)
+    found.matrix_type = matrix_type
+    return found
+
+
+RUNTIME_SHAPES = ((4, 4), (3, 4), (3, 3))
+_CV_DEPTHS = {5: "float", 6: "double"}  # CV_32F, CV_64F (flags & CV_MAT_DEPTH_MASK)
+
+
+def runtime_type(matrix_type, header):
+    """(the MatrixType of a DYNAMIC value's numbers, their address) from ``header`` (role ->
+    the number the adapter read off the value, see catalog.model), or (None, None) when
+    its shape (4x4, 3x4 or 3x3), scalar (cv::Mat: float or double, one channel) or
+    dimensions are no transform's.  Unreadable for a null data pointer or a step that does
+    not fit a row (a column, column-major) of its scalars, or that takes the rows past the
+    data's ``end`` (cv::Mat's dataend).
+
+    >>> runtime_type(catalog.classify("cv::Mat"), {"data": 64, "rows": 3, "cols": 3,
+    ...     "row-major": 1, "dims": 2, "flags": 0x42FF4006, "step": 32})[0].elements[:4]
+    (0, 8, 16, 32)
+    """
+    rows, columns = header["rows"], header["cols"]
+    scalar = matrix_type.scalar
+    if "flags" in header:
+        flags = header["flags"]
+        scalar = _CV_DEPTHS.get(flags & 7) if (flags >> 3) & 511 == 0 else None
+    if (rows, columns) not in RUNTIME_SHAPES or scalar is None or header.get("dims", 2) != 2:
+        return None, None
+    address = header["data"]
+    if not address:
+        raise Unreadable("%dx%d matrix whose data pointer is null" % (rows, columns))
+    size = catalog.SCALAR_SIZES[scalar]
+    layout = ROW_MAJOR if header["row-major"] else COLUMN_MAJOR
+    inner = columns if header["row-major"] else rows
+    step = header["step"] if "step" in header else (header.get("outer") or inner) * size
+    if step < inner * size or step % size:
+        raise Unreadable("a step of %d bytes does not fit %d %ss" % (step, inner, scalar))
+    strides = (step, size) if header["row-major"] else (size, step)
+    found = strided(matrix_type.family, scalar, (rows, columns), layout, *strides)
+    end = header.get("end")
+    if end is not None and address + found.bytes_needed > end:
+        raise Unreadable("a step of %d bytes takes %d rows past the data's end" % (step, rows))
+    return found, address
+
+
+def _at_run_time(matrix_type, data):
+    """(the MatrixType and bytes to unpack): a DYNAMIC value's are those its bytes carry."""
+    if matrix_type.kind == catalog.DYNAMIC:
+        if getattr(data, "matrix_type", None) is None:
+            raise ValueError("no transform's shape")
+        return data.matrix_type, data
+    return matrix_type, data
 
 
 def unpack(matrix_type, data):
@@ -166,13 +233,20 @@ def _assumption(matrix_type, result, settings):
 
 
 ASSUMED = " (%s assumed)"
+RECOGNISED_REPORT = "  recognised:  by its structure: %s"
 ASSUMED_REPORT = ("  assumed:     %s (the other layout fits too and reads differently; "
                   "the arrays setting picks one)")
 
 
 def is_transform(matrix_type, data, settings=SETTINGS):
-    """False for a plain array whose numbers form no transform (it keeps the debugger's output)."""
-    return _layout(matrix_type, unpack(matrix_type, data), settings) is not None
+    """False for a plain array, or a type recognised by its structure, whose numbers form no
+    transform (it keeps the debugger's output)."""
+    if matrix_type.kind == catalog.DYNAMIC:
+        return getattr(data, "matrix_type", None) is not None
+    values = unpack(matrix_type, data)
+    if matrix_type.rule is not None and matrix_type.layout is not None:
+        return structure.forms_transform(matrix_type, values)
+    return _layout(matrix_type, values, settings) is not None
 
 
 def decompose_data(matrix_type, data, settings=SETTINGS, order=None, layout=None, depth=None,
@@ -184,6 +258,7 @@ def decompose_data(matrix_type, data, settings=SETTINGS, order=None, layout=None
     is the family's own (catalog.DEFAULT_DEPTH); ``order`` and ``angles`` default to the
     settings'.
     """
+    matrix_type, data = _at_run_time(matrix_type, data)
     values = unpack(matrix_type, data)
     kind = matrix_type.kind
     angles = angles or settings.angles
@@ -212,6 +287,10 @@ def _read_kind(kind, values, order, dtype, angles):
         return read_rotator(values, dtype)
     if kind == catalog.DUAL_QUATERNION:
         return read_dual_quaternion(values, order, dtype, angles)
+    if kind == catalog.AXIS_ANGLE:
+        return read_axis_angle(values, order, dtype, angles)
+    if kind == catalog.SINE_COSINE:  # Box2D's form with no translation
+        return decompose_planar((0.0, 0.0) + tuple(values), dtype)
     raise ValueError(INCOMPLETE_MESSAGE if kind == catalog.INCOMPLETE else
                      "unknown kind %r" % (kind,))
 
@@ -286,6 +365,10 @@ def summary_and_children(matrix_type, data, settings=SETTINGS, with_children=Tru
     data cannot be taken apart; no children unless ``with_children``.  Never raises.
     """
     try:
+        if (matrix_type.rule is not None or matrix_type.kind == catalog.DYNAMIC) and \
+                not is_transform(matrix_type, data, settings):
+            return None, []
+        matrix_type, data = _at_run_time(matrix_type, data)
         result = decompose_data(matrix_type, data, settings)
         if result is None:
             return None, []
@@ -317,6 +400,7 @@ def quantity(matrix_type, data, name, index=0, settings=SETTINGS):
     if name in ("translation", "rotation", "scale") and index not in (0, 1, 2):
         raise ValueError("index must be 0, 1 or 2, got %r" % (index,))
     try:
+        matrix_type, data = _at_run_time(matrix_type, data)
         values = unpack(matrix_type, data)
     except ValueError:
         return 0.0 if name == "finite" else float("nan")
@@ -360,9 +444,12 @@ def report_or_marker(matrix_type, data, settings=SETTINGS, order=None, layout=No
                      angles=None):
     """The ``matrix`` command's full report; a marker line when it cannot be made."""
     try:
+        matrix_type, data = _at_run_time(matrix_type, data)
         result, assumed = _command_reading(matrix_type, data, settings, order, layout, depth,
                                            angles)
         text = result.report(settings.precision, ascii_output(settings))
+        if matrix_type.rule is not None:
+            text += "\n" + RECOGNISED_REPORT % matrix_type.rule
         return text + "\n" + ASSUMED_REPORT % assumed if assumed is not None else text
     except Exception as error:
         return error_marker(error)
@@ -372,7 +459,7 @@ def report_or_marker(matrix_type, data, settings=SETTINGS, order=None, layout=No
 
 _SCALARS = {"float": "float32", "double": "float64"}
 _READ_KINDS = (catalog.MATRIX, catalog.QUATERNION, catalog.TRS, catalog.PLANAR, catalog.ROTATOR,
-               catalog.DUAL_QUATERNION)
+               catalog.DUAL_QUATERNION, catalog.RIGID, catalog.AXIS_ANGLE, catalog.SINE_COSINE)
 
 
 def _type_part(matrix_type, type_name, result=None, assumed=None):
@@ -414,6 +501,7 @@ def document_or_marker(matrix_type, data, expression, type_name, settings=SETTIN
     """``matrix EXPR --json``'s document (a dict) of the reading the report comes from; a
     marker document when there is none.  Never raises."""
     try:
+        matrix_type, data = _at_run_time(matrix_type, data)
         result, assumed = _command_reading(matrix_type, data, settings, order, layout, depth,
                                            angles)
         found = result.document(settings.precision, settings.ascii)

@@ -227,10 +227,10 @@ def summary(result, precision=6, ascii=False):
             digits, 0.0 if -zero_translation <= ty <= zero_translation else ty,
             digits, 0.0 if -zero_translation <= tz <= zero_translation else tz,
             result.order) + numbers)
-    shear_xy, shear_xz, shear_yz = result.shear
-    if (result.mirrored or result.gimbal_lock or shear_xy or shear_xz or shear_yz
+    floor = result.precision.summary_shear
+    if (result.mirrored or result.gimbal_lock or _sheared(result.shear, floor)
             or result.kind == _kinds.DEGENERATE or params is not None):
-        found = flags(result, digits)
+        found = flags(result, digits, floor)
         if params is not None and params["type"] == "orthographic":
             found.append("(or orthographic)")  # left-handed: the report has its box
         text += " " + " ".join(found)
@@ -293,12 +293,18 @@ def _translate_scale(result, digits):
                             " mirrored" if result.mirrored else "")
 
 
-def flags(result, digits=6):
-    """The short flags that apply, in summary order."""
+def _sheared(shear, floor):
+    """Whether a shear factor is larger than ``floor`` (see Precision.summary_shear)."""
+    return shear is not None and any(not -floor <= factor <= floor for factor in shear)
+
+
+def flags(result, digits=6, shear_floor=0.0):
+    """The short flags that apply, in summary order; a shear only with a factor above
+    ``shear_floor`` (the summary's: Precision.summary_shear; the report's: 0)."""
     found = []
     if result.mirrored:
         found.append("mirrored")
-    if result.shear is not None and any(result.shear):
+    if _sheared(result.shear, shear_floor):
         found.append("shear=" + known_triple(result.shear, part_uncertainties(result)[2],
                                              digits))
     if result.gimbal_lock:
@@ -746,7 +752,7 @@ def planar_summary(result, precision=6, ascii=False):
                                known(result.rotation[0], _planar_noise(result, True), digits,
                                      zero_angle) + degree_sign(ascii),
                                triple(result.scale, digits, zero_scale))
-    return with_flags(text, planar_flags(result, digits))
+    return with_flags(text, planar_flags(result, digits, result.precision.summary_shear))
 
 
 def _planar_noise(result, angle):
@@ -764,11 +770,12 @@ def planar_children(result):
     return found + [("row%d" % index, row) for index, row in enumerate(result.matrix)]
 
 
-def planar_flags(result, digits=6):
+def planar_flags(result, digits=6, shear_floor=0.0):
+    """A 2D transform's flags; a shear only above ``shear_floor`` (see ``flags``)."""
     found = []
     if result.mirrored:
         found.append("mirrored")
-    if result.shear is not None and result.shear[0]:
+    if _sheared(result.shear, shear_floor):
         found.append("shear=" + known(result.shear[0], _planar_noise(result, False), digits))
     if result.kind == "degenerate":
         found.append("degenerate")

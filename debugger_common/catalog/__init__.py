@@ -29,8 +29,9 @@ from .arrays import (ARRAY_CLASS_PATTERNS, ARRAY_FAMILY, ARRAY_MODES, ARRAY_PATT
                      decayed_array_dimensions)
 from .builtin import (BUILTIN, BUILTIN_PATTERNS, PATTERN_FAMILIES, TABLE, TYPEDEF_PATTERNS,
                       TYPEDEF_TABLE, TYPEDEFS, base_name, template_arguments)
-from .model import (DEFAULT_DEPTH, DUAL_QUATERNION, INCOMPLETE, MATRIX, PLANAR, QUATERNION, RIGID,
-                    ROTATOR, SCALAR_SIZES, TRS, UNRESOLVED, MatrixType, grid, incomplete,
+from .model import (AXIS_ANGLE, DEFAULT_DEPTH, DUAL_QUATERNION, DYNAMIC, INCOMPLETE, MATRIX,
+                    PLANAR, QUATERNION, RIGID, ROTATOR, SINE_COSINE,
+                    SCALAR_SIZES, TRS, UNRESOLVED, MatrixType, grid, incomplete,
                     missing_member, quaternion_elements, resolve, unresolved)
 from .patterns import PATTERN_LIMIT, USER_NAME_LIMIT, anchored, check_pattern, compile_pattern
 from .registry import (REGISTER_KINDS, REGISTRATIONS, USER_FAMILY, CatalogCache, UserType,
@@ -160,9 +161,9 @@ _READ_WITHOUT_ENTRY = (ARRAY_FAMILY, STRUCTURE_FAMILY, USER_FAMILY)
 __all__ = [
     "ARRAY_CLASS_PATTERNS", "ARRAY_FAMILY", "ARRAY_MODES", "ARRAY_PATTERNS", "ARRAY_RANK",
     "ARRAY_SHAPES", "BUILTIN", "BUILTIN_PATTERNS", "CatalogCache", "DEFAULT_DEPTH",
-    "DUAL_QUATERNION", "FAMILIES",
+    "AXIS_ANGLE", "DUAL_QUATERNION", "DYNAMIC", "FAMILIES",
     "INCOMPLETE", "MATRIX", "MatrixType", "PATTERN_FAMILIES", "PATTERN_LIMIT", "PLANAR",
-    "QUATERNION", "REGISTER_KINDS", "RIGID", "REGISTRATIONS", "ROTATOR", "SCALAR_SIZES",
+    "QUATERNION", "REGISTER_KINDS", "RIGID", "REGISTRATIONS", "SINE_COSINE", "ROTATOR", "SCALAR_SIZES",
     "STRUCTURE_FAMILY", "TABLE", "TRS", "TYPEDEF_PATTERNS", "TYPEDEF_TABLE", "TYPEDEFS",
     "UNRESOLVED", "USER_FAMILY", "USER_NAME_LIMIT", "UserType", "anchored", "array_layout",
     "array_type", "assumed_layout", "base_name", "builtin_families_matching", "builtin_family",

@@ -21,8 +21,9 @@ from matrix_decompose.kinds import SHAPE_COUNTS
 from matrix_decompose.layout import COLUMN_MAJOR, ROW_MAJOR
 
 from .arrays import ARRAY_BASES, ARRAY_FAMILY, array_type
-from .model import (DUAL_QUATERNION, MATRIX, PLANAR, QUATERNION, RIGID, ROTATOR, SCALAR_SIZES, TRS,
-                    MatrixType, planar_elements, quaternion_elements, strided)
+from .model import (AXIS_ANGLE, DUAL_QUATERNION, DYNAMIC, MATRIX, PLANAR, QUATERNION, RIGID,
+                    ROTATOR, SCALAR_SIZES, SINE_COSINE, TRS, MatrixType, planar_elements,
+                    quaternion_elements, strided)
 
 def base_name(name: str) -> str:
     """The name before its template arguments: "glm::mat<4, 4, float, ...>" -> "glm::mat"."""
@@ -90,11 +91,18 @@ def _glm_mat(arguments, size):
     return strided(None, scalar, (rows, columns), COLUMN_MAJOR, element, column_stride)
 
 
+_EIGEN_DYNAMIC = -1
+
+
 def _eigen_matrix(arguments, size):
     if len(arguments) < 3:
         return None
     scalar, rows, columns = _scalar(arguments[0]), _integer(arguments[1]), _integer(arguments[2])
     options = _integer(arguments[3]) if len(arguments) > 3 else 0
+    if scalar is not None and rows == columns == _EIGEN_DYNAMIC and options is not None:
+        # Matrix<T, Dynamic, Dynamic>: DenseStorage's m_data, m_rows, m_cols
+        return _dynamic(scalar, options & 1, "m_storage.m_data", "m_storage.m_rows",
+                        "m_storage.m_cols")
     if scalar is None or (rows, columns) not in SHAPE_COUNTS or options is None:
         return None
     return MatrixType(None, scalar, (rows, columns), ROW_MAJOR if options & 1 else COLUMN_MAJOR,
@@ -186,11 +194,20 @@ def _glm_dual_quaternion(arguments, size):
                             for axis in "wxyz"))
 
 
+def _dynamic(scalar, row_major, data, rows, columns, **more):
+    """A DYNAMIC type: its header's roles (see model), each a member path or a number."""
+    header = (("data", data), ("rows", rows), ("cols", columns),
+              ("row-major", 1 if row_major else 0)) + tuple(sorted(more.items()))
+    return MatrixType(None, scalar, None, None, 0, DYNAMIC, pointer=header)
+
+
 def _eigen_map(arguments, size):
     """Eigen::Map<Matrix4f> (and the other fixed matrices), Map<Quaternionf>: the numbers
     are where m_data points (a quaternion's: m_coeffs.m_data).
 
-    Only with the default stride (inner and outer 0: the matrix's own packing).
+    With the default stride (inner and outer 0: the matrix's own packing) a fixed matrix
+    is read as one; a dynamic one (Map<MatrixXf>), or any with an outer stride
+    (OuterStride<>, Stride<N, 0>), is DYNAMIC: its rows, columns and stride are the Map's.
     """
     mapped = arguments[0].replace("const ", "").replace(" const", "").strip() if arguments else ""
     if base_name(mapped) == "Eigen::Quaternion":
@@ -198,10 +215,65 @@ def _eigen_map(arguments, size):
         return quaternion._replace(pointer="m_coeffs.m_data") if quaternion is not None else None
     if base_name(mapped) != "Eigen::Matrix":
         return None
-    if len(arguments) > 2 and template_arguments(arguments[2]) not in ([], ["0", "0"]):
+    stride = _eigen_outer_stride(arguments[2] if len(arguments) > 2 else "")
+    if stride is None:
         return None
-    plain = _eigen_matrix(template_arguments(mapped), None)
-    return plain._replace(pointer="m_data") if plain is not None else None
+    matrix = template_arguments(mapped)
+    plain = _eigen_matrix(matrix, None)
+    if plain is None:
+        return None
+    if plain.kind == DYNAMIC or stride != 0:
+        rows, columns = _integer(matrix[1]), _integer(matrix[2])
+        return _dynamic(plain.scalar, plain.layout == ROW_MAJOR if plain.kind == MATRIX else
+                        dict(plain.pointer)["row-major"], "m_data",
+                        "m_rows.m_value" if rows == _EIGEN_DYNAMIC else rows,
+                        "m_cols.m_value" if columns == _EIGEN_DYNAMIC else columns,
+                        outer="m_stride.m_outer.m_value" if stride == _EIGEN_DYNAMIC else stride)
+    return plain._replace(pointer="m_data")
+
+
+def _eigen_outer_stride(argument):
+    """A Map's outer stride from its Stride argument: 0 (packed), a number, -1 (dynamic: in
+    the value); None for an inner stride (not one scalar after another)."""
+    if not argument:
+        return 0
+    base, values = base_name(argument).strip(), template_arguments(argument)
+    if base == "Eigen::OuterStride":
+        return _integer(values[0]) if values else _EIGEN_DYNAMIC
+    if base == "Eigen::Stride" and len(values) == 2 and _integer(values[1]) in (0, 1):
+        return _integer(values[0])
+    return None
+
+
+def _opencv_mat(arguments, size):
+    """cv::Mat: a 2D matrix of any type at ``data``, ``step.buf[0]`` bytes per row, its
+    type in ``flags`` (read per value: CV_32F or CV_64F, one channel, 2 dims), its numbers
+    before ``dataend``."""
+    return _dynamic(None, True, "data", "rows", "cols", step="step.buf[0]", flags="flags",
+                    dims="dims", end="dataend")
+
+
+def _eigen_members(kind, parts):
+    """An Eigen type read from its members: ``parts`` (member path, scalars in it) in the
+    kind's order; the scalar is the first template argument."""
+    def classify(arguments, size):
+        scalar = _scalar(arguments[0]) if arguments else None
+        if scalar is None:
+            return None
+        element = SCALAR_SIZES[scalar]
+        members = tuple((path, index * element) for path, count in parts
+                        for index in range(count))
+        return MatrixType(None, scalar, None, COLUMN_MAJOR, 0, kind, None, members)
+    return classify
+
+
+def _eigen_translation(arguments, size):
+    """Translation<T, Dim>: m_coeffs, a 3D translation (TRS of three numbers) or a 2D one."""
+    dimension = _integer(arguments[1]) if len(arguments) > 1 else None
+    if dimension not in (2, 3):
+        return None
+    return _eigen_members(PLANAR if dimension == 2 else TRS,
+                          (("m_coeffs", dimension),))(arguments, size)
 
 
 def _bullet_matrix3x3(arguments, size):
@@ -347,10 +419,10 @@ def _kdl_frame(arguments, size):
                             for r in range(3) for c in range(4)))
 
 
-def _kdl_planar(members):
-    """KDL's 2D types, in PLANAR's short orders: Frame2 x, y, sin, cos; Rotation2 sin, cos."""
+def _kdl_planar(members, kind=PLANAR):
+    """KDL's 2D types: Frame2 x, y, sin, cos (PLANAR's short order); Rotation2 sin, cos."""
     def classify(arguments, size):
-        return MatrixType(None, "double", None, COLUMN_MAJOR, 0, PLANAR, None, members)
+        return MatrixType(None, "double", None, COLUMN_MAJOR, 0, kind, None, members)
     return classify
 
 
@@ -404,6 +476,9 @@ TABLE = {
         "Eigen::Transform": _eigen_transform,
         "Eigen::Quaternion": _eigen_quaternion,
         "Eigen::Map": _eigen_map,
+        "Eigen::Rotation2D": _eigen_members(PLANAR, (("m_angle", 1),)),
+        "Eigen::AngleAxis": _eigen_members(AXIS_ANGLE, (("m_axis", 3), ("m_angle", 1))),
+        "Eigen::Translation": _eigen_translation,
     },
     "directx": {name: _fixed("float") for name in (
         "D3DMATRIX", "_D3DMATRIX", "D3DXMATRIX", "D3DXMATRIXA16", "DirectX::XMFLOAT4X4",
@@ -454,6 +529,7 @@ TABLE = {
     "opencv": {
         "cv::Matx": _opencv_matx,
         "cv::Affine3": _templated_matrix((4, 4), ROW_MAJOR),
+        "cv::Mat": _opencv_mat,
     },
     "sfml": {"sf::Transform": _planar("float", _SFML_PLANAR)},
     "cairo": {
@@ -477,7 +553,7 @@ TABLE = {
         "KDL::Frame": _kdl_frame,
         "KDL::Rotation": _matrix_at((3, 3), ROW_MAJOR, {72: "double", None: "double"}),
         "KDL::Frame2": _kdl_planar((("p.data", 0), ("p.data", 8), ("M.s", 0), ("M.c", 0))),
-        "KDL::Rotation2": _kdl_planar((("s", 0), ("c", 0))),
+        "KDL::Rotation2": _kdl_planar((("s", 0), ("c", 0)), SINE_COSINE),
     },
     "tf2": {  # Bullet's LinearMath, in tf2Scalar (double)
         "tf2::Matrix3x3": _bullet_matrix3x3,

@@ -14,15 +14,27 @@ and their element order:
 
 ``matrix``     the 16/12/9 numbers of M in ``layout`` memory order;
 ``quaternion`` w, x, y, z (each library's storage order is in ``elements``);
-``trs``        translation x, y, z; rotation quaternion w, x, y, z; scale x, y, z;
+``trs``        translation x, y, z; rotation quaternion w, x, y, z; scale x, y, z (the
+               scale may be left out, then the rotation too: 1 and no turn);
 ``2d``         a 2D affine: m00, m10, m01, m11, m02, m12 (cairo's order), and
                optionally the bottom row m20, m21, m22; or x, y, sin, cos (Box2D);
-               or sin, cos (a rotation alone: KDL's Rotation2);
+               or an angle in radians (Eigen's Rotation2D); or a translation x, y;
+``sine-cosine`` a 2D rotation alone stored as sin, cos (KDL's Rotation2);
 ``rotator``    Unreal's FRotator: pitch, yaw, roll in degrees;
 ``rigid``      a pose: translation x, y, z; rotation quaternion w, x, y, z (scale 1 --
                ROS geometry_msgs' Pose and Transform);
+``axis-angle`` axis x, y, z, then the angle in radians (Eigen's AngleAxis);
 ``dual-quaternion`` a rigid transform as a unit dual quaternion: real w, x, y, z (the
                rotation), then dual w, x, y, z (the translation, t = 2 dual conj(real));
+``dynamic``    a matrix whose shape lives in the value (Eigen's Matrix<T, Dynamic, Dynamic>,
+               a Map with an outer stride, cv::Mat): ``pointer`` holds (role, member path
+               or fixed number) pairs that an adapter reads off the value -- ``data`` (the
+               address of the numbers), ``rows``, ``cols``, ``row-major`` (1 or 0),
+               optionally ``outer`` (Eigen's outer stride, in scalars; 0: packed),
+               ``step`` (bytes from one row to the next), ``flags`` (cv::Mat's type:
+               depth and channels), ``dims`` and ``end`` (the address past the last
+               number); readout.runtime_type turns them into the
+               MatrixType of the numbers at ``data`` (``layout`` None: each value decides);
 ``incomplete`` a type the debugger knows by name only (no body in the debug info);
 ``unresolved`` a registered type that lacks a member its registration names
                (``members`` holds that member's path alone).
@@ -45,14 +57,17 @@ MATRIX, QUATERNION, TRS, PLANAR, ROTATOR, INCOMPLETE, UNRESOLVED = (
     "matrix", "quaternion", "trs", "2d", "rotator", "incomplete", "unresolved")
 DUAL_QUATERNION = "dual-quaternion"  # real w, x, y, z, then dual w, x, y, z
 RIGID = "rigid"  # translation x, y, z, then rotation w, x, y, z
+DYNAMIC = "dynamic"  # the shape lives in the value: see the module
+AXIS_ANGLE = "axis-angle"  # axis x, y, z, angle in radians
+SINE_COSINE = "sine-cosine"  # a 2D rotation stored as its sine, then its cosine
 # clip-space depth of the projections each family's own builders write
 DEFAULT_DEPTH = {"directx": "d3d", "unreal": "d3d", "irrlicht": "d3d"}
 USER = "user"  # the family of user registrations (registry.USER_FAMILY)
 
 
 class MatrixType(namedtuple("MatrixType",
-                            "family scalar shape layout offset kind elements members pointer",
-                            defaults=(MATRIX, None, None, None))):
+                            "family scalar shape layout offset kind elements members pointer "
+                            "rule", defaults=(MATRIX, None, None, None, None))):
     """Where a transform's numbers are: ``layout`` None means "decide from the numbers" (arrays).
 
     ``family``: the catalog family that reads it (its sub-printer's name);
@@ -60,7 +75,10 @@ class MatrixType(namedtuple("MatrixType",
     ``members``: (member path, bytes after it) per scalar, still to be resolved;
     ``pointer``: the member holding the address the scalars live at (Eigen::Map's
     m_data; an adapter may replace the name by the member's byte offset), read
-    there in one read, else None (the scalars are in the value).
+    there in one read, else None (the scalars are in the value);
+    ``rule``: for a type recognised by its structure (debugger_common.structure), the rule
+    that matched, said in the ``matrix`` report; such a type with a ``layout`` is shown only
+    when its numbers form a transform (structure.forms_transform), else None.
     """
 
     __slots__ = ()
@@ -200,7 +218,7 @@ def incomplete(matrix_type: MatrixType) -> MatrixType:
 
 
 __all__ = ["SCALAR_SIZES", "MATRIX", "QUATERNION", "TRS", "PLANAR", "ROTATOR", "INCOMPLETE",
-           "DUAL_QUATERNION", "RIGID",
+           "DUAL_QUATERNION", "RIGID", "DYNAMIC", "AXIS_ANGLE", "SINE_COSINE",
            "UNRESOLVED", "DEFAULT_DEPTH", "MatrixType", "grid", "strided", "quaternion_elements",
            "PLANAR_PLACES", "planar_elements",
            "resolve", "missing_member", "unresolved", "incomplete", "COLUMN_MAJOR", "ROW_MAJOR",

@@ -236,7 +236,12 @@ def test_a_pose_and_a_lone_2d_turn_read_from_their_parts():
     data = struct.pack("=7d", 1, 2, 3, half, 0, 0, half)  # a quarter turn about z
     assert readout.summary_or_marker(pose, data) == "T=(1, 2, 3) R[xyz]=(0°, 0°, 90°) S=(1, 1, 1)"
     sine, cosine = math.sin(math.radians(-45)), math.cos(math.radians(-45))
-    assert decompose_planar((sine, cosine)).summary() == "T=(0, 0) R=-45° S=(1, 1)"
+    turn = catalog.MatrixType("kdl", "double", None, "column-major", 0, catalog.SINE_COSINE,
+                              (0, 8))
+    assert readout.summary_or_marker(turn, struct.pack("=2d", sine, cosine)) == \
+        "T=(0, 0) R=-45° S=(1, 1)"
+    # two numbers of a PLANAR type are a translation (Eigen's Translation2)
+    assert decompose_planar((sine, cosine)).summary() == "T=(-0.707107, 0.707107) R=0° S=(1, 1)"
 
 
 def test_quantities_of_the_new_kinds():

@@ -182,4 +182,7 @@ def test_numbers_pasted_with_six_digits_read_as_float32_unless_told():
               column_major(affine((1, 2, 3), euler_rotation("xyz", (10, 20, 30))))]
     assert run(*pasted)[1].strip() == "T=(1, 2, 3) R[xyz]=(10°, 20°, 30°) S=(1, 1, 1)"
     as_double = run("--dtype", "float64", *pasted)[1].strip()
-    assert as_double.startswith("T=(1, 2, 3) R[xyz]=(9.99999°, 20°, 30°) S=(1, 1, 1) shear=(")
+    assert as_double == "T=(1, 2, 3) R[xyz]=(9.99999°, 20°, 30°) S=(1, 1, 1)"
+    # its shear of 8e-07 is below the float64 summary's floor: the report has it
+    assert "  shear:       (-7.94436e-07, -1.51142e-07, 1.26613e-07) (xy, xz, yz)" in \
+        run("--dtype", "float64", "--report", *pasted)[1].splitlines()

@@ -187,4 +187,19 @@ def test_matrix_scan_reads_typedefd_arrays_by_their_name(gdb):
                      "matrix scan (dMatrix3 *)rotations: 2 elements of dMatrix3 (float64, "
                      "row-major)"]
     assert "  rotation[xyz]  min (0°, 0°, 30°)  max (10°, 20°, 30°)" in lines
+
+
+# values whose shape or type lives in the value and is no transform's (tests/fixtures)
+RUN_TIME_LOOK_ALIKES = {"eigen": ["vector3", "empty"],
+                        "opencv": ["plain_wide", "plain_bytes", "plain_color", "plain_empty"]}
+
+
+@pytest.mark.parametrize("name", sorted(RUN_TIME_LOOK_ALIKES))
+def test_a_run_time_shape_that_is_no_transform_keeps_gdbs_output(gdb, name):
+    if libraries.missing(name):
+        pytest.skip("%s headers not installed" % name)
+    program, variables = libraries.build(name, "g++"), RUN_TIME_LOOK_ALIKES[name]
+    shown, errors, _ = printed(gdb, program, variables)
+    raw, _, _ = printed(gdb, program, ["/r " + variable for variable in variables])
+    assert shown == raw and all(text.startswith("{") for text in shown), shown
     assert not NO_TRACEBACK.search(errors)

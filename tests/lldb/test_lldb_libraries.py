@@ -183,3 +183,19 @@ def test_matrix_scan_reads_typedefd_arrays_by_their_name():
     assert rotations[0].split(", numpy")[0] == \
         "matrix scan rotations: 2 elements of dMatrix3 (float64, row-major)"
     assert "  rotation[xyz]  min (0°, 0°, 30°)  max (10°, 20°, 30°)" in rotations
+
+
+# values whose shape or type lives in the value and is no transform's (tests/fixtures)
+RUN_TIME_LOOK_ALIKES = {"eigen": ["vector3", "empty"],
+                        "opencv": ["plain_wide", "plain_bytes", "plain_color", "plain_empty"]}
+
+
+@pytest.mark.parametrize("name", sorted(RUN_TIME_LOOK_ALIKES))
+def test_a_run_time_shape_that_is_no_transform_keeps_lldbs_output(name):
+    program = _library(name)
+    commands = ["frame variable " + variable for variable in RUN_TIME_LOOK_ALIKES[name]]
+    loaded = lldb_harness.run(program, commands)
+    bare = lldb_harness.run(program, commands, load=False)
+    loaded.assert_clean()
+    for command in commands:
+        assert loaded.output(command) == bare.output(command), command
