@@ -13,6 +13,7 @@
 
 const path = require('path');
 const vscode = require('vscode');
+const transformView = require('./transform_view');
 
 const GDB_MARK = 'gdb_printers';
 const LLDB_MARK = 'lldb_formatters';
@@ -90,6 +91,7 @@ function trimLeadingSpace(message) {
 }
 
 function activate(context) {
+    transformView.register(context);
     const bundled = path.join(context.extensionPath, 'bundled');
     const provider = (add) => ({
         resolveDebugConfiguration(folder, config) {

@@ -52,31 +52,10 @@ def scene(tmp_path_factory):
     return program
 
 
-@pytest.fixture(scope="module")
-def code_server(tmp_path_factory):
-    home = tmp_path_factory.mktemp("vscode-home")
-    vsix = [vscode_harness.package_adapters(str(home / "adapters.vsix")),
-            vscode_harness.package_extension(str(home / "matrix-printers.vsix"))]
-    server = vscode_harness.CodeServer(str(home), vsix)
-    try:
-        yield server.start()
-    finally:
-        server.stop()
-
-
-def _workspace(tmp_path, configuration, settings=None):
-    folder = tmp_path / "workspace"
-    (folder / ".vscode").mkdir(parents=True)
-    (folder / ".vscode" / "launch.json").write_text(json.dumps(
-        {"version": "0.2.0", "configurations": [configuration]}, indent=2))
-    (folder / ".vscode" / "settings.json").write_text(json.dumps(settings or {}))
-    return str(folder)
-
-
 def _session(code_server, tmp_path, name, configuration, console):
     shots = str(tmp_path / "screenshots")
     os.makedirs(shots, exist_ok=True)
-    folder = _workspace(tmp_path, configuration)
+    folder = vscode_harness.workspace(tmp_path, configuration)
     result = vscode_harness.drive({
         "url": code_server.url(folder), "shots": shots, "name": name,
         "profile": str(tmp_path / "chromium-profile"), "expand": "raw", "hover": "raw",

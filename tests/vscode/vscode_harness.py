@@ -59,6 +59,16 @@ def package_extension(out):
     return out
 
 
+def workspace(tmp_path, configuration, settings=None):
+    """A folder whose launch.json holds CONFIGURATION (and .vscode/settings.json SETTINGS)."""
+    folder = tmp_path / "workspace"
+    (folder / ".vscode").mkdir(parents=True)
+    (folder / ".vscode" / "launch.json").write_text(json.dumps(
+        {"version": "0.2.0", "configurations": [configuration]}, indent=2))
+    (folder / ".vscode" / "settings.json").write_text(json.dumps(settings or {}))
+    return str(folder)
+
+
 def free_port():
     with socket.socket() as probe:
         probe.bind(("127.0.0.1", 0))
@@ -146,12 +156,12 @@ class CodeServer:
         self.process = None
 
 
-def drive(job, timeout=400):
-    """Run drive.js on one debug session; its result, read from the DOM."""
+def drive(job, timeout=400, script="drive.js"):
+    """Run SCRIPT (drive.js, drive_view.js) on one debug session; its result, read from the page."""
     job = dict(job, puppeteer=PUPPETEER, chromium=CHROMIUM)
     result = os.path.join(job["shots"], job["name"] + ".json")
     job["result"] = result
-    process = subprocess.Popen([NODE, os.path.join(HERE, "drive.js"), json.dumps(job)],
+    process = subprocess.Popen([NODE, os.path.join(HERE, script), json.dumps(job)],
                                stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
                                start_new_session=True)
     try:
@@ -163,6 +173,6 @@ def drive(job, timeout=400):
             pass
         process.wait()
     if not os.path.exists(result):
-        raise AssertionError("drive.js wrote nothing: %s %s" % (stdout, stderr))
+        raise AssertionError("%s wrote nothing: %s %s" % (script, stdout, stderr))
     with open(result, encoding="utf-8") as handle:
         return json.load(handle)

@@ -1,0 +1,665 @@
+// The Transform view's page: draws one reading of `matrix EXPR --json` (or the lines of
+// `matrix scan EXPR --json`) with three.js.  World coordinates are the program's own; the
+// grid lies in the xz plane.  Colours: x red, y green, z blue; the frustum's near plane
+// orange, its far plane purple; anomalies of a scan red.
+import * as THREE from './three/three.module.js';
+import { OrbitControls } from './three/OrbitControls.js';
+
+const vscode = acquireVsCodeApi();
+const COLORS = { x: 0xff0000, y: 0x00c000, z: 0x0000ff, cube: 0x607d8b, near: 0xff8c00,
+                 far: 0x8e24aa, frustum: 0x455a64, point: 0x1e88e5, anomaly: 0xff0000,
+                 picked: 0xffd600, ghost: 0x9e9e9e };
+const GHOST_OPACITY = 0.25;
+const NDC_CORNERS = [[-1, -1], [1, -1], [1, 1], [-1, 1]];
+
+const picture = document.getElementById('picture');
+const titleBox = document.getElementById('title');
+const lineBox = document.getElementById('line');
+const numbersBox = document.getElementById('numbers');
+const badge = document.createElement('div');
+badge.className = 'badge';
+picture.appendChild(badge);
+const legend = document.createElement('div');
+legend.className = 'legend';
+picture.appendChild(legend);
+
+const state = { mode: 'none', updates: 0, ghost: false, mirrored: false, points: 0,
+                highlighted: [], picked: null, line: '', summary: '', kind: null,
+                lastDrawMs: null, lastStopToDrawnMs: null, fetchMs: null, sampled: null,
+                frustum: null, webgl: false };
+
+let renderer = null;
+try {
+    renderer = new THREE.WebGLRenderer({ antialias: false, preserveDrawingBuffer: true });
+    state.webgl = true;
+} catch (error) {
+    lineBox.textContent = 'This webview has no WebGL: the picture cannot be drawn (' +
+        String(error && error.message || error).split('\n')[0] + ').';
+}
+const scene = new THREE.Scene();
+const camera = new THREE.PerspectiveCamera(45, 1, 0.01, 10000);
+camera.position.set(6, 5, 9);
+let controls = null;
+if (renderer) {
+    renderer.setPixelRatio(window.devicePixelRatio || 1);
+    picture.insertBefore(renderer.domElement, badge);
+    controls = new OrbitControls(camera, renderer.domElement);
+    controls.addEventListener('change', draw);
+}
+const world = new THREE.Group();   // grid and axes
+const shown = new THREE.Group();   // the current value
+let ghost = null;                  // the previous value, faint
+let points = null;                 // a scan's elements: {object, indices, positions}
+scene.add(world, shown);
+scene.background = new THREE.Color(getComputedStyle(document.body).backgroundColor || '#fff');
+let lastMatrix = null;             // the matrix drawn last, to tell whether it changed
+
+function draw() {
+    if (renderer) {
+        renderer.render(scene, camera);
+    }
+}
+
+function resize() {
+    if (!renderer) {
+        return;
+    }
+    const width = Math.max(picture.clientWidth, 1);
+    const height = Math.max(picture.clientHeight, 1);
+    renderer.setSize(width, height, false);
+    camera.aspect = width / height;
+    camera.updateProjectionMatrix();
+    draw();
+}
+new ResizeObserver(resize).observe(picture);
+
+// ---- numbers -------------------------------------------------------------------------
+
+function finite(value) {
+    return typeof value === 'number' && Number.isFinite(value);
+}
+
+function allFinite(rows) {
+    return Array.isArray(rows) && rows.every((row) => row.every(finite));
+}
+
+function text(value) {
+    if (value === null || value === undefined) {
+        return '—';
+    }
+    if (Array.isArray(value)) {
+        return '(' + value.map(text).join(', ') + ')';
+    }
+    return typeof value === 'number' ? String(Number(value.toPrecision(6))) : String(value);
+}
+
+function matrix4(rows) {
+    const m = new THREE.Matrix4();
+    m.set(...rows[0], ...rows[1], ...rows[2], ...rows[3]);
+    return m;
+}
+
+function sameMatrix(a, b) {
+    return Boolean(a && b) && a.every((row, i) => row.every((value, j) => value === b[i][j]));
+}
+
+// ---- drawing parts --------------------------------------------------------------------
+
+function material(color, options = {}) {
+    return new THREE.MeshBasicMaterial(Object.assign({ color }, options));
+}
+
+function lineMaterial(color, options = {}) {
+    return new THREE.LineBasicMaterial(Object.assign({ color }, options));
+}
+
+// A solid rod from A to B (a line would be one pixel, too thin to see or to test).
+function rod(a, b, radius, color) {
+    const direction = new THREE.Vector3().subVectors(b, a);
+    const length = direction.length();
+    const group = new THREE.Group();
+    if (!(length > 0)) {
+        return group;
+    }
+    const shaft = new THREE.Mesh(new THREE.CylinderGeometry(radius, radius, length, 12),
+                                 material(color));
+    shaft.position.copy(a).addScaledVector(direction, 0.5);
+    shaft.quaternion.setFromUnitVectors(new THREE.Vector3(0, 1, 0), direction.clone().normalize());
+    group.add(shaft);
+    return group;
+}
+
+function segments(pairs, color, options) {
+    const geometry = new THREE.BufferGeometry();
+    geometry.setAttribute('position', new THREE.Float32BufferAttribute(pairs.flat(), 3));
+    return new THREE.LineSegments(geometry, lineMaterial(color, options));
+}
+
+function gridAndAxes(size) {
+    world.clear();
+    const step = Math.pow(10, Math.floor(Math.log10(Math.max(size, 1))));
+    const half = Math.ceil(size / step) * step;
+    const grid = new THREE.GridHelper(2 * half, 2 * half / step, 0xb0b0b0, 0xdedede);
+    grid.material.depthWrite = false;
+    world.add(grid);
+    const axes = [[half, 0, 0], [0, half, 0], [0, 0, half]];
+    const colors = [0xff9a9a, 0x9ad89a, 0x9a9aff];  // world axes: pale, the value's are vivid
+    axes.forEach((tip, i) => world.add(segments([[0, 0, 0], tip], colors[i])));
+}
+
+// The value's frame: its axes (the linear part's columns: rotation, scale and shear) from
+// its origin, and the unit cube carried by the whole affine map.
+function frame(m, options = {}) {
+    const group = new THREE.Group();
+    const origin = new THREE.Vector3(0, 0, 0).applyMatrix4(m);
+    const tips = [new THREE.Vector3(1, 0, 0), new THREE.Vector3(0, 1, 0),
+                  new THREE.Vector3(0, 0, 1)].map((unit) => unit.applyMatrix4(m));
+    const longest = Math.max(...tips.map((tip) => tip.distanceTo(origin)), 1e-6);
+    const radius = options.radius || Math.max(longest * 0.02, 0.01);
+    [COLORS.x, COLORS.y, COLORS.z].forEach((color, i) => {
+        group.add(rod(origin, tips[i], radius, options.color || color));
+    });
+    const corners = [];
+    for (let i = 0; i < 8; ++i) {
+        corners.push(new THREE.Vector3(i & 1, (i >> 1) & 1, (i >> 2) & 1).applyMatrix4(m));
+    }
+    const edges = [];
+    for (let i = 0; i < 8; ++i) {
+        for (const bit of [1, 2, 4]) {
+            if (!(i & bit)) {
+                edges.push(corners[i].toArray(), corners[i | bit].toArray());
+            }
+        }
+    }
+    group.add(segments(edges, options.color || COLORS.cube));
+    const box = new THREE.BoxGeometry(1, 1, 1).translate(0.5, 0.5, 0.5).applyMatrix4(m);
+    group.add(new THREE.Mesh(box, material(options.color || COLORS.cube,
+        { transparent: true, opacity: 0.12, depthWrite: false, side: THREE.DoubleSide })));
+    return group;
+}
+
+// A projection (or a view-projection product) as its frustum or box: the clip volume's
+// corners carried back by the matrix's inverse, near plane orange, far plane purple.
+function frustum(m, projection) {
+    const depth = projection.depth_range === '[0, 1]' ? [0, 1] : [-1, 1];
+    const [nearDepth, farDepth] = projection.reversed_z ? [depth[1], depth[0]] : depth;
+    const inverse = m.clone().invert();
+    const plane = (z) => NDC_CORNERS.map(([x, y]) => new THREE.Vector3(x, y, z)
+        .applyMatrix4(inverse));
+    const near = plane(nearDepth);
+    const far = plane(projection.infinite_far ? (nearDepth + farDepth) / 2 : farDepth);
+    const group = new THREE.Group();
+    const loop = (corners) => corners.map((c, i) => [c.toArray(), corners[(i + 1) % 4].toArray()])
+        .flat();
+    group.add(segments(loop(near), COLORS.near));
+    group.add(segments(loop(far), COLORS.far));
+    group.add(segments(near.map((c, i) => [c.toArray(), far[i].toArray()]).flat(),
+                       COLORS.frustum));
+    for (const [corners, color] of [[near, COLORS.near], [far, COLORS.far]]) {
+        const geometry = new THREE.BufferGeometry().setFromPoints(
+            [corners[0], corners[1], corners[2], corners[0], corners[2], corners[3]]);
+        group.add(new THREE.Mesh(geometry, material(color, { transparent: true, opacity: 0.15,
+            depthWrite: false, side: THREE.DoubleSide })));
+    }
+    if (projection.eye) {
+        group.add(frame(new THREE.Matrix4().makeTranslation(...projection.eye)
+            .multiply(new THREE.Matrix4().makeScale(0.3, 0.3, 0.3))));
+    }
+    const centre = (corners) => corners.reduce((sum, c) => sum.add(c), new THREE.Vector3())
+        .multiplyScalar(0.25);
+    state.frustum = { near: near.map((c) => c.toArray()), far: far.map((c) => c.toArray()),
+                      nearCentre: centre(near).toArray(), farCentre: centre(far).toArray() };
+    return group;
+}
+
+// A 2D transform: the unit square carried into the xy plane, with its x and y axes.
+function planar(rows) {
+    const m = new THREE.Matrix4().set(rows[0][0], rows[0][1], 0, rows[0][2],
+                                      rows[1][0], rows[1][1], 0, rows[1][2],
+                                      0, 0, 1, 0, 0, 0, 0, 1);
+    const group = new THREE.Group();
+    const corner = (x, y) => new THREE.Vector3(x, y, 0).applyMatrix4(m);
+    const square = [corner(0, 0), corner(1, 0), corner(1, 1), corner(0, 1)];
+    group.add(segments(square.map((c, i) => [c.toArray(), square[(i + 1) % 4].toArray()]).flat(),
+                       COLORS.cube));
+    const geometry = new THREE.BufferGeometry().setFromPoints(
+        [square[0], square[1], square[2], square[0], square[2], square[3]]);
+    group.add(new THREE.Mesh(geometry, material(COLORS.cube, { transparent: true, opacity: 0.15,
+        depthWrite: false, side: THREE.DoubleSide })));
+    const longest = Math.max(square[1].distanceTo(square[0]), square[3].distanceTo(square[0]));
+    const radius = Math.max(longest * 0.02, 0.01);
+    group.add(rod(square[0], square[1], radius, COLORS.x));
+    group.add(rod(square[0], square[3], radius, COLORS.y));
+    return group;
+}
+
+function faint(group) {
+    group.traverse((object) => {
+        if (object.material) {
+            object.material = object.material.clone();
+            object.material.color.set(COLORS.ghost);
+            object.material.transparent = true;
+            object.material.opacity = GHOST_OPACITY;
+            object.material.depthWrite = false;
+        }
+    });
+    return group;
+}
+
+// ---- the side panel ---------------------------------------------------------------------
+
+function say(line) {
+    state.line = line || '';
+    lineBox.textContent = state.line;
+}
+
+function readingLines(reading) {
+    const lines = [];
+    const add = (name, value) => lines.push(name.padEnd(13) + value);
+    add('summary:', reading.summary);
+    if (reading.type && reading.type.name) {
+        add('type:', reading.type.name + (reading.type.read_as ? ' (' + reading.type.read_as + ')' : ''));
+    }
+    if (reading.kind) {
+        add('kind:', reading.kind);
+    }
+    if (reading.translation) {
+        add('translation:', text(reading.translation));
+    }
+    if (reading.rotation) {
+        add('rotation:', text(reading.rotation.euler) + ' ' + reading.rotation.order);
+        if (reading.rotation.axis) {
+            add('', text(reading.rotation.angle) + '° about ' + text(reading.rotation.axis));
+        }
+        if (reading.rotation.quaternion) {
+            add('quaternion:', text(reading.rotation.quaternion) + ' (w, x, y, z)');
+        }
+    }
+    if (reading.scale) {
+        add('scale:', text(reading.scale));
+    }
+    if (reading.shear) {
+        add('shear:', text(reading.shear) + ' (xy, xz, yz)');
+    }
+    if (reading.determinant !== null && reading.determinant !== undefined) {
+        add('determinant:', text(reading.determinant));
+    }
+    if (reading.flags && reading.flags.length) {
+        add('flags:', reading.flags.join(', '));
+    }
+    const projection = reading.projection;
+    if (projection) {
+        const parts = ['fovy', 'aspect', 'near', 'far', 'left', 'right', 'bottom', 'top']
+            .filter((key) => projection[key] !== undefined && projection[key] !== null)
+            .map((key) => key + '=' + text(projection[key]));
+        add('projection:', projection.type + ' ' + parts.join(' '));
+        const facts = [projection.handedness && projection.handedness + '-handed',
+                       projection.depth_range && 'depth ' + projection.depth_range +
+                       (projection.depth_assumed ? ' assumed' : '')].filter(Boolean);
+        if (facts.length) {
+            add('', facts.join(', '));
+        }
+    }
+    if (reading.matrix) {
+        add('rows:', '');
+        for (const row of reading.matrix) {
+            lines.push('  ' + text(row));
+        }
+    }
+    for (const note of reading.notes || []) {
+        lines.push('note: ' + note);
+    }
+    return lines.join('\n');
+}
+
+// ---- one reading -------------------------------------------------------------------------
+
+function clearShown() {
+    shown.clear();
+    if (ghost) {
+        scene.remove(ghost);
+        ghost = null;
+    }
+    if (points) {
+        scene.remove(points.object, points.highlight);
+        points = null;
+    }
+    state.ghost = false;
+    state.points = 0;
+    state.highlighted = [];
+    state.picked = null;
+    state.frustum = null;
+}
+
+// What to draw for READING: a group, or null with the reason.
+function pictureOf(reading) {
+    if (reading.marker && (!reading.matrix || !allFinite(reading.matrix))) {
+        return { reason: reading.marker.text || reading.summary };
+    }
+    if (reading.planar && allFinite(reading.planar.matrix)) {
+        return { group: planar(reading.planar.matrix), flat: true };
+    }
+    if (!reading.matrix) {
+        return { reason: 'no picture for this reading: ' + reading.summary };
+    }
+    if (!allFinite(reading.matrix)) {
+        return { reason: reading.summary };
+    }
+    const m = matrix4(reading.matrix);
+    const projection = reading.projection;
+    if (projection && ['perspective', 'orthographic', 'view-projection',
+                       'view-times-projection'].includes(projection.type) &&
+        Math.abs(m.determinant()) > 0) {
+        return { group: frustum(m, projection) };
+    }
+    return { group: frame(m) };
+}
+
+function showReading(message) {
+    const started = performance.now();
+    const reading = message.reading;
+    titleBox.textContent = message.expression;
+    numbersBox.textContent = readingLines(reading);
+    state.summary = reading.summary;
+    state.kind = reading.kind;
+    const changed = lastMatrix !== null && !sameMatrix(lastMatrix, reading.matrix);
+    const previous = state.mode === 'matrix' && changed && !message.fresh && shown.children.length
+        ? shown.children.slice() : null;
+    clearShown();
+    state.mode = 'matrix';
+    const drawing = pictureOf(reading);
+    state.mirrored = Boolean(reading.flags && reading.flags.includes('mirrored'));
+    badge.textContent = state.mirrored ? 'mirrored (determinant ' + text(reading.determinant) +
+        ' < 0)' : '';
+    legend.textContent = drawing.group && state.frustum ? 'near plane: orange   far plane: purple'
+        : '';
+    if (drawing.group) {
+        shown.add(drawing.group);
+        say('');
+    } else {
+        say(drawing.reason);
+    }
+    if (previous) {
+        ghost = new THREE.Group();
+        previous.forEach((child) => ghost.add(faint(child)));
+        scene.add(ghost);
+        state.ghost = true;
+    }
+    lastMatrix = reading.matrix;
+    if (message.fresh || !state.fitted) {
+        fit(drawing.flat);
+    } else {
+        gridAndAxes(sceneRadius());
+    }
+    finish(message, started);
+}
+
+function finish(message, started) {
+    draw();
+    state.updates += 1;
+    state.fetchMs = message.fetchMs === undefined ? null : message.fetchMs;
+    state.lastDrawMs = performance.now() - started;
+    state.lastStopToDrawnMs = message.stoppedAt ? Date.now() - message.stoppedAt : null;
+}
+
+// ---- a scan ------------------------------------------------------------------------------
+
+function isAnomaly(element) {
+    return element.kind !== 'affine' || element.flags.length > 0;
+}
+
+function scanLines(header, summary, sampled) {
+    const lines = [];
+    if (header) {
+        lines.push('matrix scan ' + header.expression + ': ' + header.total + ' elements of ' +
+                   header.description);
+    }
+    if (sampled) {
+        lines.push(sampled);
+    }
+    if (summary) {
+        lines.push('kinds: ' + Object.entries(summary.kinds).map(([k, n]) => k + ' ' + n).join('  '));
+        lines.push('flags: ' + Object.entries(summary.flags).map(([k, n]) => k + ' ' + n).join('  '));
+        for (const [name, examples] of Object.entries(summary.examples || {})) {
+            lines.push(name + ':');
+            for (const example of examples) {
+                lines.push('  [' + example.index + '] ' + example.summary);
+            }
+        }
+        if (summary.lost) {
+            lines.push('lost: ' + summary.lost);
+        }
+    }
+    for (const note of (header && header.notes) || []) {
+        lines.push('note: ' + note);
+    }
+    return lines.join('\n');
+}
+
+function showScan(message) {
+    const started = performance.now();
+    const lines = message.reading;
+    const header = lines.find((line) => line.line === 'header');
+    const summary = lines.find((line) => line.line === 'summary');
+    const marker = lines.find((line) => line.line === 'marker');
+    clearShown();
+    lastMatrix = null;
+    state.mode = 'scan';
+    badge.textContent = '';
+    titleBox.textContent = message.expression;
+    if (marker) {
+        numbersBox.textContent = '';
+        say(marker.marker.text);
+        finish(message, started);
+        return;
+    }
+    const positions = [];
+    const colors = [];
+    const indices = [];
+    const loud = [];
+    const loudIndices = [];
+    const unplaced = [];
+    const normal = new THREE.Color(COLORS.point);
+    for (const chunk of lines) {
+        if (chunk.line !== 'chunk') {
+            continue;
+        }
+        for (const element of chunk.elements) {
+            const t = element.translation;
+            if (!t || !t.every(finite)) {
+                if (isAnomaly(element)) {
+                    unplaced.push(element.index);
+                }
+                continue;
+            }
+            const p = [t[0], t[1], t.length > 2 ? t[2] : 0];
+            if (isAnomaly(element)) {
+                loud.push(...p);
+                loudIndices.push(element.index);
+            }
+            positions.push(...p);
+            colors.push(normal.r, normal.g, normal.b);
+            indices.push(element.index);
+        }
+    }
+    const geometry = new THREE.BufferGeometry();
+    geometry.setAttribute('position', new THREE.Float32BufferAttribute(positions, 3));
+    geometry.setAttribute('color', new THREE.Float32BufferAttribute(colors, 3));
+    const object = new THREE.Points(geometry, new THREE.PointsMaterial(
+        { size: 4, sizeAttenuation: false, vertexColors: true }));
+    const highlightGeometry = new THREE.BufferGeometry();
+    highlightGeometry.setAttribute('position', new THREE.Float32BufferAttribute(loud, 3));
+    const highlight = new THREE.Points(highlightGeometry, new THREE.PointsMaterial(
+        { size: 11, sizeAttenuation: false, color: COLORS.anomaly, depthTest: false }));
+    highlight.renderOrder = 2;
+    scene.add(object, highlight);
+    points = { object, highlight, indices, positions };
+    state.points = indices.length;
+    state.highlighted = loudIndices;
+    state.unplaced = unplaced;
+    state.sampled = message.sampled || null;
+    numbersBox.textContent = scanLines(header, summary, message.sampled);
+    const notes = [];
+    if (summary && !summary.complete) {
+        notes.push('scanned ' + summary.done + ' of ' + summary.total + ' elements' +
+                   (summary.lost ? ' (' + summary.lost + ')' : ''));
+    }
+    if (unplaced.length) {
+        notes.push(unplaced.length + ' anomalies have no translation to draw: [' +
+                   unplaced.slice(0, 8).join(', ') + (unplaced.length > 8 ? ', …' : '') + ']');
+    }
+    say(notes.join('\n') || 'click a point: its element\'s frame and index');
+    legend.textContent = indices.length + ' points; red: anomalies (' + loudIndices.length + ')';
+    if (message.fresh || !state.fitted) {
+        fit(false);
+    } else {
+        gridAndAxes(sceneRadius());
+    }
+    finish(message, started);
+}
+
+function showPicked(message) {
+    shown.clear();
+    state.picked = { index: message.index, summary: message.reading && message.reading.summary,
+                     line: message.line };
+    if (!message.reading) {
+        say('[' + message.index + '] ' + (message.line || 'no reading'));
+        draw();
+        return;
+    }
+    const drawing = pictureOf(message.reading);
+    if (drawing.group) {
+        shown.add(drawing.group);
+    }
+    say('[' + message.index + '] ' + message.reading.summary +
+        (drawing.group ? '' : '\n' + drawing.reason));
+    draw();
+}
+
+// The element whose point is nearest the click, within a few pixels.
+function pointAt(x, y) {
+    if (!points) {
+        return null;
+    }
+    const rect = renderer.domElement.getBoundingClientRect();
+    const v = new THREE.Vector3();
+    let best = null;
+    let bestDistance = 64;  // 8 px, squared
+    for (let i = 0; i < points.indices.length; ++i) {
+        v.set(points.positions[3 * i], points.positions[3 * i + 1], points.positions[3 * i + 2])
+            .project(camera);
+        const dx = (v.x + 1) / 2 * rect.width - x;
+        const dy = (1 - v.y) / 2 * rect.height - y;
+        const distance = dx * dx + dy * dy;
+        if (distance < bestDistance && v.z < 1) {
+            bestDistance = distance;
+            best = points.indices[i];
+        }
+    }
+    return best;
+}
+
+if (renderer) {
+    let downAt = null;
+    renderer.domElement.addEventListener('pointerdown', (event) => {
+        downAt = [event.offsetX, event.offsetY];
+    });
+    renderer.domElement.addEventListener('pointerup', (event) => {
+        if (!downAt || Math.hypot(event.offsetX - downAt[0], event.offsetY - downAt[1]) > 3) {
+            return;  // a drag: orbit or pan
+        }
+        const index = pointAt(event.offsetX, event.offsetY);
+        if (index !== null) {
+            say('[' + index + '] reading…');
+            vscode.postMessage({ type: 'pick', index });
+        }
+    });
+}
+
+// ---- the camera ------------------------------------------------------------------------
+
+function contentBox() {
+    const box = new THREE.Box3();
+    box.expandByObject(shown);
+    if (ghost) {
+        box.expandByObject(ghost);
+    }
+    if (points) {
+        box.expandByObject(points.object);
+    }
+    box.expandByPoint(new THREE.Vector3(0, 0, 0));
+    return box;
+}
+
+function sceneRadius() {
+    const box = contentBox();
+    return Math.max(box.max.length(), box.min.length(), 1);
+}
+
+function fit(flat) {
+    const box = contentBox();
+    const sphere = box.getBoundingSphere(new THREE.Sphere());
+    const radius = Math.max(sphere.radius, 0.5);
+    gridAndAxes(sceneRadius());
+    const distance = radius / Math.sin(THREE.MathUtils.degToRad(camera.fov / 2)) * 1.1;
+    const direction = flat ? new THREE.Vector3(0, 0, 1) : new THREE.Vector3(0.55, 0.45, 0.7)
+        .normalize();
+    camera.position.copy(sphere.center).addScaledVector(direction, distance);
+    camera.near = distance / 1000;
+    camera.far = distance * 100;
+    camera.up.set(0, 1, 0);
+    camera.updateProjectionMatrix();
+    if (controls) {
+        controls.target.copy(sphere.center);
+        controls.update();
+    }
+    camera.lookAt(sphere.center);
+    state.fitted = true;
+    draw();
+}
+
+document.getElementById('fit').addEventListener('click', () => fit(false));
+
+// ---- messages ------------------------------------------------------------------------
+
+window.addEventListener('message', (event) => {
+    const message = event.data;
+    try {
+        if (message.type === 'matrix') {
+            showReading(message);
+        } else if (message.type === 'scan') {
+            showScan(message);
+        } else if (message.type === 'picked') {
+            showPicked(message);
+        } else if (message.type === 'line') {
+            say(message.text);
+            state.updates += 1;
+        }
+    } catch (error) {
+        say('The view could not draw this reading: ' + String(error && error.message || error));
+    }
+});
+
+// For the tests: where the view's own camera puts a world point (CSS pixels inside the canvas
+// and on the page), and the colour the canvas has there.
+window.matrixView = {
+    state: () => JSON.parse(JSON.stringify(state)),
+    project(x, y, z) {
+        const v = new THREE.Vector3(x, y, z).project(camera);
+        const rect = renderer.domElement.getBoundingClientRect();
+        return { x: (v.x + 1) / 2 * rect.width, y: (1 - v.y) / 2 * rect.height,
+                 pageX: rect.left + (v.x + 1) / 2 * rect.width,
+                 pageY: rect.top + (1 - v.y) / 2 * rect.height, depth: v.z };
+    },
+    pixel(x, y) {
+        draw();
+        const gl = renderer.getContext();
+        const ratio = renderer.getPixelRatio();
+        const out = new Uint8Array(4);
+        gl.readPixels(Math.round(x * ratio), Math.round(gl.drawingBufferHeight - y * ratio),
+                      1, 1, gl.RGBA, gl.UNSIGNED_BYTE, out);
+        return Array.from(out);
+    },
+    fit: () => fit(false),
+};
+vscode.postMessage({ type: 'ready' });

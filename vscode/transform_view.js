@@ -1,0 +1,329 @@
+// The Transform view: a webview that draws the value of one expression (a matrix, a
+// projection, a quaternion, a 2D transform, or a whole array of them) with three.js.
+//
+// Its data comes through the debug session itself: the DAP `evaluate` request in the `repl`
+// context runs `matrix EXPR --json` (or `matrix scan EXPR --json`), with the prefix each
+// adapter wants for a debugger command.  It follows the debugger: at each change of the
+// focused stack frame (each stop, each frame picked in the Call Stack) it asks again.
+// Whatever goes wrong -- no printers, no matrix, a timeout, a session that ended -- is one
+// line in the view, never an exception in the extension host.
+'use strict';
+
+const crypto = require('crypto');
+const vscode = require('vscode');
+
+const VIEW_TYPE = 'matrixPrinters.transformView';
+// a scan of more elements is sampled: the view draws at most this many points
+const MAX_POINTS = 200000;
+
+// How each adapter runs a debugger command from the `repl` context.
+const COMMAND_PREFIX = {
+    'gdb-dap': '',        // GDB's DAP: the repl context is GDB's CLI
+    'cppdbg': '-exec ',    // the C/C++ extension
+    'lldb-dap': '`',       // lldb-dap / lldb-vscode: a backquote escapes to LLDB's commands
+    'lldb-vscode': '`',
+    'lldb': '/cmd ',       // CodeLLDB
+};
+
+const NO_PRINTERS = 'The debugger has no matrix-printers loaded: turn on the setting ' +
+    'matrixPrinters.enabled and restart the session, or load them yourself ' +
+    '(GDB: source …/gdb_printers/load.py; LLDB: command script import …/lldb_formatters).';
+const UNKNOWN_COMMAND = /undefined command|is not a valid command|unknown command|invalid command/i;
+
+// How long the view waits for one answer (the setting matrixPrinters.transformView.timeout).
+function timeoutMs() {
+    const seconds = vscode.workspace.getConfiguration('matrixPrinters')
+        .get('transformView.timeout', 60);
+    return Math.max(Number(seconds) || 60, 0.001) * 1000;
+}
+
+function commandLine(session, text) {
+    const prefix = COMMAND_PREFIX[session.type];
+    return (prefix === undefined ? '' : prefix) + text;
+}
+
+function withTimeout(promise, ms, what) {
+    let timer;
+    const timeout = new Promise((resolve, reject) => {
+        timer = setTimeout(() => reject(new Error(what + ' timed out after ' + ms / 1000 +
+                                                   ' s')), ms);
+    });
+    return Promise.race([promise, timeout]).finally(() => clearTimeout(timer));
+}
+
+// The JSON documents in a command's output, one a line (GDB's DAP and lldb-dap return a
+// command's output as the evaluate result; `matrix scan --json` prints JSON Lines).
+function documentsIn(text) {
+    const documents = [];
+    for (const line of text.split('\n')) {
+        const trimmed = line.trim();
+        if (trimmed.startsWith('{')) {
+            try {
+                documents.push(JSON.parse(trimmed));
+            } catch (error) {
+                return null;
+            }
+        }
+    }
+    return documents.length ? documents : null;
+}
+
+// Run one `matrix ...` command; {documents} or {line} (what to say instead of a picture).
+async function runCommand(session, frameId, text, ms) {
+    let result;
+    try {
+        const body = await withTimeout(session.customRequest('evaluate', {
+            expression: commandLine(session, text), context: 'repl', frameId }), ms,
+        'the debugger\'s answer to "' + text + '"');
+        result = String(body && body.result || '');
+    } catch (error) {
+        const message = String(error && error.message || error);
+        return { line: UNKNOWN_COMMAND.test(message) ? NO_PRINTERS : message.split('\n')[0] };
+    }
+    const documents = documentsIn(result);
+    if (documents) {
+        return { documents };
+    }
+    if (UNKNOWN_COMMAND.test(result)) {
+        return { line: NO_PRINTERS };
+    }
+    return { line: result.trim().split('\n')[0] || 'no answer from the debugger' };
+}
+
+function focusedFrame(session) {
+    const item = vscode.debug.activeStackItem;
+    if (item && item.session && item.session.id === session.id && item.frameId !== undefined) {
+        return item.frameId;
+    }
+    return undefined;
+}
+
+// How many elements a Variables row says its container holds, when it says ("std::vector of
+// length 1000000", "size=1000000", or the adapter's count of indexed children).
+function lengthOf(variable) {
+    if (variable && Number.isInteger(variable.indexedVariables) && variable.indexedVariables > 0) {
+        return variable.indexedVariables;
+    }
+    const found = /\b(?:length|size)[ =](\d+)/.exec(variable && variable.value || '');
+    return found ? Number(found[1]) : null;
+}
+
+function isNotMatrix(documents) {
+    const reading = documents[0];
+    return Boolean(reading && reading.marker && reading.kind === null && !reading.matrix &&
+                   reading.marker.kind === 'not-a-matrix');
+}
+
+class TransformView {
+    constructor(extensionUri) {
+        this.extensionUri = extensionUri;
+        this.panel = null;
+        this.ready = null;
+        this.target = null;  // {session, expression, scan, length}
+        this.pending = 0;
+    }
+
+    media(...parts) {
+        return vscode.Uri.joinPath(this.extensionUri, 'media', ...parts);
+    }
+
+    open() {
+        if (this.panel) {
+            this.panel.reveal(undefined, true);
+            return;
+        }
+        const panel = vscode.window.createWebviewPanel(VIEW_TYPE, 'Transform View',
+            { viewColumn: vscode.ViewColumn.Beside, preserveFocus: true },
+            { enableScripts: true, retainContextWhenHidden: true,
+              localResourceRoots: [this.media()] });
+        this.panel = panel;
+        this.ready = new Promise((resolve) => {
+            panel.webview.onDidReceiveMessage((message) => {
+                if (message && message.type === 'ready') {
+                    resolve();
+                } else {
+                    this.received(message);
+                }
+            });
+        });
+        panel.webview.html = this.html(panel.webview);
+        panel.onDidDispose(() => {
+            if (this.panel === panel) {
+                this.panel = null;
+                this.target = null;
+            }
+        });
+    }
+
+    html(webview) {
+        const nonce = crypto.randomBytes(16).toString('base64');
+        const uri = (...parts) => webview.asWebviewUri(this.media(...parts)).toString();
+        const csp = ["default-src 'none'", 'img-src ' + webview.cspSource + ' data:',
+                     'style-src ' + webview.cspSource,
+                     "script-src 'nonce-" + nonce + "' " + webview.cspSource].join('; ');
+        return '<!DOCTYPE html><html><head><meta charset="utf-8">' +
+            '<meta http-equiv="Content-Security-Policy" content="' + csp + '">' +
+            '<link rel="stylesheet" href="' + uri('view.css') + '">' +
+            '</head><body><div id="matrix-view">' +
+            '<div id="picture"></div><div id="side"><div id="toolbar">' +
+            '<button id="fit" type="button">Fit</button></div>' +
+            '<div id="title"></div><div id="line"></div><pre id="numbers"></pre></div></div>' +
+            '<script nonce="' + nonce + '" type="module" src="' + uri('view.js') +
+            '"></script></body></html>';
+    }
+
+    async post(message) {
+        const panel = this.panel;
+        if (panel) {
+            await this.ready;
+            panel.webview.postMessage(message);
+        }
+    }
+
+    say(line) {
+        return this.post({ type: 'line', text: line });
+    }
+
+    // Show EXPRESSION of SESSION; it is read again at each stop.  VARIABLE: the Variables
+    // row it came from, if any (it tells a container's length).
+    async show(session, expression, variable) {
+        this.open();
+        if (!session) {
+            await this.say('No debug session: start one, stop, and show an expression.');
+            return;
+        }
+        const length = variable ? lengthOf(variable) : await this.lengthOfExpression(session, expression);
+        this.target = { session, expression, scan: null, length };
+        await this.refresh(true, Date.now());
+    }
+
+    // A container's length, as the adapter's own evaluation of EXPRESSION tells it (cheap:
+    // the elements are fetched only when expanded); null when it does not say.
+    async lengthOfExpression(session, expression) {
+        try {
+            const body = await withTimeout(session.customRequest('evaluate', {
+                expression, context: 'watch', frameId: focusedFrame(session) }), timeoutMs(),
+            'evaluating ' + expression);
+            return lengthOf({ value: body && body.result,
+                              indexedVariables: body && body.indexedVariables });
+        } catch (error) {
+            return null;
+        }
+    }
+
+    async refresh(fresh, stoppedAt) {
+        const target = this.target;
+        if (!target || !this.panel) {
+            return;
+        }
+        const ticket = ++this.pending;
+        const frameId = focusedFrame(target.session);
+        let answer = null;
+        if (target.scan !== true) {
+            answer = await runCommand(target.session, frameId,
+                                      'matrix ' + target.expression + ' --json', timeoutMs());
+            if (target.scan === null && answer.documents && isNotMatrix(answer.documents)) {
+                const scanned = await this.scan(target, frameId);
+                if (scanned.documents && !scanned.documents.some((line) => line.line === 'marker')) {
+                    target.scan = true;
+                    answer = scanned;
+                }
+            } else if (target.scan === null && answer.documents) {
+                target.scan = false;
+            }
+        } else {
+            answer = await this.scan(target, frameId);
+        }
+        if (ticket !== this.pending || target !== this.target) {
+            return;  // a later stop asked again meanwhile
+        }
+        if (answer.line) {
+            await this.say(answer.line);
+            return;
+        }
+        await this.post({ type: target.scan ? 'scan' : 'matrix', expression: target.expression,
+                          reading: target.scan ? answer.documents : answer.documents[0],
+                          sampled: target.scan ? answer.sampled : null, fresh, stoppedAt,
+                          fetchMs: Date.now() - stoppedAt });
+    }
+
+    // A scan of the whole container, or of its first MAX_POINTS elements when it is longer.
+    async scan(target, frameId) {
+        const cut = target.length !== null && target.length > MAX_POINTS;
+        const answer = await runCommand(target.session, frameId, 'matrix scan ' +
+            target.expression + (cut ? ' --count ' + MAX_POINTS : '') + ' --json', timeoutMs());
+        if (cut) {
+            answer.sampled = 'showing the first ' + MAX_POINTS + ' of ' + target.length +
+                ' elements (the view draws at most ' + MAX_POINTS + '; the counts are of those)';
+        }
+        return answer;
+    }
+
+    // The webview asks for one element of the scanned array (a click on its point).
+    async received(message) {
+        const target = this.target;
+        if (!message || !target || message.type !== 'pick') {
+            return;
+        }
+        const index = Number(message.index);
+        const expression = target.expression + '[' + index + ']';
+        const answer = await runCommand(target.session, focusedFrame(target.session),
+                                        'matrix ' + expression + ' --json', timeoutMs());
+        await this.post({ type: 'picked', index, expression,
+                          reading: answer.documents ? answer.documents[0] : null,
+                          line: answer.line || null });
+    }
+
+    stopped(session) {
+        if (this.target && this.target.session.id === session.id) {
+            this.refresh(false, Date.now()).catch((error) => this.say(String(error)));
+        }
+    }
+
+    ended(session) {
+        if (this.target && this.target.session.id === session.id) {
+            this.target = null;
+            this.say('The debug session ended: the view shows what it read last.');
+        }
+    }
+}
+
+// The expression a Variables or Watch context menu hands the command.
+function expressionOf(context) {
+    if (typeof context === 'string') {
+        return context;
+    }
+    if (!context) {
+        return null;
+    }
+    const variable = context.variable || context;
+    const expression = variable.evaluateName || variable.expression || variable.name;
+    return typeof expression === 'string' ? expression : null;
+}
+
+function register(context) {
+    const view = new TransformView(context.extensionUri);
+    const show = async (argument) => {
+        let expression = expressionOf(argument);
+        if (!expression) {
+            expression = await vscode.window.showInputBox({
+                prompt: 'Expression to show in the Transform View (a matrix, or an array of them)' });
+        }
+        if (expression) {
+            await view.show(vscode.debug.activeDebugSession, expression.trim(),
+                            argument && argument.variable);
+        }
+    };
+    context.subscriptions.push(
+        vscode.commands.registerCommand('matrixPrinters.showInTransformView', show),
+        vscode.commands.registerCommand('matrixPrinters.showTransformView', show),
+        vscode.debug.onDidChangeActiveStackItem((item) => {
+            if (item && item.session && item.frameId !== undefined) {
+                view.stopped(item.session);
+            }
+        }),
+        vscode.debug.onDidTerminateDebugSession((session) => view.ended(session)));
+    return view;
+}
+
+module.exports = { register, commandLine, documentsIn, expressionOf, lengthOf, COMMAND_PREFIX };
