@@ -54,6 +54,15 @@ function withTimeout(promise, ms, what) {
 // The JSON documents in a command's output, one a line (GDB's DAP and lldb-dap return a
 // command's output as the evaluate result; `matrix scan --json` prints JSON Lines).
 function documentsIn(text) {
+    const start = text.indexOf('{');
+    if (start < 0) {
+        return null;
+    }
+    try {
+        return [JSON.parse(text.slice(start))];
+    } catch (error) {
+        // JSON Lines, or lines around the document
+    }
     const documents = [];
     for (const line of text.split('\n')) {
         const trimmed = line.trim();
@@ -192,23 +201,8 @@ class TransformView {
             await this.say('No debug session: start one, stop, and show an expression.');
             return;
         }
-        const length = variable ? lengthOf(variable) : await this.lengthOfExpression(session, expression);
-        this.target = { session, expression, scan: null, length };
+        this.target = { session, expression, scan: null, length: lengthOf(variable) };
         await this.refresh(true, Date.now());
-    }
-
-    // A container's length, as the adapter's own evaluation of EXPRESSION tells it (cheap:
-    // the elements are fetched only when expanded); null when it does not say.
-    async lengthOfExpression(session, expression) {
-        try {
-            const body = await withTimeout(session.customRequest('evaluate', {
-                expression, context: 'watch', frameId: focusedFrame(session) }), timeoutMs(),
-            'evaluating ' + expression);
-            return lengthOf({ value: body && body.result,
-                              indexedVariables: body && body.indexedVariables });
-        } catch (error) {
-            return null;
-        }
     }
 
     async refresh(fresh, stoppedAt) {
@@ -247,14 +241,17 @@ class TransformView {
                           fetchMs: Date.now() - stoppedAt });
     }
 
-    // A scan of the whole container, or of its first MAX_POINTS elements when it is longer.
+    // A scan of the container's first MAX_POINTS elements (all of them, mostly): more would
+    // be more than a webview draws, and a JSON document of hundreds of megabytes.
     async scan(target, frameId) {
-        const cut = target.length !== null && target.length > MAX_POINTS;
         const answer = await runCommand(target.session, frameId, 'matrix scan ' +
-            target.expression + (cut ? ' --count ' + MAX_POINTS : '') + ' --json', timeoutMs());
-        if (cut) {
-            answer.sampled = 'showing the first ' + MAX_POINTS + ' of ' + target.length +
-                ' elements (the view draws at most ' + MAX_POINTS + '; the counts are of those)';
+            target.expression + ' --count ' + MAX_POINTS + ' --json', timeoutMs());
+        const header = (answer.documents || []).find((line) => line.line === 'header');
+        const whole = target.length !== null && target.length <= MAX_POINTS;
+        if (header && header.total >= MAX_POINTS && !whole) {
+            answer.sampled = 'showing the first ' + MAX_POINTS + ' elements of ' +
+                (target.length ? target.length : 'a container that may hold more') +
+                ': the view draws at most ' + MAX_POINTS + ', and the counts are of those';
         }
         return answer;
     }

@@ -209,7 +209,7 @@ def test_transform_view_draws_what_the_values_are(code_server, program, tmp_path
     assert "non-finite" in views["broken"]["state"]["line"]
     assert views["crowd"]["state"]["points"] == 100000
     multitude = views["multitude"]["state"]
-    assert multitude["points"] == 200000 and "1000000" in (multitude["sampled"] or ""), multitude
+    assert multitude["points"] == 200000 and "first 200000" in (multitude["sampled"] or ""), multitude
 
     step = result["step"]["state"]
     assert step["summary"].startswith("T=(4, 0, 0)") and step["ghost"], step

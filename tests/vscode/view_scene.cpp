@@ -11,6 +11,9 @@
 
 // the planted anomaly of `instances` (mirrored); the test reads it from here
 int planted = 637;
+// many elements, held outside main's locals: GDB's DAP counts a local vector's children each
+// time the Variables view shows it, which would time the Variables view, not the view
+std::vector<glm::mat4> crowd, multitude;
 
 __attribute__((noinline)) void render() { asm volatile(""); }
 
@@ -42,8 +45,8 @@ int main() {
     int counter = 7;  // no matrix
     std::vector<glm::mat4> instances = instances_of(1000);
     instances[planted] = instance(planted) * glm::scale(one, glm::vec3(1, 1, -1));
-    std::vector<glm::mat4> crowd = instances_of(100000);
-    std::vector<glm::mat4> multitude = instances_of(1000000);
+    crowd = instances_of(100000);
+    multitude = instances_of(1000000);
     glm::mat4 moving = glm::translate(one, glm::vec3(1, 0, 0));
     render();  // the test stops here
     moving = glm::translate(one, glm::vec3(4, 0, 0)) *

@@ -178,10 +178,19 @@ function frame(m, options = {}) {
     return group;
 }
 
+// The clip volume's depth range: [-1, 1] (OpenGL) or [0, 1] (Direct3D, Vulkan).
+function depthRange(projection) {
+    const range = projection.depth_range;
+    if (Array.isArray(range) && range.length === 2 && range.every(finite)) {
+        return range;
+    }
+    return range === '[0, 1]' || projection.depth === 'd3d' ? [0, 1] : [-1, 1];
+}
+
 // A projection (or a view-projection product) as its frustum or box: the clip volume's
 // corners carried back by the matrix's inverse, near plane orange, far plane purple.
 function frustum(m, projection) {
-    const depth = projection.depth_range === '[0, 1]' ? [0, 1] : [-1, 1];
+    const depth = depthRange(projection);
     const [nearDepth, farDepth] = projection.reversed_z ? [depth[1], depth[0]] : depth;
     const inverse = m.clone().invert();
     const plane = (z) => NDC_CORNERS.map(([x, y]) => new THREE.Vector3(x, y, z)
@@ -294,8 +303,9 @@ function readingLines(reading) {
             .map((key) => key + '=' + text(projection[key]));
         add('projection:', projection.type + ' ' + parts.join(' '));
         const facts = [projection.handedness && projection.handedness + '-handed',
-                       projection.depth_range && 'depth ' + projection.depth_range +
-                       (projection.depth_assumed ? ' assumed' : '')].filter(Boolean);
+                       'depth ' + text(depthRange(projection)).replace(/[()]/g, (b) =>
+                           (b === '(' ? '[' : ']')) + (projection.depth_assumed ? ' assumed' : '')]
+            .filter(Boolean);
         if (facts.length) {
             add('', facts.join(', '));
         }
@@ -350,7 +360,7 @@ function pictureOf(reading) {
     if (projection && ['perspective', 'orthographic', 'view-projection',
                        'view-times-projection'].includes(projection.type) &&
         Math.abs(m.determinant()) > 0) {
-        return { group: frustum(m, projection) };
+        return { group: frustum(m, projection), projection: true };
     }
     return { group: frame(m) };
 }
@@ -368,7 +378,9 @@ function showReading(message) {
     clearShown();
     state.mode = 'matrix';
     const drawing = pictureOf(reading);
-    state.mirrored = Boolean(reading.flags && reading.flags.includes('mirrored'));
+    // a projection's picture is its frustum: "mirrored" belongs to a frame
+    state.mirrored = Boolean(!drawing.projection && reading.flags &&
+                             reading.flags.includes('mirrored'));
     badge.textContent = state.mirrored ? 'mirrored (determinant ' + text(reading.determinant) +
         ' < 0)' : '';
     legend.textContent = drawing.group && state.frustum ? 'near plane: orange   far plane: purple'
