@@ -117,6 +117,36 @@ function lengthOf(variable) {
     return found ? Number(found[1]) : null;
 }
 
+// A scan's JSON Lines, in the few flat arrays the view draws from: a webview message of 100 000
+// element objects would take longer to pass than to draw.  An anomaly: any kind but affine,
+// or any flag.
+function compactScan(documents) {
+    const out = { header: null, summary: null, marker: null, positions: [], indices: [],
+                  anomalies: [], unplaced: [] };
+    for (const line of documents) {
+        if (line.line !== 'chunk') {
+            out[line.line] = line;
+            continue;
+        }
+        for (const element of line.elements) {
+            const t = element.translation;
+            const anomaly = element.kind !== 'affine' || element.flags.length > 0;
+            if (!t || !t.every((v) => typeof v === 'number')) {
+                if (anomaly) {
+                    out.unplaced.push(element.index);
+                }
+                continue;
+            }
+            out.positions.push(t[0], t[1], t.length > 2 ? t[2] : 0);
+            out.indices.push(element.index);
+            if (anomaly) {
+                out.anomalies.push(out.indices.length - 1);
+            }
+        }
+    }
+    return out;
+}
+
 function isNotMatrix(documents) {
     const reading = documents[0];
     return Boolean(reading && reading.marker && reading.kind === null && !reading.matrix &&
@@ -236,7 +266,7 @@ class TransformView {
             return;
         }
         await this.post({ type: target.scan ? 'scan' : 'matrix', expression: target.expression,
-                          reading: target.scan ? answer.documents : answer.documents[0],
+                          reading: target.scan ? compactScan(answer.documents) : answer.documents[0],
                           sampled: target.scan ? answer.sampled : null, fresh, stoppedAt,
                           fetchMs: Date.now() - stoppedAt });
     }
@@ -323,4 +353,5 @@ function register(context) {
     return view;
 }
 
-module.exports = { register, commandLine, documentsIn, expressionOf, lengthOf, COMMAND_PREFIX };
+module.exports = { register, commandLine, compactScan, documentsIn, expressionOf, lengthOf,
+                   COMMAND_PREFIX };

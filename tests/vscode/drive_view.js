@@ -9,7 +9,7 @@
 'use strict';
 
 const fs = require('fs');
-const { addWatch, palette, rowElement, session, shot, sleep, until,
+const { addWatch, dragSash, palette, rowElement, session, shot, sleep, until,
         variablesOfMain } = require('./workbench');
 
 const job = JSON.parse(process.argv[2]);
@@ -169,6 +169,10 @@ async function steps(page, result) {
     let frame = null;
     for (const view of job.views) {
         const shown = await show(page, view, updates);
+        if (!frame) {  // the first time: a wider view, for the pictures
+            const group = await (await page.$$('.editor-group-container'))[1].boundingBox();
+            await dragSash(page, group.x, -280);
+        }
         frame = shown.frame;
         updates = shown.state.updates;
         await sleep(400);  // the canvas has drawn; let the workbench settle for the picture

@@ -137,7 +137,7 @@ def _keep_pictures(result, adapter):
     for path in result["screenshots"]:
         view = re.search(r"-(view-[\w-]+)\.png$", path)
         if view:
-            shutil.copyfile(path, os.path.join(SCREENSHOTS, "%s-%s.png" % (view.group(1),
+            shutil.copyfile(path, os.path.join(SCREENSHOTS, "vscode-%s-%s.png" % (view.group(1),
                                                                         adapter)))
 
 

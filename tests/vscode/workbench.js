@@ -185,15 +185,14 @@ async function hover(page, job, word) {
     return text;
 }
 
-// For the pictures: drag the sash at the side bar's right edge (it answers after a hover).
-async function widenSideBar(page, by) {
-    const bar = await (await page.$('.part.sidebar')).boundingBox();
-    const sash = await page.$$eval('.monaco-sash.vertical', (found, x) => {
+// For the pictures: drag the vertical sash at X by BY pixels (it answers after a hover).
+async function dragSash(page, x, by) {
+    const sash = await page.$$eval('.monaco-sash.vertical', (found, at) => {
         const boxes = found.map((element) => element.getBoundingClientRect())
-            .filter((box) => Math.abs(box.x + box.width / 2 - x) < 8 && box.height > 200);
+            .filter((box) => Math.abs(box.x + box.width / 2 - at) < 8 && box.height > 200);
         return boxes.length ? { x: boxes[0].x + boxes[0].width / 2,
                                 y: boxes[0].y + boxes[0].height / 2 } : null;
-    }, bar.x + bar.width);
+    }, x);
     if (!sash) {
         return;
     }
@@ -206,6 +205,12 @@ async function widenSideBar(page, by) {
     }
     await page.mouse.up();
     await sleep(800);
+}
+
+// The sash at the side bar's right edge.
+async function widenSideBar(page, by) {
+    const bar = await (await page.$('.part.sidebar')).boundingBox();
+    await dragSash(page, bar.x + bar.width, by);
 }
 
 async function paneHeader(page, title) {
@@ -307,4 +312,6 @@ async function session(job, steps) {
     fs.writeFileSync(job.result, JSON.stringify(result));
 }
 
-module.exports = { sleep, until, rows, allRows, rowElement, shot, palette, variablesOfMain, hover, widenSideBar, paneHeader, addWatch, debugConsole, openWorkbench, session };
+module.exports = { addWatch, allRows, debugConsole, dragSash, hover, openWorkbench, palette,
+                   paneHeader, rowElement, rows, session, shot, sleep, until, variablesOfMain,
+                   widenSideBar };

@@ -45,6 +45,9 @@ if (renderer) {
     picture.insertBefore(renderer.domElement, badge);
     controls = new OrbitControls(camera, renderer.domElement);
     controls.addEventListener('change', draw);
+    controls.addEventListener('start', () => {
+        userMoved = true;
+    });
 }
 const world = new THREE.Group();   // grid and axes
 const shown = new THREE.Group();   // the current value
@@ -53,6 +56,8 @@ let points = null;                 // a scan's elements: {object, indices, posit
 scene.add(world, shown);
 scene.background = new THREE.Color(getComputedStyle(document.body).backgroundColor || '#fff');
 let lastMatrix = null;             // the matrix drawn last, to tell whether it changed
+let lastFlat = false;              // the last fit looked at the xy plane (a 2D transform)
+let userMoved = false;             // the camera was moved by hand since the last fit: keep it
 
 function draw() {
     if (renderer) {
@@ -69,6 +74,9 @@ function resize() {
     renderer.setSize(width, height, false);
     camera.aspect = width / height;
     camera.updateProjectionMatrix();
+    if (state.fitted && !userMoved) {
+        fit(lastFlat);
+    }
     draw();
 }
 new ResizeObserver(resize).observe(picture);
@@ -248,7 +256,8 @@ function faint(group) {
             object.material = object.material.clone();
             object.material.color.set(COLORS.ghost);
             object.material.transparent = true;
-            object.material.opacity = GHOST_OPACITY;
+            object.material.opacity = object.isMesh && object.geometry.type !== 'CylinderGeometry'
+                ? GHOST_OPACITY / 5 : GHOST_OPACITY;
             object.material.depthWrite = false;
         }
     });
@@ -398,7 +407,7 @@ function showReading(message) {
         state.ghost = true;
     }
     lastMatrix = reading.matrix;
-    if (message.fresh || !state.fitted) {
+    if (message.fresh || !state.fitted || !userMoved) {
         fit(drawing.flat);
     } else {
         gridAndAxes(sceneRadius());
@@ -415,10 +424,6 @@ function finish(message, started) {
 }
 
 // ---- a scan ------------------------------------------------------------------------------
-
-function isAnomaly(element) {
-    return element.kind !== 'affine' || element.flags.length > 0;
-}
 
 function scanLines(header, summary, sampled) {
     const lines = [];
@@ -450,79 +455,59 @@ function scanLines(header, summary, sampled) {
 
 function showScan(message) {
     const started = performance.now();
-    const lines = message.reading;
-    const header = lines.find((line) => line.line === 'header');
-    const summary = lines.find((line) => line.line === 'summary');
-    const marker = lines.find((line) => line.line === 'marker');
+    const scan = message.reading;
     clearShown();
     lastMatrix = null;
     state.mode = 'scan';
     badge.textContent = '';
     titleBox.textContent = message.expression;
-    if (marker) {
+    if (scan.marker) {
         numbersBox.textContent = '';
-        say(marker.marker.text);
+        say(scan.marker.marker.text);
         finish(message, started);
         return;
     }
-    const positions = [];
-    const colors = [];
-    const indices = [];
-    const loud = [];
-    const loudIndices = [];
-    const unplaced = [];
+    const positions = new Float32Array(scan.positions);
+    const colors = new Float32Array(positions.length);
     const normal = new THREE.Color(COLORS.point);
-    for (const chunk of lines) {
-        if (chunk.line !== 'chunk') {
-            continue;
-        }
-        for (const element of chunk.elements) {
-            const t = element.translation;
-            if (!t || !t.every(finite)) {
-                if (isAnomaly(element)) {
-                    unplaced.push(element.index);
-                }
-                continue;
-            }
-            const p = [t[0], t[1], t.length > 2 ? t[2] : 0];
-            if (isAnomaly(element)) {
-                loud.push(...p);
-                loudIndices.push(element.index);
-            }
-            positions.push(...p);
-            colors.push(normal.r, normal.g, normal.b);
-            indices.push(element.index);
-        }
+    for (let i = 0; i < colors.length; i += 3) {
+        colors[i] = normal.r;
+        colors[i + 1] = normal.g;
+        colors[i + 2] = normal.b;
     }
+    const loud = new Float32Array(scan.anomalies.length * 3);
+    scan.anomalies.forEach((at, i) => loud.set(positions.subarray(3 * at, 3 * at + 3), 3 * i));
     const geometry = new THREE.BufferGeometry();
-    geometry.setAttribute('position', new THREE.Float32BufferAttribute(positions, 3));
-    geometry.setAttribute('color', new THREE.Float32BufferAttribute(colors, 3));
+    geometry.setAttribute('position', new THREE.BufferAttribute(positions, 3));
+    geometry.setAttribute('color', new THREE.BufferAttribute(colors, 3));
     const object = new THREE.Points(geometry, new THREE.PointsMaterial(
         { size: 4, sizeAttenuation: false, vertexColors: true }));
     const highlightGeometry = new THREE.BufferGeometry();
-    highlightGeometry.setAttribute('position', new THREE.Float32BufferAttribute(loud, 3));
+    highlightGeometry.setAttribute('position', new THREE.BufferAttribute(loud, 3));
     const highlight = new THREE.Points(highlightGeometry, new THREE.PointsMaterial(
         { size: 11, sizeAttenuation: false, color: COLORS.anomaly, depthTest: false }));
     highlight.renderOrder = 2;
     scene.add(object, highlight);
-    points = { object, highlight, indices, positions };
-    state.points = indices.length;
-    state.highlighted = loudIndices;
-    state.unplaced = unplaced;
+    points = { object, highlight, indices: scan.indices, positions };
+    state.points = scan.indices.length;
+    state.highlighted = scan.anomalies.map((at) => scan.indices[at]);
+    state.unplaced = scan.unplaced;
     state.sampled = message.sampled || null;
-    numbersBox.textContent = scanLines(header, summary, message.sampled);
+    numbersBox.textContent = scanLines(scan.header, scan.summary, message.sampled);
     const notes = [];
+    const summary = scan.summary;
     if (summary && !summary.complete) {
         notes.push('scanned ' + summary.done + ' of ' + summary.total + ' elements' +
                    (summary.lost ? ' (' + summary.lost + ')' : ''));
     }
-    if (unplaced.length) {
-        notes.push(unplaced.length + ' anomalies have no translation to draw: [' +
-                   unplaced.slice(0, 8).join(', ') + (unplaced.length > 8 ? ', …' : '') + ']');
+    if (scan.unplaced.length) {
+        notes.push(scan.unplaced.length + ' anomalies have no translation to draw: [' +
+                   scan.unplaced.slice(0, 8).join(', ') + (scan.unplaced.length > 8 ? ', …' : '') +
+                   ']');
     }
-    say(notes.join('\n') || 'click a point: its element\'s frame and index');
-    legend.textContent = indices.length + ' points; red: anomalies (' + loudIndices.length + ')';
-    if (message.fresh || !state.fitted) {
+    say(notes.join('; ') || 'click a point: its element\'s frame and index');
+    legend.textContent = state.points + ' points; red: anomalies (' + state.highlighted.length + ')';
+    if (message.fresh || !state.fitted || !userMoved) {
         fit(false);
     } else {
         gridAndAxes(sceneRadius());
@@ -609,11 +594,14 @@ function sceneRadius() {
 }
 
 function fit(flat) {
+    lastFlat = flat;
     const box = contentBox();
     const sphere = box.getBoundingSphere(new THREE.Sphere());
     const radius = Math.max(sphere.radius, 0.5);
     gridAndAxes(sceneRadius());
-    const distance = radius / Math.sin(THREE.MathUtils.degToRad(camera.fov / 2)) * 1.1;
+    const vertical = THREE.MathUtils.degToRad(camera.fov / 2);
+    const horizontal = Math.atan(Math.tan(vertical) * camera.aspect);
+    const distance = radius / Math.sin(Math.min(vertical, horizontal)) * 1.05;
     const direction = flat ? new THREE.Vector3(0, 0, 1) : new THREE.Vector3(0.55, 0.45, 0.7)
         .normalize();
     camera.position.copy(sphere.center).addScaledVector(direction, distance);
@@ -627,10 +615,11 @@ function fit(flat) {
     }
     camera.lookAt(sphere.center);
     state.fitted = true;
+    userMoved = false;
     draw();
 }
 
-document.getElementById('fit').addEventListener('click', () => fit(false));
+document.getElementById('fit').addEventListener('click', () => fit(lastFlat));
 
 // ---- messages ------------------------------------------------------------------------
 
@@ -672,6 +661,6 @@ window.matrixView = {
                       1, 1, gl.RGBA, gl.UNSIGNED_BYTE, out);
         return Array.from(out);
     },
-    fit: () => fit(false),
+    fit: () => fit(lastFlat),
 };
 vscode.postMessage({ type: 'ready' });
