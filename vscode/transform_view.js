@@ -22,8 +22,14 @@ const COMMAND_PREFIX = {
     'cppdbg': '-exec ',    // the C/C++ extension
     'lldb-dap': '`',       // lldb-dap / lldb-vscode: a backquote escapes to LLDB's commands
     'lldb-vscode': '`',
-    'lldb': '/cmd ',       // CodeLLDB
 };
+
+// CodeLLDB takes its console's input as commands unless lldb.consoleMode is "evaluate"; then a
+// command is prefixed "/cmd ".
+function codeLldbPrefix() {
+    const mode = vscode.workspace.getConfiguration('lldb').get('consoleMode', 'commands');
+    return mode === 'evaluate' ? '/cmd ' : '';
+}
 
 const NO_PRINTERS = 'The debugger has no matrix-printers loaded: turn on the setting ' +
     'matrixPrinters.enabled and restart the session, or load them yourself ' +
@@ -38,7 +44,7 @@ function timeoutMs() {
 }
 
 function commandLine(session, text) {
-    const prefix = COMMAND_PREFIX[session.type];
+    const prefix = session.type === 'lldb' ? codeLldbPrefix() : COMMAND_PREFIX[session.type];
     return (prefix === undefined ? '' : prefix) + text;
 }
 

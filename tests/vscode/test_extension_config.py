@@ -33,7 +33,10 @@ const vscode = {
         registerDebugConfigurationProvider: (type, p) => { providers[type] = p; return {}; },
         registerDebugAdapterDescriptorFactory: (type, f) => { factories[type] = f; return {}; },
         registerDebugAdapterTrackerFactory: (type, f) => { trackers[type] = f; return {}; },
+        onDidChangeActiveStackItem: () => ({}),
+        onDidTerminateDebugSession: () => ({}),
     },
+    commands: { registerCommand: () => ({}) },
     DebugAdapterExecutable: class { constructor(command, args) {
         this.command = command; this.args = args; } },
 };
