@@ -274,7 +274,7 @@ class TransformView {
         await this.post({ type: target.scan ? 'scan' : 'matrix', expression: target.expression,
                           reading: target.scan ? compactScan(answer.documents) : answer.documents[0],
                           sampled: target.scan ? answer.sampled : null, fresh, stoppedAt,
-                          fetchMs: Date.now() - stoppedAt });
+                          fetchMs: Date.now() - stoppedAt, sentAt: Date.now() });
     }
 
     // A scan of the container's first MAX_POINTS elements (all of them, mostly): more would
@@ -360,4 +360,4 @@ function register(context) {
 }
 
 module.exports = { register, commandLine, compactScan, documentsIn, expressionOf, lengthOf,
-                   COMMAND_PREFIX };
+                   runCommand, COMMAND_PREFIX, NO_PRINTERS };

@@ -130,24 +130,31 @@ def _extension_errors(code_server):
     return found
 
 
+# the README's pictures: (view, adapter)
+README_PICTURES = {("view-frame", "gdb-dap"), ("view-mirrored", "lldb-dap"),
+                   ("view-frustum", "gdb-dap"), ("view-scan", "lldb-dap"),
+                   ("view-step", "gdb-dap"), ("view-2d", "lldb-dap")}
+
+
 def _keep_pictures(result, adapter):
     if not SCREENSHOTS:
         return
     os.makedirs(SCREENSHOTS, exist_ok=True)
     for path in result["screenshots"]:
         view = re.search(r"-(view-[\w-]+)\.png$", path)
-        if view:
-            shutil.copyfile(path, os.path.join(SCREENSHOTS, "vscode-%s-%s.png" % (view.group(1),
-                                                                        adapter)))
+        if view and (view.group(1), adapter) in README_PICTURES:
+            shutil.copyfile(path, os.path.join(SCREENSHOTS, "vscode-%s-%s.png"
+                                               % (view.group(1), adapter)))
 
 
 def _report_times(adapter, result):
     views = result["views"]
     for name in ("raw", "crowd", "multitude"):
         state = views[name]["state"]
-        print("\n%s: %s: shown %d ms after the command (debugger %s ms, drawing %.0f ms, %s "
-              "points)" % (adapter, name, views[name]["ms"], state["fetchMs"], state["lastDrawMs"],
-                           state["points"]))
+        print("\n%s: %s: shown %d ms after the command (debugger %s ms, to the webview %s ms, "
+              "drawing %.0f ms, %s points)" % (adapter, name, views[name]["ms"], state["fetchMs"],
+                                              state["transferMs"], state["lastDrawMs"],
+                                              state["points"]))
     step = result["step"]
     print("%s: after a step: the view %s ms, the Variables view %s ms (stop -> drawn %s ms)"
           % (adapter, step["viewMs"], step["variablesMs"], step["state"]["lastStopToDrawnMs"]))

@@ -1,7 +1,8 @@
 """The Transform view's extension-host side without a VS Code (node, a stand-in ``vscode``):
 the command line each adapter gets, the JSON read out of a command's output, a scan's JSON
 Lines (the schema's own example, schema/examples/scan-trio.jsonl) turned into the arrays the
-view draws, and the expression a Variables or Watch context menu hands over.  The real VS Code
+view draws, the expression a Variables or Watch context menu hands over, and the one line a
+failed command becomes (no printers, a timeout, the debugger's error).  The real VS Code
 test (test_view.py) shows all of it in the browser.
 """
 
@@ -28,7 +29,17 @@ Module._load = function (request, ...rest) {
 const view = require(file);
 const line = (type) => view.commandLine({ type }, 'matrix m --json');
 const fs = require('fs');
-console.log(JSON.stringify({
+const answering = (reply) => ({ type: 'gdb-dap', customRequest: () => reply });
+Promise.all([
+    view.runCommand(answering(Promise.resolve({ result: 'Undefined command: "matrix".  Try "help".' })),
+                    1, 'matrix m --json', 1000),
+    view.runCommand(answering(Promise.reject(new Error("error: 'matrix' is not a valid command."))),
+                    1, 'matrix m --json', 1000),
+    view.runCommand(answering(new Promise(() => {})), 1, 'matrix m --json', 50),
+    view.runCommand(answering(Promise.reject(new Error('No symbol "m" in current context.'))),
+                    1, 'matrix m --json', 1000),
+]).then((answers) => console.log(JSON.stringify({
+    answers, noPrinters: view.NO_PRINTERS,
     lines: Object.fromEntries(['gdb-dap', 'cppdbg', 'lldb-dap', 'lldb-vscode', 'lldb', 'other']
         .map((type) => [type, line(type)])),
     one: view.documentsIn('note before\n{"a": [1,\n 2]}\n'),
@@ -41,7 +52,7 @@ console.log(JSON.stringify({
     lengths: [view.lengthOf({ value: 'std::vector of length 1000000, capacity 1000000' }),
               view.lengthOf({ value: 'size=12' }), view.lengthOf({ indexedVariables: 7 }),
               view.lengthOf({ value: 'T=(1, 2, 3)' }), view.lengthOf(undefined)],
-}));
+})));
 """
 
 
@@ -87,3 +98,11 @@ def test_the_expression_and_length_of_a_context_menu_row():
     out = _run()
     assert out["expressions"] == ["scene.m", "m", "nodes[2].local", None]
     assert out["lengths"] == [1000000, 12, 7, None, None]
+
+
+def test_a_failed_command_is_one_line():
+    out = _run()
+    no_printers, not_valid, slow, no_symbol = out["answers"]
+    assert no_printers == {"line": out["noPrinters"]} and not_valid == {"line": out["noPrinters"]}
+    assert slow["line"].startswith("the debugger's answer to \"matrix m --json\" timed out")
+    assert no_symbol == {"line": 'No symbol "m" in current context.'}

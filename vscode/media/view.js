@@ -25,8 +25,8 @@ picture.appendChild(legend);
 
 const state = { mode: 'none', updates: 0, ghost: false, mirrored: false, points: 0,
                 highlighted: [], picked: null, line: '', summary: '', kind: null,
-                lastDrawMs: null, lastStopToDrawnMs: null, fetchMs: null, sampled: null,
-                frustum: null, webgl: false };
+                lastDrawMs: null, lastStopToDrawnMs: null, fetchMs: null, transferMs: null,
+                sampled: null, frustum: null, webgl: false };
 
 let renderer = null;
 try {
@@ -296,6 +296,11 @@ function readingLines(reading) {
     if (reading.scale) {
         add('scale:', text(reading.scale));
     }
+    const flat = reading.planar;
+    if (flat) {
+        add('2D:', 'T=' + text(flat.translation) + ' R=' + text(flat.rotation) + '° S=' +
+            text(flat.scale) + ' shear=' + text(flat.shear));
+    }
     if (reading.shear) {
         add('shear:', text(reading.shear) + ' (xy, xz, yz)');
     }
@@ -376,6 +381,7 @@ function pictureOf(reading) {
 
 function showReading(message) {
     const started = performance.now();
+    const receivedAt = Date.now();
     const reading = message.reading;
     titleBox.textContent = message.expression;
     numbersBox.textContent = readingLines(reading);
@@ -412,13 +418,14 @@ function showReading(message) {
     } else {
         gridAndAxes(sceneRadius());
     }
-    finish(message, started);
+    finish(message, started, receivedAt);
 }
 
-function finish(message, started) {
+function finish(message, started, receivedAt = Date.now()) {
     draw();
     state.updates += 1;
     state.fetchMs = message.fetchMs === undefined ? null : message.fetchMs;
+    state.transferMs = message.sentAt ? receivedAt - message.sentAt : null;
     state.lastDrawMs = performance.now() - started;
     state.lastStopToDrawnMs = message.stoppedAt ? Date.now() - message.stoppedAt : null;
 }
@@ -455,6 +462,7 @@ function scanLines(header, summary, sampled) {
 
 function showScan(message) {
     const started = performance.now();
+    const receivedAt = Date.now();
     const scan = message.reading;
     clearShown();
     lastMatrix = null;
@@ -464,7 +472,7 @@ function showScan(message) {
     if (scan.marker) {
         numbersBox.textContent = '';
         say(scan.marker.marker.text);
-        finish(message, started);
+        finish(message, started, receivedAt);
         return;
     }
     const positions = new Float32Array(scan.positions);
@@ -512,7 +520,7 @@ function showScan(message) {
     } else {
         gridAndAxes(sceneRadius());
     }
-    finish(message, started);
+    finish(message, started, receivedAt);
 }
 
 function showPicked(message) {
