@@ -242,15 +242,20 @@ def _runtime_bytes(value, matrix_type):
     """A DYNAMIC value's numbers (readout.RuntimeBytes), read where its data pointer points
     with the shape and step its members hold."""
     header = {}
+    fields = [(role, _header_field(value, where)) for role, where in matrix_type.pointer
+              if not isinstance(where, int)]
+    error = lldb.SBError()
+    end = max([offset + size for _, (offset, size) in fields] or [0])
+    own = value.GetNonSyntheticValue().GetData().ReadRawData(error, 0, end) if end else b""
+    if own is None or not error.Success() or len(own) < end:
+        raise readout.Unreadable(value.GetError().GetCString() or "value not available")
+    order = "little" if value.GetTarget().GetByteOrder() == lldb.eByteOrderLittle else "big"
     for role, where in matrix_type.pointer:
         if isinstance(where, int):
             header[role] = where
-            continue
-        member = value.GetNonSyntheticValue().GetValueForExpressionPath("." + where)
-        if not member.IsValid() or not member.GetError().Success():
-            raise readout.Unreadable("%s has no member %s" % (value.GetTypeName(), where))
-        header[role] = member.GetValueAsUnsigned() if role in ("data", "step", "flags", "end") \
-            else member.GetValueAsSigned()
+    for role, (offset, size) in fields:
+        header[role] = int.from_bytes(own[offset:offset + size], order, signed=role not in (
+            "data", "step", "flags", "end"))
     found, address = readout.runtime_type(matrix_type, header)
     if found is None:
         return readout.runtime_bytes(b"", None)
@@ -260,6 +265,20 @@ def _runtime_bytes(value, matrix_type):
     if raw is None or not error.Success() or len(raw) < needed:
         raise readout.unreadable(needed, address)
     return readout.runtime_bytes(raw, found)
+
+
+def _header_field(value, path):
+    """(byte offset, size) in ``value`` of its integer member ``path`` ("step.buf[0]"), found
+    in its type (the providers read bytes and never evaluate); Unreadable when it has none."""
+    names, _, index = path.partition("[")
+    try:
+        offset, member_type = walker.member_path(TYPES, value.GetType(), names)
+    except walker.NoMember:
+        raise readout.Unreadable("%s has no member %s" % (value.GetTypeName(), path)) from None
+    if index:
+        member_type = TYPES.target(member_type)
+        offset += int(index.rstrip("]")) * TYPES.size(member_type)
+    return offset, TYPES.size(member_type)
 
 
 def _read_pointed(value, offset, needed):
