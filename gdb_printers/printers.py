@@ -477,15 +477,15 @@ def _classify_stripped(stripped):
     if not stripped.sizeof:  # a declaration only (clang's -fno-standalone-debug)
         known = catalog.classify(name, None)
         return catalog.incomplete(known) if known is not None else None
-    found = catalog.classify(name, stripped.sizeof)
-    if found is None:
-        return structure.classify(GDB_TYPES, stripped, name)
-    return _resolved(found, stripped)
+    found = _resolved(catalog.classify(name, stripped.sizeof), stripped)
+    # a catalog name whose members this type lacks is another type of that name (a `Matrix`
+    # that is not raylib's): its structure may still say what it is
+    return found if found is not None else structure.classify(GDB_TYPES, stripped, name)
 
 
 def _resolved(found, stripped):
     """``found`` with its member paths turned into offsets in ``stripped`` (catalog.resolve)."""
-    if found.members is None:
+    if found is None or found.members is None:
         return found
     return catalog.resolve(found, lambda path: walker.member_offset(GDB_TYPES, stripped, path))
 

@@ -56,6 +56,10 @@ def matrix_type_of(sbtype):
             found = named
     if found is not None and found.members is not None:
         found = catalog.resolve(found, lambda path: walker.member_offset(TYPES, canonical, path))
+        if found is None and canonical.GetTypeClass() & _STRUCT_CLASSES:
+            # a catalog name whose members this type lacks is another type of that name (a
+            # `Matrix` that is not raylib's): its structure may still say what it is
+            found = structure.classify(TYPES, canonical, canonical.GetName())
     if found is not None and isinstance(found.pointer, str):
         # read the pointer from the value's own bytes: its member's byte offset
         offset = walker.member_offset(TYPES, canonical, found.pointer)

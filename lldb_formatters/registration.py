@@ -223,6 +223,24 @@ def _add_structural_types(matrix):
             _summary("matrix_summary", _ARRAY_SUMMARY_OPTIONS))
 
 
+def _add_generic_names(debugger):
+    """The catalog's names that other types have too (raylib's Matrix): LLDB 16+ asks the
+    catalog about each type so named (a recognizer, its answer kept per type), so another
+    type of that name keeps LLDB's own display; older LLDBs match them by name."""
+    family = catalog.GENERIC_NAME_FAMILY
+    if _RECOGNIZER is None:
+        for pattern in catalog.GENERIC_PATTERNS:
+            add_matrix_pattern(debugger, pattern, family)
+    else:
+        _add_formatters(debugger, lldb.SBTypeNameSpecifier(
+            _module + ".registration.is_generic_name_type", _RECOGNIZER), family)
+
+
+def is_generic_name_type(sbtype, internal_dict=None):
+    """The recognizer of the catalog types whose names other types have too."""
+    return _family_of(sbtype) == catalog.GENERIC_NAME_FAMILY
+
+
 def _family_of(sbtype):
     try:
         from . import providers
@@ -250,6 +268,7 @@ def register_all(debugger, module_name):
     readout.set_output_encoding(locale.getpreferredencoding(False))
     for pattern in catalog.BUILTIN_PATTERNS + catalog.TYPEDEF_PATTERNS:
         add_matrix_pattern(debugger, pattern, catalog.PATTERN_FAMILIES[pattern])
+    _add_generic_names(debugger)
     load_registrations(debugger)
     matrix = category(debugger)
     _add_structural_types(matrix)  # types read by their structure (debugger_common.structure)

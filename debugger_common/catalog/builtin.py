@@ -456,6 +456,43 @@ def _ode_quaternion(size):
                       quaternion_elements("wxyz", scalar))
 
 
+# -- raylib and Apple (test types of their documented layouts): members name the numbers --
+
+def _named(kind, scalars, names, shape=None):
+    """A transform whose numbers are the members ``names`` (each a scalar), in column-major
+    order for a 4x4 (``shape``), in PLANAR's order for a 2D affine; the scalar from the size
+    (``scalars``: size -> scalar; None for another size: a type of that name with another
+    body is no entry's)."""
+    members = tuple((name, 0) for name in names)
+
+    def classify(arguments, size):
+        scalar = scalars.get(size)
+        if scalar is None or arguments:
+            return None
+        return MatrixType(None, scalar, shape, COLUMN_MAJOR, 0, kind, None, members)
+    return classify
+
+
+def _sized_member_matrix(scalars, member):
+    """A column-major 4x4 in the array member ``member``, its scalar from the size."""
+    def classify(arguments, size):
+        scalar = scalars.get(size)
+        return _member_matrix(scalar, (4, 4), COLUMN_MAJOR, member)(arguments, size) \
+            if scalar else None
+    return classify
+
+
+# raylib's Matrix: m0, m4, m8, m12 declared first (rows in memory), the names counting
+# column-major (OpenGL): mK is the column-major element K, translation m12, m13, m14
+_RAYLIB_NAMES = tuple("m%d" % index for index in range(16))
+# m11 ... m44 of a row-vector matrix (CATransform3D, SCNMatrix4): row i is the column-vector
+# matrix's column i, so memory order is the column-major order, translation m41, m42, m43
+_ROW_VECTOR_NAMES = tuple("m%d%d" % (row, column) for row in range(1, 5)
+                          for column in range(1, 5))
+# CGAffineTransform: x' = a x + c y + tx, y' = b x + d y + ty, in PLANAR's order
+_CG_AFFINE_NAMES = ("a", "b", "c", "d", "tx", "ty")
+_SIMD_MATRIX = {64: "float", 128: "double"}
+
 
 
 
@@ -565,6 +602,23 @@ TABLE = {
         "geometry_msgs::Transform_": _rigid("translation", "rotation"),
         "geometry_msgs::Quaternion_": _member_quaternion("xyzw", {32: "double"}),
     },
+    "raylib": {  # its Quaternion is a typedef of Vector4 (x, y, z, w): the typedef's name tells
+        "Matrix": _named(MATRIX, {64: "float"}, _RAYLIB_NAMES, (4, 4)),
+        "Quaternion": _member_quaternion("xyzw", {16: "float"}),
+    },
+    "apple": {  # simd, Core Animation, Core Graphics, SceneKit, GLKit (CGFloat: by the size)
+        "simd_float4x4": _sized_member_matrix({64: "float"}, "columns"),
+        "simd_double4x4": _sized_member_matrix({128: "double"}, "columns"),
+        "simd_quatf": _member_quaternion("xyzw", {16: "float"}, "vector"),
+        "simd_quatd": _member_quaternion("xyzw", {32: "double"}, "vector"),
+        "CATransform3D": _named(MATRIX, _SIMD_MATRIX, _ROW_VECTOR_NAMES, (4, 4)),
+        "SCNMatrix4": _named(MATRIX, _SIMD_MATRIX, _ROW_VECTOR_NAMES, (4, 4)),
+        "CGAffineTransform": _named(PLANAR, {48: "double", 24: "float"}, _CG_AFFINE_NAMES),
+        "_GLKMatrix4": _sized_member_matrix({64: "float"}, "m"),
+        "GLKMatrix4": _sized_member_matrix({64: "float"}, "m"),
+        "_GLKQuaternion": _member_quaternion("xyzw", {16: "float"}, "q"),
+        "GLKQuaternion": _member_quaternion("xyzw", {16: "float"}, "q"),
+    },
 }
 
 # family -> {typedef name -> classifier(byte size)}: typedef names that say more than the
@@ -602,11 +656,19 @@ TYPEDEFS = _by_name(TYPEDEF_TABLE)
 # anchored regular expressions on the whole name that match every name
 # BUILTIN knows; LLDB registers its formatters with these (std::array among
 # them with the plain arrays' options: most std::arrays are no matrix)
-_PATTERN_BASES = tuple(base for base in BUILTIN if base not in ARRAY_BASES)
+# -- except the names of GENERIC_NAME_FAMILY, which other code gives its own types too
+# (raylib's Matrix and Quaternion): LLDB 16+ finds those by asking the catalog about each type
+# (a recognizer), so a Matrix that is not raylib's keeps LLDB's own display; GENERIC_PATTERNS
+# are their regexes for older LLDBs
+GENERIC_NAME_FAMILY = "raylib"
+_PATTERN_BASES = tuple(base for base in BUILTIN if base not in ARRAY_BASES and
+                       BUILTIN[base][0] != GENERIC_NAME_FAMILY)
 BUILTIN_PATTERNS = tuple("^" + re.escape(base) + "(<.+>)?$" for base in _PATTERN_BASES)
 TYPEDEF_PATTERNS = tuple("^" + re.escape(name) + "$" for name in TYPEDEFS)
+GENERIC_PATTERNS = tuple("^" + re.escape(name) + "$" for name in TABLE[GENERIC_NAME_FAMILY])
 # each of those patterns -> the family of the names it matches (what `matrix disable FAMILY`
 # takes away in LLDB)
-PATTERN_FAMILIES = dict(zip(BUILTIN_PATTERNS + TYPEDEF_PATTERNS,
+PATTERN_FAMILIES = dict(zip(BUILTIN_PATTERNS + TYPEDEF_PATTERNS + GENERIC_PATTERNS,
                             [BUILTIN[base][0] for base in _PATTERN_BASES] +
-                            [TYPEDEFS[name][0] for name in TYPEDEFS]))
+                            [TYPEDEFS[name][0] for name in TYPEDEFS] +
+                            [GENERIC_NAME_FAMILY] * len(GENERIC_PATTERNS)))

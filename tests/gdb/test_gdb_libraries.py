@@ -203,3 +203,19 @@ def test_a_run_time_shape_that_is_no_transform_keeps_gdbs_output(gdb, name):
     raw, _, _ = printed(gdb, program, ["/r " + variable for variable in variables])
     assert shown == raw and all(text.startswith("{") for text in shown), shown
     assert not NO_TRACEBACK.search(errors)
+
+
+@pytest.mark.parametrize("name, variable", [("raylib", "rotation"), ("apple", "layer_turn")])
+def test_the_raylib_and_apple_switches_turn_their_entries_off(gdb, name, variable):
+    """A pure rotation, which fits both layouts, reads without an assumption (the entry
+    knows the layout); with the family off it prints as GDB prints it."""
+    if libraries.missing(name):
+        pytest.skip("glm headers not installed (apt-get install libglm-dev)")
+    program = libraries.build(name, "g++")
+    wanted = dict(libraries.expectations(name))[variable]
+    shown, errors, _ = printed(gdb, program, [variable])
+    off, _, _ = printed(gdb, program, [variable],
+                        prelude=["disable pretty-printer global matrix;" + name])
+    raw, _, _ = printed(gdb, program, ["/r " + variable])
+    assert (shown, off) == ([wanted], raw) and "assumed" not in wanted
+    assert not NO_TRACEBACK.search(errors)

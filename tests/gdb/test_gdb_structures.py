@@ -7,7 +7,8 @@ from gdb_harness import assert_prints_expectations, printed, support
 
 # each fixture -> the values in it that only look like transforms
 LOOK_ALIKES = {
-    "structures.cpp": ["plain_ints", "plain_numbers", "plain_axis_angle", "plain_parameters"],
+    "structures.cpp": ["plain_ints", "plain_numbers", "plain_axis_angle", "plain_parameters",
+                       "plain_named"],
     "composites.cpp": ["plain_body", "plain_camera", "plain_ints", "plain_raw", "plain_mixed",
                        "plain_zero_pose", "plain_sheared", "plain_unrotated"],
 }

@@ -199,3 +199,18 @@ def test_a_run_time_shape_that_is_no_transform_keeps_lldbs_output(name):
     loaded.assert_clean()
     for command in commands:
         assert loaded.output(command) == bare.output(command), command
+
+
+@pytest.mark.parametrize("name, variable", [("raylib", "rotation"), ("apple", "layer_turn")])
+def test_the_raylib_and_apple_switches_turn_their_entries_off(name, variable):
+    """A pure rotation, which fits both layouts, reads without an assumption (the entry
+    knows the layout); with the family off it shows as LLDB shows it."""
+    program = _library(name)
+    wanted = dict(libraries.expectations(name))[variable]
+    command = "frame variable " + variable
+    run = lldb_harness.run(program, [command, "matrix disable " + name, command])
+    bare = lldb_harness.run(program, [command], load=False)
+    run.assert_clean()
+    assert value_line(run.first(command)) == "%s = %s" % (variable, wanted)
+    assert "assumed" not in wanted
+    assert run.output(command, 1) == bare.output(command)

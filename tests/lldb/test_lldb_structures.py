@@ -8,7 +8,8 @@ from lldb_harness import support, value_line
 
 # each fixture -> the values in it that only look like transforms
 LOOK_ALIKES = {
-    "structures.cpp": ["plain_ints", "plain_numbers", "plain_axis_angle", "plain_parameters"],
+    "structures.cpp": ["plain_ints", "plain_numbers", "plain_axis_angle", "plain_parameters",
+                       "plain_named"],
     "composites.cpp": ["plain_body", "plain_camera", "plain_ints", "plain_raw", "plain_mixed",
                        "plain_zero_pose", "plain_sheared", "plain_unrotated"],
 }
