@@ -609,6 +609,10 @@ TABLE = {
     "apple": {  # simd, Core Animation, Core Graphics, SceneKit, GLKit (CGFloat: by the size)
         "simd_float4x4": _sized_member_matrix({64: "float"}, "columns"),
         "simd_double4x4": _sized_member_matrix({128: "double"}, "columns"),
+        # their older names: typedefs of the typedef'd unnamed structs, so under clang a
+        # debugger may see no other name
+        "matrix_float4x4": _sized_member_matrix({64: "float"}, "columns"),
+        "matrix_double4x4": _sized_member_matrix({128: "double"}, "columns"),
         "simd_quatf": _member_quaternion("xyzw", {16: "float"}, "vector"),
         "simd_quatd": _member_quaternion("xyzw", {32: "double"}, "vector"),
         "CATransform3D": _named(MATRIX, _SIMD_MATRIX, _ROW_VECTOR_NAMES, (4, 4)),

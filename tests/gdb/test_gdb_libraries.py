@@ -219,3 +219,16 @@ def test_the_raylib_and_apple_switches_turn_their_entries_off(gdb, name, variabl
     raw, _, _ = printed(gdb, program, ["/r " + variable])
     assert (shown, off) == ([wanted], raw) and "assumed" not in wanted
     assert not NO_TRACEBACK.search(errors)
+
+
+def test_apples_types_built_by_clang(gdb):
+    """clang's own ext_vector_type vectors (g++ builds GCC's vector_size ones)."""
+    if libraries.missing("apple"):
+        pytest.skip("glm headers not installed (apt-get install libglm-dev)")
+    if not libraries.support.have("clang++"):
+        pytest.skip("clang++ not installed")
+    expected = libraries.expectations("apple")
+    names = [variable for variable, _ in expected]
+    shown, errors, _ = printed(gdb, libraries.build("apple", "clang++"), names)
+    assert list(zip(names, shown)) == expected
+    assert not NO_TRACEBACK.search(errors)
