@@ -11,6 +11,8 @@ LOOK_ALIKES = {
                        "plain_named"],
     "composites.cpp": ["plain_body", "plain_camera", "plain_ints", "plain_raw", "plain_mixed",
                        "plain_zero_pose", "plain_sheared", "plain_unrotated"],
+    # named like raylib's types, with other bodies (the catalog entry steps aside)
+    "named_like_raylib.cpp": [],
 }
 
 
