@@ -339,3 +339,29 @@ def test_eigen_maps_read_where_their_pointer_points():
                             "Eigen::Stride<4, 2> >", 24) is None  # strided: not read
     assert catalog.classify("Eigen::Map<Eigen::Matrix<float, -1, 1, 0, -1, 1>, 0, "
                             "Eigen::Stride<0, 0> >", 24) is None
+
+
+@pytest.mark.parametrize("name, size, scalar", [
+    ("CATransform3D", 128, "double"), ("CATransform3D", 64, "float"),  # CGFloat: 64 or 32 bits
+    ("SCNMatrix4", 64, "float"), ("SCNMatrix4", 128, "double"),
+    ("CGAffineTransform", 48, "double"), ("CGAffineTransform", 24, "float"),
+    ("simd_float4x4", 64, "float"), ("simd_double4x4", 128, "double"),
+    ("simd_quatf", 16, "float"), ("simd_quatd", 32, "double"), ("Matrix", 64, "float")])
+def test_apple_and_raylib_scalars_come_from_the_size(name, size, scalar):
+    found = catalog.classify(name, size)
+    assert (found.family, found.scalar) == ("raylib" if name == "Matrix" else "apple", scalar)
+
+
+@pytest.mark.parametrize("name, size", [("CATransform3D", 96), ("Matrix", 128),
+                                        ("Matrix<float>", 64), ("simd_quatf", 32)])
+def test_apple_and_raylib_names_of_another_size_are_no_entry(name, size):
+    assert catalog.classify(name, size) is None
+
+
+def test_row_vector_names_are_the_column_major_order():
+    """CATransform3D's m41, m42, m43 (its 13th to 15th members) are the translation: the
+    column-major elements 12, 13, 14; raylib's mK is the column-major element K."""
+    layer, ray = catalog.classify("CATransform3D", 128), catalog.classify("Matrix", 64)
+    assert layer.layout == ray.layout == "column-major"
+    assert [path for path, _ in layer.members][12:15] == ["m41", "m42", "m43"]
+    assert [path for path, _ in ray.members] == ["m%d" % k for k in range(16)]
