@@ -46,6 +46,10 @@ async function contextMenu(page, row, item) {
     await row.click({ button: 'right' });
     const entry = await page.waitForSelector('::-p-text(' + item + ')', { visible: true,
                                                                            timeout: 15000 });
+    // VS Code's menu ignores a click that comes at once after it opens (the right button's
+    // own release must not pick an item): hover, let it settle, then click
+    await entry.hover();
+    await sleep(500);
     await entry.click();
 }
 
