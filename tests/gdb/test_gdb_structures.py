@@ -4,16 +4,7 @@ their members, as a transform's parts (tests/fixtures/composites.cpp)."""
 import pytest
 
 from gdb_harness import assert_prints_expectations, printed, support
-
-# each fixture -> the values in it that only look like transforms
-LOOK_ALIKES = {
-    "structures.cpp": ["plain_ints", "plain_numbers", "plain_axis_angle", "plain_parameters",
-                       "plain_named"],
-    "composites.cpp": ["plain_body", "plain_camera", "plain_ints", "plain_raw", "plain_mixed",
-                       "plain_zero_pose", "plain_sheared", "plain_unrotated"],
-    # named like raylib's types, with other bodies (the catalog entry steps aside)
-    "named_like_raylib.cpp": [],
-}
+from structures_fixture import LOOK_ALIKES
 
 
 @pytest.fixture(scope="module")

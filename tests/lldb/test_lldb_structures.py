@@ -5,16 +5,7 @@ import pytest
 
 import lldb_harness
 from lldb_harness import support, value_line
-
-# each fixture -> the values in it that only look like transforms
-LOOK_ALIKES = {
-    "structures.cpp": ["plain_ints", "plain_numbers", "plain_axis_angle", "plain_parameters",
-                       "plain_named"],
-    "composites.cpp": ["plain_body", "plain_camera", "plain_ints", "plain_raw", "plain_mixed",
-                       "plain_zero_pose", "plain_sheared", "plain_unrotated"],
-    # named like raylib's types, with other bodies (the catalog entry steps aside)
-    "named_like_raylib.cpp": [],
-}
+from structures_fixture import LOOK_ALIKES
 
 
 @pytest.fixture(scope="module", params=["clang++", "g++"])
