@@ -46,6 +46,20 @@ proper rotation; the result is then ``degenerate``.  A bottom row other than
 scale (divided by w, flagged ``w=``), projections are decoded (see
 ``projection``), all zeros read ``zero matrix``, others are ``projective``.
 NaN or infinity anywhere gives ``non-finite`` and nothing else is computed.
+
+A turn of 30 degrees about z, built from its cosine and sine (column-major):
+
+>>> c, s = math.cos(math.radians(30)), math.sin(math.radians(30))
+>>> found = decompose([c, s, 0, 0,  -s, c, 0, 0,  0, 0, 1, 0,  0, 0, 0, 1])
+>>> found.summary()
+'T=(0, 0, 0) R[xyz]=(0°, 0°, 30°) S=(1, 1, 1)'
+>>> [round(angle, 9) + 0.0 for angle in found.rotation]
+[0.0, 0.0, 30.0]
+
+x negated is a mirror, read as a negative x scale:
+
+>>> decompose([-1, 0, 0, 0,  0, 1, 0, 0,  0, 0, 1, 0,  0, 0, 0, 1]).summary()
+'T=(0, 0, 0) R[xyz]=(0°, 0°, 0°) S=(-1, 1, 1) mirrored'
 """
 
 import math
@@ -277,37 +291,23 @@ def decompose(values, layout=COLUMN_MAJOR, order="xyz", dtype=None, depth="gl",
     matrices, ``"gl"`` or ``"d3d"`` (used only where both readings are valid).
     ``angles`` is which of the two equivalent Euler triples to show: ``"smallest"`` (the
     smaller sum of absolute angles; a tie keeps the classic one) or ``"classic"`` (the
-    middle angle in [-90, 90] or [0, 180]), see ``euler``.
+    middle angle in [-90, 90] or [0, 180]), see ``euler``.  The module's docstring has
+    more examples.
 
     >>> decompose([2, 0, 0, 0,  0, 3, 0, 0,  0, 0, 4, 0,  1, 2, 3, 1]).summary()
     'T=(1, 2, 3) R[xyz]=(0°, 0°, 0°) S=(2, 3, 4)'
-
-    A turn of 30 degrees about z, built from its cosine and sine (column-major):
-
-    >>> import math
-    >>> c, s = math.cos(math.radians(30)), math.sin(math.radians(30))
-    >>> found = decompose([c, s, 0, 0,  -s, c, 0, 0,  0, 0, 1, 0,  0, 0, 0, 1])
-    >>> found.summary()
-    'T=(0, 0, 0) R[xyz]=(0°, 0°, 30°) S=(1, 1, 1)'
-    >>> [round(angle, 9) + 0.0 for angle in found.rotation]
-    [0.0, 0.0, 30.0]
-
-    x negated is a mirror, read as a negative x scale:
-
-    >>> decompose([-1, 0, 0, 0,  0, 1, 0, 0,  0, 0, 1, 0,  0, 0, 0, 1]).summary()
-    'T=(0, 0, 0) R[xyz]=(0°, 0°, 0°) S=(-1, 1, 1) mirrored'
     """
     if layout != COLUMN_MAJOR:
         layout = normalize_layout(layout)
-    if dtype is None and (type(values) in _PLAIN_SEQUENCES or not hasattr(values, "dtype")):
-        precision = _FLOAT64
-    else:
-        precision = PRECISIONS[dtype] if dtype in PRECISIONS else precision_for(dtype, values)
+    if depth != "gl" and depth != "d3d":  # a spelling to check
+        return _decompose_depth_spelled(values, layout, order, dtype, depth, angles)
+    precision = _FLOAT64 if dtype is None and type(values) in _PLAIN_SEQUENCES else \
+        _precision(values, dtype)
     try:
         read_angles = _READERS[angles][order]
     except KeyError:
         read_angles = euler.reader(order, euler.angle_choice(angles))  # raises with the reason
-    try:
+    try:  # inline: the call costs 3% of a decomposition
         flat = tuple(map(float, values))
     except TypeError:
         flat = tuple(flatten(values))
@@ -324,17 +324,10 @@ def decompose(values, layout=COLUMN_MAJOR, order="xyz", dtype=None, depth="gl",
     read_as = stored = precision.name
     split = m00 * _FLOAT32_SPLIT  # a float matrix converted to double: m00 is the quick reject
     if split - (split - m00) == m00 and read_as == "float64" and is_float32_exact(flat):
-        read_as = "float32"
-        precision = _FLOAT32
-    if depth != "gl" and depth != "d3d":  # a spelling to check (non-finite input wins)
-        non_finite = _non_finite_result(flat, order, stored, layout, shape)
-        if non_finite is not None:  # whatever the depth
-            return non_finite
-        depth = projection.normalize_depth(depth)
+        read_as, precision = "float32", _FLOAT32
     tolerance = precision.tolerance
-    if not ((m30 == 0.0 and m31 == 0.0 and m32 == 0.0 and m33 == 1.0)
-            or (-tolerance <= m30 <= tolerance and -tolerance <= m31 <= tolerance
-                and -tolerance <= m32 <= tolerance and -tolerance <= m33 - 1.0 <= tolerance)):
+    if not (m30 == 0.0 and m31 == 0.0 and m32 == 0.0 and m33 == 1.0) \
+            and not _near_affine_row(m30, m31, m32, m33, tolerance):
         return _non_finite_result(flat, order, stored, layout, shape) or \
             _not_affine(flat, layout, order, depth, precision, shape, stored, read_as, angles)
     norm_x, norm_y, norm_z = hypot(m00, m10, m20), hypot(m01, m11, m21), hypot(m02, m12, m22)
@@ -348,45 +341,89 @@ def decompose(values, layout=COLUMN_MAJOR, order="xyz", dtype=None, depth="gl",
             return non_finite
     x, y, z, scale, shear = _gram_schmidt(m00, m01, m02, m10, m11, m12, m20, m21, m22,
                                           norm_x, norm_y, norm_z, tolerance)
-    mirrored, warnings = False, ()
-    if x is not None and y is not None and z is not None:
-        kind = AFFINE
-        x0, x1, x2 = x
-        y0, y1, y2 = y
-        z0, z1, z2 = z
-        # det M = det Q . sx sy sz: its sign from the orthonormal columns never overflows
-        orientation = x0 * (y1 * z2 - y2 * z1) - y0 * (x1 * z2 - x2 * z1) + z0 * (x1 * y2 - x2 * y1)
-        determinant = orientation * scale[0] * scale[1] * scale[2]
-        if orientation < 0.0:  # a mirror: moved into the scale of one axis
-            (x0, x1, x2), (y0, y1, y2), (z0, z1, z2), scale, shear = _mirror_axis(
-                x, y, z, scale, shear, tolerance)
-            mirrored = True
-    else:  # zero scale: the axis or axes lost are rebuilt from the others
-        kind, determinant = DEGENERATE, 0.0
-        ((x0, x1, x2), (y0, y1, y2), (z0, z1, z2)), scale, warnings = _degenerate((x, y, z),
-                                                                                   scale)
+    kind, (x, y, z), scale, shear, mirrored, determinant, warnings = _rotation_and_scale(
+        x, y, z, scale, shear, tolerance)
+    x0, x1, x2 = x
+    y0, y1, y2 = y
+    z0, z1, z2 = z
     a, b, c, locked = read_angles((x0, y0, z0, x1, y1, z1, x2, y2, z2),
                                   precision.lock_tolerance, tolerance)
     # the range (-180, 180] after rounding: an outer angle within rounding of -180 reads 180
     if a < _NEAR_MINUS_PI or c < _NEAR_MINUS_PI:
         a, c = _into_range(a, tolerance), _into_range(c, tolerance)
     projected = None
-    if m22 < 0.0 and m01 == 0.0 and m02 == 0.0 and m10 == 0.0 and m12 == 0.0 and m20 == 0.0 \
-            and m21 == 0.0 and m00 > 0.0 and m11 != 0.0 and len(flat) == 16 \
-            and not m00 == abs(m11) == -m22 == 1.0:
-        # a right-handed orthographic projection (glm::ortho): diagonal, z flipped
-        projected = _orthographic(flat, layout, "right", depth, precision, m11 > 0.0)
-    elif depth == "d3d" and m22 > 0.0 and m01 == 0.0 and m02 == 0.0 and m10 == 0.0 \
-            and m12 == 0.0 and m20 == 0.0 and m21 == 0.0 and m00 > 0.0 and m11 > 0.0 \
-            and len(flat) == 16 and not m00 == m11 == m22:
-        # Direct3D's left-handed orthographic (D3DXMatrixOrthoLH): an unmirrored T . S
-        projected = _orthographic(flat, layout, "left", depth, precision, True)
+    if m01 == m02 == m10 == m12 == m20 == m21 == 0.0 and len(flat) == 16:
+        projected = _diagonal_projection(flat, layout, depth, precision, m00, m11, m22)
     degrees = _DEGREES
     return _new(Decomposition, (kind, (m03, m13, m23), scale,
                                 (a * degrees, b * degrees, c * degrees), order, shear,
                                 mirrored, locked, determinant, projected, warnings, stored,
                                 layout, shape, flat,
                                 ((x0, y0, z0), (x1, y1, z1), (x2, y2, z2)), None, read_as))
+
+
+def _decompose_depth_spelled(values, layout, order, dtype, depth, angles):
+    """``decompose`` with a depth range spelled other than "gl" or "d3d": non-finite input
+    reads ``non-finite`` whatever the depth, else the spelling is checked (ValueError)."""
+    if not hasattr(values, "dtype"):  # read once: an iterator is used up
+        values = _numbers(values)
+    found = decompose(values, layout, order, dtype, "gl", angles)
+    if found.kind == NON_FINITE:
+        return found
+    return decompose(values, layout, order, dtype, projection.normalize_depth(depth), angles)
+
+
+def _precision(values, dtype):
+    """The Precision of ``values`` stored as ``dtype`` (None: float32 for a float32 numpy
+    array, else float64)."""
+    if dtype is None and (type(values) in _PLAIN_SEQUENCES or not hasattr(values, "dtype")):
+        return _FLOAT64
+    return PRECISIONS[dtype] if dtype in PRECISIONS else precision_for(dtype, values)
+
+
+def _numbers(values):
+    """``values``, flat or nested, as a tuple of floats."""
+    try:
+        return tuple(map(float, values))
+    except TypeError:
+        return tuple(flatten(values))
+
+
+def _near_affine_row(m30, m31, m32, m33, tolerance):
+    """The bottom row is (0, 0, 0, 1) within ``tolerance``."""
+    return (-tolerance <= m30 <= tolerance and -tolerance <= m31 <= tolerance
+            and -tolerance <= m32 <= tolerance and -tolerance <= m33 - 1.0 <= tolerance)
+
+
+def _rotation_and_scale(x, y, z, scale, shear, tolerance):
+    """From Gram--Schmidt's unit columns ``x, y, z`` (None where lost), ``scale`` and
+    ``shear``: (kind, the rotation's columns, scale, shear, mirrored, determinant,
+    warnings).  A mirror moves into the scale of one axis; a lost axis (zero scale) is
+    rebuilt from the others and the kind is degenerate."""
+    if x is None or y is None or z is None:
+        columns, scale, warnings = _degenerate((x, y, z), scale)
+        return DEGENERATE, columns, scale, shear, False, 0.0, warnings
+    x0, x1, x2 = x
+    y0, y1, y2 = y
+    z0, z1, z2 = z
+    # det M = det Q . sx sy sz: its sign from the orthonormal columns never overflows
+    orientation = x0 * (y1 * z2 - y2 * z1) - y0 * (x1 * z2 - x2 * z1) + z0 * (x1 * y2 - x2 * y1)
+    determinant = orientation * scale[0] * scale[1] * scale[2]
+    if orientation < 0.0:
+        x, y, z, scale, shear = _mirror_axis(x, y, z, scale, shear, tolerance)
+        return AFFINE, (x, y, z), scale, shear, True, determinant, ()
+    return AFFINE, (x, y, z), scale, shear, False, determinant, ()
+
+
+def _diagonal_projection(flat, layout, depth, precision, m00, m11, m22):
+    """The orthographic reading of a 4x4 whose linear part is diagonal, or None: a
+    right-handed one (glm::ortho: z flipped) always; Direct3D's left-handed one
+    (D3DXMatrixOrthoLH: an unmirrored T . S) under the d3d depth range."""
+    if m22 < 0.0 and m00 > 0.0 and m11 != 0.0 and not m00 == abs(m11) == -m22 == 1.0:
+        return _orthographic(flat, layout, "right", depth, precision, m11 > 0.0)
+    if depth == "d3d" and m22 > 0.0 and m00 > 0.0 and m11 > 0.0 and not m00 == m11 == m22:
+        return _orthographic(flat, layout, "left", depth, precision, True)
+    return None
 
 
 def _orthographic(flat, layout, handedness, depth, precision, translate_scale):

@@ -229,25 +229,29 @@ def _reader(plan, choice=SMALLEST):
         if c <= -_PI or c > _PI:
             c = _wrap(c)
         if smallest and not locked:
-            # the other triple, (a + pi, pi - b, c + pi) for Tait--Bryan and (a + pi, -b,
-            # c + pi) for proper Euler (in range), sums 3 pi less this one's sum of absolute
-            # angles, or 2 pi - 2 (|a| + |c|) more: only the sum decides
-            outer = (a if a >= 0.0 else -a) + (c if c >= 0.0 else -c)
-            if is_proper:
-                if outer > _PI + tolerance:
-                    b = -b
-                else:
-                    return a, b, c, False
-            elif outer + (b if b >= 0.0 else -b) > _HALF_OF_THREE_PI + tolerance:
-                b = _PI - b if b >= 0.0 else -_PI - b
-                if b <= -_PI + tolerance:  # within rounding of -pi reads pi, as a and c do
-                    b = _PI
-            else:
-                return a, b, c, False
-            return a - _PI if a > 0.0 else a + _PI, b, c - _PI if c > 0.0 else c + _PI, False
+            return _smaller_triple(a, b, c, is_proper, tolerance)
         return a, b, c, locked
 
     return angles
+
+
+def _smaller_triple(a, b, c, is_proper, tolerance):
+    """(a, b, c, False), or the other triple of the same rotation where its sum of absolute
+    angles is smaller by more than ``tolerance``: (a + pi, pi - b, c + pi) for Tait--Bryan
+    and (a + pi, -b, c + pi) for proper Euler (in range), which sums 3 pi less this one's
+    sum, or 2 pi - 2 (|a| + |c|) more: only the sum decides."""
+    outer = (a if a >= 0.0 else -a) + (c if c >= 0.0 else -c)
+    if is_proper:
+        if outer <= _PI + tolerance:
+            return a, b, c, False
+        b = -b
+    elif outer + (b if b >= 0.0 else -b) > _HALF_OF_THREE_PI + tolerance:
+        b = _PI - b if b >= 0.0 else -_PI - b
+        if b <= -_PI + tolerance:  # within rounding of -pi reads pi, as a and c do
+            b = _PI
+    else:
+        return a, b, c, False
+    return a - _PI if a > 0.0 else a + _PI, b, c - _PI if c > 0.0 else c + _PI, False
 
 
 READERS = {name: _reader(plan) for name, plan in SOLUTIONS.items()}

@@ -505,6 +505,26 @@ def report(result, precision=6, ascii=False):
     """The full multi-line report of the ``matrix`` command in either debugger."""
     digits = min(int(precision), result.precision.digits)
     degree = degree_sign(ascii)
+    lines = _stored_lines(result, digits)
+    lines.append("  summary:     " + summary(result, precision, ascii))
+    if result.is_affine:
+        lines += _part_lines(result, digits, degree)
+    if result.determinant is not None:
+        lines.append("  determinant: " + number(result.determinant, digits))
+    residual = result.residual
+    if residual is not None:
+        lines.append("  residual:    %.3g" % residual)
+    found = flags(result, digits)
+    lines.append("  flags:       " + (", ".join(found) if found else "none"))
+    if result.projection is not None:
+        lines += _projection_lines(result, result.projection, digits, degree)
+    for warning in result.warnings:
+        lines.append("  note:        " + warning)
+    return "\n".join(lines)
+
+
+def _stored_lines(result, digits):
+    """The report's head: shape, types, the numbers as stored and M's rows."""
     lines = ["matrix (%s, %s, stored %s)" % (
         "x".join(str(n) for n in result.shape), result.dtype, result.layout)]
     if result.read_as != result.dtype:
@@ -519,29 +539,31 @@ def report(result, precision=6, ascii=False):
     lines.append("  M (rows, acting on column vectors):")
     for row in result.matrix:
         lines.append("    " + "  ".join("%12s" % number(v, digits) for v in row))
-    lines.append("  summary:     " + summary(result, precision, ascii))
-    if result.is_affine:
-        zero_translation, _, zero_angle = display_tolerances(result)
-        translation, scale, shear, _ = part_uncertainties(result)
-        lines += [
-            "  translation: " + known_triple(result.translation, translation, digits,
-                                             zero_translation),
-            "  rotation:    " + result.order + " " + _rotation(result, digits, zero_angle,
-                                                             degree),
-        ] + _other_rotation(result, digits, zero_angle, degree) + [
-            "  scale:       " + known_triple(result.scale, scale, digits),
-        ] + _quaternion_and_axis(result, "quaternion:  ", digits, degree) + [
-            "  shear:       " + known_triple(result.shear, shear, digits) + " (xy, xz, yz)",
-        ]
-    if result.determinant is not None:
-        lines.append("  determinant: " + number(result.determinant, digits))
-    residual = result.residual
-    if residual is not None:
-        lines.append("  residual:    %.3g" % residual)
-    found = flags(result, digits)
-    lines.append("  flags:       " + (", ".join(found) if found else "none"))
-    params = result.projection
-    if params is not None and params["type"] == "orthographic":
+    return lines
+
+
+def _part_lines(result, digits, degree):
+    """An affine reading's parts, each to the digits its data fixes."""
+    zero_translation, _, zero_angle = display_tolerances(result)
+    translation, scale, shear, _ = part_uncertainties(result)
+    return [
+        "  translation: " + known_triple(result.translation, translation, digits,
+                                         zero_translation),
+        "  rotation:    " + result.order + " " + _rotation(result, digits, zero_angle, degree),
+    ] + _other_rotation(result, digits, zero_angle, degree) + [
+        "  scale:       " + known_triple(result.scale, scale, digits),
+    ] + _quaternion_and_axis(result, "quaternion:  ", digits, degree) + [
+        "  shear:       " + known_triple(result.shear, shear, digits) + " (xy, xz, yz)",
+    ]
+
+
+def _projection_lines(result, params, digits, degree):
+    """The lines of a projection's parameters: the orthographic box (and the other reading
+    it equally is), the camera of a view-projection, a perspective's fovy, aspect, planes
+    and conventions."""
+    kind = params["type"]
+    lines = []
+    if kind == "orthographic":
         lines.append("  orthographic: " + _orthographic_box(params, digits))
         if params["also_translate_scale"]:
             lines.append("  readings:    both true: the orthographic projection above and "
@@ -549,21 +571,18 @@ def report(result, precision=6, ascii=False):
                              _translate_scale(result, digits),
                              "projection" if params["reading"] == "orthographic"
                              else "translate . scale"))
-    if params is not None and params["type"] == "view-projection":
+    if kind == "view-projection":
+        tolerance = result.precision.tolerance
         lines.append("  camera:      eye=%s forward=%s up=%s" % (
-            triple(params["eye"], digits), triple(params["forward"], digits,
-                                                  result.precision.tolerance),
-            triple(params["up"], digits, result.precision.tolerance)))
-    if params is not None and params["type"] in ("perspective", "view-projection",
-                                                 "inverse-perspective"):
+            triple(params["eye"], digits), triple(params["forward"], digits, tolerance),
+            triple(params["up"], digits, tolerance)))
+    if kind in ("perspective", "view-projection", "inverse-perspective"):
         lines.append("  perspective: " + _perspective_parameters(params, digits, degree))
         conventions = _conventions(params)
         conventions.insert(-1, "infinite far plane" if params["infinite_far"]
                            else "finite far plane")
         lines.append("               " + ", ".join(conventions))
-    for warning in result.warnings:
-        lines.append("  note:        " + warning)
-    return "\n".join(lines)
+    return lines
 
 
 # -- quaternions, TRS structs, rotators and 2D transforms (quaternion.py, planar.py) --

@@ -100,16 +100,10 @@ def decode(rows, depth="gl", tolerance=1e-9, roundoff=2.0 ** -53):
         return None
     handedness = "right" if h < 0.0 else "left"
     sign = -1.0 if h < 0.0 else 1.0
-    a_rh = a if h < 0.0 else -a
-    readings = {name: _depth_reading(a_rh, b, name, roundoff) for name in DEPTH_RANGES}
-    if readings[depth] is None:
-        depth = "d3d" if depth == "gl" else "gl"
-        if readings[depth] is None:
-            return None
-        assumed = False
-    else:
-        assumed = readings["gl" if depth == "d3d" else "d3d"] is not None
-    near, far, reversed_z, near_digits, far_digits = readings[depth]
+    chosen = _chosen_depth(a if h < 0.0 else -a, b, depth, roundoff)
+    if chosen is None:
+        return None
+    depth, assumed, (near, far, reversed_z, near_digits, far_digits) = chosen
     y_flipped = sy < 0.0
     if y_flipped:
         sy = -sy
@@ -139,6 +133,17 @@ def decode(rows, depth="gl", tolerance=1e-9, roundoff=2.0 ** -53):
         "near_digits": near_digits,
         "far_digits": far_digits,
     }
+
+
+def _chosen_depth(a_rh, b, depth, roundoff):
+    """(the depth range read, whether it is assumed, its reading) of a frustum whose
+    right-handed depth row is ``a_rh``, ``b``: ``depth`` where it reads a valid frustum (then
+    assumed when the other range does too), else the other range; None where neither does."""
+    readings = {name: _depth_reading(a_rh, b, name, roundoff) for name in DEPTH_RANGES}
+    other = "d3d" if depth == "gl" else "gl"
+    if readings[depth] is None:
+        return None if readings[other] is None else (other, False, readings[other])
+    return depth, readings[other] is not None, readings[depth]
 
 
 def _plane_digits(a_rh, depth, roundoff):
