@@ -134,12 +134,7 @@ def load_registrations(path=None, trusted=None, check=None):
     if not explicit:
         if not os.path.lexists(path):
             return 0, []
-        try:
-            refusal = trusted(os.path.dirname(os.path.abspath(path))) if trusted else \
-                "no trust check is available; name it with %s or `matrix load FILE`" % \
-                REGISTRATIONS_ENV
-        except Exception as error:  # a failing check trusts nothing
-            refusal = error_text(error)
+        refusal = _refusal(path, trusted)
         if refusal:
             return 0, ["%s: not loaded: %s" % (path, refusal)]
     lines, problem = read_registrations_file(path)
@@ -149,20 +144,38 @@ def load_registrations(path=None, trusted=None, check=None):
         return 0, [problem] if problem else []
     count, errors = 0, []
     for number_, raw in enumerate(lines, 1):
-        try:
-            text = raw.decode("utf-8").strip()
-        except UnicodeDecodeError as problem:
-            errors.append("%s:%d: not UTF-8 (byte 0x%02x at column %d), line skipped"
-                          % (path, number_, raw[problem.start], problem.start + 1))
-            continue
-        if not text or text.startswith("#"):
-            continue
-        try:
-            matrix_type = register_command(text)
-            note = check(matrix_type) if check is not None else None
-            count += 1
-            if isinstance(note, str):  # a catalog type keeps its reading
-                errors.append("%s:%d: %s" % (path, number_, note))
-        except UsageError as problem:
+        registered, problem = _register_line(raw, check)
+        count += registered
+        if problem:
             errors.append("%s:%d: %s" % (path, number_, problem))
     return count, errors
+
+
+def _refusal(path, trusted):
+    """Why the registrations file ``path`` found in the current directory is not read (how
+    to trust its directory), or None to read it; a failing check trusts nothing."""
+    try:
+        return trusted(os.path.dirname(os.path.abspath(path))) if trusted else \
+            "no trust check is available; name it with %s or `matrix load FILE`" % \
+            REGISTRATIONS_ENV
+    except Exception as error:
+        return error_text(error)
+
+
+def _register_line(raw, check):
+    """(1 if the registrations file's line ``raw`` registered a type else 0, what to report
+    about it or None): not UTF-8, a refused registration, a catalog type keeping its
+    reading.  Blank lines and ``#`` comments register nothing."""
+    try:
+        text = raw.decode("utf-8").strip()
+    except UnicodeDecodeError as problem:
+        return 0, "not UTF-8 (byte 0x%02x at column %d), line skipped" % (
+            raw[problem.start], problem.start + 1)
+    if not text or text.startswith("#"):
+        return 0, None
+    try:
+        matrix_type = register_command(text)
+        note = check(matrix_type) if check is not None else None
+    except UsageError as problem:
+        return 0, str(problem)
+    return 1, note if isinstance(note, str) else None  # a catalog type keeps its reading

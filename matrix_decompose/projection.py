@@ -242,23 +242,10 @@ def decode_view_projection(rows, depth="gl", tolerance=1e-9, roundoff=2.0 ** -53
         third = [value / h for value in bottom[:3]]
         if abs(_length(third) - 1.0) > 8.0 * tolerance:
             return None
-        parts = []
-        for index in (0, 1):
-            row = rows[index][:3]
-            offset = _dot(row, third)
-            rest = [a - offset * b for a, b in zip(row, third)]
-            size = _length(rest)
-            if size == 0.0:
-                return None
-            parts.append((offset, size, [v / size for v in rest]))
-        (ox, sx, first), (oy, sy, second) = parts
-        depth_row = rows[2][:3]
-        a = _dot(depth_row, third)
-        scale = max(abs(a), 1.0)
-        if abs(_dot(first, second)) > 8.0 * tolerance or any(
-                abs(value - a * axis) > 8.0 * tolerance * scale
-                for value, axis in zip(depth_row, third)):
+        split = _view_rows(rows, third, tolerance)
+        if split is None:
             return None
+        (ox, sx, first), (oy, sy, second), a = split
         cross = (first[1] * second[2] - first[2] * second[1],
                  first[2] * second[0] - first[0] * second[2],
                  first[0] * second[1] - first[1] * second[0])
@@ -283,6 +270,30 @@ def decode_view_projection(rows, depth="gl", tolerance=1e-9, roundoff=2.0 ** -53
                       view=[first + [t_x], second + [t_y], third + [t_z], [0.0, 0.0, 0.0, 1.0]])
         return params
     return None
+
+
+def _view_rows(rows, third, tolerance):
+    """P . V's first three rows taken apart along V's unit third row ``third``:
+    ((ox, sx, R0), (oy, sy, R1), A), with R0 and R1 unit and orthogonal to ``third`` and
+    each other, and row 2 A R2 -- or None where they are not."""
+    parts = []
+    for index in (0, 1):
+        row = rows[index][:3]
+        offset = _dot(row, third)
+        rest = [a - offset * b for a, b in zip(row, third)]
+        size = _length(rest)
+        if size == 0.0:
+            return None
+        parts.append((offset, size, [v / size for v in rest]))
+    (_, _, first), (_, _, second) = parts
+    depth_row = rows[2][:3]
+    a = _dot(depth_row, third)
+    scale = max(abs(a), 1.0)
+    if abs(_dot(first, second)) > 8.0 * tolerance or any(
+            abs(value - a * axis) > 8.0 * tolerance * scale
+            for value, axis in zip(depth_row, third)):
+        return None
+    return parts[0], parts[1], a
 
 
 def decode_swapped_product(rows, tolerance=1e-9):
