@@ -377,8 +377,9 @@ class MatrixCollection(gdb.printing.PrettyPrinter):
             return _text_child(value, array_type)
         return self._checked(value, array_matrix_type(array_type))
 
-    def _checked(self, value, matrix_type):
-        """A plain array's printer, only when its numbers form a transform."""
+    def _checked(self, value, matrix_type, prefix=""):
+        """A plain array's printer (or a structure's, a dynamic matrix's), only when its
+        numbers form a transform."""
         if matrix_type is None or not self._families[matrix_type.family].enabled or \
                 (SETTINGS.arrays == "off" and matrix_type.layout is None and
                  matrix_type.kind == catalog.MATRIX):
@@ -387,14 +388,14 @@ class MatrixCollection(gdb.printing.PrettyPrinter):
             data = matrix_bytes(value, matrix_type)
         except readout.Unreadable as error:
             if matrix_type.kind == catalog.DYNAMIC:  # a null or dangling data pointer
-                return TextPrinter(str(error))
+                return TextPrinter(prefix + str(error))
             return None  # GDB's own output says what is wrong with a plain array
         try:
             if not readout.is_transform(matrix_type, data, SETTINGS):
                 return None  # numbers that are no transform keep GDB's output
         except ValueError:
             return None
-        return self._printer(value, matrix_type, data=data)
+        return self._printer(value, matrix_type, prefix, data)
 
     def _pointer(self, value, pointer_type):
         """In an IDE's view a pointer to a matrix shows the address and the summary."""
@@ -408,7 +409,10 @@ class MatrixCollection(gdb.printing.PrettyPrinter):
         address = int(value)
         if address == 0:
             return None
-        return self._printer(value.dereference(), matrix_type, prefix="0x%x " % address)
+        prefix = "0x%x " % address
+        if matrix_type.layout is None or matrix_type.rule is not None:  # as _lookup decides
+            return self._checked(value.dereference(), matrix_type, prefix)
+        return self._printer(value.dereference(), matrix_type, prefix)
 
 
 def _lookup_function(collection):

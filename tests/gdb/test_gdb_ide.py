@@ -183,3 +183,20 @@ def test_dap_variables_show_the_summary_and_expand(gdb18, matrices):
         assert not NO_TRACEBACK.search(session.output())
     finally:
         session.close()
+
+
+def test_mi_pointer_to_a_look_alike_keeps_gdbs_own_value(gdb):
+    """In an IDE's view a pointer to a type read by its structure shows the address and
+    the summary only where the numbers form a transform; a look-alike's pointer stays
+    GDB's own address, as the look-alike itself keeps GDB's own display."""
+    session = _stopped_session(gdb, support.build("composites.cpp"))
+    try:
+        godot = _varobj(session, "&godot")["value"]
+        assert godot == "%s %s" % (godot.split(" ", 1)[0], dict(support.expectations(
+            "composites.cpp"))["godot"]), godot
+        for name in ("plain_zero_pose", "plain_sheared", "plain_unrotated"):
+            shown = _varobj(session, "&" + name)["value"]
+            assert re.match(r"^0x[0-9a-f]+$", shown), (name, shown)
+        assert not NO_TRACEBACK.search(session.console_log())
+    finally:
+        session.close()
