@@ -37,7 +37,8 @@ a 3x3 of nine unnamed scalars is no candidate, since both of a rotation's readin
 rotations, each the other's inverse.  Parts nest: a pose of a point struct and a quaternion
 struct reads as one transform (basis + origin: a 3x4; quaternion + translation [+ scale]:
 TRS, scale 1 without one).  2D alike: a rotation stored as its sine and cosine (``s``/``sin``,
-``c``/``cos``, flat or as a member of its own) beside a 2-vector translation.  A composite's
+``c``/``cos``, flat or as a member of its own), or a 2x2 basis of two 2-vectors named ``rows``
+or ``columns``/``cols``, beside a 2-vector translation.  A composite's
 numbers must form a transform (``forms_transform``): finite, a unit rotation, orthogonal
 basis columns.
 
@@ -321,7 +322,8 @@ TRANSLATION_PARTS = frozenset(("origin", "translation", "trans", "position", "po
                                "location", "p", "t"))
 SCALE_PARTS = frozenset(("scale", "scaling", "s"))
 SINE_PARTS, COSINE_PARTS = frozenset(("s", "sin", "sine")), frozenset(("c", "cos", "cosine"))
-_VECTORS = re.compile(r"^(rows|columns|cols)\[([0-2])\]")  # a basis as three vectors
+_VECTORS = re.compile(r"^(rows|columns|cols)\[([0-2])\]")  # a basis as 2 or 3 vectors
+_COMPOSITE = "composite,"  # how a composite's rule begins
 # how far a candidate's rotation may be from unit length and still read as one: a library's
 # own rounding stays far below, uninitialised memory rarely comes this close
 UNIT_SLACK = 0.01
@@ -395,10 +397,10 @@ def _rotation_part(types, member_type, leaves):
     count = len(leaves)
     if count == 4:
         quaternion = _quaternion_elements(leaves)
-        return None if quaternion is None else \
+        return _basis_of_vectors(leaves, 2) if quaternion is None else \
             ("quaternion", quaternion[0], "quaternion, " + quaternion[1])
     if count == 9:
-        return _basis_of_vectors(leaves)
+        return _basis_of_vectors(leaves, 3)
     names = [_part_name(_last_name(path)) for path, _, _ in leaves]
     if count == 2 and names[0] in SINE_PARTS | COSINE_PARTS and \
             {names[0] in SINE_PARTS, names[1] in SINE_PARTS} == {True, False}:
@@ -425,21 +427,26 @@ def _catalog_rotation(matrix_type):
     return "basis", stored, "%s 3x3, %s" % (matrix_type.family, matrix_type.layout)
 
 
-def _basis_of_vectors(leaves):
-    """("basis", offsets row by row, how) of a 3x3 stored as three 3-vectors named rows or
-    columns (of M, acting on column vectors: Godot's Basis keeps rows), else None."""
+def _basis_of_vectors(leaves, size):
+    """A ``size`` x ``size`` basis stored as vectors named rows or columns (of M, acting on
+    column vectors: Godot's Basis keeps rows), else None: ("basis", offsets row by row, how)
+    of a 3x3, ("basis2d", offsets in PLANAR's order m00, m10, m01, m11, how) of a 2x2."""
     matches = [_VECTORS.match(path.lower()) for path, _, _ in leaves]
     if not all(matches):
         return None
     words_found = {match.group(1) for match in matches}  # type: ignore[union-attr]
     vectors = [int(match.group(2)) for match in matches]  # type: ignore[union-attr]
-    if len(words_found) != 1 or vectors != [index // 3 for index in range(9)]:
+    if len(words_found) != 1 or vectors != [index // size for index in range(size * size)]:
         return None
     offsets = [offset for _, offset, _ in leaves]
     word = words_found.pop()
+    how = "%dx%d as %s" % (size, size, word)
+    if size == 2:  # PLANAR's order is column by column
+        return "basis2d", tuple(offsets if word != "rows" else
+                                (offsets[0], offsets[2], offsets[1], offsets[3])), how
     if word != "rows":
         offsets = [offsets[column * 3 + row] for row in range(3) for column in range(3)]
-    return "basis", tuple(offsets), "3x3 as %s" % word
+    return "basis", tuple(offsets), how
 
 
 def _assembled(parts, scalar) -> Optional[MatrixType]:
@@ -461,6 +468,12 @@ def _assembled(parts, scalar) -> Optional[MatrixType]:
         elements = parts["translation"][1] + rotation[1] + parts.get("scale", (0, ()))[1]
         return MatrixType(STRUCTURE_FAMILY, scalar, None, COLUMN_MAJOR, min(elements), TRS,
                           elements, rule=rule)
+    if roles == {"basis2d", "translation2d"}:  # PLANAR's six: the basis's, then the origin's
+        basis, origin = parts["basis2d"], parts["translation2d"]
+        return MatrixType(STRUCTURE_FAMILY, scalar, None, COLUMN_MAJOR,
+                          min(basis[1] + origin[1]), PLANAR, basis[1] + origin[1],
+                          rule="composite, members %s (%s) + %s (translation)" % (
+                              basis[0], basis[2], origin[0]))
     if roles in ({"sine", "cosine", "translation2d"}, {"rotation2d", "translation2d"}):
         if "rotation2d" in parts:
             angle, how = parts["rotation2d"][1], parts["rotation2d"][0]
@@ -483,14 +496,20 @@ def forms_transform(matrix_type, values) -> bool:
     2D affine its type's name announces always reads: its reading says what is wrong (a
     zero or non-unit quaternion, a degenerate affine)."""
     kind = matrix_type.kind
-    if kind == QUATERNION or (kind == PLANAR and len(values) != 4):
+    composite = (matrix_type.rule or "").startswith(_COMPOSITE)
+    if kind == QUATERNION or (kind == PLANAR and len(values) != 4 and not composite):
         return True
     if not all(value - value == 0.0 for value in values):
         return False
     if kind == TRS:
         return _unit(values[3:7]) and all(values[7:10])
-    if kind == PLANAR:
+    if kind == PLANAR and len(values) == 4:
         return abs(values[2] * values[2] + values[3] * values[3] - 1.0) <= 2 * UNIT_SLACK
+    if kind == PLANAR:  # a 2x2 basis beside an origin: orthogonal columns, neither zero
+        xx, yx, xy, yy = values[:4]
+        x_length, y_length = math.hypot(xx, yx), math.hypot(xy, yy)
+        return x_length > 0.0 and y_length > 0.0 and \
+            abs(xx * xy + yx * yy) <= UNIT_SLACK * x_length * y_length
     return catalog.array_layout(values, "auto") == matrix_type.layout
 
 
