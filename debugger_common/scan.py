@@ -27,7 +27,7 @@ import math
 import struct
 import time
 
-from matrix_decompose.batch import FLAG_BITS, FLAGS, classify, decompose_batch, numpy_or_reason
+from matrix_decompose.batch import FLAG_BITS, FLAGS, decompose_batch, kind_and_flags, numpy_or_reason
 from matrix_decompose.document import json_ready
 from matrix_decompose.decomposition import AFFINE, DEGENERATE, NON_FINITE, PROJECTIVE
 from matrix_decompose.formatting import degree_sign, summary, triple
@@ -457,7 +457,7 @@ def _chunk(result, matrix_type, state, settings, numpy, first, n, data, stride):
             message = error_text(error)
             result.add(first + position, UNREADABLE, (), None, lambda: marker(message))
             return
-        kind, flag_names = classify(decomposition)
+        kind, flag_names = kind_and_flags(decomposition)
         parts = None
         if decomposition.is_affine:
             parts = tuple(decomposition.translation or (0.0, 0.0, 0.0)) + \

@@ -7,7 +7,7 @@ decompose's decisions (bottom row, zero scale, zero shear, mirror, gimbal
 lock, uniform scale) lies within a factor ``MARGIN`` of its threshold, or
 that is non-affine, is left ``sure=False`` for the pure-Python
 ``decompose`` itself, so decisions near a tolerance are always its own.
-``classify`` gives one Decomposition's kind and flags by the same
+``kind_and_flags`` gives one Decomposition's kind and flags by the same
 definitions.
 """
 
@@ -16,11 +16,11 @@ import math
 from . import euler
 from .decomposition import PRECISIONS
 from .kinds import (FLAG_BITS, FLAGS, GIMBAL, MIRRORED, NON_UNIFORM, PERSPECTIVE,  # noqa: F401
-                    SHEARED, classify)
+                    SHEARED, kind_and_flags)
 
 MARGIN = 8.0  # how far from a threshold the vectorised path decides alone
 
-# the flags, and classify (one element the pure-Python way), are in kinds: re-exported here
+# the flags, and kind_and_flags (one element the pure-Python way), are in kinds: re-exported here
 
 
 def numpy_or_reason():

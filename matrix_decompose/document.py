@@ -20,7 +20,7 @@ import math
 from . import formatting
 from .euler import other_angles
 from .formatting import json_number
-from .kinds import DEGENERATE, NON_FINITE, classify, first_bad_element
+from .kinds import DEGENERATE, NON_FINITE, kind_and_flags, first_bad_element
 
 SCHEMA = "matrix-reading/1"
 PART_KEYS = ("kind", "summary", "marker", "values", "matrix", "translation", "rotation",
@@ -117,7 +117,7 @@ def matrix_document(result, precision=6, ascii=False):
                  projection=_projection(result.projection, clean, result.precision.digits),
                  notes=list(result.warnings))
     if result.kind != NON_FINITE:
-        found["flags"] = classify(result)[1]
+        found["flags"] = kind_and_flags(result)[1]
     if result.kind == DEGENERATE:
         found["flags"].append("degenerate")
     if result.projection is not None and result.projection["type"] == "homogeneous":

@@ -30,7 +30,7 @@ def first_bad_element(result):
 
 # -- one element, the pure-Python way ------------------------------------------------
 
-def classify(result):
+def kind_and_flags(result):
     """(kind, flag names) of one Decomposition -- the definitions the report counts."""
     found = []
     if result.kind == PROJECTIVE and result.projection is not None:

@@ -156,7 +156,7 @@ def _agree_with_decompose(values, matrix_type, order, context):
         where = "%s, element %d" % (context, index)
         expected = decompose(values[index].tolist(), matrix_type.layout, order,
                              matrix_type.dtype)
-        kind, flags = batch.classify(expected)
+        kind, flags = batch.kind_and_flags(expected)
         got_flags = [flag for flag in batch.FLAGS if found.flags[index] & batch.FLAG_BITS[flag]]
         assert (kind, flags) == ("affine", got_flags), where
         assert np.allclose(found.scale[:, index], expected.scale, rtol=tolerance, atol=0), where
