@@ -7,7 +7,6 @@ summary, the children, the ``matrix`` command's report, the error markers
 functions return a one-line ``<matrix: ...>`` marker instead.
 """
 
-import json
 import re
 import struct
 import sys
@@ -534,6 +533,4 @@ def value_document(expression, type_name, matrix_type, read, settings=SETTINGS, 
     return document_or_marker(matrix_type, data, expression, type_name, settings, **options)
 
 
-def json_text(found):
-    """One document as the commands print it: one line, keys sorted, no NaN."""
-    return json.dumps(found, sort_keys=True, allow_nan=False)
+json_text = document.text

@@ -11,16 +11,17 @@ lists of rows ``[[...], [...]]``, Eigen's ``operator<<`` (one row per line)
 Without ``--dtype``, numbers that all have at most 9 significant digits (as
 GDB and LLDB print a ``float``) are read as float32 (``--report`` and
 ``--json`` name the dtype); reading text as rows is noted on standard error.  Prints the
-summary, the full report with ``--report``, or ``as_dict()`` as JSON with ``--json``.  Malformed input
+summary, the full report with ``--report``, or the reading as one JSON document with ``--json``
+(schema/matrix-reading.schema.json, as the debuggers' ``matrix EXPR --json``).  Malformed input
 gets a one-line message and exit status 2.
 """
 
 import argparse
-import json
 import os
 import re
 import sys
 
+from . import document
 from .decomposition import decompose
 from .euler import ANGLE_CHOICES
 from .formatting import encodes_degree_sign, report
@@ -151,6 +152,7 @@ def main(argv=None):
         print("matrix_decompose: --precision must be 1 to 17, not %d" % args.precision,
               file=sys.stderr)
         return 2
+    asked_ascii = args.ascii  # JSON is ASCII anyway: its ° is \u00b0 unless --ascii is given
     args.ascii = args.ascii or not _can_encode_degree(sys.stdout)
     notes = []
     try:
@@ -162,7 +164,8 @@ def main(argv=None):
     for note in notes:
         print("matrix_decompose: note: %s" % note, file=sys.stderr)
     if args.json:
-        print(json.dumps(result.as_dict(), ensure_ascii=args.ascii))
+        print(document.text(document.standalone_document(result, " ".join(text.split()),
+                                                         args.precision, asked_ascii)))
     elif args.report:
         print(report(result, args.precision, args.ascii))
     else:
@@ -189,7 +192,9 @@ def _parser():
     parser.add_argument("--precision", type=int, default=6, help=READING_OPTIONS["precision"][1])
     parser.add_argument("--ascii", action="store_true", help=READING_OPTIONS["ascii"][1])
     output = parser.add_mutually_exclusive_group()
-    output.add_argument("--json", action="store_true", help="print as_dict() as JSON")
+    output.add_argument("--json", action="store_true",
+                        help="print the reading as one JSON document "
+                             "(schema/matrix-reading.schema.json)")
     output.add_argument("--report", action="store_true", help="print the full report")
     return parser
 

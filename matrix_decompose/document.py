@@ -15,6 +15,7 @@ The rules, written once here:
   rounding noise of the precision the numbers were read at is dropped.
 """
 
+import json
 import math
 
 from . import formatting
@@ -103,6 +104,21 @@ def _projection(params, clean, digits):
             found[key] = json_ready(clean(value, "unit"))
     if "depth" in found:
         found["depth_range"] = _DEPTH_RANGES[found["depth"]]
+    return found
+
+
+def text(found):
+    """One document as it is printed: one line, keys sorted, ASCII, no NaN."""
+    return json.dumps(found, sort_keys=True, allow_nan=False)
+
+
+def standalone_document(result, expression, precision=6, ascii=False):
+    """The document of a reading made outside any debugger (the command line's ``--json``):
+    ``expression`` is the numbers as given; the type has no name."""
+    found = result.document(precision, ascii)
+    found.update(schema=SCHEMA, expression=expression, type={
+        "name": None, "kind": "matrix", "layout": result.layout, "scalar": result.dtype,
+        "read_as": result.read_as, "shape": list(result.shape), "layout_assumed": False})
     return found
 
 

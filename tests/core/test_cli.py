@@ -109,13 +109,21 @@ def test_gdb_raw_glm_with_nan_reads_non_finite():
     assert status == 0 and out.startswith("non-finite: nan at [6]")
 
 
-def test_json():
+def test_json_is_the_debuggers_document():
     status, out, _ = run("--json", *numbers(column_major(WORLD)))
-    assert status == 0
+    assert status == 0 and out.count("\n") == 1
     data = json.loads(out)
     assert data["kind"] == "affine" and data["summary"] == WORLD_SUMMARY
     assert data["translation"] == [1.0, 2.0, 3.0]
-    assert abs(data["rotation"][2] - 30.0) < 1e-12
+    assert data["rotation"]["order"] == "xyz"
+    assert abs(data["rotation"]["euler"][2] - 30.0) < 1e-12
+    assert data["type"] == {"name": None, "kind": "matrix", "layout": "column-major",
+                            "scalar": "float64", "read_as": "float64", "shape": [4, 4],
+                            "layout_assumed": False}
+    jsonschema = pytest.importorskip("jsonschema", reason="jsonschema not installed "
+                                     "(scripts/install-deps.sh --test installs it)")
+    with open(os.path.join(ROOT, "schema", "matrix-reading.schema.json")) as handle:
+        jsonschema.validate(data, json.load(handle))
 
 
 def test_layout_option():

@@ -99,8 +99,9 @@ def test_pasted_float_values_read_at_float32(glm_matrices):
     text = ", ".join("%.9g" % value for value in flat)
     status, out, _ = run(stdin="{" + text + "}")
     assert (status, out) == (0, "T=(1.5, -2, 3) R[xyz]=(10°, 20°, 30°) S=(2, 3, 4)\n")
-    assert json.loads(run("--json", stdin=text)[1])["dtype"] == "float32"
+    assert json.loads(run("--json", stdin=text)[1])["type"]["scalar"] == "float32"
     # 17 digits are a double's: read as float64, and --dtype float64 forces it
     assert json.loads(run("--json", stdin=", ".join(repr(v / 3.0) for v in flat))[1])[
-        "dtype"] == "float64"
-    assert json.loads(run("--json", "--dtype", "float64", stdin=text)[1])["dtype"] == "float64"
+        "type"]["scalar"] == "float64"
+    assert json.loads(run("--json", "--dtype", "float64", stdin=text)[1])["type"][
+        "scalar"] == "float64"
