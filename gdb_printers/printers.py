@@ -290,8 +290,16 @@ def text_value(text):
     _texts[encoded] = text
     vector = _char_vectors.get(len(encoded))
     if vector is None:
-        vector = _char_vectors[len(encoded)] = gdb.lookup_type("char").vector(len(encoded) - 1)
+        vector = _char_vectors[len(encoded)] = _text_byte().vector(len(encoded) - 1)
     return gdb.Value(encoded, vector)
+
+
+def _text_byte():
+    """A byte's type for a text child: C's char, where the language's char is one; Rust's
+    char is four bytes (a Unicode scalar), so there C's unsigned char, which GDB knows in
+    every language."""
+    found = gdb.lookup_type("char")
+    return found if found.sizeof == 1 else gdb.lookup_type("unsigned char")
 
 
 class TextPrinter:

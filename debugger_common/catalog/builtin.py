@@ -57,13 +57,13 @@ def template_arguments(name: str) -> list:
     return arguments
 
 
+# the scalar a type argument names: C's names, and Rust's (GDB writes f32, f64; LLDB, which
+# reads Rust's debug info as C++'s, float and double)
+_SCALAR_NAMES = {"float": "float", "double": "double", "f32": "float", "f64": "double"}
+
+
 def _scalar(argument):
-    argument = argument.strip()
-    if argument == "float":
-        return "float"
-    if argument == "double":
-        return "double"
-    return None
+    return _SCALAR_NAMES.get(argument.strip())
 
 
 def _integer(argument):
@@ -494,6 +494,18 @@ _CG_AFFINE_NAMES = ("a", "b", "c", "d", "tx", "ty")
 _SIMD_MATRIX = {64: "float", 128: "double"}
 
 
+def _euclid_matrix(names, shape):
+    """euclid's Transform3D<T, Src, Dst>: the members ``names`` (m11 ... m44, acting on row
+    vectors, as CATransform3D's), T the scalar; Src and Dst are units, a zero-sized
+    PhantomData member after the numbers.  A body of another size is no entry's."""
+    members = tuple((name, 0) for name in names)
+
+    def classify(arguments, size):
+        scalar = _scalar(arguments[0]) if arguments else None
+        if scalar is None or (size and size != len(names) * SCALAR_SIZES[scalar]):
+            return None
+        return MatrixType(None, scalar, shape, COLUMN_MAJOR, 0, MATRIX, None, members)
+    return classify
 
 
 # family -> {base name -> classifier(template arguments, byte size)}
@@ -623,6 +635,10 @@ TABLE = {
         "_GLKQuaternion": _member_quaternion("xyzw", {16: "float"}, "q"),
         "GLKQuaternion": _member_quaternion("xyzw", {16: "float"}, "q"),
     },
+    # Rust's euclid (0.20, Debian's librust-euclid-dev): its member names fix no side for the
+    # first index, and a pure rotation fits both; euclid's row vectors do.  Transform2D
+    # (m11 ... m32) and Rotation3D (i, j, k, r) read right by their structure
+    "euclid": {"euclid::transform3d::Transform3D": _euclid_matrix(_ROW_VECTOR_NAMES, (4, 4))},
 }
 
 # family -> {typedef name -> classifier(byte size)}: typedef names that say more than the

@@ -365,3 +365,29 @@ def test_row_vector_names_are_the_column_major_order():
     assert layer.layout == ray.layout == "column-major"
     assert [path for path, _ in layer.members][12:15] == ["m41", "m42", "m43"]
     assert [path for path, _ in ray.members] == ["m%d" % k for k in range(16)]
+
+
+_EUCLID_UNITS = "euclid::UnknownUnit, euclid::UnknownUnit"
+
+
+@pytest.mark.parametrize("argument, size, scalar", [
+    ("f32", 64, "float"), ("f64", 128, "double"),  # as GDB names Rust's scalars
+    ("float", 64, "float"), ("double", 128, "double"),  # as LLDB does
+    ("f32", None, "float")])
+def test_euclids_transform3d_reads_its_row_vector_members(argument, size, scalar):
+    """euclid's Transform3D<T, Src, Dst>: T the scalar, m11 ... m44 acting on row vectors
+    (its transform_point3d: x' = x*m11 + y*m21 + z*m31 + m41), so memory order is the
+    column-major order and m41, m42, m43 are the translation."""
+    found = catalog.classify("euclid::transform3d::Transform3D<%s, %s>"
+                             % (argument, _EUCLID_UNITS), size)
+    assert (found.family, found.scalar, found.shape, found.layout, found.kind) == \
+        ("euclid", scalar, (4, 4), "column-major", catalog.MATRIX)
+    assert [path for path, _ in found.members][12:15] == ["m41", "m42", "m43"]
+
+
+@pytest.mark.parametrize("name, size", [
+    ("euclid::transform3d::Transform3D<i32, %s>" % _EUCLID_UNITS, 64),  # an integer scalar
+    ("euclid::transform3d::Transform3D<f32, %s>" % _EUCLID_UNITS, 128),  # another body
+    ("euclid::transform3d::Transform3D", 64)])  # no scalar named
+def test_a_euclid_transform3d_of_no_float_scalar_or_another_size_is_no_entry(name, size):
+    assert catalog.classify(name, size) is None
