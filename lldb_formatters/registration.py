@@ -119,7 +119,9 @@ def expandable():
 
 
 def apply_children(debugger):
-    """After ``matrix set children``: add or remove the matrices' synthetic children."""
+    """After ``matrix set children``: add or remove the matrices' synthetic children, and put
+    the category first, where another category's catch-all synthetic children enabled after
+    ours (Rust's ``.*``, which rust-lldb adds after ~/.lldbinit) cannot hide them."""
     matrix = category(debugger)
     for specifier, family in _matrix_specifiers.values():
         if expandable() and family not in _disabled():
@@ -127,6 +129,9 @@ def apply_children(debugger):
         else:
             matrix.DeleteTypeSynthetic(specifier)
     apply_references(debugger)
+    if matrix.GetEnabled():  # enabling puts a category before every other (LLDB 16 and 23)
+        matrix.SetEnabled(False)
+        matrix.SetEnabled(True)
 
 
 def apply_references(debugger):

@@ -18,6 +18,8 @@ import re
 import shutil
 import subprocess
 
+import pytest
+
 import support
 
 RUSTC = "/usr/bin/rustc"
@@ -40,6 +42,14 @@ def missing(crate="euclid-0.20"):
     if absent:
         return "Debian's %s not installed (%s)" % (", ".join(absent), INSTALL)
     return None
+
+
+def program_or_skip(crate="rust_euclid"):
+    """The built crate, or the test skipped with the packages to install."""
+    absent = missing()
+    if absent:
+        pytest.skip(absent)
+    return build(crate)
 
 
 def rust_lldb_etc():

@@ -25,11 +25,7 @@ TOLERANCE = 1e-4
 
 @pytest.fixture(scope="module")
 def euclid():
-    absent = rust_fixtures.missing()
-    if absent:
-        pytest.skip(absent)
-    program = rust_fixtures.build()
-    return rust_fixtures.expectations(), rust_fixtures.oracle(program)
+    return rust_fixtures.expectations(), rust_fixtures.oracle(rust_fixtures.program_or_skip())
 
 
 def _numbers(summary, name):

@@ -20,10 +20,7 @@ FIRST = "T=(1, 2, 3) R[xyz]=(10°, 20°, 30°) S=(2, 3, 4)"  # composed: inside,
 
 @pytest.fixture(scope="module")
 def program():
-    absent = rust_fixtures.missing()
-    if absent:
-        pytest.skip(absent)
-    return rust_fixtures.build()
+    return rust_fixtures.program_or_skip()
 
 
 @pytest.fixture
