@@ -48,6 +48,7 @@ LIBRARIES = {
                                     "tf2_geometry_msgs/tf2_geometry_msgs.h":
                                     "libtf2-geometry-msgs-dev"}),
     "ode": ("lib_ode.cpp", (), ("-lode",), {"ode/ode.h": "libode-dev"}),
+    "imath": ("lib_imath.cpp", (), (), {"Imath/ImathMatrix.h": "libimath-dev"}),
     # test types of raylib's and Apple's documented layouts (no headers on Debian), built by glm
     "raylib": ("lib_raylib.cpp", (), (), {"glm/glm.hpp": "libglm-dev"}),
     "apple": ("lib_apple.cpp", (), (), {"glm/glm.hpp": "libglm-dev"}),

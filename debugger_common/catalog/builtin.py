@@ -324,6 +324,19 @@ def _planar(scalar, elements):
     return classify
 
 
+def _templated_planar(rows, layout):
+    """``Name<T>``: a 2D affine of T stored as ``rows`` x 3 in ``layout``."""
+    def classify(arguments, size):
+        scalar = _scalar(arguments[0]) if arguments else None
+        return None if scalar is None else MatrixType(
+            None, scalar, None, COLUMN_MAJOR, 0, PLANAR, planar_elements(scalar, rows, layout))
+    return classify
+
+
+# Imath's namespace carries its version (Imath::M44f is Imath_3_1::Matrix44<float>)
+_IMATH_NAMESPACES = ("Imath_2_5", "Imath_3_0", "Imath_3_1", "Imath_3_2")
+
+
 # sf::Transform: a float[16] column-major 4x4 embedding of the 2D 3x3
 _SFML_PLANAR = tuple(4 * index for index in (0, 1, 4, 5, 12, 13, 3, 7, 15))
 # QTransform: _m11 _m12 _m21 _m22 _dx _dy (row vectors: the transposed 2D affine), m_13 m_23 m_33
@@ -639,6 +652,14 @@ TABLE = {
     # first index, and a pure rotation fits both; euclid's row vectors do.  Transform2D
     # (m11 ... m32) and Rotation3D (i, j, k, r) read right by their structure
     "euclid": {"euclid::transform3d::Transform3D": _euclid_matrix(_ROW_VECTOR_NAMES, (4, 4))},
+    # Imath (OpenEXR's and the VFX platform's math; Debian's libimath-dev): row vectors, so
+    # T x[4][4] holds M's columns; Matrix33 is Imath's 2D transform (its translate, rotate and
+    # scale take a Vec2 and an angle); Quat is r (w), then v (x, y, z)
+    "imath": dict(pair for namespace in _IMATH_NAMESPACES for pair in (
+        (namespace + "::Matrix44", _templated_matrix((4, 4), COLUMN_MAJOR)),
+        (namespace + "::Matrix33", _templated_planar(3, COLUMN_MAJOR)),
+        (namespace + "::Quat", _quaternion("wxyz", {})),
+    )),
 }
 
 # family -> {typedef name -> classifier(byte size)}: typedef names that say more than the
