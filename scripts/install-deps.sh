@@ -10,9 +10,9 @@ if [ "${1:-}" = "--test" ]; then
     # the libraries whose real headers the per-library fixtures (tests/fixtures/lib_*.cpp) build on
     packages+=(qtbase5-dev libassimp-dev libbullet-dev libopenscenegraph-dev libogre-1.12-dev
                libirrlicht-dev libopencv-core-dev libsfml-dev libcglm-dev libcairo2-dev libbox2d-dev)
-    # VTK, Orocos KDL, ROS tf2 and geometry_msgs (with tf2_geometry_msgs' toMsg), ODE, Imath
+    # VTK, Orocos KDL, ROS tf2 and geometry_msgs (with tf2_geometry_msgs' toMsg), ODE, Imath, Coin
     packages+=(libvtk9-dev liborocos-kdl-dev libtf2-dev libgeometry-msgs-dev libtf2-geometry-msgs-dev
-               libode-dev libimath-dev)
+               libode-dev libimath-dev libcoin-dev)
     # Rust's euclid (tests/fixtures/rust_euclid): Debian's rustc, cargo and crate, built offline;
     # rust-gdb, Rust's own GDB printers beside ours
     packages+=(rustc cargo librust-euclid-dev rust-gdb)

@@ -49,6 +49,7 @@ LIBRARIES = {
                                     "libtf2-geometry-msgs-dev"}),
     "ode": ("lib_ode.cpp", (), ("-lode",), {"ode/ode.h": "libode-dev"}),
     "imath": ("lib_imath.cpp", (), (), {"Imath/ImathMatrix.h": "libimath-dev"}),
+    "coin": ("lib_coin.cpp", (), ("-lCoin",), {"Inventor/SbMatrix.h": "libcoin-dev"}),
     # test types of raylib's and Apple's documented layouts (no headers on Debian), built by glm
     "raylib": ("lib_raylib.cpp", (), (), {"glm/glm.hpp": "libglm-dev"}),
     "apple": ("lib_apple.cpp", (), (), {"glm/glm.hpp": "libglm-dev"}),

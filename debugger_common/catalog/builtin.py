@@ -652,6 +652,14 @@ TABLE = {
     # first index, and a pure rotation fits both; euclid's row vectors do.  Transform2D
     # (m11 ... m32) and Rotation3D (i, j, k, r) read right by their structure
     "euclid": {"euclid::transform3d::Transform3D": _euclid_matrix(_ROW_VECTOR_NAMES, (4, 4))},
+    # Coin (Open Inventor): row vectors (multVecMatrix: dst = src * M), so float matrix[4][4]
+    # holds M's columns; SbRotation's quat (an SbVec4f) is x, y, z, w
+    "coin": {
+        "SbMatrix": _member_matrix("float", (4, 4), COLUMN_MAJOR, "matrix"),
+        "SbDPMatrix": _member_matrix("double", (4, 4), COLUMN_MAJOR, "matrix"),
+        "SbRotation": _member_quaternion("xyzw", {16: "float"}, "quat.vec"),
+        "SbDPRotation": _member_quaternion("xyzw", {32: "double"}, "quat.vec"),
+    },
     # Imath (OpenEXR's and the VFX platform's math; Debian's libimath-dev): row vectors, so
     # T x[4][4] holds M's columns; Matrix33 is Imath's 2D transform (its translate, rotate and
     # scale take a Vec2 and an angle); Quat is r (w), then v (x, y, z)
