@@ -11,7 +11,7 @@ the math of ``matrix_decompose``; this package finds the bytes and hands GDB
 the strings.
 """
 
-_registered = []
+_registered = False  # the commands and the registrations file: once per GDB
 
 
 def register(registrations=None):
@@ -20,13 +20,14 @@ def register(registrations=None):
     ``registrations``: the registrations file to read (default: $MATRIX_TYPES_FILE,
     else .matrix-types in the current directory, when present).
     """
+    global _registered
     from . import commands, printers
 
     printers.install()
     if not _registered:
         commands.install()
         commands.load_registrations(registrations)
-        _registered.append(True)
+        _registered = True
     return printers.collection()
 
 

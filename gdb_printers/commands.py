@@ -369,12 +369,12 @@ _QUANTITY_DOCS = {
     "determinant": "The determinant of the matrix M.",
 }
 
-_installed = []
+_made = []  # the commands, parameters and functions made (kept alive with their GDB objects)
 
 
 def install():
     """Create the commands, parameters and functions once per GDB."""
-    if _installed:
+    if _made:
         return
     MatrixCommand.__doc__ = help_text()
     made = [MatrixCommand(), RegisterCommand(), LoadCommand(), FamilyCommand("disable"),
@@ -388,4 +388,4 @@ def install():
         made.append(function_class(quantity, quantity not in ("finite", "determinant")))
     from . import scan
     made += scan.install()
-    _installed.extend(made)
+    _made.extend(made)

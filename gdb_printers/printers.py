@@ -109,7 +109,6 @@ def follow_charsets():
         readout.set_output_encoding(*names)
 
 
-_unsigned_char = []
 _HAS_VALUE_BYTES = hasattr(gdb.Value, "bytes")  # GDB<15: no Value.bytes
 
 
@@ -140,10 +139,8 @@ def value_bytes(value, count):
     try:
         if _HAS_VALUE_BYTES:
             return bytes(value.bytes[:count])
-        if not _unsigned_char:
-            _unsigned_char.append(gdb.lookup_type("unsigned char"))
         size = value.type.sizeof
-        as_array = value.cast(_unsigned_char[0].array(size - 1))
+        as_array = value.cast(gdb.lookup_type("unsigned char").array(size - 1))
         # latin-1 turns each byte into one code point and back, unchanged
         return as_array.string("latin-1", length=size).encode("latin-1")[:count]
     except gdb.error as error:
@@ -582,14 +579,10 @@ def decayed_array_type(pointer_type):
     return target.array(dimensions[0] - 1) if dimensions is not None else None
 
 
-_collection = []
-
-
+@functools.lru_cache(maxsize=None)
 def collection():
     """The one MatrixCollection of this GDB."""
-    if not _collection:
-        _collection.append(MatrixCollection())
-    return _collection[0]
+    return MatrixCollection()
 
 
 def install():
