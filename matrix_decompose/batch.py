@@ -11,6 +11,8 @@ that is non-affine, is left ``sure=False`` for the pure-Python
 definitions.
 """
 
+from __future__ import annotations
+
 import math
 
 from . import euler
@@ -18,12 +20,20 @@ from .decomposition import PRECISIONS
 from .kinds import (FLAG_BITS, FLAGS, GIMBAL, MIRRORED, NON_UNIFORM, PERSPECTIVE,  # noqa: F401
                     SHEARED, kind_and_flags)
 
+TYPE_CHECKING = False  # typing for the type checker only (see layout)
+if TYPE_CHECKING:
+    from typing import Any, Optional, Sequence, Tuple, Union
+
+    # numpy and its arrays: numpy is optional (imported only by numpy_or_reason), so its
+    # module and arrays go untyped here
+    Array = Any
+
 MARGIN = 8.0  # how far from a threshold the vectorised path decides alone
 
 # the flags, and kind_and_flags (one element the pure-Python way), are in kinds: re-exported here
 
 
-def numpy_or_reason():
+def numpy_or_reason() -> Tuple[Any, Optional[str]]:
     """(numpy module, None) where it imports, else (None, the one-line reason)."""
     try:
         import numpy
@@ -38,7 +48,8 @@ def numpy_or_reason():
 class Batch:
     """What ``decompose_batch`` found: ``sure`` elements are affine, with these parts."""
 
-    def __init__(self, sure, translation, scale, rotation, shear, flags):
+    def __init__(self, sure: Array, translation: Array, scale: Array, rotation: Array,
+                 shear: Array, flags: Array) -> None:
         self.sure = sure                # bool (n,)
         self.translation = translation  # (3, n)
         self.scale = scale              # (3, n)
@@ -59,7 +70,8 @@ def _decide(values, threshold, sure):
 _NORM_RANGE = (1e-150, 1e150)
 
 
-def decompose_batch(np, canonical, dtype, order, angles=euler.SMALLEST):
+def decompose_batch(np: Any, canonical: Sequence[Union[Array, float]], dtype: str, order: str,
+                    angles: str = euler.SMALLEST) -> Batch:
     """Take ``canonical`` apart as ``decompose`` does: 16 entries, those of M in column-major
     order, each an (n,) float64 array (that entry of every element) or a float constant;
     ``angles`` the Euler triple to show (see ``euler``).

@@ -16,6 +16,8 @@ summary, the full report with ``--report``, or the reading as one JSON document 
 gets a one-line message and exit status 2.
 """
 
+from __future__ import annotations
+
 import argparse
 import os
 import re
@@ -26,6 +28,10 @@ from .decomposition import decompose
 from .euler import ANGLE_CHOICES
 from .formatting import encodes_degree_sign, report
 from .options import READING_OPTIONS
+
+TYPE_CHECKING = False  # typing for the type checker only (see layout)
+if TYPE_CHECKING:
+    from typing import List, NoReturn, Optional, Sequence
 
 _NUMBER = re.compile(r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?|[-+]?(?:nan|inf(?:inity)?)\b",
                      re.IGNORECASE)
@@ -79,7 +85,7 @@ def _tokens(text):
             yield token
 
 
-def parse_numbers(text):
+def parse_numbers(text: str) -> List[float]:
     """The numbers in ``text``; raise ValueError naming the first thing that is not one."""
     return _parse(text)[0]
 
@@ -106,7 +112,7 @@ def _parse(text):
     return numbers, short
 
 
-def written_as_rows(text):
+def written_as_rows(text: str) -> bool:
     """True for numpy's array([[...]]), a Python list of rows, or Eigen's operator<< (rows of
     numbers one per line, nothing else): text that shows the matrix as rows, not memory."""
     if _MATH_ROWS.search(text):
@@ -135,12 +141,12 @@ def _is_numbers(word):
 class _OneLineErrorParser(argparse.ArgumentParser):
     """Bad options get the same one line and exit status 2 as bad numbers."""
 
-    def error(self, message):
+    def error(self, message: str) -> NoReturn:
         print("matrix_decompose: %s" % message, file=sys.stderr)
         sys.exit(2)
 
 
-def main(argv=None):
+def main(argv: Optional[Sequence[str]] = None) -> int:
     parser = _parser()
     options, words = _split_words(sys.argv[1:] if argv is None else argv)
     args, extra = parser.parse_known_args(options)
@@ -154,7 +160,7 @@ def main(argv=None):
         return 2
     asked_ascii = args.ascii  # JSON is ASCII anyway: its ° is \u00b0 unless --ascii is given
     args.ascii = args.ascii or not _can_encode_degree(sys.stdout)
-    notes = []
+    notes: List[str] = []
     try:
         text = " ".join(args.numbers) if args.numbers else _read_stdin()
         result = _decomposed(text, args, notes)
@@ -265,7 +271,7 @@ def _can_encode_degree(stream):
     return not encoding or encodes_degree_sign(encoding)
 
 
-def run(argv=None):
+def run(argv: Optional[Sequence[str]] = None) -> int:
     """main() as the command runs it: a one-line message instead of any traceback.
 
     A closed output pipe (``... | head -1``) ends it quietly with status 1.

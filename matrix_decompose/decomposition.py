@@ -62,6 +62,8 @@ x negated is a mirror, read as a negative x scale:
 'T=(0, 0, 0) R[xyz]=(0°, 0°, 0°) S=(-1, 1, 1) mirrored'
 """
 
+from __future__ import annotations
+
 import math
 from collections import namedtuple
 from math import hypot
@@ -69,6 +71,12 @@ from math import hypot
 from . import document, euler, formatting, projection
 from .kinds import AFFINE, DEGENERATE, NON_FINITE, PROJECTIVE, SHAPE_COUNTS
 from .layout import COLUMN_MAJOR, canonical_rows, flatten, memory_order, normalize_layout
+
+TYPE_CHECKING = False  # typing for the type checker only (see layout)
+if TYPE_CHECKING:
+    from typing import Any, Iterable, List, Optional, Sequence, Tuple
+
+    from .layout import Numbers
 
 _new = tuple.__new__
 _READERS = euler.READERS_BY_CHOICE
@@ -124,7 +132,7 @@ _CANCELLED = 1e-3
 _NEAR_MINUS_PI = -math.pi + 1e-6
 
 
-def is_float32_exact(values):
+def is_float32_exact(values: Iterable[float]) -> bool:
     """True when every number of ``values`` is exactly a float32 (a float read as double)."""
     for value in values:
         split = value * _FLOAT32_SPLIT
@@ -133,7 +141,7 @@ def is_float32_exact(values):
     return True
 
 
-def precision_for(dtype, values=None):
+def precision_for(dtype: Optional[str], values: Any = None) -> Precision:
     """Return the Precision for ``dtype`` (None: float32 if ``values`` is a float32 array)."""
     if dtype is None:
         dtype = "float32" if str(getattr(values, "dtype", "")) == "float32" else "float64"
@@ -145,11 +153,10 @@ def precision_for(dtype, values=None):
         raise ValueError("unknown dtype %r (expected float32 or float64)" % (dtype,)) from None
 
 
-_FIELDS = ("kind translation scale rotation order shear mirrored gimbal_lock determinant "
-           "projection warnings dtype layout shape values rotation_matrix bad_element read_as")
-
-
-class Decomposition(namedtuple("Decomposition", _FIELDS)):  # type: ignore[misc]
+class Decomposition(namedtuple("Decomposition",
+                               "kind translation scale rotation order shear mirrored gimbal_lock "
+                               "determinant projection warnings dtype layout shape values "
+                               "rotation_matrix bad_element read_as")):
     """The parts of one matrix; immutable.
 
     ``translation``, ``scale``, ``shear`` (xy, xz, yz) and ``rotation``
@@ -168,36 +175,37 @@ class Decomposition(namedtuple("Decomposition", _FIELDS)):  # type: ignore[misc]
     what = "matrix"  # what messages call a reading of this kind
 
     @property
-    def matrix(self):
+    def matrix(self) -> Tuple[Tuple[float, ...], ...]:
         """The canonical 4x4 (column vectors) as rows."""
         return tuple(tuple(row) for row in canonical_rows(self.values, self.layout))
 
     @property
-    def quaternion(self):
+    def quaternion(self) -> Optional[Tuple[float, float, float, float]]:
         """(w, x, y, z), unit, w >= 0; None when there is no rotation."""
         if self.rotation_matrix is None:
             return None
         return euler.quaternion_from_matrix(self.rotation_matrix)
 
     @property
-    def axis_angle(self):
+    def axis_angle(self) -> Optional[Tuple[Tuple[float, float, float], float]]:
         """((x, y, z), angle in degrees in [0, 180]); None when there is no rotation."""
-        if self.rotation_matrix is None:
+        quaternion = self.quaternion
+        if quaternion is None:
             return None
-        axis, angle = euler.axis_angle_from_quaternion(self.quaternion)
+        axis, angle = euler.axis_angle_from_quaternion(quaternion)
         return axis, math.degrees(angle)
 
     @property
-    def precision(self):
+    def precision(self) -> Precision:
         return PRECISIONS[self.read_as]
 
     @property
-    def residual(self):
+    def residual(self) -> Optional[float]:
         """||M - compose(parts)|| / ||M|| (Frobenius); None for non-finite input."""
         if self.kind == NON_FINITE:
             return None
         params = self.projection
-        matrix = self.matrix
+        matrix: Sequence[Sequence[float]] = self.matrix
         if self.kind == PROJECTIVE:
             if params is None:
                 return None
@@ -205,9 +213,10 @@ class Decomposition(namedtuple("Decomposition", _FIELDS)):  # type: ignore[misc]
                 return 0.0
             if params["type"] == "view-times-projection":
                 return None
-            rebuilt = projection.rebuild(params)
+            rebuilt: Sequence[Sequence[float]] = projection.rebuild(params)
             if params["type"] == "inverse-perspective":
-                rebuilt = projection.invert(rebuilt)
+                # a decoded frustum is never singular (det = sx sy B h, none of them 0)
+                rebuilt = projection.invert(rebuilt)  # type: ignore[assignment]
             if params["type"] == "view-projection":
                 rebuilt = projection.multiply(rebuilt, params["view"])
             return _relative_difference(matrix, rebuilt)
@@ -226,7 +235,7 @@ class Decomposition(namedtuple("Decomposition", _FIELDS)):  # type: ignore[misc]
         return _relative_difference(matrix, rebuilt)
 
     @property
-    def is_affine(self):
+    def is_affine(self) -> bool:
         return self.kind in (AFFINE, DEGENERATE)
 
     # the reading protocol every kind answers: summary(precision, ascii), report(precision,
@@ -279,8 +288,9 @@ def _result(kind, order, dtype, layout, shape, flat, read_as, translation=None, 
                                 layout, shape, flat, rotation_matrix, bad_element, read_as))
 
 
-def decompose(values, layout=COLUMN_MAJOR, order="xyz", dtype=None, depth="gl",
-              angles="smallest"):
+def decompose(values: Numbers, layout: str = COLUMN_MAJOR, order: str = "xyz",
+              dtype: Optional[str] = None, depth: str = "gl",
+              angles: str = "smallest") -> Decomposition:
     """Take ``values`` apart into translation, rotation, scale and shear.
 
     ``values``: 16 numbers (4x4), 12 (Eigen's AffineCompact 3x4) or 9 (3x3),
@@ -705,8 +715,9 @@ def _determinant4(rows):
     return determinant
 
 
-def compose(translation, rotation, scale, order="xyz", shear=(0.0, 0.0, 0.0),
-            layout=COLUMN_MAJOR):
+def compose(translation: Sequence[float], rotation: Sequence[float], scale: Sequence[float],
+            order: str = "xyz", shear: Sequence[float] = (0.0, 0.0, 0.0),
+            layout: str = COLUMN_MAJOR) -> List[float]:
     """Return the 16 floats, in ``layout`` memory order, of M = T . R . H . S.
 
     ``rotation`` is three angles in degrees in ``order``; ``shear`` is

@@ -8,10 +8,16 @@ two catalog types of the same shape (4x4 and Eigen's 3x4 AffineCompact both
 read as the canonical 4x4); the precision of the coarser one applies.
 """
 
+from __future__ import annotations
+
 from .decomposition import PRECISIONS, Decomposition, decompose
 from .formatting import degree_sign, display_tolerances, number, summary, triple
 from .layout import COLUMN_MAJOR, memory_order
 from .projection import invert, multiply
+
+TYPE_CHECKING = False  # typing for the type checker only (see layout)
+if TYPE_CHECKING:
+    from typing import Any, Sequence
 
 
 # an entry of a product carries the rounding of the stored numbers that entered it,
@@ -45,8 +51,8 @@ def _canonical_shape(result):
     return "3x3" if result.shape == (3, 3) else "4x4"
 
 
-def diff_report(a, b, names=("A", "B"), precision=6, ascii=False, order="xyz",
-                angles="smallest"):
+def diff_report(a: Any, b: Any, names: Sequence[str] = ("A", "B"), precision: int = 6,
+                ascii: bool = False, order: str = "xyz", angles: str = "smallest") -> str:
     """The text of ``matrix diff`` for the Decompositions ``a`` and ``b``.
 
     Only affine A and B are multiplied, and products of affine matrices are

@@ -43,8 +43,19 @@ poles; the lock test only decides when to pin, and its tolerance is a few
 units of the data's own precision, not a loose margin such as 0.999.
 """
 
+from __future__ import annotations
+
 import math
 from math import atan2, hypot
+
+TYPE_CHECKING = False  # typing for the type checker only (see layout)
+if TYPE_CHECKING:
+    from typing import Callable, Optional, Sequence, Tuple
+
+    # (a, b, c, gimbal_lock) in radians from a rotation's nine entries flat by rows, the lock
+    # tolerance and the tie tolerance: see ``_reader``
+    AngleReader = Callable[[Tuple[float, ...], float, float], Tuple[float, float, float, bool]]
+    Matrix3 = Tuple[Tuple[float, ...], ...]
 
 _PI = math.pi
 # the sum |a| + |b| + |c| of a Tait--Bryan triple above which its other triple's, 3 pi less
@@ -55,7 +66,7 @@ SMALLEST, CLASSIC = "smallest", "classic"
 ANGLE_CHOICES = (SMALLEST, CLASSIC)
 
 
-def angle_choice(name):
+def angle_choice(name: object) -> str:
     """``name`` as one of ANGLE_CHOICES; raise ValueError if it is none."""
     text = str(name).strip().lower()
     if text not in ANGLE_CHOICES:
@@ -115,7 +126,7 @@ TAIT_BRYAN = tuple(n for n, c in CONVENTIONS.items() if not c.is_proper_euler)
 PROPER_EULER = tuple(n for n, c in CONVENTIONS.items() if c.is_proper_euler)
 
 
-def convention(name):
+def convention(name: str) -> Convention:
     """Return the Convention for ``name``; raise ValueError if there is none."""
     try:
         return CONVENTIONS[name]
@@ -159,10 +170,11 @@ class Solution(tuple):
 
     __slots__ = ()
 
-    def __new__(cls, conv):
+    def __new__(cls, conv: Convention) -> Solution:
         relabel = conv.relabel
 
-        def actual(index, sign=1.0):  # the canonical entry's place in the convention's matrix
+        def actual(index: Optional[int], sign: float = 1.0) -> Optional[int]:
+            # the canonical entry's place in the convention's matrix
             if index is None:
                 return None
             place = 3 * relabel[index // 3] + relabel[index % 3]
@@ -179,12 +191,12 @@ class Solution(tuple):
 SOLUTIONS = {name: Solution(conv) for name, conv in CONVENTIONS.items()}
 
 
-def solution(order):
+def solution(order: str) -> Solution:
     """The Solution for convention ``order``; raise ValueError if there is none."""
     return SOLUTIONS.get(order) or Solution(convention(order))
 
 
-def _reader(plan, choice=SMALLEST):
+def _reader(plan: Solution, choice: str = SMALLEST) -> AngleReader:
     """The function ``angles(r, lock_tolerance, tolerance) -> (a, b, c, gimbal_lock)``
     (radians, in the user's order) for one convention's Solution ``plan`` and angle
     ``choice``; ``r`` is the rotation's nine entries flat by rows, ``tolerance`` how close
@@ -259,14 +271,16 @@ CLASSIC_READERS = {name: _reader(plan, CLASSIC) for name, plan in SOLUTIONS.item
 READERS_BY_CHOICE = {SMALLEST: READERS, CLASSIC: CLASSIC_READERS}
 
 
-def reader(order, choice=SMALLEST):
+def reader(order: str, choice: str = SMALLEST) -> AngleReader:
     """The angle reader (see ``_reader``) of convention ``order`` and angle ``choice``; raise
     ValueError if there is none."""
     found = READERS_BY_CHOICE.get(choice, {}).get(order)
     return found or _reader(solution(order), choice)
 
 
-def angles_from_matrix(rotation, order, lock_tolerance, tolerance=0.0, choice=SMALLEST):
+def angles_from_matrix(rotation: Sequence[Tuple[float, ...]], order: str, lock_tolerance: float,
+                       tolerance: float = 0.0,
+                       choice: str = SMALLEST) -> Tuple[Tuple[float, float, float], bool]:
     """Return ((a, b, c) in radians, gimbal_lock) for the proper rotation ``rotation``.
 
     ``rotation`` is 3x3, rows of the canonical (column-vector) matrix.  One body for every
@@ -290,7 +304,7 @@ def angles_from_matrix(rotation, order, lock_tolerance, tolerance=0.0, choice=SM
     return (a, b, c), locked
 
 
-def other_angles(rotation, order):
+def other_angles(rotation: Sequence[float], order: str) -> Tuple[float, float, float]:
     """The other triple, in degrees, of the rotation whose angles ``rotation`` are in
     degrees in ``order``, not at gimbal lock: (a + 180, 180 - b, c + 180) for Tait--Bryan,
     (a + 180, -b, c + 180) for proper Euler, each in (-180, 180].
@@ -317,7 +331,7 @@ def _axis_rotation(axis, angle):
     return ((cos, -sin, 0.0), (sin, cos, 0.0), (0.0, 0.0, 1.0))
 
 
-def matmul3(left, right):
+def matmul3(left: Sequence[Sequence[float]], right: Sequence[Sequence[float]]) -> Matrix3:
     """Product of two 3x3 matrices given as rows."""
     return tuple(
         tuple(left[r][0] * right[0][c] + left[r][1] * right[1][c] + left[r][2] * right[2][c]
@@ -325,7 +339,7 @@ def matmul3(left, right):
         for r in range(3))
 
 
-def matrix_from_angles(angles, order):
+def matrix_from_angles(angles: Sequence[float], order: str) -> Matrix3:
     """Return the 3x3 rotation (rows, column-vector convention) for ``angles`` in radians.
 
     A quarter turn about x takes y to z and z to -y:
@@ -341,7 +355,8 @@ def matrix_from_angles(angles, order):
     return matmul3(first, matmul3(second, third))
 
 
-def quaternion_from_matrix(rotation):
+def quaternion_from_matrix(rotation: Sequence[Sequence[float]]
+                           ) -> Tuple[float, float, float, float]:
     """Return the unit quaternion (w, x, y, z), w >= 0, of a proper rotation (Shepperd's method).
 
     A turn of 30 degrees about z is (cos 15, 0, 0, sin 15):
@@ -372,7 +387,8 @@ def quaternion_from_matrix(rotation):
     return (w / norm, x / norm, y / norm, z / norm)
 
 
-def axis_angle_from_quaternion(quaternion):
+def axis_angle_from_quaternion(quaternion: Sequence[float]
+                               ) -> Tuple[Tuple[float, float, float], float]:
     """Return ((x, y, z) unit axis, angle in radians in [0, pi]); the X axis for no rotation.
 
     >>> half = math.radians(15)

@@ -4,7 +4,15 @@ Apart from ``decomposition`` so that ``formatting`` can name them without
 importing the decomposer that, in turn, formats its results.
 """
 
+from __future__ import annotations
+
 from .layout import memory_index
+
+TYPE_CHECKING = False  # typing for the type checker only (see layout)
+if TYPE_CHECKING:
+    from typing import List, Optional, Sequence, Tuple
+
+    from .decomposition import Decomposition
 
 AFFINE, DEGENERATE, PROJECTIVE, NON_FINITE = "affine", "degenerate", "projective", "non-finite"
 # the flags a matrix reading has (the scan counts them; the JSON documents list them)
@@ -15,7 +23,7 @@ FLAG_BITS = {name: 1 << bit for bit, name in enumerate(FLAGS)}
 SHAPE_COUNTS = {(4, 4): 16, (3, 4): 12, (3, 3): 9}
 
 
-def first_bad_element(result):
+def first_bad_element(result: Decomposition) -> Optional[Tuple[int, int, int, float]]:
     """(memory index, row, column, value) of the first non-finite number, or None."""
     if result.bad_element is None:
         return None
@@ -30,7 +38,7 @@ def first_bad_element(result):
 
 # -- one element, the pure-Python way ------------------------------------------------
 
-def kind_and_flags(result):
+def kind_and_flags(result: Decomposition) -> Tuple[str, List[str]]:
     """(kind, flag names) of one Decomposition -- the definitions the report counts."""
     found = []
     if result.kind == PROJECTIVE and result.projection is not None:
@@ -46,7 +54,7 @@ def kind_and_flags(result):
     return result.kind, found
 
 
-def _non_uniform(scale, tolerance):
+def _non_uniform(scale: Sequence[float], tolerance: float) -> bool:
     magnitudes = [abs(value) for value in scale]
     largest = max(magnitudes)
     return (largest - min(magnitudes)) / largest > tolerance

@@ -17,6 +17,19 @@ and to Eigen's AffineCompact 3x4 storage (12 numbers: three rows of M, the
 bottom row (0, 0, 0, 1) implied).  Input is always in memory order.
 """
 
+from __future__ import annotations
+
+# typing is for the type checker only: the debuggers' Pythons never import it for this package
+TYPE_CHECKING = False
+if TYPE_CHECKING:
+    from typing import Any, Iterable, List, Sequence
+
+    # numbers as given: flat or nested (rows), in a list, a tuple, a numpy array or any
+    # iterable of them -- read through float() (a numpy array through tolist())
+    Numbers = Iterable[Any]
+    # a matrix as rows (lists or tuples)
+    Rows = Sequence[Sequence[float]]
+
 COLUMN_MAJOR = "column-major"
 ROW_MAJOR = "row-major"
 LAYOUTS = (COLUMN_MAJOR, ROW_MAJOR)
@@ -28,7 +41,7 @@ _ALIASES = {
 }
 
 
-def normalize_layout(name):
+def normalize_layout(name: object) -> str:
     """Return the canonical layout name for ``name``; raise ValueError if unknown."""
     try:
         return _ALIASES[str(name).strip().lower()]
@@ -36,7 +49,7 @@ def normalize_layout(name):
         raise ValueError("unknown layout %r (expected column-major or row-major)" % (name,)) from None
 
 
-def flatten(values):
+def flatten(values: Numbers) -> List[float]:
     """Return the numbers of ``values`` (flat or nested, list, tuple or numpy array) as floats.
 
     numpy is never imported: arrays are read through ``tolist()``.
@@ -47,7 +60,7 @@ def flatten(values):
         return [float(v) for v in values]
     except TypeError:
         pass
-    flat = []
+    flat: List[float] = []
     for item in values:
         if hasattr(item, "__iter__") and not isinstance(item, (str, bytes)):
             flat.extend(flatten(item))
@@ -56,7 +69,7 @@ def flatten(values):
     return flat
 
 
-def canonical_rows(flat, layout):
+def canonical_rows(flat: Sequence[float], layout: str) -> List[Sequence[float]]:
     """Return M as four rows of four floats from ``flat`` (9, 12 or 16 numbers) in ``layout``."""
     count = len(flat)
     if count == 16:
@@ -65,7 +78,7 @@ def canonical_rows(flat, layout):
         return [flat[r * 4:r * 4 + 4] for r in range(4)]
     if count == 12:
         if layout == COLUMN_MAJOR:
-            rows = [[flat[c * 3 + r] for c in range(4)] for r in range(3)]
+            rows: List[Sequence[float]] = [[flat[c * 3 + r] for c in range(4)] for r in range(3)]
         else:
             rows = [flat[r * 4:r * 4 + 4] for r in range(3)]
         return rows + [[0.0, 0.0, 0.0, 1.0]]
@@ -78,14 +91,14 @@ def canonical_rows(flat, layout):
     raise ValueError("expected 9, 12 or 16 numbers, got %d" % count)
 
 
-def memory_order(rows, layout):
+def memory_order(rows: Rows, layout: str) -> List[float]:
     """Return the 16 numbers of the 4x4 ``rows`` in ``layout`` memory order."""
     if layout == COLUMN_MAJOR:
         return [rows[r][c] for c in range(4) for r in range(4)]
     return [rows[r][c] for r in range(4) for c in range(4)]
 
 
-def memory_index(row, column, layout, count=16):
+def memory_index(row: int, column: int, layout: str, count: int = 16) -> int:
     """Return the flat memory index of canonical element (row, column)."""
     height = 4 if count == 16 else 3
     width = 3 if count == 9 else 4

@@ -24,6 +24,8 @@ with the bottom row m20, m21, m22 after them, four: x, y, sin, cos
 translation x, y (Eigen's Translation2).
 """
 
+from __future__ import annotations
+
 import math
 from collections import namedtuple
 
@@ -31,6 +33,12 @@ from . import document, formatting
 from .decomposition import PRECISIONS
 from .kinds import AFFINE, DEGENERATE, NON_FINITE, PROJECTIVE
 from .readings import Reading
+
+TYPE_CHECKING = False  # typing for the type checker only (see layout)
+if TYPE_CHECKING:
+    from typing import Iterable, Sequence, Tuple
+
+    Rows3 = Tuple[Tuple[float, float, float], Tuple[float, float, float], Tuple[float, ...]]
 
 _DEGREES = 180.0 / math.pi
 
@@ -47,11 +55,11 @@ class PlanarDecomposition(Reading, namedtuple("PlanarDecomposition",
     what = "2D transform"
 
     @property
-    def is_affine(self):
+    def is_affine(self) -> bool:
         return self.kind in (AFFINE, DEGENERATE)
 
     @property
-    def determinant(self):
+    def determinant(self) -> float:
         (a, c, _), (b, d, _), _ = self.matrix
         return a * d - b * c
 
@@ -61,7 +69,7 @@ class PlanarDecomposition(Reading, namedtuple("PlanarDecomposition",
     document = document.planar_document
 
 
-def canonical(values):
+def canonical(values: Sequence[float]) -> Rows3:
     """The 3x3 rows of M from the 1, 2, 4, 6 or 9 numbers of a 2D transform (see the module
     doc)."""
     if len(values) == 1:  # an angle in radians
@@ -81,7 +89,7 @@ def canonical(values):
     raise ValueError("expected 1, 2, 4, 6 or 9 numbers, got %d" % len(values))
 
 
-def decompose_planar(values, dtype="float64"):
+def decompose_planar(values: Iterable[float], dtype: str = "float64") -> PlanarDecomposition:
     """Take the 2D transform ``values`` apart (see the module doc for their order)."""
     precision = PRECISIONS[dtype]
     values = tuple(float(value) for value in values)

@@ -27,12 +27,23 @@ the infinite limit; otherwise it is finite and printed with the digits the
 stored numbers carry (``near_digits``/``far_digits``).
 """
 
+from __future__ import annotations
+
 import math
+
+TYPE_CHECKING = False  # typing for the type checker only (see layout)
+if TYPE_CHECKING:
+    from typing import Any, Dict, List, Optional
+
+    from .layout import Rows
+
+    # decoded parameters: "type" and, by type, the numbers and flags ``decode`` lists
+    Parameters = Dict[str, Any]
 
 DEPTH_RANGES = {"gl": "OpenGL depth [-1, 1]", "d3d": "Direct3D/Vulkan depth [0, 1]"}
 
 
-def normalize_depth(name):
+def normalize_depth(name: object) -> str:
     """Return ``"gl"`` or ``"d3d"`` for ``name``; raise ValueError if unknown."""
     key = str(name).strip().lower()
     key = {"opengl": "gl", "no": "gl", "directx": "d3d", "vulkan": "d3d", "zo": "d3d",
@@ -75,7 +86,8 @@ def _depth_reading(a_rh, b, depth, roundoff):
     return near, far, reversed_z, near_digits, far_digits
 
 
-def decode(rows, depth="gl", tolerance=1e-9, roundoff=2.0 ** -53):
+def decode(rows: Rows, depth: str = "gl", tolerance: float = 1e-9,
+           roundoff: float = 2.0 ** -53) -> Optional[Parameters]:
     """Return the decoded parameters of a perspective frustum, or None.
 
     ``rows`` is the canonical 4x4.  The dict has ``type`` ("perspective"),
@@ -178,8 +190,9 @@ def _depth_terms(near, far, depth, reversed_z):
     return far / (near - far), far * near / (near - far)
 
 
-def frustum_rows(left, right, bottom, top, near, far, handedness="right", depth="gl",
-                 reversed_z=False, y_flipped=False):
+def frustum_rows(left: float, right: float, bottom: float, top: float, near: float, far: float,
+                 handedness: str = "right", depth: str = "gl", reversed_z: bool = False,
+                 y_flipped: bool = False) -> List[List[float]]:
     """Build the canonical 4x4 frustum (glm's ``frustum`` formulas); ``far`` may be inf."""
     h = -1.0 if handedness == "right" else 1.0
     a_rh, b = _depth_terms(near, far, depth, reversed_z)
@@ -190,14 +203,15 @@ def frustum_rows(left, right, bottom, top, near, far, handedness="right", depth=
             [0.0, 0.0, h, 0.0]]
 
 
-def rebuild(params):
+def rebuild(params: Parameters) -> List[List[float]]:
     """The canonical 4x4 of decoded parameters (as ``decode`` returns them)."""
     return frustum_rows(params["left"], params["right"], params["bottom"], params["top"],
                         params["near"], params["far"], params["handedness"], params["depth"],
                         params["reversed_z"], params["y_flipped"])
 
 
-def decode_orthographic(rows, handedness, depth, roundoff=2.0 ** -53):
+def decode_orthographic(rows: Rows, handedness: str, depth: str,
+                        roundoff: float = 2.0 ** -53) -> Parameters:
     """The parameters of an orthographic matrix (glm's ``ortho*``, ``D3DXMatrixOrtho*``):
     diagonal linear part, m00 = 2/(r-l), m03 = -(r+l)/(r-l), m11 = 2/(t-b), m13 likewise, and
     in depth ``gl`` m22 = -+2/(f-n), m23 = -(f+n)/(f-n); in ``d3d`` m22 = -+1/(f-n),
@@ -229,7 +243,8 @@ def _length(a):
     return math.sqrt(_dot(a, a))
 
 
-def decode_view_projection(rows, depth="gl", tolerance=1e-9, roundoff=2.0 ** -53):
+def decode_view_projection(rows: Rows, depth: str = "gl", tolerance: float = 1e-9,
+                           roundoff: float = 2.0 ** -53) -> Optional[Parameters]:
     """M = P . V with P a frustum (as ``decode`` reads) and V a rigid view matrix [R | t]:
     the dict of P's parameters with ``type`` "view-projection" and the camera's ``eye``
     (-R^T t), ``forward`` (where it looks, world space) and ``up`` -- or None.
@@ -296,7 +311,7 @@ def _view_rows(rows, third, tolerance):
     return parts[0], parts[1], a
 
 
-def decode_swapped_product(rows, tolerance=1e-9):
+def decode_swapped_product(rows: Rows, tolerance: float = 1e-9) -> Optional[Parameters]:
     """M = V . P (the order swapped: projection applied first): bottom row (0, 0, +-1, 0),
     columns 0, 1 and 3 of the upper 3x4 mutually orthogonal (sx R0, sy R1, B R2).  Returns
     {"type": "view-times-projection", "fovy", "aspect"} (near and far mix with V's
@@ -314,13 +329,13 @@ def decode_swapped_product(rows, tolerance=1e-9):
             "aspect": sy / sx}
 
 
-def multiply(left, right):
+def multiply(left: Rows, right: Rows) -> List[List[float]]:
     """The product of two 4x4s (rows)."""
     return [[sum(left[r][k] * right[k][c] for k in range(4)) for c in range(4)]
             for r in range(4)]
 
 
-def invert(rows, singular_below=0.0):
+def invert(rows: Rows, singular_below: float = 0.0) -> Optional[List[List[float]]]:
     """The inverse of a 4x4 (Gauss--Jordan, partial pivoting), or None if it is singular:
     a pivot of magnitude at most ``singular_below`` (0: only an exact zero)."""
     work = [list(map(float, row)) + [1.0 if r == c else 0.0 for c in range(4)]
@@ -339,7 +354,8 @@ def invert(rows, singular_below=0.0):
     return [row[4:] for row in work]
 
 
-def decode_inverse(rows, depth="gl", tolerance=1e-9, roundoff=2.0 ** -53):
+def decode_inverse(rows: Rows, depth: str = "gl", tolerance: float = 1e-9,
+                   roundoff: float = 2.0 ** -53) -> Optional[Parameters]:
     """inverse(P), as used to unproject: its third row is (0, 0, 0, 1/h) with h = +-1 (view z
     depends on clip w alone).  The dict of P's parameters with ``type`` "inverse-perspective",
     or None."""

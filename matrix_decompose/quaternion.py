@@ -18,12 +18,20 @@ structs store Euler angles in degrees already (Unreal: pitch about Y,
 yaw about Z, roll about X, applied roll, pitch, yaw).
 """
 
+from __future__ import annotations
+
 import math
 from collections import namedtuple
 
 from . import document, euler, formatting
 from .decomposition import PRECISIONS
 from .readings import Reading
+
+TYPE_CHECKING = False  # typing for the type checker only (see layout)
+if TYPE_CHECKING:
+    from typing import Iterable, Optional, Sequence, Tuple
+
+    from .euler import Matrix3
 
 ROTATION, ZERO, NON_FINITE = "rotation", "zero quaternion", "non-finite"
 _DEGREES = 180.0 / math.pi
@@ -44,11 +52,11 @@ class QuaternionReading(Reading, namedtuple("QuaternionReading",
     what = "quaternion"
 
     @property
-    def is_unit(self):
+    def is_unit(self) -> bool:
         return self.norm is not None and abs(self.norm - 1.0) <= self.precision.tolerance
 
     @property
-    def axis_angle(self):
+    def axis_angle(self) -> Optional[Tuple[Tuple[float, float, float], float]]:
         """((x, y, z), angle in degrees in [0, 180]); None without a rotation."""
         if self.quaternion is None:
             return None
@@ -56,17 +64,17 @@ class QuaternionReading(Reading, namedtuple("QuaternionReading",
         return axis, angle * _DEGREES
 
     @property
-    def mirrored(self):
+    def mirrored(self) -> bool:
         return self.scale is not None and self.scale[0] * self.scale[1] * self.scale[2] < 0.0
 
     @property
-    def determinant(self):
+    def determinant(self) -> Optional[float]:
         if self.scale is None:
             return None
         return self.scale[0] * self.scale[1] * self.scale[2]
 
     @property
-    def matrix(self):
+    def matrix(self) -> Optional[Tuple[Tuple[float, ...], ...]]:
         """The 4x4 T . R . S it stands for (rows, column vectors; no T or S: none); None
         without a rotation."""
         if self.quaternion is None:
@@ -78,8 +86,8 @@ class QuaternionReading(Reading, namedtuple("QuaternionReading",
                      (translation[row],) for row in range(3)) + ((0.0, 0.0, 0.0, 1.0),)
 
     @property
-    def bad_component(self):
-        """The name of the first non-finite number, or None."""
+    def bad_component(self) -> Optional[Tuple[str, float]]:
+        """(the name of the first non-finite number, that number), or None."""
         names = ("w", "x", "y", "z") if self.translation is None else \
             ("translation.x", "translation.y", "translation.z", "rotation.w", "rotation.x",
              "rotation.y", "rotation.z", "scale.x", "scale.y", "scale.z")
@@ -94,7 +102,7 @@ class QuaternionReading(Reading, namedtuple("QuaternionReading",
     document = document.quaternion_document
 
 
-def rotation_matrix(quaternion):
+def rotation_matrix(quaternion: Sequence[float]) -> Matrix3:
     """The 3x3 rotation (rows, column vectors) of a unit quaternion (w, x, y, z)."""
     w, x, y, z = quaternion
     return ((1.0 - 2.0 * (y * y + z * z), 2.0 * (x * y - w * z), 2.0 * (x * z + w * y)),
@@ -107,8 +115,10 @@ def _finite(values):
     return total - total == 0.0 or all(value - value == 0.0 for value in values)
 
 
-def read_quaternion(values, order="xyz", dtype="float64", translation=None, scale=None,
-                    angles="smallest"):
+def read_quaternion(values: Iterable[float], order: str = "xyz", dtype: str = "float64",
+                    translation: Optional[Sequence[float]] = None,
+                    scale: Optional[Sequence[float]] = None,
+                    angles: str = "smallest") -> QuaternionReading:
     """Read ``values`` = (w, x, y, z) as a rotation in Euler ``order``, the triple ``angles``
     chooses (see ``euler``).
 
@@ -130,7 +140,9 @@ def read_quaternion(values, order="xyz", dtype="float64", translation=None, scal
         euler.convention(order)  # raises with the reason
     precision = PRECISIONS[dtype]
     values = tuple(float(value) for value in values)
-    stored = values if translation is None else tuple(translation) + values + tuple(scale)
+    # a TRS struct's scale comes with its translation (read_trs gives both)
+    stored = values if translation is None else \
+        tuple(translation) + values + tuple(scale)  # type: ignore[arg-type]
     if not _finite(stored):
         return QuaternionReading(NON_FINITE, stored, None, None, None, order, False, dtype,
                                  translation, scale)
@@ -154,7 +166,8 @@ def read_quaternion(values, order="xyz", dtype="float64", translation=None, scal
                              translation, scale)
 
 
-def read_trs(values, order="xyz", dtype="float64", angles="smallest"):
+def read_trs(values: Iterable[float], order: str = "xyz", dtype: str = "float64",
+             angles: str = "smallest") -> QuaternionReading:
     """Read ``values`` = translation x, y, z, quaternion w, x, y, z, scale x, y, z; without
     the scale (a pose: seven numbers) the scale is 1; a translation alone (three numbers,
     Eigen's Translation3) has the rotation (1, 0, 0, 0) too.
@@ -170,7 +183,8 @@ def read_trs(values, order="xyz", dtype="float64", angles="smallest"):
     return read_quaternion(rotation, order, dtype, values[:3], scale, angles)
 
 
-def read_axis_angle(values, order="xyz", dtype="float64", angles="smallest"):
+def read_axis_angle(values: Iterable[float], order: str = "xyz", dtype: str = "float64",
+                    angles: str = "smallest") -> QuaternionReading:
     """Read ``values`` = axis x, y, z, angle in radians (Eigen's AngleAxis) as the quaternion
     (cos a/2, sin a/2 axis): an axis whose length is not 1 shows in its norm flag.
 
@@ -185,7 +199,8 @@ def read_axis_angle(values, order="xyz", dtype="float64", angles="smallest"):
                            order, dtype, angles=angles)
 
 
-def read_dual_quaternion(values, order="xyz", dtype="float64", angles="smallest"):
+def read_dual_quaternion(values: Iterable[float], order: str = "xyz", dtype: str = "float64",
+                         angles: str = "smallest") -> QuaternionReading:
     """Read a rigid transform stored as a dual quaternion: ``values`` = real w, x, y, z (the
     rotation), then dual w, x, y, z.  The translation is the vector part of
     2 dual conj(real) / |real|^2 (glm and the others build dual = t real / 2); it reads as a
@@ -206,7 +221,7 @@ def read_dual_quaternion(values, order="xyz", dtype="float64", angles="smallest"
                     dtype, angles)
 
 
-def read_rotator(values, dtype="float64"):
+def read_rotator(values: Iterable[float], dtype: str = "float64") -> RotatorReading:
     """Unreal's FRotator: (pitch, yaw, roll) in degrees, as stored."""
     return RotatorReading(tuple(float(value) for value in values), dtype)
 
@@ -221,7 +236,7 @@ class RotatorReading(namedtuple("RotatorReading", "values dtype")):
     NAMES = ("pitch", "yaw", "roll")
 
     @property
-    def rotation(self):
+    def rotation(self) -> Tuple[float, ...]:
         return self.values
 
     summary = formatting.rotator_summary

@@ -28,13 +28,24 @@ def _modules():
     return found
 
 
-def _imported(module, path):
-    """Every module name an import statement of ``module`` may load (ours and others)."""
+def _type_checking_only(tree):
+    """The import statements under ``if TYPE_CHECKING:``, which only the type checker reads."""
+    return {id(inner) for node in ast.walk(tree) if isinstance(node, ast.If)
+            and getattr(node.test, "id", None) == "TYPE_CHECKING"
+            for statement in node.body for inner in ast.walk(statement)}
+
+
+def _imported(module, path, runtime_only=False):
+    """Every module name an import statement of ``module`` may load (ours and others); with
+    ``runtime_only``, those Python runs (not the type checker's alone)."""
     package = module if path.endswith("__init__.py") else module.rpartition(".")[0]
     with open(path, encoding="utf-8") as handle:
         tree = ast.parse(handle.read(), path)
+    skipped = _type_checking_only(tree) if runtime_only else set()
     names = set()
     for node in ast.walk(tree):
+        if id(node) in skipped:
+            continue
         if isinstance(node, ast.Import):
             names.update(alias.name for alias in node.names)
         elif isinstance(node, ast.ImportFrom):
@@ -54,10 +65,12 @@ def _top_level_imports():
 
 
 def import_graph():
-    """{module: the modules of ours it imports}; a module's own package is left out, since
-    Python runs a package's __init__ before any of its modules whatever they import."""
+    """{module: the modules of ours it imports when it runs}; a module's own package is left
+    out, since Python runs a package's __init__ before any of its modules whatever they
+    import, and so are imports for the type checker alone (``if TYPE_CHECKING:``), which
+    never run.  The layers below count those too."""
     modules = _modules()
-    return {module: sorted(name for name in _imported(module, path)
+    return {module: sorted(name for name in _imported(module, path, runtime_only=True)
                            if name in modules and name != module
                            and not module.startswith(name + "."))
             for module, path in modules.items()}
@@ -97,6 +110,13 @@ def test_the_graph_sees_function_level_imports():
 
 def test_no_import_cycles():
     assert cycles(import_graph()) == []
+
+
+def test_the_graph_leaves_out_imports_for_the_type_checker_alone():
+    # kinds names Decomposition in its annotations only: decomposition imports kinds to run
+    graph = import_graph()
+    assert "matrix_decompose.decomposition" not in graph["matrix_decompose.kinds"]
+    assert "matrix_decompose.kinds" in graph["matrix_decompose.decomposition"]
 
 
 def test_each_package_imports_only_the_layers_below_it():
