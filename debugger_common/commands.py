@@ -4,6 +4,8 @@ Each parser returns the checked values or raises ``UsageError``, whose
 message is the one line to show.  ``help_text`` is ``help matrix``.
 """
 
+from __future__ import annotations
+
 import re
 import shlex
 
@@ -13,6 +15,12 @@ from matrix_decompose.projection import normalize_depth
 
 from .catalog import FAMILIES, newest_user_type, register_user_type
 from .settings import SETTING_DOCS
+
+TYPE_CHECKING = False  # typing for the type checker only (see catalog.model)
+if TYPE_CHECKING:
+    from typing import Any, Dict, List, Optional, Tuple
+
+    from .catalog import MatrixType
 
 
 class UsageError(ValueError):
@@ -28,7 +36,7 @@ MATRIX_USAGE = ("usage: matrix EXPR [--order O] [--angles A] [--layout L] [--dep
 _JSON_OPTION = re.compile(r"(?:^|\s)--json(?=\s|$)")
 
 
-def parse_matrix_command(text):
+def parse_matrix_command(text: str) -> Tuple[str, Dict[str, Optional[str]], bool]:
     """Split ``matrix EXPR [--order O] [--angles A] [--layout L] [--depth gl|d3d] [--json]``.
 
     Returns (expression, {"order", "angles", "layout", "depth"}, as_json) with values
@@ -36,7 +44,8 @@ def parse_matrix_command(text):
     """
     as_json = _JSON_OPTION.search(text) is not None
     text = _JSON_OPTION.sub(" ", text)
-    options = {"order": None, "angles": None, "layout": None, "depth": None}
+    options: Dict[str, Optional[str]] = {"order": None, "angles": None, "layout": None,
+                                         "depth": None}
     try:
         for match in _OPTION.finditer(text):
             name, value = match.groups()
@@ -71,7 +80,7 @@ REGISTER_USAGE = ("usage: matrix register REGEX [--layout L] [--scalar float|dou
 _MEMBER_OPTIONS = ("basis", "origin", "w", "x", "y", "z", "translation", "rotation", "scale")
 
 
-def option_value(name, value, rest, usage):
+def option_value(name: str, value: str, rest: List[str], usage: str) -> str:
     """The value of option --``name``: ``value`` (from --name=value) or, without one, the next
     of the words ``rest``, taken from it."""
     if value:
@@ -81,7 +90,7 @@ def option_value(name, value, rest, usage):
     return rest.pop(0)
 
 
-def parse_register_command(text):
+def parse_register_command(text: str) -> Dict[str, Any]:
     """Parse ``[matrix] [register] REGEX [--layout L] [--scalar float|double] [--offset N] ...``.
 
     Returns the keyword arguments of ``catalog.register_user_type``; registers
@@ -99,9 +108,11 @@ def parse_register_command(text):
         words = words[1:]
     if not words:
         raise UsageError(REGISTER_USAGE)
-    pattern, options = words[0], {"layout": "column-major", "scalar": "float", "offset": "0",
-                                  "shape": "4x4", "stride": None, "kind": "matrix",
-                                  "components": "xyzw"}
+    pattern = words[0]
+    # each option's text as given, else its default; None where an option without one is absent
+    options: Dict[str, Any] = {"layout": "column-major", "scalar": "float", "offset": "0",
+                               "shape": "4x4", "stride": None, "kind": "matrix",
+                               "components": "xyzw"}
     options.update((name, None) for name in _MEMBER_OPTIONS)
     rest = words[1:]
     while rest:
@@ -122,7 +133,7 @@ def parse_register_command(text):
             "components": options["components"], "members": members, "overrides": overrides}
 
 
-def register_command(text):
+def register_command(text: str) -> MatrixType:
     """Register what ``matrix register`` ``text`` describes; the MatrixType registered.
 
     Raises UsageError with the reason, the catalog unchanged."""
@@ -136,15 +147,17 @@ def register_command(text):
 OVERRIDE_OPTION = "--override-catalog"
 
 
-def registered_message(matrix_type):
+def registered_message(matrix_type: MatrixType) -> str:
     """What ``matrix register`` says it registered, ``matrix_type`` the newest (both
     debuggers)."""
+    newest = newest_user_type()
+    assert newest is not None  # ``matrix_type`` was registered: there is a newest
     return "registered %s: %d %s values, %s, at offset %d" % (
-        newest_user_type().pattern, matrix_type.count, matrix_type.scalar, matrix_type.layout,
+        newest.pattern, matrix_type.count, matrix_type.scalar, matrix_type.layout,
         matrix_type.offset)
 
 
-def split_words(text):
+def split_words(text: str) -> List[str]:
     """Shell-style words in which a backslash is itself (``^Hold\\w+$`` stays); quotes group."""
     lexer = shlex.shlex(text, posix=True)
     lexer.whitespace_split = True
@@ -156,7 +169,7 @@ def split_words(text):
 FAMILY_USAGE = "usage: matrix disable|enable FAMILY (FAMILY: %s)" % ", ".join(FAMILIES)
 
 
-def parse_family_command(text):
+def parse_family_command(text: str) -> str:
     """``FAMILY`` of ``matrix disable|enable FAMILY`` -> the family, checked; UsageError."""
     words = text.split()
     if len(words) != 1:
@@ -166,7 +179,7 @@ def parse_family_command(text):
     return words[0]
 
 
-def family_message(family, enabled):
+def family_message(family: str, enabled: bool) -> str:
     """What ``matrix enable|disable FAMILY`` says it did (both debuggers)."""
     if enabled:
         return "matrix: %s enabled: its types show as transforms" % family
@@ -177,7 +190,7 @@ def family_message(family, enabled):
 DIFF_USAGE = "usage: matrix diff EXPR_A EXPR_B (quote an expression that has spaces)"
 
 
-def parse_diff_command(text):
+def parse_diff_command(text: str) -> Tuple[str, str]:
     """``A B`` -> (A, B); UsageError with the reason."""
     try:
         words = shlex.split(text)
@@ -188,7 +201,7 @@ def parse_diff_command(text):
     return words[0], words[1]
 
 
-def help_text(set_form, show_form):
+def help_text(set_form: str, show_form: str) -> str:
     """The ``help matrix`` text, with each debugger's way of writing set and show.
 
     ``set_form`` and ``show_form`` are e.g. "set matrix %s VALUE" and "show matrix %s".

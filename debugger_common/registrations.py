@@ -5,6 +5,8 @@ trusted, regular and small, and a bad line is reported with its number
 while the others are kept.
 """
 
+from __future__ import annotations
+
 import os
 import stat
 from collections import namedtuple
@@ -12,6 +14,15 @@ from collections import namedtuple
 from . import catalog
 from .commands import OVERRIDE_OPTION, UsageError, register_command
 from .readout import error_text, no_member, size_problem
+
+TYPE_CHECKING = False  # typing for the type checker only (see catalog.model)
+if TYPE_CHECKING:
+    from typing import Callable, List, Optional, Tuple
+
+    from .catalog import MatrixType, UserType
+
+    # a debugger's answer to "what do you know of the type NAME": a KnownType, or None
+    KnownTypeOf = Callable[[str], Optional["KnownType"]]
 
 REGISTRATIONS_FILE = ".matrix-types"
 REGISTRATIONS_ENV = "MATRIX_TYPES_FILE"
@@ -27,7 +38,7 @@ class KnownType(namedtuple("KnownType", "name size member_offset")):
     __slots__ = ()
 
 
-def check_registration(matrix_type, known_type):
+def check_registration(matrix_type: MatrixType, known_type: KnownTypeOf) -> Optional[str]:
     """After registering ``matrix_type`` (the newest registration): refuse and drop it when its
     pattern names one type that the debugger knows and that cannot hold it -- too small, or
     lacking a member the registration names; else return the note to show with it (a catalog
@@ -37,6 +48,7 @@ def check_registration(matrix_type, known_type):
     (yet: a value shown later says what is wrong with it).
     """
     user = catalog.newest_user_type()
+    assert user is not None  # ``matrix_type`` was registered last: there is a newest
     name = catalog.literal_name(user.pattern)
     known = None if name is None else known_type(name)
     if known is not None:
@@ -52,16 +64,18 @@ def check_registration(matrix_type, known_type):
     return None if user.overrides else catalog_note(user, name, known)
 
 
-def check_registered_size(matrix_type, size_of):
+def check_registered_size(matrix_type: MatrixType,
+                          size_of: Callable[[str], Optional[int]]) -> MatrixType:
     """check_registration with only the types' sizes known: ``size_of(name)``, or None."""
-    def known_type(name):
+    def known_type(name: str) -> Optional[KnownType]:
         size = size_of(name)
         return None if size is None else KnownType(name, size, lambda path: 0)
     check_registration(matrix_type, known_type)
     return matrix_type
 
 
-def catalog_note(user, name, known=None):
+def catalog_note(user: UserType, name: Optional[str],
+                 known: Optional[KnownType] = None) -> Optional[str]:
     """The note for a registration without --override-catalog whose pattern matches a
     catalog type, which keeps its reading; None when it matches none that we can tell: the
     type the debugger knows by the pattern's one name, or, without it, a catalog name the
@@ -81,7 +95,7 @@ def catalog_note(user, name, known=None):
             "registered" % (user.pattern, ", ".join(families), OVERRIDE_OPTION))
 
 
-def read_registrations_file(path):
+def read_registrations_file(path: str) -> Tuple[Optional[List[bytes]], Optional[str]]:
     """(lines as bytes, None), or (None, the one line saying why not), or (None, None): no file.
 
     Only a regular file of at most REGISTRATIONS_MAX_BYTES is read (a
@@ -116,7 +130,10 @@ def read_registrations_file(path):
         os.close(descriptor)
 
 
-def load_registrations(path=None, trusted=None, check=None):
+def load_registrations(path: Optional[str] = None,
+                       trusted: Optional[Callable[[str], Optional[str]]] = None,
+                       check: Optional[Callable[[MatrixType], object]] = None
+                       ) -> Tuple[int, List[str]]:
     """Register every line of the registrations file, if there is one.
 
     ``path``, or $MATRIX_TYPES_FILE, is a file the user named: trusted.

@@ -5,11 +5,20 @@ GDB exposes them as ``set matrix NAME VALUE`` / ``show matrix NAME``
 write into the one ``SETTINGS`` object here, validated by the same code.
 """
 
+from __future__ import annotations
+
 from matrix_decompose import euler, projection
 from matrix_decompose.layout import normalize_layout
 from matrix_decompose.options import READING_OPTIONS
 
 from .catalog import ARRAY_MODES, ARRAY_SHAPES
+
+TYPE_CHECKING = False  # typing for the type checker only (see catalog.model)
+if TYPE_CHECKING:
+    from typing import Tuple, Union
+
+    # a setting's value: a name, a number of digits or on/off
+    Value = Union[str, int, bool]
 
 
 def _spelled_shapes():
@@ -108,28 +117,39 @@ def _check_name(name):
 class Settings:
     """The current values; ``set(name, text)`` validates and raises ValueError with the reason."""
 
-    def __init__(self):
-        for name, (default, _) in SETTING_DOCS.items():
-            setattr(self, name, default)
+    # one per SETTING_DOCS name (declared for the type checker; set from the defaults)
+    order: str
+    angles: str
+    precision: int
+    ascii: bool
+    arrays: str
+    depth: str
+    debug: bool
+    children: str
 
-    def set(self, name, value):
+    def __init__(self) -> None:
+        self.reset()
+
+    def set(self, name: str, value: object) -> Value:
         _check_name(name)
         setattr(self, name, _PARSERS[name](value))
         return getattr(self, name)
 
-    def reading_key(self):
+    def reading_key(self) -> Tuple[Value, ...]:
         """The values of the READING_SETTINGS: equal keys, equal readings of the same bytes."""
         return tuple([getattr(self, name) for name in READING_SETTINGS])
 
-    def show(self, name):
+    def show(self, name: str) -> str:
         _check_name(name)
         value = getattr(self, name)
         if isinstance(value, bool):
             return "on" if value else "off"
         return str(value)
 
-    def reset(self):
-        self.__init__()
+    def reset(self) -> None:
+        """Every setting back to its default."""
+        for name, (default, _) in SETTING_DOCS.items():
+            setattr(self, name, default)
 
 
 SETTINGS = Settings()

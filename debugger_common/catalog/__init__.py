@@ -22,8 +22,6 @@ dictionary hit.
 
 from __future__ import annotations
 
-from typing import Optional
-
 from .arrays import (ARRAY_CLASS_PATTERNS, ARRAY_FAMILY, ARRAY_MODES, ARRAY_PATTERNS,
                      ARRAY_RANK, ARRAY_SHAPES, array_layout, array_type, assumed_layout,
                      decayed_array_dimensions)
@@ -50,6 +48,10 @@ unregister_user_type = REGISTRATIONS.unregister
 clear_user_types = REGISTRATIONS.clear
 user_types = REGISTRATIONS.types
 newest_user_type = REGISTRATIONS.newest
+
+TYPE_CHECKING = False  # typing for the type checker only (see model)
+if TYPE_CHECKING:
+    from typing import List, Optional, Pattern
 
 _classified = REGISTRATIONS.cache()  # (name, size) -> MatrixType or None
 
@@ -95,9 +97,9 @@ def _builtin(name: str, size: Optional[int]) -> Optional[MatrixType]:
     return found._replace(family=family) if found is not None else None
 
 
-def builtin_family(name: str, size: Optional[int] = None) -> Optional[str]:
+def builtin_family(name: Optional[str], size: Optional[int] = None) -> Optional[str]:
     """The catalog family that reads the type ``name`` (a typedef name of TYPEDEFS too),
-    registrations aside; None for a name the catalog does not read.
+    registrations aside; None for a name the catalog does not read (or no name, None).
 
     >>> builtin_family("Eigen::Matrix<float, 4, 4, 0, 4, 4>", 64), builtin_family("Hold1")
     ('eigen', None)
@@ -115,7 +117,7 @@ def builtin_family(name: str, size: Optional[int] = None) -> Optional[str]:
 _SOME_SIZES = (None,) + tuple(range(8, 257, 8))
 
 
-def builtin_families_matching(regex) -> list:
+def builtin_families_matching(regex: Pattern[str]) -> List[str]:
     """The families, in FAMILIES order, of catalog names the compiled ``regex`` matches
     whole, as far as names alone tell: a name the catalog reads without template arguments
     (``D3DXMATRIX``, a typedef name), or any instantiation of a template (``glm::mat<>``

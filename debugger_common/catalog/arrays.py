@@ -12,6 +12,10 @@ from matrix_decompose.layout import COLUMN_MAJOR, ROW_MAJOR
 
 from .model import SCALAR_SIZES, MatrixType
 
+TYPE_CHECKING = False  # typing for the type checker only (see model)
+if TYPE_CHECKING:
+    from typing import Iterable, Optional, Sequence, Tuple, Union
+
 ARRAY_FAMILY = "arrays"
 ARRAY_BASES = ("std::array", "std::__1::array")
 ARRAY_CLASS_PATTERNS = tuple("^" + re.escape(base) + "<.+>$" for base in ARRAY_BASES)
@@ -22,7 +26,7 @@ ARRAY_SHAPES = {(16,): (4, 4), (4, 4): (4, 4), (3, 4): (3, 4), (3, 3): (3, 3)}
 ARRAY_RANK = max(len(dimensions) for dimensions in ARRAY_SHAPES)  # dimensions an adapter reads
 
 
-def decayed_array_dimensions(inner):
+def decayed_array_dimensions(inner: Iterable[int]) -> Optional[Tuple[int, ...]]:
     """The dimensions of the 16-scalar array a pointer to ``inner`` decayed from, or None.
 
     GDB hands a convenience function a plain array as a pointer to its first
@@ -56,14 +60,14 @@ ARRAY_PATTERNS = tuple(_array_pattern("(%s)" % "|".join(SCALAR_SIZES), dimension
     (_array_pattern(ARRAY_ELEMENT_TYPEDEFS[0], (4, 4)),) + ARRAY_CLASS_PATTERNS
 
 
-def array_type(scalar, dimensions):
+def array_type(scalar: Optional[str], dimensions: Union[int, Sequence[int]]) -> Optional[MatrixType]:
     """The MatrixType for a plain C array of float or double, or None.
 
     ``dimensions``: the array's, e.g. (4, 4) or (16,) (16 alone means (16,)).
     """
     if dimensions == 16:
         dimensions = (16,)
-    shape = ARRAY_SHAPES.get(tuple(dimensions))
+    shape = ARRAY_SHAPES.get(tuple(dimensions))  # type: ignore[arg-type]  # 16 is (16,) now
     if scalar not in SCALAR_SIZES or shape is None:
         return None
     return MatrixType(ARRAY_FAMILY, scalar, shape, None, 0)
@@ -72,7 +76,8 @@ def array_type(scalar, dimensions):
 ARRAY_MODES = ("auto", "on", "off", COLUMN_MAJOR, ROW_MAJOR)
 
 
-def array_layout(values, mode="auto", tolerance=1e-5):
+def array_layout(values: Sequence[float], mode: str = "auto",
+                 tolerance: float = 1e-5) -> Optional[str]:
     """The layout in which the ``values`` of a plain array read as a transform, or None.
 
     16 numbers, ``auto``: only when the numbers are one -- bottom row
@@ -115,7 +120,8 @@ def array_layout(values, mode="auto", tolerance=1e-5):
     return COLUMN_MAJOR if mode == "on" else None
 
 
-def assumed_layout(values, layout, mode="auto", tolerance=1e-5):
+def assumed_layout(values: Sequence[float], layout: Optional[str], mode: str = "auto",
+                   tolerance: float = 1e-5) -> bool:
     """True when ``layout`` was assumed: the numbers fit the other layout too and read
     differently there (not symmetric), and only the default chose -- the type says nothing
     (a plain array) and ``mode`` names no layout.  A rotation stored row by row (VTK's

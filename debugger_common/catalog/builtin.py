@@ -25,13 +25,18 @@ from .model import (AXIS_ANGLE, DUAL_QUATERNION, DYNAMIC, MATRIX, PLANAR, QUATER
                     ROTATOR, SCALAR_SIZES, SINE_COSINE, TRS, MatrixType, planar_elements,
                     quaternion_elements, strided)
 
+TYPE_CHECKING = False  # typing for the type checker only (see model)
+if TYPE_CHECKING:
+    from typing import List
+
+
 def base_name(name: str) -> str:
     """The name before its template arguments: "glm::mat<4, 4, float, ...>" -> "glm::mat"."""
     cut = name.find("<")
     return name if cut < 0 else name[:cut]
 
 
-def template_arguments(name: str) -> list:
+def template_arguments(name: str) -> List[str]:
     """Top-level template arguments of ``name`` ("a<b, c<d>>" -> ["b", "c<d>"]).
 
     >>> template_arguments("glm::mat<4, 4, float, (glm::qualifier)0>")
@@ -40,8 +45,8 @@ def template_arguments(name: str) -> list:
     start = name.find("<")
     if start < 0 or not name.endswith(">"):
         return []
-    arguments: list = []
-    current: list = []
+    arguments: List[str] = []
+    current: List[str] = []
     depth = 0
     for char in name[start + 1:-1]:
         if char in "<(":

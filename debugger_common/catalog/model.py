@@ -47,10 +47,16 @@ Irrlicht) store their matrices row by row, which is the memory image of our
 from __future__ import annotations
 
 from collections import namedtuple
-from typing import Callable, Optional
 
 from matrix_decompose.kinds import SHAPE_COUNTS
 from matrix_decompose.layout import COLUMN_MAJOR, ROW_MAJOR
+
+TYPE_CHECKING = False  # typing for the type checker only: the debuggers never import it for us
+if TYPE_CHECKING:
+    from typing import Callable, Optional, Sequence, Tuple
+
+    # the byte offset of a member path ("a.b") from the value's start, or None: an adapter's
+    MemberOffset = Callable[[str], Optional[int]]
 
 SCALAR_SIZES = {"float": 4, "double": 8}
 MATRIX, QUATERNION, TRS, PLANAR, ROTATOR, INCOMPLETE, UNRESOLVED = (
@@ -84,7 +90,7 @@ class MatrixType(namedtuple("MatrixType",
     __slots__ = ()
 
     @property
-    def count(self):
+    def count(self) -> int:  # type: ignore[override]  # the scalars', not tuple.count
         if self.elements is not None:
             return len(self.elements)
         if self.members is not None:
@@ -92,7 +98,7 @@ class MatrixType(namedtuple("MatrixType",
         return SHAPE_COUNTS[self.shape]
 
     @property
-    def byte_size(self):
+    def byte_size(self) -> int:
         """Bytes from ``offset`` to the end of the last scalar."""
         size = SCALAR_SIZES[self.scalar]
         if self.elements is not None:
@@ -100,26 +106,26 @@ class MatrixType(namedtuple("MatrixType",
         return self.count * size
 
     @property
-    def bytes_needed(self):
+    def bytes_needed(self) -> int:
         """Bytes from the value's start to the end of its last scalar: what a read must hold."""
         return self.offset + self.byte_size
 
     @property
-    def struct_format(self):
+    def struct_format(self) -> str:
         return "=%d%s" % (self.count, "f" if self.scalar == "float" else "d")
 
     @property
-    def depth(self):
+    def depth(self) -> str:
         """The depth range this family's projections use ("gl" or "d3d")."""
         return DEFAULT_DEPTH.get(self.family, "gl")
 
     @property
-    def dtype(self):
+    def dtype(self) -> str:
         return "float32" if self.scalar == "float" else "float64"
 
 
 def grid(rows: int, columns: int, layout: str, row_stride: int, column_stride: int,
-         start: int = 0) -> tuple:
+         start: int = 0) -> Tuple[int, ...]:
     """Byte offsets of a rows x columns matrix's elements in ``layout`` memory order.
 
     Element (r, c) lives at start + r * row_stride + c * column_stride.
@@ -134,8 +140,8 @@ def grid(rows: int, columns: int, layout: str, row_stride: int, column_stride: i
                  for r in range(rows) for c in range(columns))
 
 
-def strided(family: Optional[str], scalar: str, shape: tuple, layout: str, row_stride: int,
-            column_stride: int, start: int = 0) -> MatrixType:
+def strided(family: Optional[str], scalar: str, shape: Sequence[int], layout: str,
+            row_stride: int, column_stride: int, start: int = 0) -> MatrixType:
     """A matrix whose rows or columns are padded; contiguous ones keep ``elements`` None."""
     rows, columns = shape
     size = SCALAR_SIZES[scalar]
@@ -149,7 +155,7 @@ def strided(family: Optional[str], scalar: str, shape: tuple, layout: str, row_s
 PLANAR_PLACES = ((0, 0), (1, 0), (0, 1), (1, 1), (0, 2), (1, 2), (2, 0), (2, 1), (2, 2))
 
 
-def planar_elements(scalar: str, rows: int, layout: str, start: int = 0) -> tuple:
+def planar_elements(scalar: str, rows: int, layout: str, start: int = 0) -> Tuple[int, ...]:
     """Byte offsets, in PLANAR's order, of a 2D affine stored as ``rows`` x 3 in ``layout``
     (2: six scalars, the bottom row (0, 0, 1) implied; 3: all nine).
 
@@ -163,7 +169,7 @@ def planar_elements(scalar: str, rows: int, layout: str, start: int = 0) -> tupl
     return tuple(start + (row * 3 + column) * size for row, column in PLANAR_PLACES[:3 * rows])
 
 
-def quaternion_elements(order: str, scalar: str, start: int = 0) -> tuple:
+def quaternion_elements(order: str, scalar: str, start: int = 0) -> Tuple[int, ...]:
     """Byte offsets of (w, x, y, z) for components stored in ``order`` ("xyzw" or "wxyz").
 
     >>> quaternion_elements("xyzw", "float")
@@ -174,7 +180,7 @@ def quaternion_elements(order: str, scalar: str, start: int = 0) -> tuple:
 
 
 def resolve(matrix_type: Optional[MatrixType],
-            member_offset: Callable[[str], Optional[int]]) -> Optional[MatrixType]:
+            member_offset: MemberOffset) -> Optional[MatrixType]:
     """``matrix_type`` with its ``members`` turned into ``elements``, or, when a member is
     missing: None for a catalog type (a name it knows, with another body), the
     ``unresolved`` marker type naming the member for a user registration (whose
@@ -196,8 +202,7 @@ def resolve(matrix_type: Optional[MatrixType],
     return matrix_type._replace(elements=tuple(elements), members=None)
 
 
-def missing_member(matrix_type: MatrixType,
-                   member_offset: Callable[[str], Optional[int]]) -> Optional[str]:
+def missing_member(matrix_type: MatrixType, member_offset: MemberOffset) -> Optional[str]:
     """The first member path of ``matrix_type`` that ``member_offset`` does not find, or None."""
     for path in dict.fromkeys(path for path, _ in matrix_type.members or ()):
         if member_offset(path) is None:

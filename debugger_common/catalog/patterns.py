@@ -20,6 +20,14 @@ except ImportError:  # Python 3.8 to 3.10
     import sre_constants as _sre
     import sre_parse as _sre_parse
 
+TYPE_CHECKING = False  # typing for the type checker only (see model)
+if TYPE_CHECKING:
+    from typing import Any, Pattern, Tuple
+
+    # what the standard library's regex parser makes of a pattern (its SubPattern, a sequence
+    # of (opcode, argument) items): a private module, without types
+    Parsed = Any
+
 _REPEATS = tuple(getattr(_sre, name) for name in ("MAX_REPEAT", "MIN_REPEAT", "POSSESSIVE_REPEAT")
                  if hasattr(_sre, name))
 _SUBPATTERNS = tuple(getattr(_sre, name) for name in ("ATOMIC_GROUP",) if hasattr(_sre, name))
@@ -43,7 +51,7 @@ def _without_warnings(step, pattern):
             raise ValueError("bad regex %s: %s" % (pattern, error)) from None
 
 
-def anchored(pattern):
+def anchored(pattern: str) -> str:
     """``pattern`` matching whole names: itself when it is ``^...$``, else ``^(?:pattern)$``.
 
     The group captures nothing, so the pattern's own groups keep their numbers.
@@ -51,7 +59,7 @@ def anchored(pattern):
     return anchor_and_parse(pattern)[0]
 
 
-def anchor_and_parse(pattern):
+def anchor_and_parse(pattern: str) -> Tuple[str, Parsed]:
     """(anchored pattern, the parsed items of ``pattern``)."""
     if not isinstance(pattern, str) or not pattern:
         raise ValueError("empty regex")
@@ -64,7 +72,7 @@ def anchor_and_parse(pattern):
     return "^(?:" + pattern + ")$", items
 
 
-def check_pattern(pattern):
+def check_pattern(pattern: str) -> None:
     """Refuse a regex whose matching cost could explode: raise ValueError saying why.
 
     Python's regex engine backtracks: ``(\\w+)+`` takes exponential time on a
@@ -80,7 +88,7 @@ def check_pattern(pattern):
 MATCH_WAYS_LIMIT = 10 ** 8  # two unbounded repeats over 4096 characters, and some alternatives
 
 
-def check_cost(items, pattern):
+def check_cost(items: Parsed, pattern: str) -> None:
     ways = _ways(items, pattern, None)
     if ways > MATCH_WAYS_LIMIT:
         raise ValueError("regex %s could try about %.0e ways to match a long name (more than "
@@ -124,13 +132,13 @@ def _ways(items, pattern, enclosing):
     return ways
 
 
-def compile_pattern(pattern):
+def compile_pattern(pattern: str) -> Pattern[str]:
     """The compiled regex of an anchored, checked ``pattern``; ValueError when refused."""
     check_pattern(pattern)
     return compile_quietly(pattern)
 
 
-def safe_regex(pattern):
+def safe_regex(pattern: str) -> Tuple[str, Pattern[str]]:
     """(``pattern`` anchored, its compiled regex) once it passes every check; ValueError
     saying why not."""
     pattern, items = anchor_and_parse(pattern)
@@ -138,7 +146,7 @@ def safe_regex(pattern):
     return pattern, compile_quietly(pattern)
 
 
-def compile_quietly(pattern):
+def compile_quietly(pattern: str) -> Pattern[str]:
     return _without_warnings(re.compile, pattern)
 
 

@@ -13,7 +13,6 @@ import itertools
 import re
 import weakref
 from collections import namedtuple
-from typing import Optional
 
 from matrix_decompose.kinds import SHAPE_COUNTS
 from matrix_decompose.layout import COLUMN_MAJOR, ROW_MAJOR, normalize_layout
@@ -21,6 +20,10 @@ from matrix_decompose.layout import COLUMN_MAJOR, ROW_MAJOR, normalize_layout
 from .model import (MATRIX, PLANAR, QUATERNION, SCALAR_SIZES, TRS, USER, MatrixType,
                     planar_elements, quaternion_elements, strided)
 from .patterns import USER_NAME_LIMIT, safe_regex
+
+TYPE_CHECKING = False  # typing for the type checker only (see model)
+if TYPE_CHECKING:
+    from typing import Dict, List, Optional, Sequence
 
 USER_FAMILY = USER
 
@@ -46,12 +49,15 @@ class Registrations:
     dictionary hit; only the others are matched one by one.
     """
 
-    def __init__(self):
-        self._all = {}  # anchored pattern -> UserType, oldest first
-        self._by_name = {}  # type name -> [UserType] of the plain-name patterns, oldest first
-        self._by_regex = {}  # anchored pattern -> UserType, the other patterns, oldest first
+    def __init__(self) -> None:
+        self._all: Dict[str, UserType] = {}  # anchored pattern -> UserType, oldest first
+        # type name -> [UserType] of the plain-name patterns, oldest first
+        self._by_name: Dict[str, List[UserType]] = {}
+        # anchored pattern -> UserType, the other patterns, oldest first
+        self._by_regex: Dict[str, UserType] = {}
         self._serials = itertools.count()
-        self._caches = []  # weak references: a cache dropped by its owner is forgotten
+        # weak references: a cache dropped by its owner is forgotten
+        self._caches: List[weakref.ref[CatalogCache]] = []
         # bumped on every change: what a cache filled at another generation said may be stale
         self.generation = 0
 
@@ -71,9 +77,11 @@ class Registrations:
                 alive.append(reference)
         self._caches = alive
 
-    def register(self, pattern, layout=COLUMN_MAJOR, scalar="float", offset=0, shape=(4, 4),
-                 kind=MATRIX, stride=None, components="xyzw", members=None,
-                 overrides=False) -> MatrixType:
+    def register(self, pattern: str, layout: str = COLUMN_MAJOR, scalar: str = "float",
+                 offset: int = 0, shape: Sequence[int] = (4, 4), kind: str = MATRIX,
+                 stride: Optional[int] = None, components: str = "xyzw",
+                 members: Optional[Dict[str, str]] = None,
+                 overrides: bool = False) -> MatrixType:
         """Register a user type: every type name ``pattern`` (a regex on the whole
         name) matches.
 
@@ -119,6 +127,7 @@ kind='matrix', elements=None, members=None, pointer=None, rule=None)
         self._changed()
         if self._by_regex.pop(pattern, None) is None:
             name = literal_name(pattern)
+            assert name is not None  # a pattern not kept by regex is kept by its plain name
             self._by_name[name].remove(user)
             if not self._by_name[name]:
                 del self._by_name[name]
@@ -128,7 +137,7 @@ kind='matrix', elements=None, members=None, pointer=None, rule=None)
             registrations.clear()
         self._changed()
 
-    def types(self) -> list:
+    def types(self) -> List[UserType]:
         """The registered user types, newest first."""
         return list(reversed(self._all.values()))
 
@@ -156,7 +165,9 @@ _KIND_MEMBERS = {MATRIX: (), "basis-origin": ("basis", "origin"), QUATERNION: ("
                  TRS: ("translation", "rotation", "scale"), PLANAR: ()}
 
 
-def user_matrix_type(layout, scalar, offset, shape, kind, stride, components, members):
+def user_matrix_type(layout: str, scalar: str, offset: int, shape: Sequence[int], kind: str,
+                     stride: Optional[int], components: str,
+                     members: Dict[str, str]) -> MatrixType:
     """The MatrixType a ``matrix register`` line describes (see register_user_type)."""
     offset, shape = _checked_options(scalar, offset, shape, kind, stride, components, members)
     layout = normalize_layout(layout)
@@ -226,7 +237,7 @@ def _user_members(kind, members, size, scalar, components, stride):
 _LITERAL_NAME = re.compile(r"\^((?:[\w:<>, &]|\\[^\w])+)\$")
 
 
-def literal_name(pattern):
+def literal_name(pattern: str) -> Optional[str]:
     """The one type name an anchored ``pattern`` matches when it is a plain name, else None."""
     if pattern.startswith("^(?:") and pattern.endswith(")$"):
         pattern = "^" + pattern[4:-2] + "$"
