@@ -3,7 +3,8 @@ so `python3 -m mypy` (configured in pyproject.toml) checks what they are called 
 
 Public: a module-level function, or a method of a module-level class, whose name has no leading
 underscore (dunder methods other than __init__ count as private here). self and cls need no
-annotation. The modules are listed by name: a module not listed is not checked yet."""
+annotation. The modules checked are listed by name; NOT_YET_ANNOTATED holds the others, and
+every module of the two packages is in one of the lists."""
 
 import ast
 import os
@@ -38,6 +39,15 @@ ANNOTATED_MODULES = [
     "debugger_common/catalog/model.py",
     "debugger_common/catalog/patterns.py",
     "debugger_common/catalog/registry.py",
+]
+# the modules of both packages not checked yet: each moves to the list above once annotated
+NOT_YET_ANNOTATED = [
+    "matrix_decompose/document.py",
+    "matrix_decompose/formatting.py",
+    "debugger_common/readout.py",
+    "debugger_common/scan.py",
+    "debugger_common/structure.py",
+    "debugger_common/walker.py",
 ]
 
 
@@ -81,6 +91,15 @@ def missing_annotations(source, filename="<source>"):
             problems.append("%s:%d %s: unannotated %s"
                             % (filename, node.lineno, qualified, ", ".join(bare)))
     return problems
+
+
+def test_every_module_is_listed_once():
+    # a new module of matrix_decompose or debugger_common lands in one of the two lists
+    found = sorted(os.path.relpath(os.path.join(folder, name), ROOT).replace(os.sep, "/")
+                   for package in ("matrix_decompose", "debugger_common")
+                   for folder, _, names in os.walk(os.path.join(ROOT, package))
+                   for name in names if name.endswith(".py"))
+    assert sorted(ANNOTATED_MODULES + NOT_YET_ANNOTATED) == found
 
 
 @pytest.mark.parametrize("module", ANNOTATED_MODULES)
