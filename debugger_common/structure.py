@@ -52,12 +52,15 @@ from __future__ import annotations
 
 import math
 import re
-from typing import List, Optional, Tuple
 
 from matrix_decompose.layout import COLUMN_MAJOR, ROW_MAJOR
 
 from . import catalog
 from .catalog import MATRIX, PLANAR, QUATERNION, TRS, MatrixType
+
+TYPE_CHECKING = False  # typing for the type checker only: the debuggers never import it for us
+if TYPE_CHECKING:
+    from typing import Any, List, Optional, Sequence, Tuple
 
 STRUCTURE_FAMILY = catalog.STRUCTURE_FAMILY
 MATRIX_WORDS = frozenset(("mat", "matrix", "mtx", "transform", "xform", "affine"))
@@ -102,7 +105,7 @@ def named_like(name: str) -> Optional[str]:
     return None
 
 
-def classify(types, struct_type, name: str) -> Optional[MatrixType]:
+def classify(types: Any, struct_type: Any, name: str) -> Optional[MatrixType]:
     """The MatrixType a struct type's name and storage tell (see the module), or None.
 
     ``types`` is an adapter's walker interface (debugger_common.walker) with ``scalar(t)``:
@@ -488,7 +491,7 @@ def _assembled(parts, scalar) -> Optional[MatrixType]:
     return None
 
 
-def forms_transform(matrix_type, values) -> bool:
+def forms_transform(matrix_type: MatrixType, values: Sequence[float]) -> bool:
     """Whether the ``values`` of a type recognised by its structure with a fixed layout form
     a transform (else the debugger's own display is kept).  A composite's must: finite, its
     rotation within UNIT_SLACK of unit length (a quaternion's norm; 2D: sin^2 + cos^2), its
