@@ -233,6 +233,10 @@ def _assumption(matrix_type, result, settings):
 
 
 ASSUMED = " (%s assumed)"
+# a type the debug info has by name only, read by the catalog's layout (catalog.declared)
+CATALOG_LAYOUT = " (layout from the catalog)"
+CATALOG_LAYOUT_REPORT = ("  layout:      from the catalog (%d bytes): the debug info has the "
+                         "type's name only")
 RECOGNISED_REPORT = "  recognised:  by its structure: %s"
 ASSUMED_REPORT = ("  assumed:     %s (the other layout fits too and reads differently; "
                   "the arrays setting picks one)")
@@ -347,6 +351,22 @@ def kind_problem(matrix_type, type_name="the type", incomplete=None):
     return None
 
 
+def check_declared(matrix_type, loaded, incomplete):
+    """For a type the debug info has by name only (``matrix_type.declared``): Unreadable with
+    the incomplete-type marker ``incomplete()`` unless the process's loaded files
+    ``loaded()`` hold the library that fixes its layout (catalog.Declared.trusted) -- a
+    class of that name from elsewhere is not taken for the catalog's."""
+    if matrix_type.declared is not None and not matrix_type.declared.trusted(loaded()):
+        raise Unreadable(incomplete())
+
+
+def declared_needed(matrix_type, size):
+    """The bytes to read of a value of ``matrix_type`` whose type is ``size`` bytes: the
+    catalog's for a type the debug info has by name only (size 0), else at most ``size``."""
+    needed = bytes_needed(matrix_type)
+    return needed if matrix_type.declared is not None else min(needed, max(size, 0))
+
+
 def summary_or_marker(matrix_type, data, settings=SETTINGS):
     """The summary line for ``data``; None for an array that is no transform; never raises."""
     return summary_and_children(matrix_type, data, settings, with_children=False)[0]
@@ -377,6 +397,8 @@ def summary_and_children(matrix_type, data, settings=SETTINGS, with_children=Tru
             assumed = _assumption(matrix_type, result, settings)
             if assumed is not None:
                 text += ASSUMED % assumed
+        if matrix_type.declared is not None:
+            text += CATALOG_LAYOUT
         return text, result.children() if with_children else []
     except Exception as error:  # the debugger must never see a traceback
         return error_marker(error), []
@@ -450,6 +472,8 @@ def report_or_marker(matrix_type, data, settings=SETTINGS, order=None, layout=No
         text = result.report(settings.precision, ascii_output(settings))
         if matrix_type.rule is not None:
             text += "\n" + RECOGNISED_REPORT % matrix_type.rule
+        if matrix_type.declared is not None:
+            text += "\n" + CATALOG_LAYOUT_REPORT % matrix_type.declared.size
         return text + "\n" + ASSUMED_REPORT % assumed if assumed is not None else text
     except Exception as error:
         return error_marker(error)
@@ -508,6 +532,10 @@ def document_or_marker(matrix_type, data, expression, type_name, settings=SETTIN
         if assumed is not None:
             found["summary"] += ASSUMED % assumed
             found["notes"].append(ASSUMED_REPORT.split(":", 1)[1].strip() % assumed)
+        if matrix_type.declared is not None:
+            found["summary"] += CATALOG_LAYOUT
+            found["notes"].append("layout " + CATALOG_LAYOUT_REPORT.split(":", 1)[1].strip()
+                                  % matrix_type.declared.size)
         found.update(schema=document.SCHEMA, expression=expression,
                      type=_type_part(matrix_type, type_name, result, assumed))
         return found

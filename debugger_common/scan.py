@@ -732,6 +732,8 @@ def describe(type_name, field, matrix_type):
     """"Node, field local (glm::mat4: float32, column-major)"."""
     layout = matrix_type.layout or "plain array"
     own = "%s, %s" % (matrix_type.dtype, layout)
+    if matrix_type.declared is not None:  # the debug info has the type by name only
+        own += ", layout from the catalog"
     if field:
         return "%s, field %s (%s)" % (type_name, field, own)
     return "%s (%s)" % (type_name, own)

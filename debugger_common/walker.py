@@ -24,11 +24,13 @@ every method sees through typedefs and cv-qualifiers:
 - ``incomplete_message(t)``: the marker text for a catalog type ``t`` whose
   definition the debug info lacks (``readout.incomplete_message`` of the
   producers of the debug info it comes from)
+- ``loaded_files()``: the paths of the files the process has loaded (its shared
+  libraries: catalog.Declared.trusted)
 """
 
 from . import catalog, scan
 from .commands import UsageError
-from .readout import Unreadable, unreadable
+from .readout import Unreadable, check_declared, unreadable
 
 NOT_A_CONTAINER = "%s: %s is no array, std::array, std::vector or pointer"
 POINTER_NEEDS_COUNT = "%s: %s is a pointer: give the element count with --count N"
@@ -101,10 +103,22 @@ class Container:
     ``read(address, size)``: process memory, or (``read_is_process`` False) a value's own
     bytes."""
 
-    def __init__(self, address, count, element_type, stride, read, read_is_process=True):
+    def __init__(self, address, count, element_type, stride, read, read_is_process=True,
+                 byte_span=None, asked=None):
         self.address, self.count, self.element_type = address, count, element_type
         self.stride = stride
         self.read, self.read_is_process = read, read_is_process
+        # a std::vector's bytes from begin to end, and the count asked for: an element
+        # type of size 0 in the debug info has its count worked out again (sized_by)
+        self.byte_span, self.asked = byte_span, asked
+
+    def sized_by(self, stride):
+        """Take ``stride`` as the element size (a type the debug info has by name only)."""
+        self.stride = stride
+        if self.byte_span is not None:
+            total = self.byte_span // stride
+            self.count = total if self.asked is None or not 0 <= self.asked < total else \
+                self.asked
 
 
 def locate(types, value_type, address, own=None, count=None, command="matrix scan"):
@@ -174,7 +188,8 @@ def _vector(types, vector_type, address, own, count):
         total = (end - begin) // max(stride, 1)  # negative when begin > end: scan says so
         if count is not None and 0 <= count < total:
             total = count
-        return Container(begin, total, element, stride, types.read)
+        return Container(begin, total, element, stride, types.read, byte_span=end - begin,
+                         asked=count)
     return None
 
 
@@ -211,6 +226,12 @@ def element_matrix(types, container, field, command="matrix scan"):
     if matrix_type is not None and matrix_type.kind == catalog.INCOMPLETE:
         # its size is 0: say what print says, not "element size 0"
         raise Unreadable(types.incomplete_message(matrix_place))
+    if matrix_type is not None and matrix_type.declared is not None:
+        # by name only in the debug info: the catalog's layout, and its size the stride
+        check_declared(matrix_type, types.loaded_files,
+                       lambda: types.incomplete_message(matrix_place))
+        if not field:
+            container.sized_by(matrix_type.declared.size)
     if matrix_type is None:
         what = "member %s of %s" % (field, types.name(element)) if field else \
             "element type %s" % types.name(element)

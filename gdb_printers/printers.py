@@ -171,6 +171,8 @@ def matrix_bytes(value, matrix_type):
                                                       incomplete))
     if matrix_type.kind == catalog.DYNAMIC:
         return _runtime_bytes(value, matrix_type)
+    if matrix_type.declared is not None:
+        return _declared_bytes(value, matrix_type)
     needed = readout.bytes_needed(matrix_type)
     if matrix_type.pointer is not None:
         try:
@@ -181,7 +183,25 @@ def matrix_bytes(value, matrix_type):
         except gdb.error as error:
             raise readout.Unreadable(str(error) or "value not readable") from None
         return value_bytes(target, needed)
-    return value_bytes(value, min(needed, max(value.type.sizeof, 0)))
+    return value_bytes(value, readout.declared_needed(matrix_type, value.type.sizeof))
+
+
+def _declared_bytes(value, matrix_type):
+    """The bytes of a value whose type the debug info has by name only, read at its address
+    by the catalog's layout (catalog.declared) once its library is this process's."""
+    readout.check_declared(matrix_type, loaded_files, incomplete_message)
+    if value.address is None:  # no memory to read the catalog's size from
+        raise readout.Unreadable("value not in memory, and the debug info has %s by name only"
+                                 % _type_name(value.type))
+    return value_bytes(value, readout.bytes_needed(matrix_type))
+
+
+def loaded_files():
+    """The file names of the objfiles GDB has loaded (the program, its shared libraries)."""
+    try:
+        return [objfile.filename for objfile in gdb.objfiles()]
+    except (gdb.error, RuntimeError):
+        return []
 
 
 def _runtime_bytes(value, matrix_type):
@@ -475,8 +495,7 @@ def _classify_stripped(stripped):
     if not name:
         return None
     if not stripped.sizeof:  # a declaration only (clang's -fno-standalone-debug)
-        known = catalog.classify(name, None)
-        return catalog.incomplete(known) if known is not None else None
+        return catalog.declared(name)  # the catalog's layout where it is fixed, else a marker
     found = _resolved(catalog.classify(name, stripped.sizeof), stripped)
     # a catalog name whose members this type lacks is another type of that name (a `Matrix`
     # that is not raylib's): its structure may still say what it is
@@ -536,6 +555,9 @@ class GdbTypes:
 
     def incomplete_message(self, gdb_type):
         return incomplete_message()
+
+    def loaded_files(self):
+        return loaded_files()
 
 
 GDB_TYPES = GdbTypes()

@@ -41,8 +41,9 @@ def matrix_type_of(sbtype):
     """The MatrixType of an LLDB type (cv-qualifiers and typedefs see through), or None.
 
     A catalog type whose body the debug info lacks (clang's default
-    -fno-standalone-debug drops some library classes) gets the kind
-    ``incomplete``: its summary says so instead of reading garbage.
+    -fno-standalone-debug drops some library classes) is read by the catalog's layout
+    where its library fixes it (catalog.declared), else gets the kind ``incomplete``: its
+    summary says so instead of reading garbage.
     """
     unqualified = sbtype.GetUnqualifiedType()
     canonical = unqualified.GetCanonicalType()
@@ -73,8 +74,7 @@ def _canonical_matrix_type(canonical):
         return array_matrix_type(canonical)
     size = canonical.GetByteSize()
     if not size or not canonical.IsTypeComplete():
-        known = catalog.classify(canonical.GetName(), None)
-        return catalog.incomplete(known) if known is not None else None
+        return catalog.declared(canonical.GetName())
     found = catalog.classify(canonical.GetName(), size)
     if found is None and canonical.GetTypeClass() & _STRUCT_CLASSES:
         return structure.classify(TYPES, canonical, canonical.GetName())
@@ -155,6 +155,9 @@ class LldbTypes:
     def incomplete_message(self, sbtype):
         return producers.incomplete_message(self.process)
 
+    def loaded_files(self):
+        return loaded_files(self.process.GetTarget())
+
 
 TYPES = LldbTypes()
 
@@ -220,6 +223,8 @@ def read_matrix(value, matrix_type, followed=None):
             incomplete))
     if matrix_type.kind == catalog.DYNAMIC:
         return _runtime_bytes(value, matrix_type)
+    if matrix_type.declared is not None:
+        return _declared_bytes(value, matrix_type, followed)
     needed = readout.bytes_needed(matrix_type)
     if matrix_type.pointer is not None:  # the scalars live where a member points (Eigen::Map)
         return _read_pointed(value, matrix_type.pointer, needed)
@@ -240,6 +245,34 @@ def read_matrix(value, matrix_type, followed=None):
     if address == lldb.LLDB_INVALID_ADDRESS:  # optimized out, in registers, ...
         raise readout.Unreadable(error.GetCString() or "value not available")
     raise readout.unreadable(needed, address)
+
+
+def _declared_bytes(value, matrix_type, followed):
+    """The bytes of a value whose type the debug info has by name only, read at its address
+    (the pointer's value, for ``*pointer``) by the catalog's layout (catalog.declared) once
+    its library is this process's."""
+    holder = followed if followed is not None else value  # (*pointer to it is no value)
+    readout.check_declared(matrix_type, lambda: loaded_files(holder.GetTarget()),
+                           lambda: producers.incomplete_message(holder))
+    address = followed.GetValueAsUnsigned() if followed is not None else value.GetLoadAddress()
+    if address in (0, lldb.LLDB_INVALID_ADDRESS):  # in registers, a null pointer, ...
+        raise readout.Unreadable(value.GetError().GetCString() or
+                                 "value not in memory, and the debug info has %s by name only"
+                                 % value.GetTypeName())
+    needed = readout.bytes_needed(matrix_type)
+    error = lldb.SBError()
+    raw = holder.GetProcess().ReadMemory(address, needed, error)
+    if raw is None or not error.Success() or len(raw) < needed:
+        raise readout.unreadable(needed, address)
+    return raw
+
+
+def loaded_files(target):
+    """The file names of the modules ``target`` has loaded (the program, its libraries)."""
+    try:
+        return [module.GetFileSpec().GetFilename() for module in target.module_iter()]
+    except Exception:  # an invalid target: no library to trust
+        return []
 
 
 def _runtime_bytes(value, matrix_type):

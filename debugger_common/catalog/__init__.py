@@ -27,10 +27,10 @@ from typing import Optional
 from .arrays import (ARRAY_CLASS_PATTERNS, ARRAY_FAMILY, ARRAY_MODES, ARRAY_PATTERNS,
                      ARRAY_RANK, ARRAY_SHAPES, array_layout, array_type, assumed_layout,
                      decayed_array_dimensions)
-from .builtin import (BUILTIN, BUILTIN_PATTERNS, GENERIC_NAME_FAMILY, GENERIC_PATTERNS,
+from .builtin import (BUILTIN, BUILTIN_PATTERNS, DECLARED_TABLE, GENERIC_NAME_FAMILY, GENERIC_PATTERNS,
                       PATTERN_FAMILIES, TABLE, TYPEDEF_PATTERNS, TYPEDEF_TABLE, TYPEDEFS,
                       base_name, template_arguments)
-from .model import (AXIS_ANGLE, DEFAULT_DEPTH, DUAL_QUATERNION, DYNAMIC, INCOMPLETE, MATRIX,
+from .model import (AXIS_ANGLE, DEFAULT_DEPTH, Declared, DUAL_QUATERNION, DYNAMIC, INCOMPLETE, MATRIX,
                     PLANAR, QUATERNION, RIGID, ROTATOR, SINE_COSINE,
                     SCALAR_SIZES, TRS, UNRESOLVED, MatrixType, grid, incomplete,
                     missing_member, quaternion_elements, resolve, unresolved)
@@ -93,6 +93,40 @@ def _builtin(name: str, size: Optional[int]) -> Optional[MatrixType]:
     except Exception:  # a name we cannot parse is not a matrix
         return None
     return found._replace(family=family) if found is not None else None
+
+
+def declared(name: str) -> Optional[MatrixType]:
+    """The MatrixType of a type the debug info has by name only (size 0, no members), or None.
+
+    A catalog type whose layout its library fixes (builtin.DECLARED_TABLE) is read by the
+    catalog's layout: the MatrixType its entry gives for the catalog's size, with
+    ``declared`` saying so (an adapter reads that many bytes at the value's address, once
+    Declared.trusted says the library is the process's).  Any other catalog or registered
+    name is the ``incomplete`` marker type; other names None.
+
+    >>> declared("osg::Matrixf").declared, declared("glm::qua<float, (glm::qualifier)0>").kind
+    (Declared(size=64, libraries=('libosg.so',)), 'incomplete')
+    """
+    known = classify(name, None)
+    if known is None:
+        return None
+    size = _declared_size(name) if known.family != USER_FAMILY else None
+    if size is None:
+        return incomplete(known)
+    found = _builtin(name, size[0])
+    if found is None or found.members is not None or found.pointer is not None or \
+            found.kind == DYNAMIC:
+        return incomplete(known)
+    return found._replace(declared=Declared(*size))
+
+
+def _declared_size(name: str) -> Optional[tuple]:
+    """(byte size, libraries) of ``name`` from builtin.DECLARED_TABLE, or None."""
+    size = DECLARED_TABLE.get(base_name(name).strip())
+    try:
+        return size(template_arguments(name)) if size is not None else None
+    except Exception:  # a name we cannot parse has no fixed layout
+        return None
 
 
 def builtin_family(name: str, size: Optional[int] = None) -> Optional[str]:
@@ -168,7 +202,8 @@ __all__ = [
     "STRUCTURE_FAMILY", "TABLE", "TRS", "TYPEDEF_PATTERNS", "TYPEDEF_TABLE", "TYPEDEFS",
     "UNRESOLVED", "USER_FAMILY", "USER_NAME_LIMIT", "UserType", "anchored", "array_layout",
     "array_type", "assumed_layout", "base_name", "builtin_families_matching", "builtin_family",
-    "check_pattern", "classify", "classify_typedef", "clear_user_types", "compile_pattern",
+    "Declared", "check_pattern", "classify", "classify_typedef", "declared", "clear_user_types",
+    "compile_pattern",
     "decayed_array_dimensions", "grid", "incomplete", "literal_name", "missing_member",
     "newest_user_type", "quaternion_elements", "register_user_type", "resolve",
     "template_arguments", "unregister_user_type", "unresolved", "user_matrix_type", "user_types",

@@ -642,6 +642,115 @@ TYPEDEF_TABLE = {
 }
 
 
+# -- layouts fixed by the library, for types the debug info has by name only --------------
+#
+# clang's default -fno-standalone-debug leaves out the body of a class whose constructors
+# or vtable live in a library (osg::Matrixf, sf::Transform, QMatrix3x3), and any compiler
+# writes only a declaration for a template a compilation unit names but never instantiates
+# (a pointer to glm::mat4 there).  Where the library fixes the layout, the entries below
+# give the type's byte size (from its template arguments) and the shared objects that
+# define it; the entry's classifier, asked with that size, places the numbers.  A name not
+# here, or whose arguments leave the layout open, keeps the incomplete-type marker.
+
+def _declared(size, *libraries):
+    """A class of one size, defined by one of ``libraries`` (file name stems)."""
+    return lambda arguments: (size, libraries)
+
+
+_QT_GUI = ("libQt5Gui.so", "libQt6Gui.so")
+_GLM_PACKED = (0, 1, 2)  # glm::qualifier packed_highp, packed_mediump, packed_lowp
+
+
+def _glm_mat_declared(arguments):
+    """glm::mat<C, R, T, Q>: C columns of R packed scalars; an aligned qualifier (3 and up,
+    with GLM_FORCE_DEFAULT_ALIGNED_GENTYPES) pads a 3-row column to four: not fixed here."""
+    if len(arguments) < 4:
+        return None
+    columns, rows, scalar = _integer(arguments[0]), _integer(arguments[1]), _scalar(arguments[2])
+    qualifier = _integer(arguments[3])
+    if scalar is None or columns is None or rows is None or \
+            (qualifier not in _GLM_PACKED and rows != 4):
+        return None
+    return columns * rows * SCALAR_SIZES[scalar], ()
+
+
+def _templated_declared(columns, rows):
+    """``Name<T, ...>``: columns x rows packed scalars of T (glm 0.9.8's tmat4x4<T, P>)."""
+    def size(arguments):
+        scalar = _scalar(arguments[0]) if arguments else None
+        return (columns * rows * SCALAR_SIZES[scalar], ()) if scalar else None
+    return size
+
+
+def _eigen_matrix_declared(arguments):
+    """Eigen::Matrix<T, R, C, Options, MaxR, MaxC> of fixed size: R * C scalars, no more."""
+    if len(arguments) < 3:
+        return None
+    scalar, rows, columns = _scalar(arguments[0]), _integer(arguments[1]), _integer(arguments[2])
+    maxima = [_integer(argument) for argument in arguments[4:6]]
+    if scalar is None or (rows, columns) not in SHAPE_COUNTS or \
+            any(maximum != wanted for maximum, wanted in zip(maxima, (rows, columns))):
+        return None
+    return rows * columns * SCALAR_SIZES[scalar], ()
+
+
+def _eigen_quaternion_declared(arguments):
+    """Eigen::Quaternion<T, Options>: m_coeffs, four scalars x, y, z, w."""
+    scalar = _scalar(arguments[0]) if arguments else None
+    return (4 * SCALAR_SIZES[scalar], ()) if scalar else None
+
+
+def _eigen_transform_declared(arguments):
+    """Eigen::Transform<T, Dim, Mode, Options>: m_matrix, (Dim + 1)^2 scalars, or
+    Dim x (Dim + 1) for AffineCompact."""
+    if len(arguments) < 3:
+        return None
+    scalar, dimension, mode = _scalar(arguments[0]), _integer(arguments[1]), _integer(arguments[2])
+    if scalar is None or dimension not in (2, 3) or mode is None:
+        return None
+    rows = dimension if mode == _EIGEN_AFFINE_COMPACT else dimension + 1
+    return rows * (dimension + 1) * SCALAR_SIZES[scalar], ()
+
+
+def _qt_generic_declared(arguments):
+    """QGenericMatrix<N, M, T>: T m[N][M], nothing else."""
+    if len(arguments) < 3:
+        return None
+    columns, rows, scalar = _integer(arguments[0]), _integer(arguments[1]), _scalar(arguments[2])
+    if scalar is None or columns is None or rows is None:
+        return None
+    return columns * rows * SCALAR_SIZES[scalar], ()
+
+
+# base name -> size(template arguments): (byte size, libraries) or None (the layout is open)
+DECLARED_TABLE = {
+    # float/double _mat[4][4], no vtable (Matrixf, Matrixd); _v[4] (Quat)
+    "osg::Matrixf": _declared(64, "libosg.so"),
+    "osg::Matrixd": _declared(128, "libosg.so"),
+    "osg::Quat": _declared(32, "libosg.so"),
+    "sf::Transform": _declared(64, "libsfml-graphics.so"),  # float m_matrix[16]
+    # Qt 5's QTransform: QMatrix affine (_m11 _m12 _m21 _m22 _dx _dy), m_13 m_23 m_33, the
+    # m_type and m_dirty bits in a uint, Private *d: 88 bytes.  Qt 6 stores qreal
+    # m_matrix[3][3] in another order, and no d: Qt 6's library alone keeps the marker
+    "QTransform": _declared(88, "libQt5Gui.so"),
+    "QMatrix4x4": _declared(68, *_QT_GUI),  # float m[4][4], int flagBits
+    "QQuaternion": _declared(16, *_QT_GUI),  # float wp, xp, yp, zp
+    "QGenericMatrix": _qt_generic_declared,
+    "glm::mat": _glm_mat_declared,
+    "glm::tmat4x4": _templated_declared(4, 4),
+    "glm::tmat3x3": _templated_declared(3, 3),
+    "glm::detail::tmat4x4": _templated_declared(4, 4),
+    "glm::detail::tmat3x3": _templated_declared(3, 3),
+    "Eigen::Matrix": _eigen_matrix_declared,
+    "Eigen::Quaternion": _eigen_quaternion_declared,
+    "Eigen::Transform": _eigen_transform_declared,
+}
+# not here, the layout being open: glm's qua and tdualquat (x, y, z, w, or w, x, y, z under
+# GLM_FORCE_QUAT_DATA_WXYZ, which the name does not say), types whose scalar follows their
+# size (Unreal's FMatrix, Bullet's, Ogre's), names other code gives its own types (raylib's
+# Matrix), types read through members or pointers (Eigen::Map, cv::Mat, VTK, KDL, ROS)
+
+
 def _by_name(table):
     """{name -> (family, classifier)}; a name declared under two families is refused."""
     entries = {}

@@ -35,7 +35,8 @@ and their element order:
                depth and channels), ``dims`` and ``end`` (the address past the last
                number); readout.runtime_type turns them into the
                MatrixType of the numbers at ``data`` (``layout`` None: each value decides);
-``incomplete`` a type the debugger knows by name only (no body in the debug info);
+``incomplete`` a type the debugger knows by name only (no body in the debug info) and whose
+               layout the catalog does not fix (see ``declared`` for those it does);
 ``unresolved`` a registered type that lacks a member its registration names
                (``members`` holds that member's path alone).
 
@@ -65,9 +66,35 @@ DEFAULT_DEPTH = {"directx": "d3d", "unreal": "d3d", "irrlicht": "d3d"}
 USER = "user"  # the family of user registrations (registry.USER_FAMILY)
 
 
+class Declared(namedtuple("Declared", "size libraries")):
+    """The catalog's layout of a type the debug info has by name only (clang's default
+    -fno-standalone-debug): ``size``, the type's byte size (an array's element stride), and
+    ``libraries``, the shared objects (file name stems: "libosg.so") one of which a process
+    must have loaded for a class that library defines to be taken for the catalog's
+    (empty for a header-only template, whose name and arguments fix its layout)."""
+
+    __slots__ = ()
+
+    def trusted(self, loaded) -> bool:
+        """Whether the layout holds in a process whose loaded files are ``loaded`` (paths).
+
+        >>> Declared(64, ("libosg.so",)).trusted(["/usr/lib/libosg.so.161"])
+        True
+        >>> Declared(64, ("libosg.so",)).trusted(["/usr/lib/libosgDB.so.161"])
+        False
+        """
+        if not self.libraries:
+            return True
+        for path in loaded:
+            name = str(path or "").replace("\\", "/").rsplit("/", 1)[-1]
+            if any(name == stem or name.startswith(stem + ".") for stem in self.libraries):
+                return True
+        return False
+
+
 class MatrixType(namedtuple("MatrixType",
                             "family scalar shape layout offset kind elements members pointer "
-                            "rule", defaults=(MATRIX, None, None, None, None))):
+                            "rule declared", defaults=(MATRIX, None, None, None, None, None))):
     """Where a transform's numbers are: ``layout`` None means "decide from the numbers" (arrays).
 
     ``family``: the catalog family that reads it (its sub-printer's name);
@@ -78,7 +105,9 @@ class MatrixType(namedtuple("MatrixType",
     there in one read, else None (the scalars are in the value);
     ``rule``: for a type recognised by its structure (debugger_common.structure), the rule
     that matched, said in the ``matrix`` report; such a type with a ``layout`` is shown only
-    when its numbers form a transform (structure.forms_transform), else None.
+    when its numbers form a transform (structure.forms_transform), else None;
+    ``declared``: for a type the debug info has by name only, the catalog's Declared layout
+    it is read by (at the value's address, with the catalog's size), else None.
     """
 
     __slots__ = ()
@@ -217,7 +246,7 @@ def incomplete(matrix_type: MatrixType) -> MatrixType:
                       INCOMPLETE)
 
 
-__all__ = ["SCALAR_SIZES", "MATRIX", "QUATERNION", "TRS", "PLANAR", "ROTATOR", "INCOMPLETE",
+__all__ = ["Declared", "SCALAR_SIZES", "MATRIX", "QUATERNION", "TRS", "PLANAR", "ROTATOR", "INCOMPLETE",
            "DUAL_QUATERNION", "RIGID", "DYNAMIC", "AXIS_ANGLE", "SINE_COSINE",
            "UNRESOLVED", "DEFAULT_DEPTH", "MatrixType", "grid", "strided", "quaternion_elements",
            "PLANAR_PLACES", "planar_elements",
