@@ -13,7 +13,7 @@ import struct
 import sys
 import traceback
 
-from matrix_decompose import document
+from matrix_decompose import diff, document
 from matrix_decompose.decomposition import decompose
 from matrix_decompose.formatting import degree_sign, encodes_degree_sign, triple
 from matrix_decompose.planar import decompose_planar
@@ -235,8 +235,8 @@ def _assumption(matrix_type, result, settings):
 ASSUMED = " (%s assumed)"
 # a type the debug info has by name only, read by the catalog's layout (catalog.declared)
 CATALOG_LAYOUT = " (layout from the catalog)"
-CATALOG_LAYOUT_REPORT = ("  layout:      from the catalog (%d bytes): the debug info has the "
-                         "type's name only")
+CATALOG_LAYOUT_NOTE = "from the catalog (%d bytes): the debug info has the type's name only"
+CATALOG_LAYOUT_REPORT = "  layout:      " + CATALOG_LAYOUT_NOTE
 RECOGNISED_REPORT = "  recognised:  by its structure: %s"
 ASSUMED_REPORT = ("  assumed:     %s (the other layout fits too and reads differently; "
                   "the arrays setting picks one)")
@@ -479,6 +479,26 @@ def report_or_marker(matrix_type, data, settings=SETTINGS, order=None, layout=No
         return error_marker(error)
 
 
+def diff_reading(matrix_type, data, settings=SETTINGS):
+    """(the reading, ``matrix_type``) of one value for ``matrix diff`` (a plain array
+    column-major where no layout fits)."""
+    return decompose_data(matrix_type, data, settings, layout=(
+        None if matrix_type.layout is not None else "column-major")), matrix_type
+
+
+def diff_text(readings, names, settings=SETTINGS):
+    """``matrix diff``'s report of the two ``diff_reading``s, saying which value was read by
+    the catalog's layout (its type by name only in the debug info)."""
+    (first, _), (second, _) = readings
+    text = diff.diff_report(first, second, names, settings.precision, ascii_output(settings),
+                            settings.order, settings.angles)
+    for (_, matrix_type), name in zip(readings, names):
+        if matrix_type.declared is not None:
+            text += "\n  layout:      %s: %s" % (name,
+                                                 CATALOG_LAYOUT_NOTE % matrix_type.declared.size)
+    return text
+
+
 # -- matrix EXPR --json: schema/matrix-reading.schema.json ------------------------------
 
 _SCALARS = {"float": "float32", "double": "float64"}
@@ -534,8 +554,7 @@ def document_or_marker(matrix_type, data, expression, type_name, settings=SETTIN
             found["notes"].append(ASSUMED_REPORT.split(":", 1)[1].strip() % assumed)
         if matrix_type.declared is not None:
             found["summary"] += CATALOG_LAYOUT
-            found["notes"].append("layout " + CATALOG_LAYOUT_REPORT.split(":", 1)[1].strip()
-                                  % matrix_type.declared.size)
+            found["notes"].append("layout " + CATALOG_LAYOUT_NOTE % matrix_type.declared.size)
         found.update(schema=document.SCHEMA, expression=expression,
                      type=_type_part(matrix_type, type_name, result, assumed))
         return found

@@ -6,7 +6,6 @@ Command plumbing only: debugger_common.walker finds where the elements are
 
 import gdb
 
-from matrix_decompose import diff
 
 from debugger_common import commands, readout, scan, walker
 from debugger_common.settings import SETTINGS
@@ -177,9 +176,7 @@ def _reading(name):
     value, matrix_type = printers.lookup_matrix(evaluated)
     if matrix_type is None:
         raise _error(walker.NOT_A_MATRIX_VALUE % ("matrix diff", name, evaluated.type))
-    data = printers.matrix_bytes(value, matrix_type)
-    return readout.decompose_data(matrix_type, data, SETTINGS, layout=(
-        None if matrix_type.layout is not None else "column-major"))
+    return readout.diff_reading(matrix_type, printers.matrix_bytes(value, matrix_type), SETTINGS)
 
 
 class DiffCommand(gdb.Command):
@@ -209,9 +206,7 @@ values ($1, $2), of any matrix types of the same shape."""
             if result is None:
                 return
             results.append(result)
-        gdb.write(diff.diff_report(results[0], results[1], names, SETTINGS.precision,
-                                   readout.ascii_output(SETTINGS), SETTINGS.order,
-                                   SETTINGS.angles) + "\n")
+        gdb.write(readout.diff_text(results, names, SETTINGS) + "\n")
 
 
 class CountNonfinite(gdb.Function):

@@ -9,7 +9,6 @@ import sys
 
 import lldb
 
-from matrix_decompose import diff
 
 from debugger_common import commands, readout, scan, walker
 from debugger_common.settings import SETTINGS
@@ -280,7 +279,5 @@ def diff_command(text, exe_ctx, evaluate):
             data = providers.read_matrix(value, matrix_type, followed)
         except readout.Unreadable as error:
             return "%s: %s" % (name, error)
-        results.append(readout.decompose_data(matrix_type, data, SETTINGS, layout=(
-            None if matrix_type.layout is not None else "column-major")))
-    return diff.diff_report(results[0], results[1], names, SETTINGS.precision,
-                            readout.ascii_output(SETTINGS), SETTINGS.order, SETTINGS.angles)
+        results.append(readout.diff_reading(matrix_type, data, SETTINGS))
+    return readout.diff_text(results, names, SETTINGS)

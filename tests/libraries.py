@@ -93,3 +93,24 @@ USER_KINDS = (
     "matrix register ^Affine2$ --kind 2d --scalar double",
     'matrix register "^Grid<3, 3, float>$" --shape 3x3',
 )
+
+
+# declared_types.cpp: library types the program's debug info has by name only (see the file)
+DECLARED_SOURCE = "declared_types.cpp"
+DECLARED_HEADERS = {"glm/glm.hpp": "libglm-dev", "eigen3/Eigen/Geometry": "libeigen3-dev",
+                    "x86_64-linux-gnu/qt5/QtGui/QTransform": "qtbase5-dev"}
+
+
+def missing_declared():
+    """The packages declared_types.cpp needs and this machine lacks."""
+    return sorted({package for header, package in DECLARED_HEADERS.items()
+                   if not os.path.exists(os.path.join("/usr/include", header))})
+
+
+def build_declared(compiler="clang++", flags=("-g", "-O0")):
+    """declared_types.cpp: its library half compiled without debug info into an object, its
+    program half with ``flags`` (clang's default limited debug info) linked with it."""
+    library = support.build(DECLARED_SOURCE, compiler, ("-c", "-g0", "-O0", "-DDECLARED_LIBRARY")
+                            + QT)
+    return support.build(DECLARED_SOURCE, compiler, tuple(flags) + QT,
+                         libraries=(library, "-lQt5Gui", "-lQt5Core"))

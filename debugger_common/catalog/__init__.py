@@ -107,16 +107,13 @@ def declared(name: str) -> Optional[MatrixType]:
     >>> declared("osg::Matrixf").declared, declared("glm::qua<float, (glm::qualifier)0>").kind
     (Declared(size=64, libraries=('libosg.so',)), 'incomplete')
     """
-    known = classify(name, None)
-    if known is None:
+    size = _declared_size(name)
+    found = classify(name, size[0] if size is not None else None)
+    if found is None:
         return None
-    size = _declared_size(name) if known.family != USER_FAMILY else None
-    if size is None:
-        return incomplete(known)
-    found = _builtin(name, size[0])
-    if found is None or found.members is not None or found.pointer is not None or \
-            found.kind == DYNAMIC:
-        return incomplete(known)
+    if size is None or found.family == USER_FAMILY or found.members is not None or \
+            found.pointer is not None or found.kind == DYNAMIC:
+        return incomplete(found)
     return found._replace(declared=Declared(*size))
 
 

@@ -658,7 +658,16 @@ def _declared(size, *libraries):
 
 
 _QT_GUI = ("libQt5Gui.so", "libQt6Gui.so")
-_GLM_PACKED = (0, 1, 2)  # glm::qualifier packed_highp, packed_mediump, packed_lowp
+# glm::qualifier's packed values, as a number ("(glm::qualifier)0") or an enumerator's name
+# (GDB: "glm::packed_highp"); highp, mediump and lowp are packed too (defaultp may be aligned)
+_GLM_PACKED = (0, 1, 2)
+_GLM_PACKED_NAMES = ("packed_highp", "packed_mediump", "packed_lowp", "highp", "mediump",
+                     "lowp")
+
+
+def _glm_packed(argument):
+    return _integer(argument) in _GLM_PACKED or \
+        argument.strip().rsplit("::", 1)[-1] in _GLM_PACKED_NAMES
 
 
 def _glm_mat_declared(arguments):
@@ -667,9 +676,8 @@ def _glm_mat_declared(arguments):
     if len(arguments) < 4:
         return None
     columns, rows, scalar = _integer(arguments[0]), _integer(arguments[1]), _scalar(arguments[2])
-    qualifier = _integer(arguments[3])
     if scalar is None or columns is None or rows is None or \
-            (qualifier not in _GLM_PACKED and rows != 4):
+            not (rows == 4 or _glm_packed(arguments[3])):
         return None
     return columns * rows * SCALAR_SIZES[scalar], ()
 

@@ -110,19 +110,88 @@ def test_a_quaternion_reads_in_the_order_set(gdb):
     assert shown == ["R[YXZ]=(20°, 10°, 30°)"]
 
 
-def test_a_type_without_its_body_says_so(gdb):
-    """clang's default debug info declares some library classes without their body."""
-    if libraries.missing("osg"):
-        pytest.skip("OpenSceneGraph headers not installed (apt-get install libopenscenegraph-dev)")
+CATALOG_LAYOUT = " (layout from the catalog)"
+CLANG_MARKER = "<matrix: incomplete type: build with -fstandalone-debug>"
+
+
+@pytest.mark.parametrize("name, variable", [("osg", "fworld"), ("2d", "sprite"),
+                                            ("qt", "basis")])
+def test_a_type_without_its_body_reads_by_the_catalogs_layout(gdb, name, variable):
+    """clang's default debug info declares osg::Matrixf, sf::Transform and QMatrix3x3 without
+    their bodies; their libraries fix their layouts, so they read at their addresses, and
+    the summary says whose layout it took."""
+    if libraries.missing(name):
+        pytest.skip("%s headers not installed (apt-get install %s)"
+                    % (name, " ".join(libraries.missing(name))))
     if not libraries.support.have("clang++"):
         pytest.skip("clang++ not installed")
-    program = libraries.build("osg", "clang++")
-    lines, errors = run(gdb, program, STOP + ["print fworld", "matrix fworld",
-                                              "print $matrix_finite(fworld)"])
-    marker = "<matrix: incomplete type: build with -fstandalone-debug>"
-    assert history(lines) == {1: marker, 2: "0"}
-    assert marker in lines
+    program = libraries.build(name, "clang++")
+    many = [] if name == "2d" else [  # scan and diff take matrices
+        "matrix scan &%s --count 1" % variable, "matrix diff %s %s" % (variable, variable)]
+    lines, errors = run(gdb, program, STOP + [
+        "python print(gdb.parse_and_eval('%s').type.strip_typedefs().sizeof)" % variable,
+        "print " + variable, "matrix " + variable, "print $matrix_finite(%s)" % variable] + many)
+    assert not NO_TRACEBACK.search(errors), errors
+    assert "0" in lines  # the debug info has the type by name only
+    expected = dict(libraries.expectations(name))[variable]
+    assert history(lines)[1] == expected + CATALOG_LAYOUT
+    assert history(lines)[2] == "1"
+    assert any(line.startswith("  layout:      from the catalog (") for line in lines), lines
+    scanned = [line for line in lines if line.startswith("matrix scan")]
+    assert len(scanned) == len(many[:1]) and all(
+        "1 elements of " in line and "layout from the catalog" in line for line in scanned)
+    assert any(line.startswith("matrix diff") for line in lines) == bool(many), lines
+    assert not any("element size" in line or "<matrix:" in line for line in lines), lines
+
+
+@pytest.fixture(scope="module")
+def declared_types():
+    absent = libraries.missing_declared()
+    if absent:
+        pytest.skip("headers not installed (apt-get install %s)" % " ".join(absent))
+    if not libraries.support.have("clang++"):
+        pytest.skip("clang++ not installed")
+    return libraries.build_declared("clang++")
+
+
+def test_pointed_to_types_the_debug_info_declares_read_by_the_catalogs_layout(
+        gdb, declared_types):
+    """glm, Eigen and Qt values built by a library without debug info, held by pointers in a
+    program whose debug info only declares their types: `*p` reads each by the catalog's
+    layout; glm's quaternion and Eigen's AngleAxis, whose layouts the catalog does not fix,
+    keep the marker; a pointer to unreadable memory says so."""
+    expected = libraries.support.expectations(libraries.DECLARED_SOURCE)
+    names = [name for name, _ in expected] + ["rotation", "eigen_axis_angle", "dangling"]
+    shown, errors, _ = printed(gdb, declared_types, ["*" + name for name in names])
+    assert list(zip(names, shown)) == expected + [
+        ("rotation", CLANG_MARKER), ("eigen_axis_angle", CLANG_MARKER),
+        ("dangling", "<matrix: cannot read 64 bytes at 0x10>")]
     assert not NO_TRACEBACK.search(errors)
+
+
+def test_scan_diff_and_functions_take_the_catalogs_size(gdb, declared_types):
+    """matrix scan over a pointer to a declared type steps by the catalog's size (64 bytes
+    for glm::mat4), not 0; matrix diff and $matrix_* read the same bytes."""
+    lines, errors = run(gdb, declared_types, STOP + [
+        "matrix scan poses --count 3 --list all", "matrix diff *pose *moved",
+        "print $matrix_translation(*moved, 0)", "print $matrix_count_nonfinite(poses, 3)",
+        "print $matrix_rotation(*pose, 2)"])
+    assert not NO_TRACEBACK.search(errors), errors
+    assert any(line.startswith("matrix scan poses: 3 elements of const glm::mat4 (float32, "
+                               "column-major, layout from the catalog)") for line in lines), lines
+    # the library's three: the pose, the identity, the pose moved by (1, 0, 0)
+    assert lines[lines.index("--list all (3):") + 1:][:3] == [
+        "  [0] T=(1, 2, 3) R[xyz]=(10°, 20°, 30°) S=(2, 3, 4)",
+        "  [1] T=(0, 0, 0) R[xyz]=(0°, 0°, 0°) S=(1, 1, 1)",
+        "  [2] T=(2, 2, 3) R[xyz]=(10°, 20°, 30°) S=(2, 3, 4)"]
+    assert "  translation    min (0, 0, 0)  max (2, 2, 3)" in lines
+    assert "  *moved**pose^-1 (parent frame): T=(1, 0, 0) R[xyz]=(0°, 0°, 0°) S=(1, 1, 1)" in lines
+    assert [line for line in lines if line.startswith("  layout:")] == [
+        "  layout:      %s: from the catalog (64 bytes): the debug info has the type's name only"
+        % name for name in ("*pose", "*moved")]
+    values = history(lines)
+    assert float(values[1]) == 2.0 and values[2] == "0"
+    assert float(values[3]) == pytest.approx(30.0, abs=1e-4)
 
 
 def test_a_registration_matches_a_typedef_name(gdb):
