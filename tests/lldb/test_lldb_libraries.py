@@ -1,6 +1,6 @@
 """Every library's own types, from its real headers, in LLDB 16: `frame variable` of each
-value, inside a struct, through a pointer and in a std::vector; and the marker for a type
-whose body clang's default debug info leaves out."""
+value, inside a struct, through a pointer and in a std::vector; and the types whose body
+clang's default debug info leaves out, read by the catalog's layout."""
 
 import re
 
@@ -78,15 +78,84 @@ def test_inside_a_struct_through_a_pointer_and_in_a_vector(library):
 
 
 INCOMPLETE = "<matrix: incomplete type: build with -fstandalone-debug>"
+CATALOG_LAYOUT = " (layout from the catalog)"
 
 
-@pytest.mark.parametrize("name, variable", [("osg", "fworld"), ("2d", "sprite")])
-def test_a_type_without_its_body_says_so(name, variable):
+@pytest.mark.parametrize("name, variable", [("osg", "fworld"), ("2d", "sprite"),
+                                            ("qt", "basis")])
+def test_a_type_without_its_body_reads_by_the_catalogs_layout(name, variable):
+    """clang's default debug info declares osg::Matrixf, sf::Transform and QMatrix3x3 without
+    their bodies; their libraries fix their layouts, so they read at their addresses, and
+    the summary says whose layout it took."""
     program = _library(name, ("-g", "-O0"))
-    run = lldb_harness.run(program, ["frame variable " + variable])
+    size = "script print(lldb.frame.FindVariable('%s').GetByteSize())" % variable
+    many = [] if name == "2d" else ["matrix scan &%s --count 1" % variable]  # matrices only
+    run = lldb_harness.run(program, [size, "frame variable " + variable,
+                                     "matrix " + variable] + many)
     run.assert_clean()
-    assert value_line(run.first("frame variable " + variable)) == "%s = %s" % (variable,
-                                                                              INCOMPLETE)
+    assert run.first(size) == "0"  # the debug info has the type by name only
+    expected = dict(libraries.expectations(name))[variable]
+    assert value_line(run.first("frame variable " + variable)) == "%s = %s%s" % (
+        variable, expected, CATALOG_LAYOUT)
+    assert any(line.startswith("  layout:      from the catalog (")
+               for line in run.output("matrix " + variable))
+    for command in many:
+        assert "1 elements of " in run.first(command)
+        assert "layout from the catalog" in run.first(command)
+
+
+@pytest.fixture(scope="module")
+def declared_types():
+    absent = libraries.missing_declared()
+    if absent:
+        pytest.skip("headers not installed (apt-get install %s)" % " ".join(absent))
+    if not support.have("clang++"):
+        pytest.skip("clang++ not installed")
+    return libraries.build_declared("clang++")
+
+
+def _pointed(line):
+    """``name = summary`` of a pointer's line ``(T *) name = 0x... summary``."""
+    return re.sub(r" = 0x[0-9a-f]+ ", " = ", value_line(line), count=1)
+
+
+def test_pointed_to_types_the_debug_info_declares_read_by_the_catalogs_layout(declared_types):
+    """glm, Eigen and Qt values built by a library without debug info, held by pointers in a
+    program whose debug info only declares their types (LLDB cannot dereference them: the
+    pointer's summary is the value's): each reads by the catalog's layout; glm's quaternion
+    and Eigen's AngleAxis, whose layouts the catalog does not fix, keep the marker; a
+    pointer to unreadable memory says so."""
+    expected = support.expectations(libraries.DECLARED_SOURCE) + [
+        ("rotation", INCOMPLETE), ("eigen_axis_angle", INCOMPLETE),
+        ("dangling", "<matrix: cannot read 64 bytes at 0x10>")]
+    commands = ["frame variable " + name for name, _ in expected]
+    run = lldb_harness.run(declared_types, commands)
+    run.assert_clean()
+    assert [_pointed(run.first(command)) for command in commands] == \
+        ["%s = %s" % pair for pair in expected]
+
+
+def test_scan_and_diff_take_the_catalogs_size(declared_types):
+    """matrix scan over a pointer to a declared type steps by the catalog's size (64 bytes
+    for glm::mat4), not 0; matrix diff reads the same bytes and says so."""
+    scan, difference = "matrix scan poses --count 3 --list all", "matrix diff pose moved"
+    run = lldb_harness.run(declared_types, [scan, difference, "matrix pose"])
+    run.assert_clean()
+    lines = run.output(scan)
+    assert lines[0].startswith("matrix scan poses: 3 elements of glm::mat4 (float32, "
+                               "column-major, layout from the catalog)"), lines
+    # the library's three: the pose, the identity, the pose moved by (1, 0, 0)
+    assert lines[lines.index("--list all (3):") + 1:][:3] == [
+        "  [0] T=(1, 2, 3) R[xyz]=(10°, 20°, 30°) S=(2, 3, 4)",
+        "  [1] T=(0, 0, 0) R[xyz]=(0°, 0°, 0°) S=(1, 1, 1)",
+        "  [2] T=(2, 2, 3) R[xyz]=(10°, 20°, 30°) S=(2, 3, 4)"]
+    lines = run.output(difference)
+    assert "  moved*pose^-1 (parent frame): T=(1, 0, 0) R[xyz]=(0°, 0°, 0°) S=(1, 1, 1)" in lines
+    assert [line for line in lines if line.startswith("  layout:")] == [
+        "  layout:      %s: from the catalog (64 bytes): the debug info has the type's name only"
+        % name for name in ("pose", "moved")]
+    assert "  summary:     T=(1, 2, 3) R[xyz]=(10°, 20°, 30°) S=(2, 3, 4)" in \
+        run.output("matrix pose")
 
 
 CHILDREN = ("script v = lldb.frame.FindVariable('turn'); print([(v.GetChildAtIndex(i).GetName(), "
