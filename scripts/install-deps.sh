@@ -8,8 +8,9 @@ packages=(gdb g++ clang libglm-dev libeigen3-dev lldb-16 python3-lldb-16 liblldb
 packages+=(python3-numpy)  # numpy in the Python GDB and LLDB embed: matrix scan's fast path
 if [ "${1:-}" = "--test" ]; then
     # the libraries whose real headers the per-library fixtures (tests/fixtures/lib_*.cpp) build on
-    packages+=(qtbase5-dev libassimp-dev libbullet-dev libopenscenegraph-dev libogre-1.12-dev
-               libirrlicht-dev libopencv-core-dev libsfml-dev libcglm-dev libcairo2-dev libbox2d-dev)
+    packages+=(qtbase5-dev qt6-base-dev libassimp-dev libbullet-dev libopenscenegraph-dev
+               libogre-1.12-dev libirrlicht-dev libopencv-core-dev libsfml-dev libcglm-dev
+               libcairo2-dev libbox2d-dev)
     # VTK, Orocos KDL, ROS tf2 and geometry_msgs (with tf2_geometry_msgs' toMsg), ODE
     packages+=(libvtk9-dev liborocos-kdl-dev libtf2-dev libgeometry-msgs-dev libtf2-geometry-msgs-dev
                libode-dev)

@@ -15,6 +15,7 @@ import os
 import support
 
 QT = ("-I/usr/include/x86_64-linux-gnu/qt5", "-fPIC")
+QT6 = ("-I/usr/include/x86_64-linux-gnu/qt6", "-fPIC")
 
 # name -> (source, extra compiler flags, libraries to link, {header under /usr/include: package})
 LIBRARIES = {
@@ -23,6 +24,9 @@ LIBRARIES = {
     "eigen": ("lib_eigen.cpp", (), (), {"eigen3/Eigen/Geometry": "libeigen3-dev"}),
     "qt": ("lib_qt.cpp", QT, ("-lQt5Gui", "-lQt5Core"),
            {"x86_64-linux-gnu/qt5/QtGui/QTransform": "qtbase5-dev"}),
+    # the same fixture against Qt 6, whose QTransform stores its numbers in another order
+    "qt6": ("lib_qt.cpp", QT6, ("-lQt6Gui", "-lQt6Core"),
+            {"x86_64-linux-gnu/qt6/QtGui/QTransform": "qt6-base-dev"}),
     "assimp": ("lib_assimp.cpp", (), (), {"assimp/types.h": "libassimp-dev"}),
     "bullet": ("lib_bullet.cpp", ("-I/usr/include/bullet",), (),
                {"bullet/LinearMath/btTransform.h": "libbullet-dev"}),

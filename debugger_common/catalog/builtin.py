@@ -326,8 +326,20 @@ def _planar(scalar, elements):
 
 # sf::Transform: a float[16] column-major 4x4 embedding of the 2D 3x3
 _SFML_PLANAR = tuple(4 * index for index in (0, 1, 4, 5, 12, 13, 3, 7, 15))
-# QTransform: _m11 _m12 _m21 _m22 _dx _dy (row vectors: the transposed 2D affine), m_13 m_23 m_33
-_QT_PLANAR = tuple(8 * index for index in range(9))
+# QTransform, row vectors (the transposed 2D affine), in PLANAR's order (m11 m12 m21 m22 dx dy
+# m13 m23 m33).  Qt 5 (88 bytes): QMatrix affine (_m11 _m12 _m21 _m22 _dx _dy), m_13 m_23 m_33,
+# the type bits, Private *d; Qt 6 (80 bytes): qreal m_matrix[3][3] row by row, the type bits
+_QT5_PLANAR = tuple(8 * index for index in range(9))
+_QT6_PLANAR = tuple(8 * index for index in (0, 1, 3, 4, 6, 7, 2, 5, 8))
+_QT_TRANSFORMS = {88: _QT5_PLANAR, 80: _QT6_PLANAR, None: _QT5_PLANAR}
+
+
+def _qt_transform(arguments, size):
+    """QTransform: Qt 5's or Qt 6's storage, told by the size (None: Qt 5's, the size
+    DECLARED_TABLE gives); another size (qreal float) is no known QTransform."""
+    elements = _QT_TRANSFORMS.get(size or None)
+    return MatrixType(None, "double", None, COLUMN_MAJOR, 0, PLANAR, elements) \
+        if elements is not None else None
 _CAIRO_PLANAR = tuple(8 * index for index in range(6))
 _BOX2D_PLANAR = (0, 4, 8, 12)  # b2Vec2 p (x, y); b2Rot q (s, c)
 
@@ -536,7 +548,7 @@ TABLE = {
         "QMatrix4x4": _fixed("float"),
         "QQuaternion": _quaternion("wxyz", {16: "float"}),
         "QGenericMatrix": _qt_generic,
-        "QTransform": _planar("double", _QT_PLANAR),
+        "QTransform": _qt_transform,
     },
     "assimp": {
         "aiMatrix4x4t": _templated_matrix((4, 4), ROW_MAJOR),
@@ -737,9 +749,8 @@ DECLARED_TABLE = {
     "osg::Matrixd": _declared(128, "libosg.so"),
     "osg::Quat": _declared(32, "libosg.so"),
     "sf::Transform": _declared(64, "libsfml-graphics.so"),  # float m_matrix[16]
-    # Qt 5's QTransform: QMatrix affine (_m11 _m12 _m21 _m22 _dx _dy), m_13 m_23 m_33, the
-    # m_type and m_dirty bits in a uint, Private *d: 88 bytes.  Qt 6 stores qreal
-    # m_matrix[3][3] in another order, and no d: Qt 6's library alone keeps the marker
+    # Qt 5's QTransform (88 bytes, see _QT5_PLANAR); Qt 6's (80 bytes) stores its numbers in
+    # another order, and its name does not say which: with Qt 6's library alone, the marker
     "QTransform": _declared(88, "libQt5Gui.so"),
     "QMatrix4x4": _declared(68, *_QT_GUI),  # float m[4][4], int flagBits
     "QQuaternion": _declared(16, *_QT_GUI),  # float wp, xp, yp, zp

@@ -93,7 +93,8 @@ class Registrations:
         >>> registrations = Registrations()
         >>> registrations.register("^MyMatrix$", layout="row-major", scalar="double")
         MatrixType(family='user', scalar='double', shape=(4, 4), layout='row-major', offset=0, \
-kind='matrix', elements=None, members=None, pointer=None, rule=None)
+kind='matrix', elements=None, members=None, pointer=None, rule=None, \
+declared=None)
         >>> registrations.match("MyMatrix", in_catalog=False).pattern
         '^MyMatrix$'
         """

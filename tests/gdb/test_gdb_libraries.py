@@ -115,10 +115,10 @@ CLANG_MARKER = "<matrix: incomplete type: build with -fstandalone-debug>"
 
 
 @pytest.mark.parametrize("name, variable", [("osg", "fworld"), ("2d", "sprite"),
-                                            ("qt", "basis")])
+                                            ("qt", "basis"), ("qt6", "basis")])
 def test_a_type_without_its_body_reads_by_the_catalogs_layout(gdb, name, variable):
-    """clang's default debug info declares osg::Matrixf, sf::Transform and QMatrix3x3 without
-    their bodies; their libraries fix their layouts, so they read at their addresses, and
+    """clang's default debug info declares osg::Matrixf, sf::Transform and QMatrix3x3 (Qt 5
+    and 6) without their bodies; their libraries fix their layouts, so they read at their addresses, and
     the summary says whose layout it took."""
     if libraries.missing(name):
         pytest.skip("%s headers not installed (apt-get install %s)"

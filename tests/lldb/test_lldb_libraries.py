@@ -82,10 +82,10 @@ CATALOG_LAYOUT = " (layout from the catalog)"
 
 
 @pytest.mark.parametrize("name, variable", [("osg", "fworld"), ("2d", "sprite"),
-                                            ("qt", "basis")])
+                                            ("qt", "basis"), ("qt6", "basis")])
 def test_a_type_without_its_body_reads_by_the_catalogs_layout(name, variable):
-    """clang's default debug info declares osg::Matrixf, sf::Transform and QMatrix3x3 without
-    their bodies; their libraries fix their layouts, so they read at their addresses, and
+    """clang's default debug info declares osg::Matrixf, sf::Transform and QMatrix3x3 (Qt 5
+    and 6) without their bodies; their libraries fix their layouts, so they read at their addresses, and
     the summary says whose layout it took."""
     program = _library(name, ("-g", "-O0"))
     size = "script print(lldb.frame.FindVariable('%s').GetByteSize())" % variable
