@@ -58,7 +58,7 @@ class MatrixCommand:
                 result.AppendMessage(commands.family_message(family, verb == "enable"))
             elif verb in ("scan", "diff"):
                 from . import scan
-                text = scan.scan_command(debugger, rest, exe_ctx, _evaluate) if verb == "scan" \
+                text = scan.scan_command(debugger, rest, exe_ctx, _evaluated) if verb == "scan" \
                     else scan.diff_command(rest, exe_ctx, _evaluate)
                 if text is not None:  # None: written already (an interrupted scan)
                     result.AppendMessage(text)
@@ -132,7 +132,22 @@ def _document(expression, value, options):
 
 
 def _evaluate(exe_ctx, expression):
-    """A variable path when it is one (works in core files too), else an expression."""
+    """A variable path when it is one (works in core files too), else an expression.
+
+    ``*p`` where the debug info has p's target type by name only, which LLDB refuses to
+    dereference, is ``p``: the formatters follow the pointer (catalog.declared)."""
+    value = _evaluated(exe_ctx, expression)
+    if expression.startswith("*") and not (value.IsValid() and value.GetError().Success()):
+        pointer = _evaluated(exe_ctx, expression[1:])
+        pointer_type = pointer.GetType()
+        if pointer.IsValid() and pointer_type.IsPointerType() and \
+                not pointer_type.GetPointeeType().IsTypeComplete():
+            return pointer
+    return value
+
+
+def _evaluated(exe_ctx, expression):
+    """``expression``'s value, as it is (``matrix scan`` takes containers, never ``*p``)."""
     frame = exe_ctx.GetFrame()
     if frame.IsValid():
         value = frame.GetValueForVariablePath(expression)

@@ -139,7 +139,7 @@ def test_scan_and_diff_take_the_catalogs_size(declared_types):
     """matrix scan over a pointer to a declared type steps by the catalog's size (64 bytes
     for glm::mat4), not 0; matrix diff reads the same bytes and says so."""
     scan, difference = "matrix scan poses --count 3 --list all", "matrix diff pose moved"
-    run = lldb_harness.run(declared_types, [scan, difference, "matrix pose"])
+    run = lldb_harness.run(declared_types, [scan, difference, "matrix *pose"])
     run.assert_clean()
     lines = run.output(scan)
     assert lines[0].startswith("matrix scan poses: 3 elements of glm::mat4 (float32, "
@@ -154,8 +154,10 @@ def test_scan_and_diff_take_the_catalogs_size(declared_types):
     assert [line for line in lines if line.startswith("  layout:")] == [
         "  layout:      %s: from the catalog (64 bytes): the debug info has the type's name only"
         % name for name in ("pose", "moved")]
+    # LLDB refuses to dereference a pointer to a type it has by name only: `matrix *p` reads
+    # through p
     assert "  summary:     T=(1, 2, 3) R[xyz]=(10°, 20°, 30°) S=(2, 3, 4)" in \
-        run.output("matrix pose")
+        run.output("matrix *pose")
 
 
 CHILDREN = ("script v = lldb.frame.FindVariable('turn'); print([(v.GetChildAtIndex(i).GetName(), "
