@@ -88,7 +88,8 @@ def test_a_partly_optimized_out_matrix(gdb, partly_optimized):
 
 def test_a_type_only_declared_says_so_everywhere(gdb, declared_only):
     """scan, diff, $matrix_* and print give one marker, with the hint for the compiler in
-    the debug info (Symtab.producer), never `element size 0`."""
+    the debug info (Symtab.producer), never `element size 0`; without libosg loaded the
+    catalog's size of OpenSceneGraph's osg::Matrixf is not taken."""
     program, marker = declared_only
     lines, errors = run(gdb, program, ["break stop_here", "run", "up", "print *bones",
                                        "matrix scan bones --count 64",

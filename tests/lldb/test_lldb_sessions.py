@@ -146,7 +146,8 @@ def test_reading_a_location_as_lldb_prints_it():
 
 
 def test_a_type_only_declared_says_so_everywhere(declared_only):
-    """The producer is read from the module's .debug_str (LLDB has no producer API)."""
+    """The producer is read from the module's .debug_str (LLDB has no producer API); without
+    libosg loaded the catalog's size of OpenSceneGraph's osg::Matrixf is not taken."""
     program, marker = declared_only
     commands = ["frame variable bones", "matrix scan bones --count 64", "matrix bones",
                 "matrix diff bones bones"]
