@@ -169,6 +169,17 @@ def test_pointed_to_types_the_debug_info_declares_read_by_the_catalogs_layout(
     assert not NO_TRACEBACK.search(errors)
 
 
+def test_a_declared_value_with_no_address_says_so(gdb, declared_types):
+    """A convenience variable holds a copy of a value of a type the debug info has by name
+    only: GDB copied its 0 bytes and gives it no address, so there is nothing to read."""
+    lines, errors = run(gdb, declared_types, STOP + ["set $copy = *pose", "print $copy",
+                                                     "print $matrix_finite($copy)"])
+    assert not NO_TRACEBACK.search(errors), errors
+    assert history(lines) == {1: "<matrix: value not in memory, and the debug info has "
+                                 "glm::mat<4, 4, float, glm::packed_highp> by name only>",
+                              2: "0"}
+
+
 def test_scan_diff_and_functions_take_the_catalogs_size(gdb, declared_types):
     """matrix scan over a pointer to a declared type steps by the catalog's size (64 bytes
     for glm::mat4), not 0; matrix diff and $matrix_* read the same bytes."""
