@@ -225,12 +225,13 @@ matrix load FILE
     directory (GDB: auto-load safe-path; LLDB: target.load-cwd-lldbinit), as is
     the file named by $MATRIX_TYPES_FILE.
 matrix scan EXPR [--field MEMBER] [--count N] [--list KIND] [--limit K]
-            [--layout L] [--json]
+            [--layout L] [--json [--sample N]]
     Every matrix of an array, std::array, std::vector or pointer (--count N):
     counts per kind and flag, the first K of each anomaly, ranges; --list KIND
     lists every element of a kind or flag, --layout L reads plain arrays in L;
     --json prints JSON Lines: a header, every element by chunks, a summary
-    (schema/matrix-scan.schema.json).
+    (schema/matrix-scan.schema.json); --sample N: the chunks give the parts
+    of every k-th element (at most N) and of every anomaly.
 matrix diff EXPR_A EXPR_B
     The transform taking A to B, as B*A^-1 and A^-1*B.
 matrix disable FAMILY / matrix enable FAMILY

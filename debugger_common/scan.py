@@ -27,7 +27,7 @@ import math
 import struct
 import time
 
-from matrix_decompose.batch import FLAG_BITS, FLAGS, classify, decompose_batch, numpy_or_reason
+from matrix_decompose.batch import FLAGS, classify, decompose_batch, numpy_or_reason
 from matrix_decompose.document import json_ready
 from matrix_decompose.decomposition import AFFINE, DEGENERATE, NON_FINITE, PROJECTIVE
 from matrix_decompose.formatting import degree_sign, summary, triple
@@ -37,6 +37,7 @@ from . import catalog
 from .catalog import array_layout
 from .commands import UsageError, option_value
 from .readout import ascii_output, decompose_data, error_text, marker, unpack
+from .scan_records import ChunkRecords, flag_names
 
 CHUNK_BYTES = 64 * 1024 * 1024  # the largest single read
 CHUNK_ELEMENTS = 16384          # elements per chunk: numpy's temporaries, progress, Ctrl-C
@@ -161,8 +162,7 @@ class Scan:
         self.engine = None   # "numpy 1.24.2" when the numpy path ran
         self.layout = None   # the layout the elements were read in
         self.plain = False   # plain arrays: the layout was decided from their numbers
-        self.records = None  # --json: [element record] of the chunk in hand (else None)
-        self.has_translation = True  # False for 3x3 elements: records say null
+        self.records = None  # --json: the ChunkRecords of the chunk in hand (else None)
         self.float32 = False  # float32 elements: records' numbers rounded to float32
 
     def record(self, index, kind, flag_names, parts):
@@ -171,14 +171,7 @@ class Scan:
         if self.records is not None:
             if parts is not None and self.float32:
                 parts = [_as_float32(value) for value in parts[:6]]
-            self.append_record(index, kind, flag_names, parts)
-
-    def append_record(self, index, kind, flag_names, parts):
-        """``record`` of ``parts`` already to the data's precision."""
-        self.records.append({
-            "index": index, "kind": kind, "flags": list(flag_names),
-            "translation": list(parts[:3]) if parts and self.has_translation else None,
-            "scale": list(parts[3:6]) if parts else None})
+            self.records.single(index, kind, flag_names, parts)
 
     def add(self, index, kind, flag_names, parts, text_of):
         """One element; ``text_of()`` gives its summary, asked only when it is shown."""
@@ -230,7 +223,7 @@ class Scan:
     def restore(self, saved):
         """Back to a checkpoint: a chunk that Ctrl-C cut short is not counted at all."""
         if self.records is not None:
-            del self.records[:]
+            self.records.clear()
         (self.kinds, self.flags, lengths, listed, self.low, self.high, self.done,
          self.unlisted) = saved
         for name, length in lengths.items():
@@ -252,7 +245,7 @@ class Scan:
 
 def scan(matrix_type, read, address, count, stride, settings, limit=5, listed=None,
          layout=None, use_numpy=True, progress=None, interrupted=None, clock=time.monotonic,
-         on_chunk=None):
+         on_chunk=None, sample=None):
     """Scan ``count`` matrices of ``matrix_type``, the first at ``address``, ``stride`` apart.
 
     ``read(address, size)`` returns bytes or raises (unreadable memory);
@@ -260,14 +253,16 @@ def scan(matrix_type, read, address, count, stride, settings, limit=5, listed=No
     chunks, ends the scan keeping what was scanned; so does Lost from it (the
     session is gone), whose message the report gives.  ``layout`` is the
     layout of plain arrays (None: the first element that fits decides).
-    ``on_chunk(result, records)``, when given, gets each chunk's element records (at most
-    CHUNK_ELEMENTS, in index order) once the chunk is counted (``matrix scan --json``).
+    ``on_chunk(result, columns)``, when given, gets each chunk's element records (at most
+    CHUNK_ELEMENTS, ``ChunkRecords.columns``) once the chunk is counted (``matrix scan
+    --json``); ``sample`` N: the records give the parts of every k-th element only, the
+    smallest k that leaves at most N (and still every anomaly's).
     Raises Garbage for a container that cannot be one.  Returns a Scan.
     """
     check_container(address, count, stride)
     numpy, reason = numpy_or_reason() if use_numpy else (None, "switched off")
     result = _new_scan(matrix_type, count, limit, listed, settings, numpy, reason,
-                       on_chunk is not None)
+                       on_chunk is not None, sample_step(count, sample))
     span = matrix_type.bytes_needed
     per_chunk = max(1, min(CHUNK_ELEMENTS, (CHUNK_BYTES - span) // stride + 1))
     started = last_report = clock()
@@ -310,13 +305,17 @@ def scan(matrix_type, read, address, count, stride, settings, limit=5, listed=No
     return result
 
 
-def _new_scan(matrix_type, count, limit, listed, settings, numpy, reason, with_records):
+def sample_step(count, sample):
+    """The step k of a sample of at most ``sample`` of ``count`` elements (1: all of them)."""
+    return max(1, -(-count // sample)) if sample else 1
+
+
+def _new_scan(matrix_type, count, limit, listed, settings, numpy, reason, with_records, step):
     """The empty Scan, with the engine it will use said (and where its records go)."""
     result = Scan(count, limit, listed, settings.precision, ascii_output(settings))
     if with_records:
-        result.records = []
-        result.has_translation = matrix_type.kind != catalog.MATRIX or \
-            matrix_type.shape != (3, 3)
+        result.records = ChunkRecords(step, matrix_type.kind != catalog.MATRIX or
+                                      matrix_type.shape != (3, 3))
         result.float32 = matrix_type.scalar == "float"
     if numpy is not None:
         result.engine = "numpy " + numpy.__version__
@@ -363,12 +362,9 @@ def _as_float32(value):
 def _hand_over(result, on_chunk):
     """Give the chunk's records, in index order, to ``on_chunk``; start the next chunk's."""
     if on_chunk is not None and result.records:
-        records, result.records = sorted(result.records, key=_index_of), []
-        on_chunk(result, records)
-
-
-def _index_of(record):
-    return record["index"]
+        columns = result.records.columns()
+        result.records.clear()
+        on_chunk(result, columns)
 
 
 def _read(read, address, size):
@@ -486,7 +482,7 @@ def _chunk(result, matrix_type, state, settings, numpy, first, n, data, stride):
             scalar_element(position)
             continue
         bits = int(flags[position])
-        result.add_flags(first + position, [name for name in FLAGS if bits & FLAG_BITS[name]],
+        result.add_flags(first + position, flag_names(bits),
                          lambda position=position: summary(scalar(position), settings.precision,
                                                            ascii_output(settings)))
 
@@ -500,14 +496,7 @@ def _sure_records(np, result, batch, first):
         with np.errstate(over="ignore"):
             rounded = parts.astype(np.float32).astype(np.float64)
         parts = np.where(np.isfinite(rounded), rounded, parts)  # beyond float32: unrounded
-    translations, scales = parts[:3].T.tolist(), parts[3:].T.tolist()
-    names = {}
-    for position, bits, translation, scale in zip(positions.tolist(),
-                                                  batch.flags[positions].tolist(),
-                                                  translations, scales):
-        if bits not in names:
-            names[bits] = [name for name in FLAGS if bits & FLAG_BITS[name]]
-        result.append_record(first + position, AFFINE, names[bits], translation + scale)
+    result.records.block(np, positions + first, parts, batch.flags[positions])
 
 
 def _numpy_values(np, data, n, stride, offsets, scalar):
@@ -573,7 +562,7 @@ def report(result, description, expression, order):
 
 # -- matrix scan --json: schema/matrix-scan.schema.json -----------------------------------
 
-SCAN_SCHEMA = "matrix-scan/1"
+SCAN_SCHEMA = "matrix-scan/2"
 
 
 def json_line(found):
@@ -606,15 +595,15 @@ class JsonLines:
             self.write(json_line({
                 "schema": SCAN_SCHEMA, "line": "header", "expression": self.expression,
                 "description": self.description, "total": result.total,
+                "step": result.records.step if result.records is not None else 1,
                 "engine": result.engine, "notes": result.notes + self.notes}))
 
-    def chunk(self, result, records):
+    def chunk(self, result, columns):
+        """One chunk line of ``columns`` (``ChunkRecords.columns``)."""
         self._start(result)
-        self.write(json_line({
-            "schema": SCAN_SCHEMA, "line": "chunk", "first": records[0]["index"],
-            "count": len(records), "done": result.done, "total": result.total,
-            "progress": result.done / result.total if result.total else 1.0,
-            "elements": records}))
+        self.write(json_line(dict(
+            columns, schema=SCAN_SCHEMA, line="chunk", done=result.done, total=result.total,
+            progress=result.done / result.total if result.total else 1.0)))
 
     def finish(self, result, order):
         self._start(result)
@@ -685,15 +674,15 @@ def count_nonfinite(matrix_type, read, address, count, stride):
 
 
 SCAN_USAGE = ("usage: matrix scan EXPR [--field MEMBER] [--count N] [--list KIND] [--limit K] "
-              "[--layout L] [--json]")
+              "[--layout L] [--json [--sample N]]")
 
 
 def parse_scan_command(text):
-    """``EXPR [--field MEMBER] [--count N] [--list KIND] [--limit K] [--layout L] [--json]``
-    -> (expression, {"field", "count", "list", "limit", "layout", "json"}); UsageError with
-    the reason."""
+    """``EXPR [--field MEMBER] [--count N] [--list KIND] [--limit K] [--layout L] [--json
+    [--sample N]]`` -> (expression, {"field", "count", "list", "limit", "layout", "json",
+    "sample"}); UsageError with the reason."""
     options = {"field": None, "count": None, "list": None, "limit": 5, "layout": None,
-               "json": False}
+               "json": False, "sample": None}
     words, expression = text.split(), []
     while words:
         word = words.pop(0)
@@ -707,13 +696,13 @@ def parse_scan_command(text):
         if name not in options:
             raise UsageError("unknown option --%s; %s" % (name, SCAN_USAGE))
         value = option_value(name, value, words, SCAN_USAGE)
-        if name in ("count", "limit"):
+        if name in ("count", "limit", "sample"):
             try:
                 number = int(value, 0)
             except ValueError:
                 raise UsageError("--%s needs a number, got %r" % (name, value)) from None
-            if number < 0:
-                raise UsageError("--%s must be >= 0, got %d" % (name, number))
+            if number < (1 if name == "sample" else 0):
+                raise UsageError("--%s must be >= %d, got %d" % (name, name == "sample", number))
             value = number
         elif name == "list" and value not in LIST_CHOICES:
             raise UsageError("--list takes one of %s, got %r" % (", ".join(LIST_CHOICES), value))
@@ -725,6 +714,9 @@ def parse_scan_command(text):
         options[name] = value
     if not expression:
         raise UsageError(SCAN_USAGE)
+    if options["sample"] is not None and not options["json"]:
+        raise UsageError("--sample N goes with --json (the text report counts every element "
+                         "anyway); %s" % SCAN_USAGE)
     return " ".join(expression), options
 
 

@@ -102,7 +102,8 @@ def _scan_elements(container, matrix_type, offset, options, lines=None):
                        container.count, container.stride, SETTINGS, limit=options["limit"],
                        listed=options["list"], layout=options["layout"],
                        progress=_progress if lines is None else None,  # --json: its own
-                       on_chunk=None if lines is None else lines.chunk)
+                       on_chunk=None if lines is None else lines.chunk,
+                       sample=options["sample"])
     if lines is not None:
         lines.finish(result, SETTINGS.order)
     result.notes.append(reader_line(container.read_is_process))
@@ -140,14 +141,16 @@ class ScanCommand(gdb.Command):
     """Scan an array or vector of matrices: counts per kind and flag, the first anomalies, ranges.
 
 Usage: matrix scan EXPR [--field MEMBER] [--count N] [--list KIND] [--limit K] [--layout L]
-                       [--json]
+                       [--json [--sample N]]
 EXPR: a C array, std::array, std::vector (libstdc++ or libc++), *p@N, or a
 pointer with --count N.  --field MEMBER scans the matrix member of each struct
 element; --limit K shows the first K (default 5) of each anomaly; --list KIND
 lists every element of a kind or flag (affine degenerate projective non-finite
 unreadable perspective mirrored sheared non-uniform-scale gimbal-lock all);
 --layout column-major|row-major reads plain float[16] arrays in that layout;
---json prints JSON Lines (a header, every element by chunks, a summary).
+--json prints JSON Lines (a header, every element by chunks, a summary);
+--sample N: the chunks give the parts of every k-th element (at most N) and of
+every anomaly.
 Uses numpy when the debugger's Python has it; Ctrl-C stops and keeps the counts."""
 
     def __init__(self):

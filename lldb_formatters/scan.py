@@ -246,7 +246,8 @@ def _scan(debugger, exe_ctx, container, matrix_type, offset, options, expression
                        layout=options["layout"],
                        progress=_progress if json_lines is None else None,  # --json: its own
                        interrupted=interrupted,
-                       on_chunk=None if json_lines is None else json_lines.chunk)
+                       on_chunk=None if json_lines is None else json_lines.chunk,
+                       sample=options["sample"])
     if json_lines is not None:
         json_lines.finish(result, SETTINGS.order)
     result.notes.append(reader)

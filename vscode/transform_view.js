@@ -13,7 +13,8 @@ const crypto = require('crypto');
 const vscode = require('vscode');
 
 const VIEW_TYPE = 'matrixPrinters.transformView';
-// a scan of more elements is sampled: the view draws at most this many points
+// a scan of more elements is sampled (every k-th element, and every anomaly): the view draws
+// about this many points
 const MAX_POINTS = 200000;
 
 // How each adapter runs a debugger command from the `repl` context.
@@ -86,6 +87,7 @@ function documentsIn(text) {
 // Run one `matrix ...` command; {documents} or {line} (what to say instead of a picture).
 async function runCommand(session, frameId, text, ms) {
     let result;
+    const asked = Date.now();
     try {
         const body = await withTimeout(session.customRequest('evaluate', {
             expression: commandLine(session, text), context: 'repl', frameId }), ms,
@@ -95,9 +97,11 @@ async function runCommand(session, frameId, text, ms) {
         const message = String(error && error.message || error);
         return { line: UNKNOWN_COMMAND.test(message) ? NO_PRINTERS : message.split('\n')[0] };
     }
+    const answered = Date.now();
     const documents = documentsIn(result);
     if (documents) {
-        return { documents };
+        return { documents, evaluateMs: answered - asked, parseMs: Date.now() - answered,
+                 bytes: result.length };
     }
     if (UNKNOWN_COMMAND.test(result)) {
         return { line: NO_PRINTERS };
@@ -113,44 +117,58 @@ function focusedFrame(session) {
     return undefined;
 }
 
-// How many elements a Variables row says its container holds, when it says ("std::vector of
-// length 1000000", "size=1000000", or the adapter's count of indexed children).
-function lengthOf(variable) {
-    if (variable && Number.isInteger(variable.indexedVariables) && variable.indexedVariables > 0) {
-        return variable.indexedVariables;
-    }
-    const found = /\b(?:length|size)[ =](\d+)/.exec(variable && variable.value || '');
-    return found ? Number(found[1]) : null;
-}
-
-// A scan's JSON Lines, in the few flat arrays the view draws from: a webview message of 100 000
-// element objects would take longer to pass than to draw.  An anomaly: any kind but affine,
-// or any flag.
+// A scan's JSON Lines (matrix-scan/2), in the few flat arrays the view draws from: a point
+// for each element in the chunks' translations (every step-th element) and for each anomaly
+// (any kind but affine, any flag) wherever it is; an anomaly with no translation to draw is
+// "unplaced".
 function compactScan(documents) {
     const out = { header: null, summary: null, marker: null, positions: [], indices: [],
-                  anomalies: [], unplaced: [] };
+                  anomalies: [], unplaced: [], step: 1 };
+    const place = (index, t, anomaly) => {
+        if (!Array.isArray(t) || !t.every((v) => typeof v === 'number')) {
+            if (anomaly) {
+                out.unplaced.push(index);
+            }
+            return;
+        }
+        out.positions.push(t[0], t[1], t.length > 2 ? t[2] : 0);
+        out.indices.push(index);
+        if (anomaly) {
+            out.anomalies.push(out.indices.length - 1);
+        }
+    };
     for (const line of documents) {
         if (line.line !== 'chunk') {
             out[line.line] = line;
             continue;
         }
-        for (const element of line.elements) {
-            const t = element.translation;
-            const anomaly = element.kind !== 'affine' || element.flags.length > 0;
-            if (!t || !t.every((v) => typeof v === 'number')) {
-                if (anomaly) {
-                    out.unplaced.push(element.index);
-                }
-                continue;
+        const step = line.step || 1;
+        out.step = step;
+        const start = Math.ceil(line.first / step) * step;
+        const anomalies = new Map(line.anomalies.map((anomaly) => [anomaly.index, anomaly]));
+        const t = line.translations || [];
+        for (let at = 0; at < t.length; at += 3) {
+            const index = start + (at / 3) * step;
+            if (!anomalies.has(index)) {
+                place(index, [t[at], t[at + 1], t[at + 2]], false);
             }
-            out.positions.push(t[0], t[1], t.length > 2 ? t[2] : 0);
-            out.indices.push(element.index);
-            if (anomaly) {
-                out.anomalies.push(out.indices.length - 1);
-            }
+        }
+        for (const anomaly of line.anomalies) {
+            place(anomaly.index, anomaly.translation, true);
         }
     }
     return out;
+}
+
+// The note of a sampled scan: what the points are of.
+function sampledNote(scan) {
+    if (!scan.header || scan.step <= 1) {
+        return null;
+    }
+    return 'a sample of ' + scan.header.total + ' elements: one in every ' + scan.step + ' (' +
+        (scan.indices.length - scan.anomalies.length) + ' points) and all ' +
+        (scan.anomalies.length + scan.unplaced.length) + ' anomalies; the counts are of all ' +
+        scan.header.total;
 }
 
 function isNotMatrix(documents) {
@@ -164,7 +182,7 @@ class TransformView {
         this.extensionUri = extensionUri;
         this.panel = null;
         this.ready = null;
-        this.target = null;  // {session, expression, scan, length}
+        this.target = null;  // {session, expression, scan}
         this.pending = 0;
     }
 
@@ -229,15 +247,14 @@ class TransformView {
         return this.post({ type: 'line', text: line });
     }
 
-    // Show EXPRESSION of SESSION; it is read again at each stop.  VARIABLE: the Variables
-    // row it came from, if any (it tells a container's length).
-    async show(session, expression, variable) {
+    // Show EXPRESSION of SESSION; it is read again at each stop.
+    async show(session, expression) {
         this.open();
         if (!session) {
             await this.say('No debug session: start one, stop, and show an expression.');
             return;
         }
-        this.target = { session, expression, scan: null, length: lengthOf(variable) };
+        this.target = { session, expression, scan: null };
         await this.refresh(true, Date.now());
     }
 
@@ -248,6 +265,8 @@ class TransformView {
         }
         const ticket = ++this.pending;
         const frameId = focusedFrame(target.session);
+        this.post({ type: 'busy', text: 'reading ' + target.expression + '…' })
+            .catch(() => undefined);
         let answer = null;
         if (target.scan !== true) {
             answer = await runCommand(target.session, frameId,
@@ -271,25 +290,22 @@ class TransformView {
             await this.say(answer.line);
             return;
         }
+        const parsed = Date.now();
+        const reading = target.scan ? compactScan(answer.documents) : answer.documents[0];
         await this.post({ type: target.scan ? 'scan' : 'matrix', expression: target.expression,
-                          reading: target.scan ? compactScan(answer.documents) : answer.documents[0],
-                          sampled: target.scan ? answer.sampled : null, fresh, stoppedAt,
-                          fetchMs: Date.now() - stoppedAt, sentAt: Date.now() });
+                          reading, sampled: target.scan ? sampledNote(reading) : null, fresh,
+                          stoppedAt, fetchMs: Date.now() - stoppedAt,
+                          stages: { evaluateMs: answer.evaluateMs, bytes: answer.bytes,
+                                    parseMs: answer.parseMs + Date.now() - parsed },
+                          sentAt: Date.now() });
     }
 
-    // A scan of the container's first MAX_POINTS elements (all of them, mostly): more would
-    // be more than a webview draws, and a JSON document of hundreds of megabytes.
-    async scan(target, frameId) {
-        const answer = await runCommand(target.session, frameId, 'matrix scan ' +
-            target.expression + ' --count ' + MAX_POINTS + ' --json', timeoutMs());
-        const header = (answer.documents || []).find((line) => line.line === 'header');
-        const whole = target.length !== null && target.length <= MAX_POINTS;
-        if (header && header.total >= MAX_POINTS && !whole) {
-            answer.sampled = 'showing the first ' + MAX_POINTS + ' elements of ' +
-                (target.length ? target.length : 'a container that may hold more') +
-                ': the view draws at most ' + MAX_POINTS + ', and the counts are of those';
-        }
-        return answer;
+    // A scan of every element, whose records give every k-th element's translation (about
+    // MAX_POINTS of them) and every anomaly's: more points would be more than a webview
+    // draws, and a document of hundreds of megabytes.  The counts are of all elements.
+    scan(target, frameId) {
+        return runCommand(target.session, frameId, 'matrix scan ' + target.expression +
+                          ' --sample ' + MAX_POINTS + ' --json', timeoutMs());
     }
 
     // The webview asks for one element of the scanned array (a click on its point).
@@ -343,8 +359,7 @@ function register(context) {
                 prompt: 'Expression to show in the Transform View (a matrix, or an array of them)' });
         }
         if (expression) {
-            await view.show(vscode.debug.activeDebugSession, expression.trim(),
-                            argument && argument.variable);
+            await view.show(vscode.debug.activeDebugSession, expression.trim());
         }
     };
     context.subscriptions.push(
@@ -359,5 +374,5 @@ function register(context) {
     return view;
 }
 
-module.exports = { register, commandLine, compactScan, documentsIn, expressionOf, lengthOf,
-                   runCommand, COMMAND_PREFIX, NO_PRINTERS };
+module.exports = { register, commandLine, compactScan, documentsIn, expressionOf, runCommand,
+                   sampledNote, COMMAND_PREFIX, NO_PRINTERS };

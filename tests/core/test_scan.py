@@ -12,6 +12,7 @@ ranges -- is the same with and without numpy.
 import math
 import os
 import struct
+import sys
 import zlib
 
 import pytest
@@ -25,6 +26,9 @@ from matrix_decompose.decomposition import PRECISIONS, decompose
 from debugger_common.settings import Settings
 
 import builders
+
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+import scan_json  # noqa: E402  (tests/scan_json.py)
 
 np = pytest.importorskip("numpy")
 
@@ -362,12 +366,14 @@ def test_canonical_map_follows_the_layouts():
 def test_scan_arguments():
     assert scan.parse_scan_command("nodes --field local --limit=3 --list mirrored") == (
         "nodes", {"field": "local", "count": None, "list": "mirrored", "limit": 3,
-                  "layout": None, "json": False})
+                  "layout": None, "json": False, "sample": None})
     assert scan.parse_scan_command("nodes --json --limit 2")[1]["json"] is True
+    assert scan.parse_scan_command("nodes --json --sample 100")[1]["sample"] == 100
     assert scan.parse_scan_command("*p @ 4 --count 0x10")[1]["count"] == 16
     for bad, reason in (("", "usage"), ("v --list wobbly", "--list takes one of"),
                         ("v --count", "needs a value"), ("v --limit -1", ">= 0"),
-                        ("v --colour red", "unknown option --colour")):
+                        ("v --colour red", "unknown option --colour"),
+                        ("v --json --sample 0", ">= 1"), ("v --sample 5", "goes with --json")):
         with pytest.raises(UsageError, match=reason):
             scan.parse_scan_command(bad)
 
@@ -497,8 +503,9 @@ def test_json_lines_give_every_element_once_by_chunks(use_numpy, monkeypatch):
     assert [line["line"] for line in parsed[:1] + parsed[-1:]] == ["header", "summary"]
     chunks = parsed[1:-1]
     assert {line["line"] for line in chunks} == {"chunk"}
-    assert all(0 < line["count"] == len(line["elements"]) <= 300 for line in chunks)
-    elements = [element for line in chunks for element in line["elements"]]
+    assert all(0 < line["count"] <= 300 and len(line["translations"]) ==
+               len(line["scales"]) == 3 * line["count"] for line in chunks)
+    elements = scan_json.json_elements(chunks)
     assert [element["index"] for element in elements] == list(range(1000))
     assert [line["progress"] for line in chunks] == sorted(line["progress"] for line in chunks)
     assert chunks[-1]["progress"] == 1.0 and chunks[-1]["done"] == 1000
@@ -516,6 +523,10 @@ def test_json_lines_give_every_element_once_by_chunks(use_numpy, monkeypatch):
             assert element["scale"] == pytest.approx([1.0, 1.0, 1.0], rel=1e-6)
         if element["kind"] in ("non-finite", "unreadable", "projective"):
             assert element["translation"] is None and element["scale"] is None
+    for line in chunks:  # an anomaly's parts are in the flat arrays too
+        for anomaly in line["anomalies"]:
+            at = 3 * (anomaly["index"] - line["first"])
+            assert line["translations"][at:at + 3] == (anomaly["translation"] or [None] * 3)
     summary = parsed[-1]
     assert summary["kinds"] == result.kinds and summary["flags"] == result.flags
     assert summary["complete"] and summary["done"] == 1000 and not summary["interrupted"]
@@ -544,11 +555,36 @@ def test_json_lines_of_an_interrupted_scan_cover_what_it_counted(monkeypatch):
         return real(*arguments)
     monkeypatch.setattr(scan, "summary", summary)
     result, parsed, _ = _json_scan(memory, matrix_type, 1000, 64, False)
-    elements = [element for line in parsed if line["line"] == "chunk"
-                for element in line["elements"]]
+    elements = scan_json.json_elements(parsed)
     assert [element["index"] for element in elements] == list(range(300)) == \
         list(range(result.done))
     assert parsed[-1]["interrupted"] and not parsed[-1]["complete"]
+
+
+@pytest.mark.parametrize("use_numpy", [True, False], ids=["numpy", "pure"])
+def test_a_sampled_scan_gives_every_kth_element_and_every_anomaly(use_numpy, monkeypatch):
+    matrix_type, values = _planted()
+    memory = _memory(values, matrix_type, 64)
+    monkeypatch.setattr(scan, "CHUNK_ELEMENTS", 300)
+    result, parsed, _ = _json_scan(memory, matrix_type, 1000, 64, use_numpy, sample=150)
+    step = 7  # the smallest k with ceil(1000 / k) <= 150
+    assert parsed[0]["step"] == step and {line["step"] for line in parsed[1:-1]} == {step}
+    elements = scan_json.json_elements(parsed)
+    assert [element["index"] for element in elements] == list(range(1000))
+    kept = [e for e in elements if e["kind"] == "affine" and not e["flags"] and
+            "sampled out" not in e]
+    assert [e["index"] for e in kept] == [i for i in range(0, 1000, step)
+                                          if i not in (123, 400, 401, 777, 900)]
+    for element in kept:
+        i = element["index"]
+        assert element["translation"] == pytest.approx([i, 2.0 * i, -i], rel=1e-6, abs=1e-6)
+    anomalies = {e["index"]: e for line in parsed[1:-1] for e in line["anomalies"]}
+    assert sorted(anomalies) == [17, 123, 400, 401, 777, 900]  # on the grid or not
+    assert anomalies[401]["translation"] == [0.0, 0.0, 0.0] and "sheared" in \
+        anomalies[401]["flags"]
+    assert sum(len(line["translations"]) for line in parsed[1:-1]) == 3 * len(range(0, 1000,
+                                                                                 step))
+    assert parsed[-1]["kinds"] == result.kinds and result.done == 1000  # every one counted
 
 
 def test_numpy_and_pure_json_lines_agree(monkeypatch):
@@ -556,8 +592,8 @@ def test_numpy_and_pure_json_lines_agree(monkeypatch):
     memory = _memory(values, matrix_type, 64)
     _, fast, _ = _json_scan(memory, matrix_type, 1000, 64, True)
     _, slow, _ = _json_scan(memory, matrix_type, 1000, 64, False)
-    fast_elements = [e for line in fast[1:-1] for e in line["elements"]]
-    slow_elements = [e for line in slow[1:-1] for e in line["elements"]]
+    fast_elements = scan_json.json_elements(fast)
+    slow_elements = scan_json.json_elements(slow)
     for one, other in zip(fast_elements, slow_elements):
         assert (one["index"], one["kind"], one["flags"]) == \
             (other["index"], other["kind"], other["flags"])

@@ -22,6 +22,7 @@ sys.path[:0] = [TESTS, os.path.join(TESTS, "gdb"), os.path.join(TESTS, "lldb")]
 
 import gdb_harness  # noqa: E402
 import lldb_harness  # noqa: E402
+import scan_json  # noqa: E402
 import support  # noqa: E402
 
 jsonschema = pytest.importorskip("jsonschema", reason="jsonschema not installed "
@@ -223,7 +224,7 @@ def test_what_has_no_reading_is_a_marker_document(debugger):
 def test_a_scan_gives_every_element_as_built(debugger):
     lines, oracle = _printed(debugger)[1]["crowd"], _oracle()["built"]["crowd"]
     assert [line["line"] for line in lines] == ["header", "chunk", "summary"]
-    elements = lines[1]["elements"]
+    elements = scan_json.json_elements(lines)
     assert [element["index"] for element in elements] == list(range(oracle["count"]))
     for element in elements:
         i = element["index"]

@@ -9,17 +9,21 @@ test (test_view.py) shows all of it in the browser.
 import json
 import os
 import subprocess
+import sys
 
 import pytest
 
 import vscode_harness
+
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+import scan_json  # noqa: E402  (tests/scan_json.py)
 
 VIEW = os.path.join(vscode_harness.ROOT, "vscode", "transform_view.js")
 TRIO = os.path.join(vscode_harness.ROOT, "schema", "examples", "scan-trio.jsonl")
 
 _RUN = r"""
 const Module = require('module');
-const [file, consoleMode, trio] = process.argv.slice(1);
+const [file, consoleMode, trio, sampled] = process.argv.slice(1);
 const vscode = { workspace: { getConfiguration: (section) => ({ get: (key, fallback) =>
     section === 'lldb' && key === 'consoleMode' && consoleMode ? consoleMode : fallback }) } };
 const load = Module._load;
@@ -46,20 +50,39 @@ Promise.all([
     jsonLines: view.documentsIn('{"a": 1}\n{"b": 2}\n'),
     none: view.documentsIn('error: no such variable'),
     trio: view.compactScan(view.documentsIn(fs.readFileSync(trio, 'utf8'))),
+    sampled: (() => {
+        const scan = view.compactScan(view.documentsIn(sampled));
+        return Object.assign(scan, { note: view.sampledNote(scan) });
+    })(),
     expressions: [view.expressionOf({ variable: { name: 'm', evaluateName: 'scene.m' } }),
                   view.expressionOf({ variable: { name: 'm' } }),
                   view.expressionOf('nodes[2].local'), view.expressionOf(undefined)],
-    lengths: [view.lengthOf({ value: 'std::vector of length 1000000, capacity 1000000' }),
-              view.lengthOf({ value: 'size=12' }), view.lengthOf({ indexedVariables: 7 }),
-              view.lengthOf({ value: 'T=(1, 2, 3)' }), view.lengthOf(undefined)],
 })));
 """
+
+
+# a sampled scan of 23 elements, one in every 5 (0, 5, 10, 15, 20) in two chunks: element 7
+# mirrored (off the grid), 10 non-finite (on it), 12 unreadable; 3x3 translations would be null
+SAMPLED = "\n".join(json.dumps(line) for line in [
+    {"schema": "matrix-scan/2", "line": "header", "expression": "v", "description": "d",
+     "total": 23, "step": 5, "engine": None, "notes": []},
+    {"schema": "matrix-scan/2", "line": "chunk", "first": 0, "count": 12, "done": 12,
+     "total": 23, "progress": 12 / 23, "step": 5,
+     "translations": [0, 0, 0, 5, 0, 0, None, None, None], "scales": [1] * 6 + [None] * 3,
+     "anomalies": [{"index": 7, "kind": "affine", "flags": ["mirrored"],
+                    "translation": [7, 1, 0], "scale": [1, 1, -1]},
+                   {"index": 10, "kind": "non-finite", "flags": [], "translation": None,
+                    "scale": None}]},
+    {"schema": "matrix-scan/2", "line": "chunk", "first": 12, "count": 11, "done": 23,
+     "total": 23, "progress": 1.0, "step": 5, "translations": [15, 0, 0, 20, 0, 0],
+     "scales": [1] * 6, "anomalies": [{"index": 12, "kind": "unreadable", "flags": [],
+                                       "translation": None, "scale": None}]}]) + "\n"
 
 
 def _run(console_mode=""):
     if not os.path.exists(vscode_harness.NODE):
         pytest.skip("node 24 not installed: run %s" % vscode_harness.SETUP_HINT)
-    done = subprocess.run([vscode_harness.NODE, "-e", _RUN, VIEW, console_mode, TRIO],
+    done = subprocess.run([vscode_harness.NODE, "-e", _RUN, VIEW, console_mode, TRIO, SAMPLED],
                           capture_output=True, text=True, timeout=60, check=True)
     return json.loads(done.stdout)
 
@@ -82,22 +105,36 @@ def test_documents_are_read_out_of_the_commands_output():
 def test_a_scan_becomes_points_and_anomalies():
     with open(TRIO, encoding="utf-8") as handle:
         lines = [json.loads(line) for line in handle if line.strip()]
-    elements = [e for line in lines if line["line"] == "chunk" for e in line["elements"]]
+    elements = scan_json.json_elements(lines)
     placed = [e for e in elements if e["translation"] is not None]
     trio = _run()["trio"]
-    assert trio["indices"] == [e["index"] for e in placed]
-    assert trio["positions"] == [v for e in placed for v in e["translation"]]
+    assert sorted(trio["indices"]) == [e["index"] for e in placed]
+    assert {trio["indices"][k]: trio["positions"][3 * k:3 * k + 3]
+            for k in range(len(trio["indices"]))} == {e["index"]: e["translation"]
+                                                        for e in placed}
     # every element with a flag or a kind other than affine is an anomaly
     assert [trio["indices"][at] for at in trio["anomalies"]] == [
         e["index"] for e in placed if e["kind"] != "affine" or e["flags"]]
     assert trio["unplaced"] == [e["index"] for e in elements if e["translation"] is None]
     assert trio["header"]["total"] == len(elements) and trio["summary"]["complete"]
+    assert trio["step"] == 1
 
 
-def test_the_expression_and_length_of_a_context_menu_row():
+def test_a_sampled_scan_draws_every_kth_element_and_every_anomaly():
+    sampled = _run()["sampled"]
+    points = {sampled["indices"][k]: sampled["positions"][3 * k:3 * k + 3]
+              for k in range(len(sampled["indices"]))}
+    assert points == {0: [0, 0, 0], 5: [5, 0, 0], 7: [7, 1, 0], 15: [15, 0, 0],
+                      20: [20, 0, 0]}
+    assert [sampled["indices"][at] for at in sampled["anomalies"]] == [7]
+    assert sorted(sampled["unplaced"]) == [10, 12]
+    assert sampled["note"] == ("a sample of 23 elements: one in every 5 (4 points) and all 3 "
+                               "anomalies; the counts are of all 23")
+
+
+def test_the_expression_of_a_context_menu_row():
     out = _run()
     assert out["expressions"] == ["scene.m", "m", "nodes[2].local", None]
-    assert out["lengths"] == [1000000, 12, 7, None, None]
 
 
 def test_a_failed_command_is_one_line():

@@ -26,7 +26,7 @@ picture.appendChild(legend);
 const state = { mode: 'none', updates: 0, ghost: false, mirrored: false, points: 0,
                 highlighted: [], picked: null, line: '', summary: '', kind: null,
                 lastDrawMs: null, lastStopToDrawnMs: null, fetchMs: null, transferMs: null,
-                sampled: null, frustum: null, webgl: false };
+                stages: null, busy: null, sampled: null, frustum: null, webgl: false };
 
 let renderer = null;
 try {
@@ -424,6 +424,8 @@ function showReading(message) {
 function finish(message, started, receivedAt = Date.now()) {
     draw();
     state.updates += 1;
+    state.busy = null;
+    state.stages = message.stages || null;
     state.fetchMs = message.fetchMs === undefined ? null : message.fetchMs;
     state.transferMs = message.sentAt ? receivedAt - message.sentAt : null;
     state.lastDrawMs = performance.now() - started;
@@ -502,7 +504,7 @@ function showScan(message) {
     state.unplaced = scan.unplaced;
     state.sampled = message.sampled || null;
     numbersBox.textContent = scanLines(scan.header, scan.summary, message.sampled);
-    const notes = [];
+    const notes = message.sampled ? [message.sampled] : [];
     const summary = scan.summary;
     if (summary && !summary.complete) {
         notes.push('scanned ' + summary.done + ' of ' + summary.total + ' elements' +
@@ -642,7 +644,11 @@ window.addEventListener('message', (event) => {
             showPicked(message);
         } else if (message.type === 'line') {
             say(message.text);
+            state.busy = null;
             state.updates += 1;
+        } else if (message.type === 'busy') {  // the debugger is asked: the picture stays
+            state.busy = message.text;
+            lineBox.textContent = message.text;
         }
     } catch (error) {
         say('The view could not draw this reading: ' + String(error && error.message || error));
