@@ -229,7 +229,8 @@ class TransformView {
             '<link rel="stylesheet" href="' + uri('view.css') + '">' +
             '</head><body><div id="matrix-view">' +
             '<div id="picture"></div><div id="side"><div id="toolbar">' +
-            '<button id="fit" type="button">Fit</button></div>' +
+            '<button id="fit" type="button">Fit</button> ' +
+            '<button id="camera" type="button">As camera</button></div>' +
             '<div id="title"></div><div id="line"></div><pre id="numbers"></pre></div></div>' +
             '<script nonce="' + nonce + '" type="module" src="' + uri('view.js') +
             '"></script></body></html>';

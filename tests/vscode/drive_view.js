@@ -34,10 +34,18 @@ function viewState(frame) {
     return frame.evaluate(() => window.matrixView.state());
 }
 
-// Wait until the view has drawn more than BEFORE updates; its state then.
-async function nextUpdate(frame, before, what, timeout = 60000) {
+// Wait until the view has drawn more than BEFORE updates; its state then.  WATCH (an
+// object), when given, gets how the page answered meanwhile: {polls, longestMs} (the longest
+// wait for one answer of the view's page) and busy (the line it showed while it waited).
+async function nextUpdate(frame, before, what, timeout = 60000, watch = null) {
     return until(what, async () => {
+        const asked = Date.now();
         const state = await viewState(frame);
+        if (watch) {
+            watch.polls = (watch.polls || 0) + 1;
+            watch.longestMs = Math.max(watch.longestMs || 0, Date.now() - asked);
+            watch.busy = watch.busy || state.busy;
+        }
         return state.updates > before ? state : null;
     }, timeout);
 }
@@ -117,9 +125,10 @@ async function show(page, view, before) {
         await showByCommand(page, view.expression);
     }
     const frame = await viewFrame(page);
+    const watch = {};
     const state = await nextUpdate(frame, before, 'the view of ' + view.expression,
-                                   view.timeout || 120000);
-    return { frame, state, ms: Date.now() - started };
+                                   view.timeout || 120000, watch);
+    return { frame, state, ms: Date.now() - started, watch };
 }
 
 // Step until the view's summary changes (at most KEYS presses of F10); times of the view's
@@ -180,7 +189,7 @@ async function steps(page, result) {
         frame = shown.frame;
         updates = shown.state.updates;
         await sleep(400);  // the canvas has drawn; let the workbench settle for the picture
-        const entry = { state: await viewState(frame), ms: shown.ms };
+        const entry = { state: await viewState(frame), ms: shown.ms, watch: shown.watch };
         if (view.probes) {
             entry.probes = await probe(frame, view.probes);
         }
@@ -209,6 +218,16 @@ async function steps(page, result) {
         await sleep(400);
         result.screenshots.push(await shot(page, job, 'view-step'));
         updates = result.step.state.updates;
+    }
+    if (job.stepMany) {
+        // a whole vector at a stop: from the key press to the view drawn again
+        const shown = await show(page, { how: 'command', expression: job.stepMany }, updates);
+        frame = shown.frame;
+        const pressed = Date.now();
+        await page.keyboard.press('F10');
+        const state = await nextUpdate(frame, shown.state.updates, 'the view after a step');
+        result.stepMany = { state, viewMs: Date.now() - pressed };
+        updates = state.updates;
     }
     if (job.timeout) {
         // a debugger that does not answer in time: the view's timeout, shortened

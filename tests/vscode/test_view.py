@@ -6,10 +6,15 @@ world point, and the canvas's colour there must be the colour of what the value 
 (computed here from the values' definitions with numpy, not from the view's numbers): the
 x-axis of ``T=(1, 2, 3) R=(0°, 0°, 30°) S=(2, 3, 4)`` red where the rotated, scaled x-axis
 lies and not where an unrotated one would; a perspective matrix's near and far planes at the
-depths its parameters give; 1000 instances as 1000 points, the planted mirrored one red.
-Times of each update are printed (never asserted).  With $MATRIX_SCREENSHOTS set, the
-pictures are copied there (the README's).
+depths its parameters give; 1000 instances as 1000 points, the planted mirrored one red; a
+million as a sample, the planted anomaly off the sample's grid among its points; a lookAt
+view matrix as a camera at its eye, its "up" triangle above its line of sight.
+Times of each stage of an update are printed and written to view-times.json beside the
+screenshots (never asserted: bench/bench_view.py measures them on their own).  With
+$MATRIX_SCREENSHOTS set, the pictures are copied there (the README's).
 """
+
+import json
 
 import glob
 import math
@@ -35,12 +40,44 @@ SOURCE = os.path.join(HERE, "view_scene.cpp")
 SCREENSHOTS = os.environ.get("MATRIX_SCREENSHOTS")
 RED, GREEN, BLUE = (255, 0, 0), (0, 192, 0), (0, 0, 255)
 NEAR, FAR, POINT = (255, 140, 0), (142, 36, 170), (30, 136, 229)
+CAMERA = (0, 137, 123)
+# the view's drawing of a camera (media/view.js): the image rectangle SIZE (a fifth of the
+# eye's distance from the origin, at least 0.5) ahead of the eye, 0.45 * SIZE high each side
+# of its line of sight; the "up" triangle on its top edge, 0.6 half-heights high
+CAMERA_HALF_HEIGHT, CAMERA_UP_HEIGHT = 0.45, 0.6
+SAMPLE = 200000  # the view asks for --sample 200000
 TIMEOUT_SETTING = "matrixPrinters.transformView.timeout"
 
 
-def _planted():
+def _planted(name="planted"):
     with open(SOURCE, encoding="utf-8") as handle:
-        return int(re.search(r"^int planted = (\d+);", handle.read(), re.M).group(1))
+        return int(re.search(r"^int %s = (\d+);" % name, handle.read(), re.M).group(1))
+
+
+def _look_at(eye, centre, up):
+    """The camera glm::lookAt(eye, centre, up) describes: its eye, forward, up and right."""
+    eye = numpy.asarray(eye, dtype=float)
+    forward = numpy.asarray(centre, dtype=float) - eye
+    forward /= numpy.linalg.norm(forward)
+    right = numpy.cross(forward, up)
+    right /= numpy.linalg.norm(right)
+    return {"eye": eye, "forward": forward, "right": right, "up": numpy.cross(right, forward)}
+
+
+VIEW_CAMERA = _look_at([-3, 2, 4], [1, 0, 0], [0, 1, 0])  # view_scene.cpp's `view`
+
+
+def _camera_size(camera):
+    return max(0.2 * float(numpy.linalg.norm(camera["eye"])), 0.5)
+
+
+def _up_triangle(camera, backwards=False):
+    """The middle of the camera's "up" triangle (of a camera looking the other way: BACKWARDS):
+    two corners on the image's top edge, the third CAMERA_UP_HEIGHT half-heights above."""
+    size = _camera_size(camera)
+    centre = camera["eye"] + (-size if backwards else size) * camera["forward"]
+    middle = CAMERA_HALF_HEIGHT * size * (2 + (1 + CAMERA_UP_HEIGHT)) / 3
+    return [float(v) for v in centre + middle * camera["up"]]
 
 
 def _rotation(axis, degrees):
@@ -79,13 +116,16 @@ def _probes():
             "near top": [0.0, tan * 1, -1.0], "far top": [0.0, tan * 10, -10.0],
             "beyond far": [0.0, tan * 15, -15.0]}},
         {"how": "command", "expression": "box"},
+        {"how": "command", "expression": "view", "shot": "view-camera", "probes": {
+            "up": _up_triangle(VIEW_CAMERA), "backwards up": _up_triangle(VIEW_CAMERA, True)}},
         {"how": "command", "expression": "spin", "probes": {"x": _along([0, 0, 0], spin[:, 0])}},
         {"how": "command", "expression": "flat", "shot": "view-2d", "probes": {
             "x": _along([1.0, 1.0, 0.0], list(flat[:, 0]) + [0.0])}},
         {"how": "command", "expression": "broken"},
         {"how": "command", "expression": "counter"},
         {"how": "command", "expression": "crowd"},
-        {"how": "command", "expression": "multitude", "shot": "view-sampled"},
+        {"how": "command", "expression": "multitude", "shot": "view-sampled",
+         "probes": {"planted": [float(v) for v in _instance(_planted("planted_far"))]}},
     ]
 
 
@@ -133,7 +173,8 @@ def _extension_errors(code_server):
 # the README's pictures: (view, adapter)
 README_PICTURES = {("view-frame", "gdb-dap"), ("view-mirrored", "lldb-dap"),
                    ("view-frustum", "gdb-dap"), ("view-scan", "lldb-dap"),
-                   ("view-step", "gdb-dap"), ("view-2d", "lldb-dap")}
+                   ("view-step", "gdb-dap"), ("view-2d", "lldb-dap"),
+                   ("view-camera", "gdb-dap"), ("view-sampled", "lldb-dap")}
 
 
 def _keep_pictures(result, adapter):
@@ -147,17 +188,40 @@ def _keep_pictures(result, adapter):
                                                % (view.group(1), adapter)))
 
 
-def _report_times(adapter, result):
-    views = result["views"]
+def _times(adapter, result):
+    """Each stage of the updates, in ms: the debugger's answer to evaluate (the command and its
+    transport), reading it in the extension host, passing it to the webview, drawing; and the
+    updates after a step against the Variables view's own."""
+    views, times = result["views"], {"adapter": adapter}
     for name in ("raw", "crowd", "multitude"):
         state = views[name]["state"]
-        print("\n%s: %s: shown %d ms after the command (debugger %s ms, to the webview %s ms, "
-              "drawing %.0f ms, %s points)" % (adapter, name, views[name]["ms"], state["fetchMs"],
-                                              state["transferMs"], state["lastDrawMs"],
-                                              state["points"]))
-    step = result["step"]
-    print("%s: after a step: the view %s ms, the Variables view %s ms (stop -> drawn %s ms)"
-          % (adapter, step["viewMs"], step["variablesMs"], step["state"]["lastStopToDrawnMs"]))
+        stages = state["stages"] or {}
+        times[name] = {"shown after the command": views[name]["ms"],
+                       "debugger (evaluate)": stages.get("evaluateMs"),
+                       "bytes": stages.get("bytes"),
+                       "extension host (parse)": stages.get("parseMs"),
+                       "to the webview": state["transferMs"], "drawing": state["lastDrawMs"],
+                       "points": state["points"],
+                       "longest wait for the page": views[name]["watch"].get("longestMs")}
+    step, many = result["step"], result["stepMany"]
+    times["step"] = {"one matrix: key to drawn": step["viewMs"],
+                     "one matrix: stop to drawn": step["state"]["lastStopToDrawnMs"],
+                     "Variables view: key to shown": step["variablesMs"],
+                     "100 000 elements: key to drawn": many["viewMs"],
+                     "100 000 elements: stop to drawn": many["state"]["lastStopToDrawnMs"]}
+    if step["variablesMs"]:
+        times["step"]["ratio one matrix / Variables"] = round(
+            step["viewMs"] / step["variablesMs"], 2)
+        times["step"]["ratio 100 000 / Variables"] = round(
+            many["viewMs"] / step["variablesMs"], 2)
+    return times
+
+
+def _report_times(adapter, result, shots):
+    times = _times(adapter, result)
+    print("\n" + json.dumps(times, indent=1))
+    with open(os.path.join(shots, "view-times.json"), "w", encoding="utf-8") as handle:
+        json.dump(times, handle, indent=1)
 
 
 @pytest.mark.parametrize("adapter", ["gdb-dap", "lldb-dap"])
@@ -169,7 +233,7 @@ def test_transform_view_draws_what_the_values_are(code_server, program, tmp_path
     result = vscode_harness.drive({
         "url": code_server.url(folder), "shots": shots, "name": adapter,
         "profile": str(tmp_path / "chromium-profile"), "onlyMain": "raw",
-        "views": _probes(), "step": "moving",
+        "views": _probes(), "step": "moving", "stepMany": "crowd",
         "settings": os.path.join(folder, ".vscode", "settings.json"),
         "timeout": {"expression": "instances", "settings": {TIMEOUT_SETTING: 0.001}}},
         timeout=1500, script="drive_view.js")
@@ -214,14 +278,33 @@ def test_transform_view_draws_what_the_values_are(code_server, program, tmp_path
         state = views[name]["state"]
         assert state["line"] and "\n" not in state["line"], (name, state)
     assert "non-finite" in views["broken"]["state"]["line"]
-    assert views["crowd"]["state"]["points"] == 100000
-    multitude = views["multitude"]["state"]
-    assert multitude["points"] == 200000 and "first 200000" in (multitude["sampled"] or ""), multitude
+    assert views["crowd"]["state"]["points"] == 100000 and not views["crowd"]["state"]["sampled"]
+    multitude, far = views["multitude"]["state"], _planted("planted_far")
+    step = -(-1000000 // SAMPLE)
+    assert far % step, "the planted anomaly must lie off the sample's grid"
+    assert multitude["points"] == len(range(0, 1000000, step)) + 1, multitude
+    assert multitude["highlighted"] == [far], multitude["highlighted"]
+    assert multitude["sampled"].startswith("a sample of 1000000 elements: one in every %d"
+                                           % step), multitude["sampled"]
+    assert multitude["sampled"] in multitude["line"]  # the note is in the view, not only the state
+    assert _shows(views["multitude"]["probes"]["planted"], RED)
+    # the page answered while the debugger worked, and said it was reading
+    assert views["multitude"]["watch"]["busy"] == "reading multitude…", views["multitude"]["watch"]
+
+    camera = views["view"]["state"]["camera"]
+    assert camera and numpy.allclose(camera["eye"], VIEW_CAMERA["eye"], atol=1e-4), camera
+    assert numpy.allclose(camera["forward"], VIEW_CAMERA["forward"], atol=1e-5), camera
+    assert numpy.allclose(camera["up"], VIEW_CAMERA["up"], atol=1e-5), camera
+    assert camera["size"] == pytest.approx(_camera_size(VIEW_CAMERA), rel=1e-4)
+    assert _shows(views["view"]["probes"]["up"], CAMERA), views["view"]["probes"]["up"]
+    assert not _shows(views["view"]["probes"]["backwards up"], CAMERA)
+    assert "drawn as a camera" in views["view"]["state"]["line"]
+    assert views["raw"]["state"]["camera"] is None  # a frame: its name says no view
 
     step = result["step"]["state"]
     assert step["summary"].startswith("T=(4, 0, 0)") and step["ghost"], step
     assert "timed out" in result["timeout"]["line"], result["timeout"]
     assert "ended" in result["ended"]["line"], result["ended"]
     assert not _extension_errors(code_server)
-    _report_times(adapter, result)
+    _report_times(adapter, result, shots)
     _keep_pictures(result, adapter)

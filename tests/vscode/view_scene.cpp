@@ -11,6 +11,8 @@
 
 // the planted anomaly of `instances` (mirrored); the test reads it from here
 int planted = 637;
+// the planted anomaly of `multitude` (mirrored): off the grid of its sample, one in every 5
+int planted_far = 777777;
 // many elements, held outside main's locals: GDB's DAP counts a local vector's children each
 // time the Variables view shows it, which would time the Variables view, not the view
 std::vector<glm::mat4> crowd, multitude;
@@ -37,6 +39,7 @@ int main() {
                          glm::scale(one, glm::vec3(1, -1, 1));
     glm::mat4 projection = glm::perspective(glm::radians(60.0f), 4.0f / 3.0f, 1.0f, 10.0f);
     glm::mat4 box = glm::ortho(-2.0f, 2.0f, -1.0f, 1.0f, 0.5f, 5.0f);
+    glm::mat4 view = glm::lookAt(glm::vec3(-3, 2, 4), glm::vec3(1, 0, 0), glm::vec3(0, 1, 0));
     glm::quat spin = glm::angleAxis(glm::radians(45.0f), glm::vec3(0, 1, 0));
     Eigen::Affine2d flat = Eigen::Translation2d(1, 1) * Eigen::Rotation2Dd(M_PI / 6) *
                            Eigen::Scaling(2.0, 1.0);
@@ -47,12 +50,13 @@ int main() {
     instances[planted] = instance(planted) * glm::scale(one, glm::vec3(1, 1, -1));
     crowd = instances_of(100000);
     multitude = instances_of(1000000);
+    multitude[planted_far] = instance(planted_far) * glm::scale(one, glm::vec3(1, 1, -1));
     glm::mat4 moving = glm::translate(one, glm::vec3(1, 0, 0));
     render();  // the test stops here
     moving = glm::translate(one, glm::vec3(4, 0, 0)) *
              glm::rotate(one, glm::radians(90.0f), glm::vec3(0, 0, 1));
     render();
-    return int(raw[0][0] + mirrored[0][0] + projection[0][0] + box[0][0] + spin.w +
+    return int(raw[0][0] + mirrored[0][0] + projection[0][0] + box[0][0] + view[0][0] + spin.w +
                float(flat(0, 0)) + broken[0][0] + float(counter) + instances[1][0][0] +
                crowd[1][0][0] + multitude[1][0][0] + moving[0][0]) & 1;
 }

@@ -20,6 +20,7 @@ TESTS = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 if TESTS not in sys.path:
     sys.path.insert(0, TESTS)
 
+import scan_fixture  # noqa: E402
 import support  # noqa: E402
 
 ROOT = support.ROOT
@@ -89,7 +90,8 @@ class CodeServer:
                         XDG_CONFIG_HOME=os.path.join(home, "config"),
                         XDG_CACHE_HOME=os.path.join(home, "cache"),
                         XDG_DATA_HOME=os.path.join(home, "data"),
-                        PATH=os.path.dirname(NODE) + os.pathsep + os.environ["PATH"],
+                        # the debuggers it starts get the system's Python (and its numpy)
+                        PATH=os.path.dirname(NODE) + os.pathsep + scan_fixture.SYSTEM["PATH"],
                         LC_ALL="C.UTF-8", LANG="C.UTF-8")
         self.env.pop("MATRIX_TYPES_FILE", None)
         with open(os.path.join(self.user_data, "User", "settings.json"), "w") as handle:

@@ -8,14 +8,24 @@ import { OrbitControls } from './three/OrbitControls.js';
 const vscode = acquireVsCodeApi();
 const COLORS = { x: 0xff0000, y: 0x00c000, z: 0x0000ff, cube: 0x607d8b, near: 0xff8c00,
                  far: 0x8e24aa, frustum: 0x455a64, point: 0x1e88e5, anomaly: 0xff0000,
-                 picked: 0xffd600, ghost: 0x9e9e9e };
+                 picked: 0xffd600, ghost: 0x9e9e9e, camera: 0x00897b };
 const GHOST_OPACITY = 0.25;
 const NDC_CORNERS = [[-1, -1], [1, -1], [1, 1], [-1, 1]];
+// A view matrix's camera: its image rectangle SIZE ahead of the eye, CAMERA_HALF[0] * SIZE
+// wide and CAMERA_HALF[1] * SIZE high each side, with a solid "up" triangle on its top edge
+// (CAMERA_UP: half its base and its height, in half-heights).
+const CAMERA_HALF = [0.6, 0.45];
+const CAMERA_UP = [0.5, 0.6];
+// a rigid matrix whose name says it is a view matrix (world to camera) is drawn as a camera;
+// a name that says the inverse (the camera's pose: view to world) is not
+const VIEW_NAME = /view|lookat/i;
+const INVERSE_NAME = /inv|toworld|2world|to_world/i;
 
 const picture = document.getElementById('picture');
 const titleBox = document.getElementById('title');
 const lineBox = document.getElementById('line');
 const numbersBox = document.getElementById('numbers');
+const cameraButton = document.getElementById('camera');
 const badge = document.createElement('div');
 badge.className = 'badge';
 picture.appendChild(badge);
@@ -26,7 +36,8 @@ picture.appendChild(legend);
 const state = { mode: 'none', updates: 0, ghost: false, mirrored: false, points: 0,
                 highlighted: [], picked: null, line: '', summary: '', kind: null,
                 lastDrawMs: null, lastStopToDrawnMs: null, fetchMs: null, transferMs: null,
-                stages: null, busy: null, sampled: null, frustum: null, webgl: false };
+                stages: null, busy: null, sampled: null, frustum: null, camera: null,
+                webgl: false };
 
 let renderer = null;
 try {
@@ -56,6 +67,7 @@ let points = null;                 // a scan's elements: {object, indices, posit
 scene.add(world, shown);
 scene.background = new THREE.Color(getComputedStyle(document.body).backgroundColor || '#fff');
 let lastMatrix = null;             // the matrix drawn last, to tell whether it changed
+let lastReading = null;            // the last 'matrix' message, drawn again by the button
 let lastFlat = false;              // the last fit looked at the xy plane (a 2D transform)
 let userMoved = false;             // the camera was moved by hand since the last fit: keep it
 
@@ -229,6 +241,61 @@ function frustum(m, projection) {
     return group;
 }
 
+// A view matrix V (world to camera) as the camera it describes: the camera's pose is V's
+// inverse, its eye that pose's origin, and it looks down its own -z (right-handed, as
+// glm::lookAt and gluLookAt build it) with its y up.
+function cameraOf(v) {
+    const pose = v.clone().invert();
+    const eye = new THREE.Vector3(0, 0, 0).applyMatrix4(pose);
+    const axis = (x, y, z) => new THREE.Vector3(x, y, z).transformDirection(pose);
+    const right = axis(1, 0, 0);
+    const up = axis(0, 1, 0);
+    const forward = axis(0, 0, -1);
+    const size = Math.max(eye.length() * 0.2, 0.5);
+    const centre = eye.clone().addScaledVector(forward, size);
+    const [halfWidth, halfHeight] = CAMERA_HALF.map((half) => half * size);
+    const at = (x, y) => centre.clone().addScaledVector(right, x * halfWidth)
+        .addScaledVector(up, y * halfHeight);
+    const corners = [at(-1, -1), at(1, -1), at(1, 1), at(-1, 1)];
+    const triangle = [at(-CAMERA_UP[0], 1), at(CAMERA_UP[0], 1), at(0, 1 + CAMERA_UP[1])];
+    const group = new THREE.Group();
+    const pairs = corners.map((c, i) => [c.toArray(), corners[(i + 1) % 4].toArray()]).flat()
+        .concat(corners.map((c) => [eye.toArray(), c.toArray()]).flat());
+    group.add(segments(pairs, COLORS.camera));
+    const image = new THREE.BufferGeometry().setFromPoints(
+        [corners[0], corners[1], corners[2], corners[0], corners[2], corners[3]]);
+    group.add(new THREE.Mesh(image, material(COLORS.camera, { transparent: true, opacity: 0.12,
+        depthWrite: false, side: THREE.DoubleSide })));
+    group.add(new THREE.Mesh(new THREE.BufferGeometry().setFromPoints(triangle),
+                             material(COLORS.camera, { side: THREE.DoubleSide })));
+    group.add(frame(pose.clone().multiply(new THREE.Matrix4().makeScale(size * 0.4, size * 0.4,
+                                                                          size * 0.4))));
+    state.camera = { eye: eye.toArray(), forward: forward.toArray(), up: up.toArray(),
+                     right: right.toArray(), size };
+    return group;
+}
+
+function rigid(reading) {
+    const ones = (values) => Array.isArray(values) && values.every((v) => v === 1);
+    const zeros = (values) => !values || values.every((v) => v === 0);
+    return reading.kind === 'affine' && !reading.projection && ones(reading.scale) &&
+        zeros(reading.shear) && !(reading.flags || []).includes('mirrored');
+}
+
+// Whether to draw READING of EXPRESSION as a camera: the button's choice for this expression,
+// else what the expression's last name says.  {camera, why}
+const cameraChoice = new Map();
+function asCamera(reading, expression) {
+    if (!rigid(reading)) {
+        return { camera: false, why: null };
+    }
+    if (cameraChoice.has(expression)) {
+        return { camera: cameraChoice.get(expression), why: 'chosen' };
+    }
+    const name = String(expression).split(/[^A-Za-z0-9_]+/).filter(Boolean).pop() || '';
+    return { camera: VIEW_NAME.test(name) && !INVERSE_NAME.test(name), why: 'name' };
+}
+
 // A 2D transform: the unit square carried into the xy plane, with its x and y axes.
 function planar(rows) {
     const m = new THREE.Matrix4().set(rows[0][0], rows[0][1], 0, rows[0][2],
@@ -353,10 +420,11 @@ function clearShown() {
     state.highlighted = [];
     state.picked = null;
     state.frustum = null;
+    state.camera = null;
 }
 
 // What to draw for READING: a group, or null with the reason.
-function pictureOf(reading) {
+function pictureOf(reading, expression) {
     if (reading.marker && (!reading.matrix || !allFinite(reading.matrix))) {
         return { reason: reading.marker.text || reading.summary };
     }
@@ -376,7 +444,11 @@ function pictureOf(reading) {
         Math.abs(m.determinant()) > 0) {
         return { group: frustum(m, projection), projection: true };
     }
-    return { group: frame(m) };
+    const choice = asCamera(reading, expression);
+    if (choice.camera) {
+        return { group: cameraOf(m), camera: choice.why };
+    }
+    return { group: frame(m), rigid: rigid(reading) };
 }
 
 function showReading(message) {
@@ -392,7 +464,8 @@ function showReading(message) {
         ? shown.children.slice() : null;
     clearShown();
     state.mode = 'matrix';
-    const drawing = pictureOf(reading);
+    const drawing = pictureOf(reading, message.expression);
+    showCameraButton(drawing);
     // a projection's picture is its frustum: "mirrored" belongs to a frame
     state.mirrored = Boolean(!drawing.projection && reading.flags &&
                              reading.flags.includes('mirrored'));
@@ -402,7 +475,7 @@ function showReading(message) {
         : '';
     if (drawing.group) {
         shown.add(drawing.group);
-        say('');
+        say(drawing.camera ? cameraNote(drawing.camera) : '');
     } else {
         say(drawing.reason);
     }
@@ -413,12 +486,40 @@ function showReading(message) {
         state.ghost = true;
     }
     lastMatrix = reading.matrix;
+    lastReading = message;
     if (message.fresh || !state.fitted || !userMoved) {
         fit(drawing.flat);
     } else {
         gridAndAxes(sceneRadius());
     }
     finish(message, started, receivedAt);
+}
+
+function cameraNote(why) {
+    const eye = text(state.camera.eye.map((v) => Number(v.toPrecision(6))));
+    return 'drawn as a camera' + (why === 'name' ? ' (its name says a view matrix: world to ' +
+        'camera)' : '') + ': the eye at ' + eye + ', looking down its -z with its y up ' +
+        '(right-handed, as glm::lookAt and gluLookAt; a left-handed view looks down +z). ' +
+        '"As frame" draws the matrix itself.';
+}
+
+function showCameraButton(drawing) {
+    if (!cameraButton) {
+        return;
+    }
+    cameraButton.hidden = !(drawing.camera || drawing.rigid);
+    cameraButton.textContent = drawing.camera ? 'As frame' : 'As camera';
+}
+
+if (cameraButton) {
+    cameraButton.hidden = true;
+    cameraButton.addEventListener('click', () => {
+        if (!lastReading || state.mode !== 'matrix') {
+            return;
+        }
+        cameraChoice.set(lastReading.expression, !state.camera);
+        showReading(Object.assign({}, lastReading, { fresh: true }));
+    });
 }
 
 function finish(message, started, receivedAt = Date.now()) {
@@ -534,7 +635,7 @@ function showPicked(message) {
         draw();
         return;
     }
-    const drawing = pictureOf(message.reading);
+    const drawing = pictureOf(message.reading, message.expression);
     if (drawing.group) {
         shown.add(drawing.group);
     }
