@@ -120,22 +120,32 @@ function focusedFrame(session) {
 // A scan's JSON Lines (matrix-scan/2), in the few flat arrays the view draws from: a point
 // for each element in the chunks' translations (every step-th element) and for each anomaly
 // (any kind but affine, any flag) wherever it is; an anomaly with no translation to draw is
-// "unplaced".
+// "unplaced".  Points and indices are typed arrays: VS Code passes them to the webview as
+// bytes, not as JSON text of a million numbers.
 function compactScan(documents) {
-    const out = { header: null, summary: null, marker: null, positions: [], indices: [],
+    const out = { header: null, summary: null, marker: null, positions: null, indices: null,
                   anomalies: [], unplaced: [], step: 1 };
-    const place = (index, t, anomaly) => {
-        if (!Array.isArray(t) || !t.every((v) => typeof v === 'number')) {
+    const chunks = documents.filter((line) => line.line === 'chunk');
+    const room = chunks.reduce((sum, line) => sum + (line.translations || []).length / 3 +
+                               line.anomalies.length, 0);
+    const positions = new Float32Array(3 * room);
+    const indices = new Uint32Array(room);
+    let points = 0;
+    const place = (index, x, y, z, anomaly) => {
+        if (![x, y, z].every((v) => typeof v === 'number')) {
             if (anomaly) {
                 out.unplaced.push(index);
             }
             return;
         }
-        out.positions.push(t[0], t[1], t.length > 2 ? t[2] : 0);
-        out.indices.push(index);
+        positions[3 * points] = x;
+        positions[3 * points + 1] = y;
+        positions[3 * points + 2] = z;
+        indices[points] = index;
         if (anomaly) {
-            out.anomalies.push(out.indices.length - 1);
+            out.anomalies.push(points);
         }
+        points += 1;
     };
     for (const line of documents) {
         if (line.line !== 'chunk') {
@@ -145,18 +155,21 @@ function compactScan(documents) {
         const step = line.step || 1;
         out.step = step;
         const start = Math.ceil(line.first / step) * step;
-        const anomalies = new Map(line.anomalies.map((anomaly) => [anomaly.index, anomaly]));
+        const anomalous = new Set(line.anomalies.map((anomaly) => anomaly.index));
         const t = line.translations || [];
         for (let at = 0; at < t.length; at += 3) {
             const index = start + (at / 3) * step;
-            if (!anomalies.has(index)) {
-                place(index, [t[at], t[at + 1], t[at + 2]], false);
+            if (!anomalous.has(index)) {
+                place(index, t[at], t[at + 1], t[at + 2], false);
             }
         }
         for (const anomaly of line.anomalies) {
-            place(anomaly.index, anomaly.translation, true);
+            const [x, y, z] = Array.isArray(anomaly.translation) ? anomaly.translation : [];
+            place(anomaly.index, x, y, z === undefined && x !== undefined ? 0 : z, true);
         }
     }
+    out.positions = positions.slice(0, 3 * points);
+    out.indices = indices.slice(0, points);
     return out;
 }
 

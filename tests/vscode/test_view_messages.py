@@ -33,6 +33,9 @@ Module._load = function (request, ...rest) {
 const view = require(file);
 const line = (type) => view.commandLine({ type }, 'matrix m --json');
 const fs = require('fs');
+// typed arrays as JSON arrays
+const plain = (scan) => Object.assign({}, scan, { positions: Array.from(scan.positions),
+                                                  indices: Array.from(scan.indices) });
 const answering = (reply) => ({ type: 'gdb-dap', customRequest: () => reply });
 Promise.all([
     view.runCommand(answering(Promise.resolve({ result: 'Undefined command: "matrix".  Try "help".' })),
@@ -49,10 +52,10 @@ Promise.all([
     one: view.documentsIn('note before\n{"a": [1,\n 2]}\n'),
     jsonLines: view.documentsIn('{"a": 1}\n{"b": 2}\n'),
     none: view.documentsIn('error: no such variable'),
-    trio: view.compactScan(view.documentsIn(fs.readFileSync(trio, 'utf8'))),
+    trio: plain(view.compactScan(view.documentsIn(fs.readFileSync(trio, 'utf8')))),
     sampled: (() => {
         const scan = view.compactScan(view.documentsIn(sampled));
-        return Object.assign(scan, { note: view.sampledNote(scan) });
+        return Object.assign(plain(scan), { note: view.sampledNote(scan) });
     })(),
     expressions: [view.expressionOf({ variable: { name: 'm', evaluateName: 'scene.m' } }),
                   view.expressionOf({ variable: { name: 'm' } }),

@@ -32,6 +32,8 @@ static std::vector<glm::mat4> instances_of(int count) {
 
 int main() {
     const glm::mat4 one(1.0f);
+    // first of the locals: its row is in sight in the Variables view (the test times it)
+    glm::mat4 moving = glm::translate(one, glm::vec3(1, 0, 0));
     glm::mat4 raw = glm::translate(one, glm::vec3(1, 2, 3)) *
                     glm::rotate(one, glm::radians(30.0f), glm::vec3(0, 0, 1)) *
                     glm::scale(one, glm::vec3(2, 3, 4));
@@ -51,7 +53,6 @@ int main() {
     crowd = instances_of(100000);
     multitude = instances_of(1000000);
     multitude[planted_far] = instance(planted_far) * glm::scale(one, glm::vec3(1, 1, -1));
-    glm::mat4 moving = glm::translate(one, glm::vec3(1, 0, 0));
     render();  // the test stops here
     moving = glm::translate(one, glm::vec3(4, 0, 0)) *
              glm::rotate(one, glm::radians(90.0f), glm::vec3(0, 0, 1));
