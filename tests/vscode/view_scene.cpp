@@ -32,8 +32,11 @@ static std::vector<glm::mat4> instances_of(int count) {
 
 int main() {
     const glm::mat4 one(1.0f);
-    // first of the locals: its row is in sight in the Variables view (the test times it)
+    // first of the locals: their rows are in sight in the Variables view (the test times
+    // moving's and right-clicks the others')
     glm::mat4 moving = glm::translate(one, glm::vec3(1, 0, 0));
+    std::vector<glm::mat4> instances = instances_of(1000);
+    instances[planted] = instance(planted) * glm::scale(one, glm::vec3(1, 1, -1));
     glm::mat4 raw = glm::translate(one, glm::vec3(1, 2, 3)) *
                     glm::rotate(one, glm::radians(30.0f), glm::vec3(0, 0, 1)) *
                     glm::scale(one, glm::vec3(2, 3, 4));
@@ -48,8 +51,6 @@ int main() {
     glm::mat4 broken = raw;
     broken[2][1] = NAN;
     int counter = 7;  // no matrix
-    std::vector<glm::mat4> instances = instances_of(1000);
-    instances[planted] = instance(planted) * glm::scale(one, glm::vec3(1, 1, -1));
     crowd = instances_of(100000);
     multitude = instances_of(1000000);
     multitude[planted_far] = instance(planted_far) * glm::scale(one, glm::vec3(1, 1, -1));
