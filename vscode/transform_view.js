@@ -179,8 +179,8 @@ function sampledNote(scan) {
         return null;
     }
     return 'a sample of ' + scan.header.total + ' elements: one in every ' + scan.step + ' (' +
-        (scan.indices.length - scan.anomalies.length) + ' points) and all ' +
-        (scan.anomalies.length + scan.unplaced.length) + ' anomalies; the counts are of all ' +
+        (scan.indices.length - scan.anomalies.length) + ' points) and every anomaly (' +
+        (scan.anomalies.length + scan.unplaced.length) + '); the counts are of all ' +
         scan.header.total;
 }
 
@@ -197,6 +197,8 @@ class TransformView {
         this.ready = null;
         this.target = null;  // {session, expression, scan}
         this.pending = 0;
+        this.runs = new Map();  // session id -> how many times its program stopped or ran on
+        this.asking = null;     // what the answer in flight is of: session, stop, frame, expression
     }
 
     media(...parts) {
@@ -277,8 +279,26 @@ class TransformView {
         if (!target || !this.panel) {
             return;
         }
-        const ticket = ++this.pending;
         const frameId = focusedFrame(target.session);
+        // VS Code may focus the same frame of one stop more than once: the answer in flight
+        // is the answer then (a second scan of a big vector would double the wait)
+        const asking = [target.session.id, this.runs.get(target.session.id) || 0, frameId,
+                        target.expression].join('|');
+        if (!fresh && asking === this.asking) {
+            return;
+        }
+        this.asking = asking;
+        const ticket = ++this.pending;
+        try {
+            await this.ask(target, ticket, frameId, fresh, stoppedAt);
+        } finally {
+            if (this.asking === asking) {
+                this.asking = null;
+            }
+        }
+    }
+
+    async ask(target, ticket, frameId, fresh, stoppedAt) {
         this.post({ type: 'busy', text: 'reading ' + target.expression + '…' })
             .catch(() => undefined);
         let answer = null;
@@ -337,6 +357,11 @@ class TransformView {
                           line: answer.line || null });
     }
 
+    // The program of SESSION stopped or went on (a DAP `stopped` or `continued` event).
+    ran(session) {
+        this.runs.set(session.id, (this.runs.get(session.id) || 0) + 1);
+    }
+
     stopped(session) {
         if (this.target && this.target.session.id === session.id) {
             this.refresh(false, Date.now()).catch((error) => this.say(String(error)));
@@ -384,7 +409,17 @@ function register(context) {
                 view.stopped(item.session);
             }
         }),
-        vscode.debug.onDidTerminateDebugSession((session) => view.ended(session)));
+        vscode.debug.onDidTerminateDebugSession((session) => view.ended(session)),
+        vscode.debug.registerDebugAdapterTrackerFactory('*', {
+            createDebugAdapterTracker(session) {
+                return { onDidSendMessage(message) {
+                    if (message && message.type === 'event' &&
+                        (message.event === 'stopped' || message.event === 'continued')) {
+                        view.ran(session);
+                    }
+                } };
+            },
+        }));
     return view;
 }
 

@@ -131,8 +131,8 @@ def test_a_sampled_scan_draws_every_kth_element_and_every_anomaly():
                       20: [20, 0, 0]}
     assert [sampled["indices"][at] for at in sampled["anomalies"]] == [7]
     assert sorted(sampled["unplaced"]) == [10, 12]
-    assert sampled["note"] == ("a sample of 23 elements: one in every 5 (4 points) and all 3 "
-                               "anomalies; the counts are of all 23")
+    assert sampled["note"] == ("a sample of 23 elements: one in every 5 (4 points) and every "
+                               "anomaly (3); the counts are of all 23")
 
 
 def test_the_expression_of_a_context_menu_row():
