@@ -13,7 +13,8 @@ const crypto = require('crypto');
 const vscode = require('vscode');
 
 const VIEW_TYPE = 'matrixPrinters.transformView';
-// a scan of more elements is sampled: the view draws at most this many points
+// a scan of more elements is sampled (every k-th element, and every anomaly): the view draws
+// about this many points
 const MAX_POINTS = 200000;
 
 // How each adapter runs a debugger command from the `repl` context.
@@ -86,6 +87,7 @@ function documentsIn(text) {
 // Run one `matrix ...` command; {documents} or {line} (what to say instead of a picture).
 async function runCommand(session, frameId, text, ms) {
     let result;
+    const asked = Date.now();
     try {
         const body = await withTimeout(session.customRequest('evaluate', {
             expression: commandLine(session, text), context: 'repl', frameId }), ms,
@@ -95,9 +97,11 @@ async function runCommand(session, frameId, text, ms) {
         const message = String(error && error.message || error);
         return { line: UNKNOWN_COMMAND.test(message) ? NO_PRINTERS : message.split('\n')[0] };
     }
+    const answered = Date.now();
     const documents = documentsIn(result);
     if (documents) {
-        return { documents };
+        return { documents, evaluateMs: answered - asked, parseMs: Date.now() - answered,
+                 bytes: result.length };
     }
     if (UNKNOWN_COMMAND.test(result)) {
         return { line: NO_PRINTERS };
@@ -113,44 +117,71 @@ function focusedFrame(session) {
     return undefined;
 }
 
-// How many elements a Variables row says its container holds, when it says ("std::vector of
-// length 1000000", "size=1000000", or the adapter's count of indexed children).
-function lengthOf(variable) {
-    if (variable && Number.isInteger(variable.indexedVariables) && variable.indexedVariables > 0) {
-        return variable.indexedVariables;
-    }
-    const found = /\b(?:length|size)[ =](\d+)/.exec(variable && variable.value || '');
-    return found ? Number(found[1]) : null;
-}
-
-// A scan's JSON Lines, in the few flat arrays the view draws from: a webview message of 100 000
-// element objects would take longer to pass than to draw.  An anomaly: any kind but affine,
-// or any flag.
+// A scan's JSON Lines (matrix-scan/2), in the few flat arrays the view draws from: a point
+// for each element in the chunks' translations (every step-th element) and for each anomaly
+// (any kind but affine, any flag) wherever it is; an anomaly with no translation to draw is
+// "unplaced".  Points and indices are typed arrays: VS Code passes them to the webview as
+// bytes, not as JSON text of a million numbers.
 function compactScan(documents) {
-    const out = { header: null, summary: null, marker: null, positions: [], indices: [],
-                  anomalies: [], unplaced: [] };
+    const out = { header: null, summary: null, marker: null, positions: null, indices: null,
+                  anomalies: [], unplaced: [], step: 1 };
+    const chunks = documents.filter((line) => line.line === 'chunk');
+    const room = chunks.reduce((sum, line) => sum + (line.translations || []).length / 3 +
+                               line.anomalies.length, 0);
+    const positions = new Float32Array(3 * room);
+    const indices = new Uint32Array(room);
+    let points = 0;
+    const place = (index, x, y, z, anomaly) => {
+        if (![x, y, z].every((v) => typeof v === 'number')) {
+            if (anomaly) {
+                out.unplaced.push(index);
+            }
+            return;
+        }
+        positions[3 * points] = x;
+        positions[3 * points + 1] = y;
+        positions[3 * points + 2] = z;
+        indices[points] = index;
+        if (anomaly) {
+            out.anomalies.push(points);
+        }
+        points += 1;
+    };
     for (const line of documents) {
         if (line.line !== 'chunk') {
             out[line.line] = line;
             continue;
         }
-        for (const element of line.elements) {
-            const t = element.translation;
-            const anomaly = element.kind !== 'affine' || element.flags.length > 0;
-            if (!t || !t.every((v) => typeof v === 'number')) {
-                if (anomaly) {
-                    out.unplaced.push(element.index);
-                }
-                continue;
-            }
-            out.positions.push(t[0], t[1], t.length > 2 ? t[2] : 0);
-            out.indices.push(element.index);
-            if (anomaly) {
-                out.anomalies.push(out.indices.length - 1);
+        const step = line.step || 1;
+        out.step = step;
+        const start = Math.ceil(line.first / step) * step;
+        const anomalous = new Set(line.anomalies.map((anomaly) => anomaly.index));
+        const t = line.translations || [];
+        for (let at = 0; at < t.length; at += 3) {
+            const index = start + (at / 3) * step;
+            if (!anomalous.has(index)) {
+                place(index, t[at], t[at + 1], t[at + 2], false);
             }
         }
+        for (const anomaly of line.anomalies) {
+            const [x, y, z] = Array.isArray(anomaly.translation) ? anomaly.translation : [];
+            place(anomaly.index, x, y, z === undefined && x !== undefined ? 0 : z, true);
+        }
     }
+    out.positions = positions.slice(0, 3 * points);
+    out.indices = indices.slice(0, points);
     return out;
+}
+
+// The note of a sampled scan: what the points are of.
+function sampledNote(scan) {
+    if (!scan.header || scan.step <= 1) {
+        return null;
+    }
+    return 'a sample of ' + scan.header.total + ' elements: one in every ' + scan.step + ' (' +
+        (scan.indices.length - scan.anomalies.length) + ' points) and every anomaly (' +
+        (scan.anomalies.length + scan.unplaced.length) + '); the counts are of all ' +
+        scan.header.total;
 }
 
 function isNotMatrix(documents) {
@@ -164,8 +195,10 @@ class TransformView {
         this.extensionUri = extensionUri;
         this.panel = null;
         this.ready = null;
-        this.target = null;  // {session, expression, scan, length}
+        this.target = null;  // {session, expression, scan}
         this.pending = 0;
+        this.runs = new Map();  // session id -> how many times its program stopped or ran on
+        this.asking = null;     // what the answer in flight is of: session, stop, frame, expression
     }
 
     media(...parts) {
@@ -211,7 +244,8 @@ class TransformView {
             '<link rel="stylesheet" href="' + uri('view.css') + '">' +
             '</head><body><div id="matrix-view">' +
             '<div id="picture"></div><div id="side"><div id="toolbar">' +
-            '<button id="fit" type="button">Fit</button></div>' +
+            '<button id="fit" type="button">Fit</button> ' +
+            '<button id="camera" type="button">As camera</button></div>' +
             '<div id="title"></div><div id="line"></div><pre id="numbers"></pre></div></div>' +
             '<script nonce="' + nonce + '" type="module" src="' + uri('view.js') +
             '"></script></body></html>';
@@ -229,15 +263,14 @@ class TransformView {
         return this.post({ type: 'line', text: line });
     }
 
-    // Show EXPRESSION of SESSION; it is read again at each stop.  VARIABLE: the Variables
-    // row it came from, if any (it tells a container's length).
-    async show(session, expression, variable) {
+    // Show EXPRESSION of SESSION; it is read again at each stop.
+    async show(session, expression) {
         this.open();
         if (!session) {
             await this.say('No debug session: start one, stop, and show an expression.');
             return;
         }
-        this.target = { session, expression, scan: null, length: lengthOf(variable) };
+        this.target = { session, expression, scan: null };
         await this.refresh(true, Date.now());
     }
 
@@ -246,8 +279,28 @@ class TransformView {
         if (!target || !this.panel) {
             return;
         }
-        const ticket = ++this.pending;
         const frameId = focusedFrame(target.session);
+        // VS Code may focus the same frame of one stop more than once: the answer in flight
+        // is the answer then (a second scan of a big vector would double the wait)
+        const asking = [target.session.id, this.runs.get(target.session.id) || 0, frameId,
+                        target.expression].join('|');
+        if (!fresh && asking === this.asking) {
+            return;
+        }
+        this.asking = asking;
+        const ticket = ++this.pending;
+        try {
+            await this.ask(target, ticket, frameId, fresh, stoppedAt);
+        } finally {
+            if (this.asking === asking) {
+                this.asking = null;
+            }
+        }
+    }
+
+    async ask(target, ticket, frameId, fresh, stoppedAt) {
+        this.post({ type: 'busy', text: 'reading ' + target.expression + '…' })
+            .catch(() => undefined);
         let answer = null;
         if (target.scan !== true) {
             answer = await runCommand(target.session, frameId,
@@ -271,25 +324,22 @@ class TransformView {
             await this.say(answer.line);
             return;
         }
+        const parsed = Date.now();
+        const reading = target.scan ? compactScan(answer.documents) : answer.documents[0];
         await this.post({ type: target.scan ? 'scan' : 'matrix', expression: target.expression,
-                          reading: target.scan ? compactScan(answer.documents) : answer.documents[0],
-                          sampled: target.scan ? answer.sampled : null, fresh, stoppedAt,
-                          fetchMs: Date.now() - stoppedAt, sentAt: Date.now() });
+                          reading, sampled: target.scan ? sampledNote(reading) : null, fresh,
+                          stoppedAt, fetchMs: Date.now() - stoppedAt,
+                          stages: { evaluateMs: answer.evaluateMs, bytes: answer.bytes,
+                                    parseMs: answer.parseMs + Date.now() - parsed },
+                          sentAt: Date.now() });
     }
 
-    // A scan of the container's first MAX_POINTS elements (all of them, mostly): more would
-    // be more than a webview draws, and a JSON document of hundreds of megabytes.
-    async scan(target, frameId) {
-        const answer = await runCommand(target.session, frameId, 'matrix scan ' +
-            target.expression + ' --count ' + MAX_POINTS + ' --json', timeoutMs());
-        const header = (answer.documents || []).find((line) => line.line === 'header');
-        const whole = target.length !== null && target.length <= MAX_POINTS;
-        if (header && header.total >= MAX_POINTS && !whole) {
-            answer.sampled = 'showing the first ' + MAX_POINTS + ' elements of ' +
-                (target.length ? target.length : 'a container that may hold more') +
-                ': the view draws at most ' + MAX_POINTS + ', and the counts are of those';
-        }
-        return answer;
+    // A scan of every element, whose records give every k-th element's translation (about
+    // MAX_POINTS of them) and every anomaly's: more points would be more than a webview
+    // draws, and a document of hundreds of megabytes.  The counts are of all elements.
+    scan(target, frameId) {
+        return runCommand(target.session, frameId, 'matrix scan ' + target.expression +
+                          ' --sample ' + MAX_POINTS + ' --json', timeoutMs());
     }
 
     // The webview asks for one element of the scanned array (a click on its point).
@@ -305,6 +355,11 @@ class TransformView {
         await this.post({ type: 'picked', index, expression,
                           reading: answer.documents ? answer.documents[0] : null,
                           line: answer.line || null });
+    }
+
+    // The program of SESSION stopped or went on (a DAP `stopped` or `continued` event).
+    ran(session) {
+        this.runs.set(session.id, (this.runs.get(session.id) || 0) + 1);
     }
 
     stopped(session) {
@@ -343,8 +398,7 @@ function register(context) {
                 prompt: 'Expression to show in the Transform View (a matrix, or an array of them)' });
         }
         if (expression) {
-            await view.show(vscode.debug.activeDebugSession, expression.trim(),
-                            argument && argument.variable);
+            await view.show(vscode.debug.activeDebugSession, expression.trim());
         }
     };
     context.subscriptions.push(
@@ -355,9 +409,19 @@ function register(context) {
                 view.stopped(item.session);
             }
         }),
-        vscode.debug.onDidTerminateDebugSession((session) => view.ended(session)));
+        vscode.debug.onDidTerminateDebugSession((session) => view.ended(session)),
+        vscode.debug.registerDebugAdapterTrackerFactory('*', {
+            createDebugAdapterTracker(session) {
+                return { onDidSendMessage(message) {
+                    if (message && message.type === 'event' &&
+                        (message.event === 'stopped' || message.event === 'continued')) {
+                        view.ran(session);
+                    }
+                } };
+            },
+        }));
     return view;
 }
 
-module.exports = { register, commandLine, compactScan, documentsIn, expressionOf, lengthOf,
-                   runCommand, COMMAND_PREFIX, NO_PRINTERS };
+module.exports = { register, commandLine, compactScan, documentsIn, expressionOf, runCommand,
+                   sampledNote, COMMAND_PREFIX, NO_PRINTERS };

@@ -32,6 +32,7 @@ ANNOTATED_MODULES = [
     "debugger_common/__init__.py",
     "debugger_common/commands.py",
     "debugger_common/registrations.py",
+    "debugger_common/scan_records.py",
     "debugger_common/settings.py",
     "debugger_common/structure.py",
     "debugger_common/catalog/__init__.py",
