@@ -43,6 +43,14 @@ NOT_A_MATRIX = ("%s: %s is no matrix type (see `help matrix`, `matrix register`;
 NOT_IN_PLACE = ("%s: the numbers of %s are where its data pointer points, not in the "
                 "element: print each one")
 NOT_A_MATRIX_VALUE = "%s: %s is of type %s, which is no matrix type (see `help matrix`)"
+NOT_SCANNED = ("%s: %s reads as a %s: matrix scan takes 4x4, 3x4 and 3x3 matrices apart; "
+               "print the elements instead")
+# what matrix scan calls each reading it does not take apart
+_READING_NAMES = {catalog.QUATERNION: "quaternion", catalog.TRS: "translation, rotation and "
+                  "scale", catalog.PLANAR: "2D transform", catalog.ROTATOR: "rotator",
+                  catalog.DUAL_QUATERNION: "dual quaternion", catalog.RIGID: "pose",
+                  catalog.AXIS_ANGLE: "rotation about an axis",
+                  catalog.SINE_COSINE: "2D rotation"}
 
 
 class NoMember(LookupError):
@@ -238,5 +246,10 @@ def element_matrix(types, container, field, command="matrix scan"):
         raise UsageError(NOT_A_MATRIX % (command, what))
     if matrix_type.kind == catalog.DYNAMIC or matrix_type.pointer is not None:
         raise UsageError(NOT_IN_PLACE % (command, types.name(matrix_place)))
+    if command == "matrix scan" and matrix_type.kind != catalog.MATRIX:
+        what = "member %s of %s" % (field, types.name(element)) if field else \
+            "element type %s" % types.name(element)
+        raise UsageError(NOT_SCANNED % (command, what, _READING_NAMES.get(
+            matrix_type.kind, matrix_type.kind)))
     name = types.name(element) if field else types.name(matrix_place)
     return matrix_type, offset, scan.describe(name, field, matrix_type)

@@ -641,7 +641,8 @@ def read_or_say_why(read, *arguments, prefix=""):
     """``read(*arguments)`` for a command; None once it has written why a value cannot be read.
 
     An unreadable value's marker is the command's output (after ``prefix``);
-    a gdb.error becomes a one-line gdb.GdbError, never a traceback.
+    a gdb.error becomes a one-line gdb.GdbError, never a traceback; any other error the
+    one-line error marker (its trail under ``set matrix debug on``).
     """
     try:
         return read(*arguments)
@@ -651,4 +652,8 @@ def read_or_say_why(read, *arguments, prefix=""):
         raise
     except gdb.error as error:
         raise gdb.GdbError(str(error)) from None
+    except ValueError:  # the commands' own (matrix diff reports it)
+        raise
+    except Exception as error:  # never a Python exception into GDB
+        gdb.write("%s%s\n" % (prefix, readout.error_marker(error)))
     return None

@@ -37,6 +37,8 @@ MARK = "@@ command %d"
 
 def _words(command):
     """(the command without its options, [(option, its value or None)])."""
+    # an option that goes with another, [--json [--sample N]]: the pair is an option of its own
+    command = re.sub(r"\[(--\S+) \[(--[^\]]*)\]\]", r"[\1] [\1 \2]", command)
     options = re.findall(r"\[(--[^\]]*)\]", command)
     base = re.sub(r"\s*\[--[^\]]*\]", "", command)
     return base, [tuple(option.split(None, 1)) if " " in option else (option, None)
