@@ -15,6 +15,8 @@ The rules, written once here:
   rounding noise of the precision the numbers were read at is dropped.
 """
 
+from __future__ import annotations
+
 import json
 import math
 
@@ -22,6 +24,12 @@ from . import formatting
 from .euler import other_angles
 from .formatting import json_number
 from .kinds import DEGENERATE, NON_FINITE, kind_and_flags, first_bad_element
+
+TYPE_CHECKING = False  # typing for the type checker only: the debuggers never import it for us
+if TYPE_CHECKING:
+    from typing import Any, Dict
+
+    Document = Dict[str, Any]  # one JSON document (schema/matrix-reading.schema.json)
 
 SCHEMA = "matrix-reading/1"
 PART_KEYS = ("kind", "summary", "marker", "values", "matrix", "translation", "rotation",
@@ -33,7 +41,7 @@ _PROJECTION_KEYS = ("type", "fovy", "aspect", "left", "right", "bottom", "top", 
                     "also_translate_scale", "eye", "forward", "up", "view", "w")
 
 
-def json_ready(found):
+def json_ready(found: Any) -> Any:
     """``found`` (dicts, lists, tuples, numbers; None stays None) as JSON can carry it: every
     float through ``json_number``, tuples as lists."""
     if isinstance(found, dict):
@@ -107,12 +115,13 @@ def _projection(params, clean, digits):
     return found
 
 
-def text(found):
+def text(found: Document) -> str:
     """One document as it is printed: one line, keys sorted, ASCII, no NaN."""
     return json.dumps(found, sort_keys=True, allow_nan=False)
 
 
-def standalone_document(result, expression, precision=6, ascii=False):
+def standalone_document(result: Any, expression: str, precision: int = 6,
+                        ascii: bool = False) -> Document:
     """The document of a reading made outside any debugger (the command line's ``--json``):
     ``expression`` is the numbers as given; the type has no name."""
     found = result.document(precision, ascii)
@@ -122,7 +131,7 @@ def standalone_document(result, expression, precision=6, ascii=False):
     return found
 
 
-def matrix_document(result, precision=6, ascii=False):
+def matrix_document(result: Any, precision: int = 6, ascii: bool = False) -> Document:
     """A Decomposition's parts (the 4x4, 3x4 and 3x3 matrices)."""
     found = _blank(result, precision, ascii)
     zero_translation, zero_scale, _ = formatting.display_tolerances(result)
@@ -152,7 +161,7 @@ def matrix_document(result, precision=6, ascii=False):
     return found
 
 
-def quaternion_document(result, precision=6, ascii=False):
+def quaternion_document(result: Any, precision: int = 6, ascii: bool = False) -> Document:
     """A QuaternionReading's parts (quaternions, TRS structs, dual quaternions)."""
     found = _blank(result, precision, ascii)
     found.update(precision=_precision(result), norm=json_number(result.norm),
@@ -194,7 +203,7 @@ def _bad_element(index, value, row=None, column=None, name=None):
             "value": json_number(value)}
 
 
-def rotator_document(result, precision=6, ascii=False):
+def rotator_document(result: Any, precision: int = 6, ascii: bool = False) -> Document:
     """A RotatorReading's parts: its stored angles, in its own order; no matrix (the library's
     convention for building one is its own)."""
     found = _blank(result, precision, ascii)
@@ -209,7 +218,7 @@ def rotator_document(result, precision=6, ascii=False):
     return found
 
 
-def planar_document(result, precision=6, ascii=False):
+def planar_document(result: Any, precision: int = 6, ascii: bool = False) -> Document:
     """A PlanarDecomposition's parts: ``planar`` holds the 2D reading, ``matrix`` the 3x3
     embedded in the xy plane of a 4x4."""
     found = _blank(result, precision, ascii)

@@ -21,6 +21,7 @@ ANNOTATED_MODULES = [
     "matrix_decompose/cli.py",
     "matrix_decompose/decomposition.py",
     "matrix_decompose/diff.py",
+    "matrix_decompose/document.py",
     "matrix_decompose/euler.py",
     "matrix_decompose/kinds.py",
     "matrix_decompose/layout.py",
@@ -44,7 +45,6 @@ ANNOTATED_MODULES = [
 ]
 # the modules of both packages not checked yet: each moves to the list above once annotated
 NOT_YET_ANNOTATED = [
-    "matrix_decompose/document.py",
     "matrix_decompose/formatting.py",
     "debugger_common/readout.py",
     "debugger_common/scan.py",
