@@ -3,7 +3,7 @@
 The adapters find where the elements are (data address, element count,
 element stride, the matrix's offset inside an element) and hand over a
 ``read(address, size) -> bytes`` function; everything else is here: reading
-in chunks of at most ``CHUNK_BYTES``, finding unreadable stretches, taking
+in chunks of whole remote packets (``Pace``), finding unreadable stretches, taking
 every element apart, counting kinds and flags, keeping the first few
 indices of each anomaly with their summaries, and the report text.
 
@@ -38,8 +38,15 @@ from .catalog import array_layout
 from .commands import UsageError, option_value
 from .readout import ascii_output, decompose_data, error_text, marker, unpack
 
-CHUNK_BYTES = 64 * 1024 * 1024  # the largest single read
 CHUNK_ELEMENTS = 16384          # elements per chunk: numpy's temporaries, progress, Ctrl-C
+# Over the remote protocol a read is split into packets: LLDB 16 and 23 put 131002 bytes of
+# memory in one `x` packet (a stub's PacketSize, at most 128 KiB, less 70; lldb-server and
+# gdbserver both offer 128 KiB or more), GDB 13 and 18 half that, 65551, in an `m` or `x`
+# packet (gdbserver's PacketSize 0x2001f, halved for hex).  A read of whole payloads fills
+# every packet (measured: 1 MiB took LLDB 9 packets, 8 payloads take 8; GDB 16 either way).
+READ_PAYLOAD = 131002
+READ_PACKETS = 8                # payloads in the largest single read (1 048 016 bytes)
+SLOW_READ = 0.25                # seconds: a read slower than this halves the next reads
 MAX_ELEMENTS = 1 << 32          # more than this is garbage, not a container
 MAX_BYTES = 1 << 40
 PROGRESS_AFTER = 1.0            # seconds before the first progress line
@@ -68,18 +75,39 @@ class Lost(Exception):
 
 def watching(read, lost):
     """``read`` that, where it fails, asks ``lost(error)`` whether the session is gone: a
-    message (raised as Lost) or None (the memory is unreadable, the error goes on)."""
+    message (raised as Lost) or None; then whether the last address that read still reads:
+    where it does not, the process stopped answering (it exited, or was killed, under a
+    server that stays: gdbserver keeps answering `E01`), raised as Lost; else the memory
+    is unreadable and the error goes on."""
+    last = []  # the address of the last read that succeeded
+
     def watched(address, size):
         try:
-            return read(address, size)
+            data = read(address, size)
         except (KeyboardInterrupt, Lost):
             raise
         except Exception as error:
-            message = lost(error)
+            message = lost(error) or _stopped_answering(read, last)
             if message:
                 raise Lost(message) from None
             raise
+        last[:] = [address]
+        return data
     return watched
+
+
+def _stopped_answering(read, last):
+    """The Lost message when the address in ``last`` (which read before) no longer reads."""
+    if not last:
+        return None
+    try:
+        read(last[0], 1)
+    except (KeyboardInterrupt, Lost):
+        raise
+    except Exception as error:
+        return "memory that read before no longer reads (%s): the process exited or its " \
+            "server lost it" % error_text(error)
+    return None
 
 
 def reader_over(data):
@@ -250,6 +278,29 @@ class Scan:
             self.unlisted += count - shown
 
 
+class Pace:
+    """How many elements the next read takes: whole packets' worth (``READ_PAYLOAD`` bytes
+    each) of ``stride``-apart elements ``span`` bytes long, never more than CHUNK_ELEMENTS.
+
+    It starts at one packet and doubles after each read faster than SLOW_READ / 4, up to
+    READ_PACKETS; a read slower than SLOW_READ halves it again, down to one packet: on a
+    slow link progress still shows every second and Ctrl-C stops the scan soon, and the
+    packets stay full."""
+
+    def __init__(self, span, stride, packets=1):
+        self.span, self.stride, self.packets = span, stride, packets
+
+    def elements(self):
+        return max(1, min(CHUNK_ELEMENTS,
+                          (self.packets * READ_PAYLOAD - self.span) // self.stride + 1))
+
+    def took(self, seconds):
+        if seconds > SLOW_READ:
+            self.packets = max(1, self.packets // 2)
+        elif seconds < SLOW_READ / 4:
+            self.packets = min(READ_PACKETS, self.packets * 2)
+
+
 def scan(matrix_type, read, address, count, stride, settings, limit=5, listed=None,
          layout=None, use_numpy=True, progress=None, interrupted=None, clock=time.monotonic,
          on_chunk=None):
@@ -269,7 +320,7 @@ def scan(matrix_type, read, address, count, stride, settings, limit=5, listed=No
     result = _new_scan(matrix_type, count, limit, listed, settings, numpy, reason,
                        on_chunk is not None)
     span = matrix_type.bytes_needed
-    per_chunk = max(1, min(CHUNK_ELEMENTS, (CHUNK_BYTES - span) // stride + 1))
+    pace = Pace(span, stride)
     started = last_report = clock()
     state = {"layout": layout if matrix_type.layout is None else matrix_type.layout}
     index, saved = 0, result.checkpoint()
@@ -278,13 +329,15 @@ def scan(matrix_type, read, address, count, stride, settings, limit=5, listed=No
             saved = result.checkpoint()
             if interrupted is not None and interrupted():
                 raise KeyboardInterrupt
-            n = min(per_chunk, count - index)
+            n = min(pace.elements(), count - index)
             start = address + index * stride
+            before = clock()
             data = _read(read, start, (n - 1) * stride + span)
+            pace.took(clock() - before)
             if data is None:
                 after = _around_unreadable(result, matrix_type, state, settings, numpy, read,
                                            address, index, n, count, stride,
-                                           per_chunk if on_chunk is not None else None)
+                                           n if on_chunk is not None else None)
                 if after == index:  # it read this time
                     continue
                 index = result.done = after
@@ -654,7 +707,7 @@ def count_nonfinite(matrix_type, read, address, count, stride):
     numpy, _ = numpy_or_reason()
     span = matrix_type.bytes_needed
     offsets = scalar_offsets(matrix_type)
-    per_chunk = max(1, min(CHUNK_ELEMENTS, (CHUNK_BYTES - span) // stride + 1))
+    per_chunk = Pace(span, stride, READ_PACKETS).elements()
     found, index = 0, 0
     while index < count:
         n = min(per_chunk, count - index)

@@ -351,6 +351,45 @@ def test_progress_is_reported_for_long_scans(monkeypatch):
     assert [done for done, _ in seen] == sorted(done for done, _ in seen)
 
 
+def _recording(memory, seconds_per_read, clock):
+    """(read over ``memory`` that advances ``clock`` by ``seconds_per_read`` a call, the
+    sizes it was asked for)."""
+    inner, sizes = _read_from(memory), []
+
+    def read(address, size):
+        sizes.append(size)
+        clock[0] += seconds_per_read
+        return inner(address, size)
+    return read, sizes
+
+
+def test_reads_fill_whole_remote_packets():
+    """From one packet's worth, doubling up to READ_PACKETS: every read but the last is as
+    many whole payloads as it can be, less than one element short."""
+    matrix_type, values = _planted()
+    memory = _memory(np.tile(values, (80, 1)), matrix_type, 64)
+    clock = [0.0]
+    read, sizes = _recording(memory, 0.0, clock)
+    result = scan.scan(matrix_type, read, 0x10000, 80000, 64, Settings(), clock=lambda: clock[0])
+    assert result.done == 80000 and sum(sizes) == 80000 * 64
+    packets = [math.ceil(size / scan.READ_PAYLOAD) for size in sizes]
+    assert packets[:5] == [1, 2, 4, 8, 8]
+    for size, count in zip(sizes[:-1], packets):
+        assert count * scan.READ_PAYLOAD - 64 < size <= count * scan.READ_PAYLOAD
+
+
+def test_a_slow_link_reads_one_packet_at_a_time_and_shows_progress():
+    matrix_type, values = _planted()
+    memory = _memory(np.tile(values, (20, 1)), matrix_type, 64)
+    clock = [0.0]
+    read, sizes = _recording(memory, 2 * scan.SLOW_READ, clock)
+    seen = []
+    scan.scan(matrix_type, read, 0x10000, 20000, 64, Settings(), clock=lambda: clock[0],
+              progress=lambda done, total: seen.append(done))
+    assert set(sizes[:-1]) == {scan.Pace(64, 64).elements() * 64}
+    assert len(seen) >= len(sizes) // 3 - 1  # one a second or so: every third 0.5 s read
+
+
 def test_canonical_map_follows_the_layouts():
     assert scan.canonical_map(16, "column-major") == list(range(16))
     assert scan.canonical_map(16, "row-major")[:4] == [0, 4, 8, 12]

@@ -48,30 +48,46 @@ def test_gdbserver_over_a_pipe_reads_through_gdb(gdb, sessions, tmp_path):
     assert CORE_NUMBERS in live
 
 
-def test_a_server_killed_mid_scan_stops_the_scan(gdb, sessions, tmp_path):
-    """The server dies after it has sent CUT_AFTER bytes: a few hundred kB serve the start
-    of the session, the scan reads 25.6 MB."""
-    size = 400000
-    remote = "target remote | %s %s --after %d -- %s - %s %d" % (
-        sys.executable, sessions_fixture.CUT_CONNECTION, sessions_fixture.CUT_AFTER,
+def _scan_cut(gdb, sessions, tmp_path, size, kill):
+    """`matrix scan live` over gdbserver behind tests/cut_connection.py, which SIGKILLs
+    ``kill`` ("server" or "inferior") once the server has sent CUT_AFTER bytes: a few hundred
+    kB serve the start of the session, the scan reads 25.6 MB.  (the "stopped: " line's
+    cause, the report's lines)"""
+    remote = "target remote | %s %s --after %d --kill %s -- %s - %s %d" % (
+        sys.executable, sessions_fixture.CUT_CONNECTION, sessions_fixture.CUT_AFTER, kill,
         sessions_fixture.gdbserver(), sessions, size)
     lines, errors = run(gdb, sessions, [remote, "break stop_here", "continue", "up",
-                                        "matrix scan live", "echo after\\n"],
+                                        "matrix scan live", "echo after\\n", "kill"],
                         before=["set sysroot /"], timeout=240, cwd=str(tmp_path))
     out = "\n".join(lines)
     assert not NO_TRACEBACK.search(out + errors), errors
+    assert "after" in lines, out[-3000:]
     lines = _after(out.splitlines(), "matrix scan live:")
     stopped = [line for line in lines if line.startswith("stopped: ")]
     assert len(stopped) == 1, out[-3000:]
     match = re.match(r"stopped: (.*); the counts cover elements 0 to (\d+) \((\d+) of %d\)$"
                      % size, stopped[0])
     assert match, stopped[0]
-    assert "Remote connection closed" in match.group(1) or "Remote communication error" in \
-        match.group(1), stopped[0]
     report = Report(lines)
     assert 0 < int(match.group(3)) < size
     assert report.counts["affine"] == int(match.group(3))
     assert report.counts["unreadable"] == 0
+    return match.group(1)
+
+
+def test_a_server_killed_mid_scan_stops_the_scan(gdb, sessions, tmp_path):
+    cause = _scan_cut(gdb, sessions, tmp_path, 400000, "server")
+    assert "Remote connection closed" in cause or "Remote communication error" in cause, cause
+
+
+def test_a_process_killed_mid_scan_under_a_server_that_stays_stops_the_scan(gdb, sessions,
+                                                                            tmp_path):
+    """gdbserver answers `E01` for every read once its inferior is gone, as for unmapped
+    memory: the scan finds that memory which read before no longer reads."""
+    cause = _scan_cut(gdb, sessions, tmp_path, 400000, "inferior")
+    assert re.match(r"memory that read before no longer reads \(Cannot access memory at "
+                    r"address 0x[0-9a-f]+\): the process exited or its server lost it$",
+                    cause), cause
 
 
 def test_a_partly_optimized_out_matrix(gdb, partly_optimized):

@@ -27,6 +27,7 @@ USER_TYPE = "^MyTransform$ --offset 8 --scalar double --layout row-major"
 NO_TRACEBACK = re.compile(r"Traceback|Error occurred in Python|SyntaxError|NameError")
 SKIP_REASON = "lldb-16 not found (apt-get install lldb-16 python3-lldb-16)"
 _PROMPT = "(lldb) "
+PROGRESS = re.compile(r"^matrix scan: \d+ of \d+ elements\.\.\.$")
 
 
 def have_lldb():
@@ -73,8 +74,9 @@ class Run:
         return lines[0]
 
     def assert_clean(self):
-        """Nothing on stderr, and no Python error anywhere."""
-        assert self.stderr == "", self.stderr
+        """Nothing on stderr but a long scan's progress lines, and no Python error anywhere."""
+        errors = [line for line in self.stderr.splitlines() if not PROGRESS.match(line)]
+        assert not errors, self.stderr
         assert not NO_TRACEBACK.search(self.stdout), self.stdout
 
 

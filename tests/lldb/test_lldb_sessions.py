@@ -69,9 +69,10 @@ def test_an_lldb_server_we_did_not_start_reads_through_lldb(sessions):
     assert CORE_NUMBERS in live
 
 
-def test_a_server_killed_mid_scan_stops_the_scan(sessions, tmp_path):
-    """The server dies after it has sent CUT_AFTER bytes through tests/cut_connection.py."""
-    size = 400000
+def _scan_cut(sessions, tmp_path, size, kill):
+    """`matrix scan live` over lldb-server behind tests/cut_connection.py, which SIGKILLs
+    ``kill`` ("server" or "inferior") once the server has sent CUT_AFTER bytes; the
+    report's "stopped: " line."""
     port, server = _remote_server(sessions, size)
     with server as process:
         sessions_fixture.wait_listening(port)
@@ -79,8 +80,8 @@ def test_a_server_killed_mid_scan_stops_the_scan(sessions, tmp_path):
         cut_port = sessions_fixture.free_port()
         proxy = sessions_fixture.started(
             [sys.executable, sessions_fixture.CUT_CONNECTION, "--after",
-             str(sessions_fixture.CUT_AFTER), "--listen", str(cut_port), "--connect", str(port),
-             "--server-pid", str(process.pid)])
+             str(sessions_fixture.CUT_AFTER), "--kill", kill, "--listen", str(cut_port),
+             "--connect", str(port), "--server-pid", str(process.pid)])
         with proxy:
             sessions_fixture.wait_listening(cut_port)
             arguments = [lldb_harness.LLDB, "--no-lldbinit", "-b", "-o", lldb_harness.IMPORT,
@@ -102,6 +103,16 @@ def test_a_server_killed_mid_scan_stops_the_scan(sessions, tmp_path):
     assert Report(lines).counts["affine"] == int(match.group(2))
     assert Report(lines).counts["unreadable"] == 0
     assert run.output("script print('after')") == ["after"]
+
+
+def test_a_server_killed_mid_scan_stops_the_scan(sessions, tmp_path):
+    _scan_cut(sessions, tmp_path, 400000, "server")
+
+
+def test_a_process_killed_mid_scan_stops_the_scan(sessions, tmp_path):
+    """lldb-server gdbserver exits with its inferior: LLDB 16 and 23 keep the process
+    `stopped`, and only the read that fails says the connection is gone."""
+    _scan_cut(sessions, tmp_path, 400000, "inferior")
 
 
 def test_a_partly_optimized_out_matrix(partly_optimized):
