@@ -41,6 +41,16 @@ def debugserver():
     return vendor if LLDB != "lldb-16" and os.access(vendor, os.X_OK) else None
 
 
+def lldb_server():
+    """The command of the lldb-server of the LLDB under test: the wheel's beside it, else
+    Debian's by name (started by its absolute path, Debian's cannot launch processes); None
+    without one."""
+    server = debugserver()
+    if server:
+        return [server]
+    return ["lldb-server-16"] if support.have("lldb-server-16") else None
+
+
 def environment(extra=None):
     env = dict(os.environ, LC_ALL="C.UTF-8", LANG="C.UTF-8", TERM="dumb")
     if debugserver():

@@ -37,14 +37,10 @@ def test_a_live_local_process_reads_proc_mem(sessions):
 
 
 def _lldb_server():
-    """The lldb-server of the LLDB under test: the wheel's beside it, else Debian's by name
-    (started by its absolute path, Debian's cannot launch processes)."""
-    server = lldb_harness.debugserver()
-    if server:
-        return [server]
-    if not lldb_harness.support.have("lldb-server-16"):
+    server = lldb_harness.lldb_server()
+    if server is None:
         pytest.skip("no lldb-server-16 (apt-get install lldb-16)")
-    return ["lldb-server-16"]
+    return server
 
 
 def _remote_server(sessions, size):
