@@ -27,6 +27,7 @@ USER_TYPE = "^MyTransform$ --offset 8 --scalar double --layout row-major"
 NO_TRACEBACK = re.compile(r"Traceback|Error occurred in Python|SyntaxError|NameError")
 SKIP_REASON = "lldb-16 not found (apt-get install lldb-16 python3-lldb-16)"
 _PROMPT = "(lldb) "
+PROGRESS = re.compile(r"^matrix scan: \d+ of \d+ elements\.\.\.$")
 
 
 def have_lldb():
@@ -38,6 +39,16 @@ def debugserver():
     vendor = os.path.join(os.path.dirname(os.path.realpath(shutil.which(LLDB) or LLDB)),
                           "lldb-server")
     return vendor if LLDB != "lldb-16" and os.access(vendor, os.X_OK) else None
+
+
+def lldb_server():
+    """The command of the lldb-server of the LLDB under test: the wheel's beside it, else
+    Debian's by name (started by its absolute path, Debian's cannot launch processes); None
+    without one."""
+    server = debugserver()
+    if server:
+        return [server]
+    return ["lldb-server-16"] if support.have("lldb-server-16") else None
 
 
 def environment(extra=None):
@@ -73,8 +84,9 @@ class Run:
         return lines[0]
 
     def assert_clean(self):
-        """Nothing on stderr, and no Python error anywhere."""
-        assert self.stderr == "", self.stderr
+        """Nothing on stderr but a long scan's progress lines, and no Python error anywhere."""
+        errors = [line for line in self.stderr.splitlines() if not PROGRESS.match(line)]
+        assert not errors, self.stderr
         assert not NO_TRACEBACK.search(self.stdout), self.stdout
 
 
