@@ -22,6 +22,8 @@ through ``decompose``.  Elements whose type has no canonical index map
 take apart can be scanned.
 """
 
+from __future__ import annotations
+
 import json
 import math
 import struct
@@ -38,6 +40,21 @@ from .catalog import array_layout
 from .commands import UsageError, option_value
 from .readout import ascii_output, decompose_data, error_text, marker, unpack
 from .scan_records import ChunkRecords, flag_names
+
+TYPE_CHECKING = False  # typing for the type checker only: the debuggers never import it for us
+if TYPE_CHECKING:
+    from typing import Any, Callable, Dict, Iterable, List, Optional, Sequence, Tuple, Union
+
+    from .catalog import MatrixType
+    from .settings import Settings
+
+    # process memory or a value's own bytes: bytes (LLDB, reader_over), a memoryview (GDB)
+    Buffer = Union[bytes, memoryview]
+    # ``read(address, size)``: the bytes there; raises where they cannot be read
+    Read = Callable[[int, int], Buffer]
+    # kinds, flags, examples' lengths, listing's length, low, high, done, unlisted
+    Checkpoint = Tuple[Dict[str, int], Dict[str, int], Dict[str, int], int, List[float],
+                       List[float], int, int]
 
 CHUNK_ELEMENTS = 16384          # elements per chunk: numpy's temporaries, progress, Ctrl-C
 # Over the remote protocol a read is split into packets: LLDB 16 and 23 put 131002 bytes of
@@ -74,13 +91,13 @@ class Lost(Exception):
     keeping what it scanned; the message is the debugger's own words."""
 
 
-def watching(read, lost):
+def watching(read: Read, lost: Callable[[Exception], Optional[str]]) -> Read:
     """``read`` that, where it fails, asks ``lost(error)`` whether the session is gone: a
     message (raised as Lost) or None; then whether the last address that read still reads:
     where it does not, the process stopped answering (it exited, or was killed, under a
     server that stays: gdbserver keeps answering `E01`), raised as Lost; else the memory
     is unreadable and the error goes on."""
-    last = []  # the address of the last read that succeeded
+    last = []  # type: List[int]  # the address of the last read that succeeded
 
     def watched(address, size):
         try:
@@ -111,7 +128,7 @@ def _stopped_answering(read, last):
     return None
 
 
-def reader_over(data):
+def reader_over(data: Buffer) -> Tuple[int, Read]:
     """(address, read) over a value's own bytes (a history value not in memory), based at a
     non-zero address so that the null-pointer check does not fire."""
     base = 0x1000
@@ -124,7 +141,7 @@ def reader_over(data):
     return base, read
 
 
-def check_container(address, count, stride):
+def check_container(address: int, count: int, stride: int) -> None:
     """Raise Garbage for a null data pointer, a negative or implausible size."""
     if count < 0:
         raise Garbage("begin is after end (%d elements)" % count)
@@ -138,7 +155,7 @@ def check_container(address, count, stride):
 
 # -- where the 16 canonical numbers come from ------------------------------------
 
-def canonical_map(count, layout):
+def canonical_map(count: int, layout: str) -> Optional[List[Union[int, float]]]:
     """For the 16 entries of canonical M in column-major order (M[r][c] at c*4 + r):
     the memory index of the stored number, or a float constant; None if unknown.
 
@@ -159,7 +176,7 @@ def canonical_map(count, layout):
     return found
 
 
-def scalar_offsets(matrix_type):
+def scalar_offsets(matrix_type: MatrixType) -> List[int]:
     """Byte offsets, from the matrix value's start, of its stored numbers in memory order
     (the order ``readout.unpack`` gives them in)."""
     if matrix_type.elements is not None:
@@ -173,27 +190,32 @@ def scalar_offsets(matrix_type):
 class Scan:
     """Counts, first indices and ranges of everything scanned so far."""
 
-    def __init__(self, total, limit, listed, precision, ascii):
+    def __init__(self, total: int, limit: int, listed: Optional[str], precision: int,
+                 ascii: bool) -> None:
         self.total, self.limit, self.listed = total, limit, listed
         self.precision, self.ascii = precision, ascii
         self.done = 0
         self.kinds = dict.fromkeys(KINDS, 0)
         self.flags = dict.fromkeys(FLAGS, 0)
-        self.examples = {name: [] for name in ANOMALIES}  # name -> [(index, text)]
-        self.listing = []  # [(index, text)] for --list
+        # name -> [(index, text)]
+        self.examples = {name: [] for name in ANOMALIES}  # type: Dict[str, List[Tuple[int, str]]]
+        self.listing = []  # type: List[Tuple[int, str]]  # (index, text) for --list
         self.unlisted = 0  # what --list matched beyond MAX_LISTED
         self.low = [math.inf] * 9   # translation, scale, rotation: min of each component
         self.high = [-math.inf] * 9
         self.interrupted = False
-        self.lost = None     # the debugger's words when the session was lost mid-scan
-        self.notes = []      # one-line notes under the header (no numpy)
-        self.engine = None   # "numpy 1.24.2" when the numpy path ran
-        self.layout = None   # the layout the elements were read in
+        # the debugger's words when the session was lost mid-scan
+        self.lost = None  # type: Optional[str]
+        self.notes = []  # type: List[str]  # one-line notes under the header (no numpy)
+        self.engine = None  # type: Optional[str]  # "numpy 1.24.2" when the numpy path ran
+        self.layout = None  # type: Optional[str]  # the layout the elements were read in
         self.plain = False   # plain arrays: the layout was decided from their numbers
-        self.records = None  # --json: the ChunkRecords of the chunk in hand (else None)
+        # --json: the ChunkRecords of the chunk in hand (else None)
+        self.records = None  # type: Optional[ChunkRecords]
         self.float32 = False  # float32 elements: records' numbers rounded to float32
 
-    def record(self, index, kind, flag_names, parts):
+    def record(self, index: int, kind: str, flag_names: Sequence[str],
+               parts: Optional[Sequence[float]]) -> None:
         """--json: one element's record (see schema/matrix-scan.schema.json); ``parts``:
         translation and scale (and more), or None."""
         if self.records is not None:
@@ -201,7 +223,8 @@ class Scan:
                 parts = [_as_float32(value) for value in parts[:6]]
             self.records.single(index, kind, flag_names, parts)
 
-    def add(self, index, kind, flag_names, parts, text_of):
+    def add(self, index: int, kind: str, flag_names: Sequence[str],
+            parts: Optional[Sequence[float]], text_of: Callable[[], str]) -> None:
         """One element; ``text_of()`` gives its summary, asked only when it is shown."""
         text = None
         shown = self.listed == "all" or self.listed == kind or self.listed in flag_names
@@ -226,7 +249,8 @@ class Scan:
                 if value > high[position]:
                     high[position] = value
 
-    def add_flags(self, index, flag_names, text_of):
+    def add_flags(self, index: int, flag_names: Sequence[str], text_of: Callable[[], str]
+                  ) -> None:
         """An element already counted as affine, its parts already in the ranges."""
         text = None
         for name in flag_names:
@@ -243,12 +267,12 @@ class Scan:
         else:
             self.unlisted += 1
 
-    def checkpoint(self):
+    def checkpoint(self) -> Checkpoint:
         return (dict(self.kinds), dict(self.flags),
                 {name: len(found) for name, found in self.examples.items()},
                 len(self.listing), list(self.low), list(self.high), self.done, self.unlisted)
 
-    def restore(self, saved):
+    def restore(self, saved: Checkpoint) -> None:
         """Back to a checkpoint: a chunk that Ctrl-C cut short is not counted at all."""
         if self.records is not None:
             self.records.clear()
@@ -258,14 +282,16 @@ class Scan:
             del self.examples[name][length:]
         del self.listing[listed:]
 
-    def add_run(self, index, count, kind, text_of):
+    def add_run(self, index: int, count: int, kind: str, text_of: Callable[[int], str]
+                ) -> None:
         """``count`` elements of ``kind`` with no flags and no parts from ``index`` on."""
         room = MAX_LISTED - len(self.listing) if self.listed in ("all", kind) else 0
         shown = min(count, max(0, self.limit - self.kinds[kind], room))
         if self.records is not None:  # each element its record, even those not shown
             shown = count
         for position in range(index, index + shown):
-            self.add(position, kind, (), None, lambda position=position: text_of(position))
+            self.add(position, kind, (), None,  # mypy infers no lambda with a default:
+                     lambda position=position: text_of(position))  # type: ignore[misc]
         self.kinds[kind] += count - shown
         if self.listed in ("all", kind):
             self.unlisted += count - shown
@@ -280,23 +306,28 @@ class Pace:
     slow link progress still shows every second and Ctrl-C stops the scan soon, and the
     packets stay full."""
 
-    def __init__(self, span, stride, packets=1):
+    def __init__(self, span: int, stride: int, packets: int = 1) -> None:
         self.span, self.stride, self.packets = span, stride, packets
 
-    def elements(self):
+    def elements(self) -> int:
         return max(1, min(CHUNK_ELEMENTS,
                           (self.packets * READ_PAYLOAD - self.span) // self.stride + 1))
 
-    def took(self, seconds):
+    def took(self, seconds: float) -> None:
         if seconds > SLOW_READ:
             self.packets = max(1, self.packets // 2)
         elif seconds < SLOW_READ / 4:
             self.packets = min(READ_PACKETS, self.packets * 2)
 
 
-def scan(matrix_type, read, address, count, stride, settings, limit=5, listed=None,
-         layout=None, use_numpy=True, progress=None, interrupted=None, clock=time.monotonic,
-         on_chunk=None, sample=None):
+def scan(matrix_type: MatrixType, read: Read, address: int, count: int, stride: int,
+         settings: Settings, limit: int = 5, listed: Optional[str] = None,
+         layout: Optional[str] = None, use_numpy: bool = True,
+         progress: Optional[Callable[[int, int], object]] = None,
+         interrupted: Optional[Callable[[], bool]] = None,
+         clock: Callable[[], float] = time.monotonic,
+         on_chunk: Optional[Callable[[Scan, Dict[str, Any]], object]] = None,
+         sample: Optional[int] = None) -> Scan:
     """Scan ``count`` matrices of ``matrix_type``, the first at ``address``, ``stride`` apart.
 
     ``read(address, size)`` returns bytes or raises (unreadable memory);
@@ -317,7 +348,8 @@ def scan(matrix_type, read, address, count, stride, settings, limit=5, listed=No
     span = matrix_type.bytes_needed
     pace = Pace(span, stride)
     started = last_report = clock()
-    state = {"layout": layout if matrix_type.layout is None else matrix_type.layout}
+    state = {"layout": layout if matrix_type.layout is None else matrix_type.layout
+             }  # type: Dict[str, Optional[str]]
     index, saved = 0, result.checkpoint()
     try:
         while index < count:
@@ -358,7 +390,7 @@ def scan(matrix_type, read, address, count, stride, settings, limit=5, listed=No
     return result
 
 
-def sample_step(count, sample):
+def sample_step(count: int, sample: Optional[int]) -> int:
     """The step k of a sample of at most ``sample`` of ``count`` elements (1: all of them)."""
     return max(1, -(-count // sample)) if sample else 1
 
@@ -569,7 +601,7 @@ def _array_layout(matrix_type, data):
 
 # -- the report ------------------------------------------------------------------------
 
-def report(result, description, expression, order):
+def report(result: Scan, description: str, expression: str, order: str) -> str:
     """The text ``matrix scan`` prints."""
     lines = ["matrix scan %s: %d elements of %s%s" % (
         expression, result.total, description,
@@ -618,7 +650,7 @@ def report(result, description, expression, order):
 SCAN_SCHEMA = "matrix-scan/2"
 
 
-def json_line(found):
+def json_line(found: Dict[str, Any]) -> str:
     """One JSON Lines line: keys sorted, no NaN (non-finite numbers as "nan", "inf", "-inf")."""
     try:
         return json.dumps(found, sort_keys=True, allow_nan=False)
@@ -626,7 +658,7 @@ def json_line(found):
         return json.dumps(json_ready(found), sort_keys=True, allow_nan=False)
 
 
-def marker_line(expression, text, kind):
+def marker_line(expression: str, text: str, kind: str) -> str:
     """The one line of a scan that cannot start."""
     return json_line({"schema": SCAN_SCHEMA, "line": "marker", "expression": expression,
                       "marker": {"kind": kind, "text": text}})
@@ -637,7 +669,8 @@ class JsonLines:
     the header (before the first chunk), one line per chunk (``chunk``, scan's ``on_chunk``),
     the summary (``finish``).  ``notes`` are the adapter's (what the scan reads)."""
 
-    def __init__(self, write, expression, description, notes=()):
+    def __init__(self, write: Callable[[str], object], expression: str, description: str,
+                 notes: Iterable[str] = ()) -> None:
         self.write, self.expression, self.description = write, expression, description
         self.notes = list(notes)
         self.started = False
@@ -651,14 +684,14 @@ class JsonLines:
                 "step": result.records.step if result.records is not None else 1,
                 "engine": result.engine, "notes": result.notes + self.notes}))
 
-    def chunk(self, result, columns):
+    def chunk(self, result: Scan, columns: Dict[str, Any]) -> None:
         """One chunk line of ``columns`` (``ChunkRecords.columns``)."""
         self._start(result)
         self.write(json_line(dict(
             columns, schema=SCAN_SCHEMA, line="chunk", done=result.done, total=result.total,
             progress=result.done / result.total if result.total else 1.0)))
 
-    def finish(self, result, order):
+    def finish(self, result: Scan, order: str) -> None:
         self._start(result)
         counts = dict(result.kinds, **result.flags)
         ranges = None
@@ -682,14 +715,15 @@ def _rounded(values, digits):
     return [float("%.*g" % (digits, value)) + 0.0 for value in values]
 
 
-def covered(result):
+def covered(result: Scan) -> str:
     """"elements 0 to 99 (100 of 1000)", or "no element (0 of 1000)"."""
     if not result.done:
         return "no element (0 of %d)" % result.total
     return "elements 0 to %d (%d of %d)" % (result.done - 1, result.done, result.total)
 
 
-def count_nonfinite(matrix_type, read, address, count, stride):
+def count_nonfinite(matrix_type: MatrixType, read: Read, address: int, count: int,
+                    stride: int) -> int:
     """How many of the matrices hold NaN or infinity (unreadable ones count: they are not
     known to be finite); for breakpoint conditions.  Raises Garbage as ``scan`` does."""
     check_container(address, count, stride)
@@ -730,12 +764,12 @@ SCAN_USAGE = ("usage: matrix scan EXPR [--field MEMBER] [--count N] [--list KIND
               "[--layout L] [--json [--sample N]]")
 
 
-def parse_scan_command(text):
+def parse_scan_command(text: str) -> Tuple[str, Dict[str, Any]]:
     """``EXPR [--field MEMBER] [--count N] [--list KIND] [--limit K] [--layout L] [--json
     [--sample N]]`` -> (expression, {"field", "count", "list", "limit", "layout", "json",
     "sample"}); UsageError with the reason."""
     options = {"field": None, "count": None, "list": None, "limit": 5, "layout": None,
-               "json": False, "sample": None}
+               "json": False, "sample": None}  # type: Dict[str, Any]
     words, expression = text.split(), []
     while words:
         word = words.pop(0)
@@ -745,7 +779,7 @@ def parse_scan_command(text):
         if word == "--json":
             options["json"] = True
             continue
-        name, _, value = word[2:].partition("=")
+        name, _, value = word[2:].partition("=")  # type: str, str, Any  # an int once parsed
         if name not in options:
             raise UsageError("unknown option --%s; %s" % (name, SCAN_USAGE))
         value = option_value(name, value, words, SCAN_USAGE)
@@ -773,7 +807,7 @@ def parse_scan_command(text):
     return " ".join(expression), options
 
 
-def describe(type_name, field, matrix_type):
+def describe(type_name: str, field: Optional[str], matrix_type: MatrixType) -> str:
     """"Node, field local (glm::mat4: float32, column-major)"."""
     layout = matrix_type.layout or "plain array"
     own = "%s, %s" % (matrix_type.dtype, layout)

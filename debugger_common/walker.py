@@ -28,9 +28,25 @@ every method sees through typedefs and cv-qualifiers:
   libraries: catalog.Declared.trusted)
 """
 
+from __future__ import annotations
+
 from . import catalog, scan
 from .commands import UsageError
 from .readout import Unreadable, check_declared, unreadable
+
+TYPE_CHECKING = False  # typing for the type checker only: the debuggers never import it for us
+if TYPE_CHECKING:
+    from typing import Any, Callable, Optional, Sequence, Tuple, Union
+
+    from .catalog import MatrixType
+    from .scan import Buffer, Read
+
+    # the adapter's GdbTypes or LldbTypes (the interface above): duck-typed, no common base
+    Types = Any
+    DebuggerType = Any  # a gdb.Type or an lldb.SBType: only the adapter's Types looks inside
+    # a value's own bytes, ``own(offset, size)``, as the debugger holds them; raises
+    # readout.Unreadable where they are not there
+    Own = Callable[[int, int], Buffer]
 
 NOT_A_CONTAINER = "%s: %s is no array, std::array, std::vector or pointer"
 POINTER_NEEDS_COUNT = "%s: %s is a pointer: give the element count with --count N"
@@ -56,12 +72,13 @@ _READING_NAMES = {catalog.QUATERNION: "quaternion", catalog.TRS: "translation, r
 class NoMember(LookupError):
     """``owner`` (a type) has no member ``name``."""
 
-    def __init__(self, owner, name):
+    def __init__(self, owner: DebuggerType, name: str) -> None:
         super().__init__(name)
         self.owner, self.name = owner, name
 
 
-def member(types, struct_type, name):
+def member(types: Types, struct_type: DebuggerType, name: str
+           ) -> Optional[Tuple[int, DebuggerType]]:
     """(byte offset, type) of the member ``name`` of ``struct_type``, or None.
 
     A class's own members and those of its anonymous structs and unions
@@ -85,7 +102,8 @@ def member(types, struct_type, name):
     return None
 
 
-def member_path(types, root, names):
+def member_path(types: Types, root: DebuggerType, names: Union[str, Sequence[str]]
+                ) -> Tuple[int, DebuggerType]:
     """(byte offset from the start of ``root``, type) of the member ``names`` ("pose.world"
     or a sequence of names); NoMember names the first one missing."""
     offset, current = 0, root
@@ -98,7 +116,7 @@ def member_path(types, root, names):
     return offset, current
 
 
-def member_offset(types, root, path):
+def member_offset(types: Types, root: DebuggerType, path: str) -> Optional[int]:
     """Byte offset of the member ``path`` ("a.b") from the start of ``root``, or None."""
     try:
         return member_path(types, root, path)[0]
@@ -111,8 +129,9 @@ class Container:
     ``read(address, size)``: process memory, or (``read_is_process`` False) a value's own
     bytes."""
 
-    def __init__(self, address, count, element_type, stride, read, read_is_process=True,
-                 byte_span=None, asked=None):
+    def __init__(self, address: int, count: int, element_type: DebuggerType, stride: int,
+                 read: Read, read_is_process: bool = True, byte_span: Optional[int] = None,
+                 asked: Optional[int] = None) -> None:
         self.address, self.count, self.element_type = address, count, element_type
         self.stride = stride
         self.read, self.read_is_process = read, read_is_process
@@ -120,7 +139,7 @@ class Container:
         # type of size 0 in the debug info has its count worked out again (sized_by)
         self.byte_span, self.asked = byte_span, asked
 
-    def sized_by(self, stride):
+    def sized_by(self, stride: int) -> None:
         """Take ``stride`` as the element size (a type the debug info has by name only)."""
         self.stride = stride
         if self.byte_span is not None:
@@ -129,7 +148,9 @@ class Container:
                 self.asked
 
 
-def locate(types, value_type, address, own=None, count=None, command="matrix scan"):
+def locate(types: Types, value_type: DebuggerType, address: Optional[int],
+           own: Optional[Own] = None, count: Optional[int] = None, command: str = "matrix scan"
+           ) -> Container:
     """The Container of a value of ``value_type`` at ``address`` (None: not in memory).
 
     ``own(offset, size)``, when given, returns the value's own bytes as the
@@ -157,7 +178,8 @@ def locate(types, value_type, address, own=None, count=None, command="matrix sca
         if count is not None:
             total = min(count, total)
         if address is None:
-            base, read = scan.reader_over(own(0, types.size(value_type)))
+            # not in memory: the adapters then give its own bytes
+            base, read = scan.reader_over(own(0, types.size(value_type)))  # type: ignore[misc]
             return Container(base, total, element, stride, read, read_is_process=False)
         return Container(address, total, element, stride, types.read)
     if kind == "struct":
@@ -217,7 +239,8 @@ def _pointer_at(types, pointer_type, address, own, offset):
     return int.from_bytes(bytes(data[:size]), types.byte_order)
 
 
-def element_matrix(types, container, field, command="matrix scan"):
+def element_matrix(types: Types, container: Container, field: Optional[str],
+                   command: str = "matrix scan") -> Tuple[MatrixType, int, str]:
     """(MatrixType, byte offset of the matrix in an element, description) of the
     elements, or of their member ``field`` ("local", "pose.world"); UsageError when
     that member is missing or no matrix, readout.Unreadable (the incomplete-type

@@ -33,9 +33,11 @@ ANNOTATED_MODULES = [
     "debugger_common/__init__.py",
     "debugger_common/commands.py",
     "debugger_common/registrations.py",
+    "debugger_common/scan.py",
     "debugger_common/scan_records.py",
     "debugger_common/settings.py",
     "debugger_common/structure.py",
+    "debugger_common/walker.py",
     "debugger_common/catalog/__init__.py",
     "debugger_common/catalog/arrays.py",
     "debugger_common/catalog/builtin.py",
@@ -47,8 +49,6 @@ ANNOTATED_MODULES = [
 NOT_YET_ANNOTATED = [
     "matrix_decompose/formatting.py",
     "debugger_common/readout.py",
-    "debugger_common/scan.py",
-    "debugger_common/walker.py",
 ]
 
 
