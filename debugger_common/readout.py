@@ -16,6 +16,7 @@ import traceback
 from matrix_decompose import document
 from matrix_decompose.decomposition import decompose
 from matrix_decompose.formatting import degree_sign, encodes_degree_sign, triple
+from matrix_decompose.plain_affine import plain_summary
 from matrix_decompose.planar import decompose_planar
 from matrix_decompose.quaternion import (read_axis_angle, read_dual_quaternion,
                                          read_quaternion, read_rotator, read_trs)
@@ -365,6 +366,10 @@ def summary_and_children(matrix_type, data, settings=SETTINGS, with_children=Tru
     data cannot be taken apart; no children unless ``with_children``.  Never raises.
     """
     try:
+        if not with_children:
+            text = _plain_summary(matrix_type, data, settings)
+            if text is not None:
+                return text, []
         if (matrix_type.rule is not None or matrix_type.kind == catalog.DYNAMIC) and \
                 not is_transform(matrix_type, data, settings):
             return None, []
@@ -380,6 +385,46 @@ def summary_and_children(matrix_type, data, settings=SETTINGS, with_children=Tru
         return text, result.children() if with_children else []
     except Exception as error:  # the debugger must never see a traceback
         return error_marker(error), []
+
+
+def _plain_summary(matrix_type, data, settings):
+    """The summary of a 4x4 whose reading is plain (matrix_decompose.plain_affine), else
+    None: decided from the bytes at once, with what is known of the type decided once."""
+    try:
+        unpacker = _plain_unpackers[matrix_type]
+    except KeyError:
+        unpacker = _plain_unpackers[matrix_type] = _plain_unpacker(matrix_type)
+    if unpacker is None or len(data) < unpacker[2]:
+        return None
+    layout, offset, _, picks, dtype, depth = unpacker
+    entries = layout.unpack_from(data, offset)
+    if picks is not None:
+        entries = [entries[index] for index in picks]
+    if settings.depth != "auto":
+        depth = settings.depth
+    return plain_summary(entries, dtype, settings.order, settings.angles, depth,
+                         settings.precision, ascii_output(settings))
+
+
+def _plain_unpacker(matrix_type):
+    """(struct.Struct, offset, bytes needed, the indices that put the unpacked numbers column
+    by column or None, dtype, the family's depth) for a 4x4 matrix type of fixed layout
+    read as a summary line at once, else None (every other type: see summary_and_children)."""
+    if matrix_type.kind != catalog.MATRIX or matrix_type.shape != (4, 4) or \
+            matrix_type.layout not in (COLUMN_MAJOR, ROW_MAJOR) or matrix_type.rule is not None \
+            or matrix_type.members is not None:
+        return None
+    try:
+        layout, end, picks = _unpacker(matrix_type)
+    except ValueError:
+        return None
+    if matrix_type.layout == ROW_MAJOR:
+        by_rows = picks or tuple(range(16))
+        picks = tuple(by_rows[4 * row + column] for column in range(4) for row in range(4))
+    return layout, matrix_type.offset, end, picks, matrix_type.dtype, matrix_type.depth
+
+
+_plain_unpackers: dict = {}  # MatrixType -> _plain_unpacker(it)
 
 
 QUANTITIES = ("finite", "translation", "rotation", "scale", "determinant")

@@ -115,18 +115,25 @@ def rounded_to_known(values, uncertainties, digits):
 
 def angle_uncertainties(result):
     """(first, middle, third) angle uncertainties in degrees of a reading's Euler triple."""
-    middle = NOISE * result.precision.roundoff * _DEGREES_PER_RADIAN
-    if result.gimbal_lock:
+    return _angle_uncertainties(result.rotation, result.order, result.gimbal_lock,
+                                result.precision.roundoff)
+
+
+def _angle_uncertainties(rotation, order, gimbal_lock, roundoff):
+    """angle_uncertainties of the Euler triple ``rotation`` (degrees, in ``order``) of data
+    of unit roundoff ``roundoff``."""
+    middle = NOISE * roundoff * _DEGREES_PER_RADIAN
+    if gimbal_lock:
         return middle, middle, middle
-    outer = _outer_over_middle(result)
+    outer = _outer_over_middle(rotation[1], order)
     return middle * outer, middle, middle * outer
 
 
-def _outer_over_middle(result):
-    """How much worse the data fixes an outer Euler angle than the middle one: 1 over the
-    middle angle's cosine (sine in a proper Euler order), infinite at the pole itself."""
-    order = result.order
-    angle = result.rotation[1] * _RADIANS_PER_DEGREE
+def _outer_over_middle(middle, order):
+    """How much worse the data fixes an outer Euler angle than the ``middle`` one (degrees):
+    1 over the middle angle's cosine (sine in a proper Euler order), infinite at the pole
+    itself."""
+    angle = middle * _RADIANS_PER_DEGREE
     spread = math.sin(angle) if order[0] == order[2] \
         else math.cos(angle)
     return 1.0 / abs(spread) if spread else _INFINITY
@@ -167,8 +174,11 @@ def display_tolerances(result):
     a scale only when it is 0 (zero scale is decided by the decomposition, per column); an
     angle within ``tolerance`` radians.
     """
-    precision = result.precision
-    translation = result.translation
+    return _display_tolerances(result.translation, result.precision)
+
+
+def _display_tolerances(translation, precision):
+    """display_tolerances of a reading's ``translation`` (or None) at ``precision``."""
     length = hypot(*translation) if translation is not None else 0.0
     return 2.0 * precision.roundoff * length, 0.0, precision.tolerance * _DEGREES_PER_RADIAN
 
@@ -191,9 +201,7 @@ def summary(result, precision=6, ascii=False):
     >>> summary(decompose(compose((1, 0, 0), (0, 0, 45), (1, 1, 1))), precision=2, ascii=True)
     'T=(1, 0, 0) R[xyz]=(0deg, 0deg, 45deg) S=(1, 1, 1)'
     """
-    digits = result.precision.digits
-    if precision < digits:
-        digits = int(precision)
+    digits = summary_digits(result.precision, precision)
     degree = degree_sign(ascii)
     if result.kind == _kinds.NON_FINITE:
         index, row, column, value = _kinds.first_bad_element(result)
@@ -207,26 +215,9 @@ def summary(result, precision=6, ascii=False):
         if params["also_translate_scale"]:
             text += " (or %s)" % _translate_scale(result, digits)
         return text
-    # one format operation for the nine numbers: this line is printed for
-    # every element of a 10 000-matrix vector; 0.0 also turns -0.0 into 0
-    zero_translation, zero_scale, zero_angle = display_tolerances(result)
-    numbers = _angle_numbers(result, digits, zero_angle, degree)
-    sx, sy, sz = result.scale
-    if NOISE * result.precision.roundoff * _POWERS_OF_TEN[digits] < 1.0:  # all digits known
-        numbers += (digits, 0.0 if -zero_scale <= sx <= zero_scale else sx,
-                    digits, 0.0 if -zero_scale <= sy <= zero_scale else sy,
-                    digits, 0.0 if -zero_scale <= sz <= zero_scale else sz)
-    else:
-        numbers += _known_numbers(result.scale, part_uncertainties(result)[1], digits)
-    if result.shape == (3, 3):
-        text = _ROTATION_SCALE % ((result.order,) + numbers)
-    else:  # read as stored: every digit is the data's
-        tx, ty, tz = result.translation
-        text = _TRANSLATION_ROTATION_SCALE % ((
-            digits, 0.0 if -zero_translation <= tx <= zero_translation else tx,
-            digits, 0.0 if -zero_translation <= ty <= zero_translation else ty,
-            digits, 0.0 if -zero_translation <= tz <= zero_translation else tz,
-            result.order) + numbers)
+    text = parts_line(None if result.shape == (3, 3) else result.translation, result.rotation,
+                      result.scale, result.order, result.gimbal_lock, result.precision, digits,
+                      degree)
     floor = result.precision.summary_shear
     if (result.mirrored or result.gimbal_lock or _sheared(result.shear, floor)
             or result.kind == _kinds.DEGENERATE or params is not None):
@@ -235,6 +226,46 @@ def summary(result, precision=6, ascii=False):
             found.append("(or orthographic)")  # left-handed: the report has its box
         text += " " + " ".join(found)
     return text
+
+
+def summary_digits(precision, asked):
+    """The digits a summary prints: ``asked`` (the precision setting), at most the
+    Precision ``precision`` carries."""
+    digits = precision.digits
+    return int(asked) if asked < digits else digits
+
+
+def parts_line(translation, rotation, scale, order, gimbal_lock, precision, digits, degree):
+    """The summary's ``T=(…) R[order]=(…) S=(…)`` of an affine reading's parts, its flags
+    aside (``translation`` None: a 3x3, no T), numbers of Precision ``precision``.
+
+    >>> from matrix_decompose.decomposition import PRECISIONS
+    >>> parts_line((1.0, 0.0, -0.0), (0.0, 90.0, 0.0), (2.0, 2.0, 2.0), "xyz", False,
+    ...            PRECISIONS["float32"], 6, "deg")
+    'T=(1, 0, 0) R[xyz]=(0deg, 90deg, 0deg) S=(2, 2, 2)'
+    """
+    # one format operation for the nine numbers: this line is printed for
+    # every element of a 10 000-matrix vector; 0.0 also turns -0.0 into 0
+    zero_translation, zero_scale, zero_angle = _display_tolerances(translation, precision)
+    roundoff = precision.roundoff
+    numbers = _angle_numbers(rotation, order, gimbal_lock, roundoff, digits, zero_angle, degree)
+    sx, sy, sz = scale
+    if NOISE * roundoff * _POWERS_OF_TEN[digits] < 1.0:  # all digits known
+        numbers += (digits, 0.0 if -zero_scale <= sx <= zero_scale else sx,
+                    digits, 0.0 if -zero_scale <= sy <= zero_scale else sy,
+                    digits, 0.0 if -zero_scale <= sz <= zero_scale else sz)
+    else:
+        noise = NOISE * roundoff
+        numbers += _known_numbers(scale, (noise * abs(sx), noise * abs(sy), noise * abs(sz)),
+                                  digits)
+    if translation is None:
+        return _ROTATION_SCALE % ((order,) + numbers)
+    tx, ty, tz = translation  # read as stored: every digit is the data's
+    return _TRANSLATION_ROTATION_SCALE % ((
+        digits, 0.0 if -zero_translation <= tx <= zero_translation else tx,
+        digits, 0.0 if -zero_translation <= ty <= zero_translation else ty,
+        digits, 0.0 if -zero_translation <= tz <= zero_translation else tz,
+        order) + numbers)
 
 
 def _known_numbers(values, uncertainties, digits, zero_below=0.0, unit=None):
@@ -259,17 +290,20 @@ def _known_numbers(values, uncertainties, digits, zero_below=0.0, unit=None):
     return found
 
 
-def _angle_numbers(result, digits, zero_angle, degree):
-    """``_known_numbers`` of a reading's Euler triple; at once when each angle is large
-    enough to keep all ``digits`` (most readings: this runs for every element of a vector)."""
-    rx, ry, rz = result.rotation
-    middle = NOISE * result.precision.roundoff * _DEGREES_PER_RADIAN
+def _angle_numbers(rotation, order, gimbal_lock, roundoff, digits, zero_angle, degree):
+    """``_known_numbers`` of a reading's Euler triple ``rotation``; at once when each angle
+    reads as 0 or is large enough to keep all ``digits`` (most readings: this runs for every
+    element of a vector)."""
+    rx, ry, rz = rotation
+    if -zero_angle <= rx <= zero_angle and -zero_angle <= ry <= zero_angle and \
+            -zero_angle <= rz <= zero_angle:  # no turn: what _known_numbers writes for each
+        return 1, 0.0, degree, 1, 0.0, degree, 1, 0.0, degree
+    middle = NOISE * roundoff * _DEGREES_PER_RADIAN
     limit = middle * _POWERS_OF_TEN[digits]
     if limit > zero_angle and (ry >= limit or ry <= -limit) and rx >= -179.0 and rz >= -179.0:
-        if result.gimbal_lock:
+        if gimbal_lock:
             spread = 1.0
         else:
-            order = result.order
             spread = math.sin(ry * _RADIANS_PER_DEGREE) if order[0] == order[2] else \
                 math.cos(ry * _RADIANS_PER_DEGREE)
             spread = spread if spread >= 0.0 else -spread
@@ -277,8 +311,8 @@ def _angle_numbers(result, digits, zero_angle, degree):
         if (rx * spread >= limit or -rx * spread >= limit) and \
                 (rz * spread >= limit or -rz * spread >= limit):
             return digits, rx, degree, digits, ry, degree, digits, rz, degree
-    return _known_numbers(result.rotation, angle_uncertainties(result), digits, zero_angle,
-                          degree)
+    return _known_numbers(rotation, _angle_uncertainties(rotation, order, gimbal_lock, roundoff),
+                          digits, zero_angle, degree)
 
 
 _POWERS_OF_TEN = tuple(10.0 ** n for n in range(18))  # digits: at most 17
