@@ -14,15 +14,22 @@
    alone, less the time with neither; issue 17.8: 0.43-0.47 before structural
    recognition).
 
-For scale, (1) is also measured with a minimal one-read printer (one
-read_memory, struct.unpack, the translation only): the floor any printer
-that reads the matrix can reach on this machine; (2) with a do-nothing
-lookup, a gdb.printing.PrettyPrinter and a plain function that return None:
-what GDB's call into Python costs any lookup (ours is a function).
+For scale, (1) is also measured with the floor of issue 21.8: a minimal
+printer whose lookup answers glm::mat4 by its name and whose to_string reads
+the 64 bytes (Value.bytes where GDB has it, GDB 15+, else read_memory: the
+cheapest read each GDB offers, the one our printers use) and returns a
+constant string -- what any Python printer that reads the matrix costs on
+this machine (goal: ours <= 1.25x it, the whole process); (2) with a
+do-nothing lookup, a gdb.printing.PrettyPrinter and a plain function that
+return None: what GDB's call into Python costs any lookup (ours is a
+function).
 
 Runs alternate so drift on a shared machine hits every variant; the figures
 are medians, of wall-clock seconds and of CPU seconds (GDB's and its
-children's), which other processes on a shared machine disturb less.
+children's), which other processes on a shared machine disturb less.  Each
+variant runs once unmeasured first, with Python's bytecode cache allowed
+(PYTHONDONTWRITEBYTECODE unset), so the figures are those of every GDB start
+but the first, not of compiling our sources.
 """
 
 import argparse
@@ -42,17 +49,19 @@ import gdb_harness  # noqa: E402
 import support  # noqa: E402
 
 MINIMAL_PRINTER = """\
-import gdb, struct
+import gdb
+HAS_BYTES = hasattr(gdb.Value, "bytes")
 class Minimal:
     def __init__(self, value):
         self.value = value
     def to_string(self):
-        data = gdb.selected_inferior().read_memory(int(self.value.address), 64)
-        numbers = struct.unpack("16f", bytes(data))
-        return "T=(%g, %g, %g)" % numbers[12:15]
+        if HAS_BYTES:
+            data = self.value.bytes
+        else:
+            data = bytes(gdb.selected_inferior().read_memory(int(self.value.address), 64))
+        return "T=(1, 2, 3) R[xyz]=(0, 0, 0) S=(1, 1, 1)" if len(data) == 64 else "?"
 def lookup(value):
-    value_type = value.type.strip_typedefs()
-    if value_type.code == gdb.TYPE_CODE_STRUCT and (value_type.tag or "").startswith("glm::mat<4"):
+    if value.type.strip_typedefs().tag == "glm::mat<4, 4, float, (glm::qualifier)0>":
         return Minimal(value)
 gdb.pretty_printers.append(lookup)
 """
@@ -108,6 +117,13 @@ for name, (wall, cpu) in times.items():
 """
 
 
+def _environment():
+    """The harness's environment, Python's bytecode cache allowed (see the module)."""
+    env = gdb_harness.environment()
+    env.pop("PYTHONDONTWRITEBYTECODE", None)
+    return env
+
+
 def one_run(gdb, program, expression, script):
     arguments = [gdb, "-nx", "-batch", "-iex", "set debuginfod enabled off"]
     for command in gdb_harness.SYSTEM_PRINTERS:
@@ -119,8 +135,7 @@ def one_run(gdb, program, expression, script):
                   "-ex", "break stop_here", "-ex", "run", "-ex", "up",
                   "-ex", TIMED_PRINT % expression, program]
     start, cpu = time.perf_counter(), _children_cpu()
-    finished = subprocess.run(arguments, capture_output=True, text=True,
-                              env=gdb_harness.environment())
+    finished = subprocess.run(arguments, capture_output=True, text=True, env=_environment())
     whole, whole_cpu = time.perf_counter() - start, _children_cpu() - cpu
     printed = [line for line in finished.stdout.splitlines() if line.startswith("print-seconds")]
     if not printed:
@@ -141,6 +156,8 @@ def compare(gdb, program, expression, repeat, scripts):
     processes on a shared machine add to wall-clock seconds.
     """
     timings = {name: [] for name in scripts}
+    for script in scripts.values():  # unmeasured: the bytecode cache filled
+        one_run(gdb, program, expression, script)
     for _ in range(repeat):
         for name, script in scripts.items():
             timings[name].append(one_run(gdb, program, expression, script))
@@ -171,6 +188,8 @@ def main():
         print("  print std::vector<glm::mat4> x 10000 (goal: the print alone <= 0.12):")
         for name in ("loaded", "minimal"):
             print("    %-8s %s" % (name, _ratios(vector[name], vector["without"], "%.2f")))
+        print("    loaded against the minimal printer (issue 21.8, goal: the whole process "
+              "<= 1.25): %s" % _ratios(vector["loaded"], vector["minimal"], "%.2f"))
         plain = lookup_cost(gdb, program, lookup_rounds, options.repeat)
         print("  print 10000 plain structs, 15 rounds in each of %d GDBs (goal <= 1.02):"
               % options.repeat)
@@ -182,8 +201,8 @@ def main():
             # issue 17.8: our lookup's cost against libstdc++'s own on the same values
             ours_cost = [plain["ours alone"][i] - plain["neither"][i] for i in (0, 1)]
             their_cost = [plain["without"][i] - plain["neither"][i] for i in (0, 1)]
-            print("    our lookup against libstdc++'s (each alone, less neither): ratio %.2f "
-                  "(CPU %.2f)" % (ours_cost[0] / their_cost[0], ours_cost[1] / their_cost[1]))
+            print("    our lookup against libstdc++'s (each alone, less neither; goal <= 0.5): "
+                  "ratio %.2f (CPU %.2f)" % (ours_cost[0] / their_cost[0], ours_cost[1] / their_cost[1]))
         else:
             print("    libstdc++'s printers are not loaded here: no comparison with them")
 
@@ -200,7 +219,7 @@ def lookup_cost(gdb, program, script, repeat):
     found = {}
     for _ in range(repeat):
         finished = subprocess.run(arguments, capture_output=True, text=True,
-                                  env=gdb_harness.environment())
+                                  env=_environment())
         lines = [line.split() for line in finished.stdout.splitlines()
                  if line.startswith("lookup-rounds")]
         if not lines:

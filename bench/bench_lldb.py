@@ -26,6 +26,19 @@ do); a minimal one-read summary, without and with the stored signature;
 and the minimal beside a synthetic provider that does nothing (LLDB
 creates a provider for every element it prints, used or not).
 
+The floor of issue 21.8 is the minimal one-read summary that returns a
+constant ("read, constant": it reads the 64 bytes, as any summary of the
+matrix must; goal: the formatters <= 1.08x it, the whole process), given
+also with its signature stored.
+
+3. lldb-dap (lldb-vscode-16): expanding the first 100 elements of the
+   std::vector<glm::mat4> -- the ``variables`` request VS Code sends, timed
+   from request to response and as the adapter's CPU time (its threads'
+   schedstat), with the formatters vs without them (goal: <= 2).  Each
+   element shown costs LLDB a Python call per entry point it asks of a
+   summary or a synthetic provider, each entering LLDB's Python session
+   (see above); the counts per element are printed beside.
+
 Runs alternate between the variants so drift on a shared machine hits all
 of them; the figures are medians of wall-clock seconds, and of CPU seconds
 (LLDB's, lldb-server's and the program's) for the whole process.
@@ -34,6 +47,7 @@ of them; the figures are medians of wall-clock seconds, and of CPU seconds
 import argparse
 import os
 import resource
+import shutil
 import statistics
 import subprocess
 import sys
@@ -44,6 +58,7 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(ROOT, "tests"))
 sys.path.insert(0, os.path.join(ROOT, "tests", "lldb"))
 
+import dap_client  # noqa: E402
 import lldb_harness  # noqa: E402
 import support  # noqa: E402
 
@@ -71,6 +86,12 @@ def constant(valobj, internal_dict):
     return "T=(1, 2, 3)"
 
 
+def read_constant(valobj, internal_dict):
+    error = lldb.SBError()
+    raw = valobj.GetNonSyntheticValue().GetData().ReadRawData(error, 0, 64)
+    return "T=(1, 2, 3)" if raw is not None and len(raw) == 64 else "?"
+
+
 class NoChildren:
     def __init__(self, valobj, internal_dict):
         self.valobj = valobj
@@ -80,7 +101,8 @@ class NoChildren:
 
 
 def __lldb_init_module(debugger, internal_dict):
-    function = "constant" if "@VARIANT@".startswith("constant") else "summary"
+    function = {"constant": "constant", "read": "read_constant"}.get("@VARIANT@".split(",")[0],
+                                                                     "summary")
     if "@VARIANT@".endswith("kept"):
         globals()[function].__signature__ = inspect.signature(globals()[function])
     debugger.HandleCommand('type summary add -w minimal -x "^glm::mat<.+>$" -F '
@@ -90,6 +112,9 @@ def __lldb_init_module(debugger, internal_dict):
                                'minimal_summary.NoChildren')
     debugger.HandleCommand("type category enable minimal")
 '''
+
+FLOORS = ("constant", "constant, kept", "alone", "alone, kept", "with synthetic", "read, constant",
+          "read, constant, kept")
 
 # the same line from a string summary: what LLDB itself spends, with no Python call
 STRING_SUMMARY = ['type summary add -w minimal -x "^glm::mat<.+>$" -s "T=(1, 2, 3)"',
@@ -176,6 +201,89 @@ def _line(label, loaded, bare, goal=""):
     return line
 
 
+# counts the Python session entries LLDB makes (see the module) into lldb.session_entries
+COUNT_ENTRIES = '''\
+import __main__
+import lldb
+
+lldb.session_entries = 0
+_run_one_line = __main__.run_one_line
+
+
+def run_one_line(local_dict, input_string):
+    if input_string.startswith("lldb.debugger_unique_id"):
+        lldb.session_entries += 1
+    return _run_one_line(local_dict, input_string)
+
+
+__main__.run_one_line = run_one_line
+'''
+
+
+def _adapter_cpu(pid):
+    """CPU seconds of every thread of process ``pid`` so far (nanoseconds in schedstat)."""
+    total = 0
+    for task in os.listdir("/proc/%d/task" % pid):
+        try:
+            with open("/proc/%d/task/%s/schedstat" % (pid, task)) as handle:
+                total += int(handle.read().split()[0])
+        except OSError:  # a thread that ended
+            pass
+    return total / 1e9
+
+
+def dap_expansion(program, init_commands, count=100, counter=None):
+    """(seconds, adapter CPU seconds) of lldb-dap's ``variables`` request for the first
+    ``count`` elements of ``matrices``, stopped in bench.cpp's stop_here(); with
+    ``counter`` (a script that counts LLDB's Python session entries) the count instead."""
+    adapter = dap_client.DapClient([lldb_harness.LLDB_VSCODE], cwd=lldb_harness.ROOT,
+                                   env=lldb_harness.environment())
+    try:
+        commands = list(init_commands) + (["command script import " + counter] if counter else [])
+        reference = lldb_harness.dap_locals(adapter, program, commands)["matrices"][
+            "variablesReference"]
+        if counter:
+            adapter.request("evaluate", {"expression": "`script lldb.session_entries = 0",
+                                         "context": "repl"})
+        pid = adapter.process.pid
+        start, cpu = time.perf_counter(), _adapter_cpu(pid)
+        shown = adapter.request("variables", {"variablesReference": reference, "start": 0,
+                                              "count": count}, timeout=600)["variables"]
+        seconds, cpu = time.perf_counter() - start, _adapter_cpu(pid) - cpu
+        if len(shown) != count:
+            raise SystemExit("lldb-dap showed %d elements, not %d" % (len(shown), count))
+        if counter:
+            said = adapter.request("evaluate", {"expression": "`script print(lldb.session_entries)",
+                                                "context": "repl"})["result"]
+            return int(said.split()[-1])
+        return seconds, cpu
+    finally:
+        adapter.close()
+
+
+def dap_bench(program, repeat, scratch):
+    counter = os.path.join(scratch, "count_entries.py")
+    with open(counter, "w", encoding="utf-8") as handle:
+        handle.write(COUNT_ENTRIES)
+    variants = {"without": [], "loaded": [lldb_harness.IMPORT],
+                "loaded, children off": [lldb_harness.IMPORT, "matrix set children off"]}
+    timings = {name: [] for name in variants}
+    for _ in range(repeat):
+        for name, commands in variants.items():
+            timings[name].append(dap_expansion(program, commands))
+    found = {name: (statistics.median(s for s, _ in runs), statistics.median(c for _, c in runs))
+             for name, runs in timings.items()}
+    bare = found["without"]
+    print("  lldb-dap (%s): expanding 100 elements of std::vector<glm::mat4>, median of %d "
+          "adapters each" % (lldb_harness.LLDB_VSCODE, repeat))
+    for name in variants:
+        entries = dap_expansion(program, variants[name], counter=counter)
+        print("    %-21s %.3f s, adapter CPU %.3f s: ratio %.2f, CPU %.2f (goal <= 2); %.1f "
+              "Python session entries per element" % (name, found[name][0], found[name][1],
+                                                      found[name][0] / bare[0],
+                                                      found[name][1] / bare[1], entries / 100))
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--repeat", type=int, default=5)
@@ -184,7 +292,7 @@ def main():
     program = support.build("bench.cpp", "clang++", ("-g", "-O0"))
     scratch = tempfile.mkdtemp(prefix="bench-lldb-")
     floors = {}
-    for name in ("alone", "alone, kept", "with synthetic", "constant", "constant, kept"):
+    for name in FLOORS:
         directory = os.path.join(scratch, name.replace(" ", "_").replace(",", ""))
         os.makedirs(directory)
         floors[name] = os.path.join(directory, "minimal_summary.py")
@@ -195,7 +303,7 @@ def main():
     print("%s, %s, median of %d runs each" % (version, os.path.basename(program), options.repeat))
 
     floor_variants = {"string": STRING_SUMMARY}
-    for name in ("constant", "constant, kept", "alone", "alone, kept", "with synthetic"):
+    for name in FLOORS:
         floor_variants[name] = ["command script import " + floors[name]]
     found = compare(options.lldb, program, "matrices", dict({
         "without": [], "loaded": [lldb_harness.IMPORT],
@@ -222,9 +330,19 @@ def main():
                         ("constant, kept", "the same, its signature stored (__signature__)"),
                         ("alone", "a minimal one-read summary"),
                         ("alone, kept", "the same, its signature stored"),
-                        ("with synthetic", "the minimal beside a do-nothing synthetic provider")):
+                        ("with synthetic", "the minimal beside a do-nothing synthetic provider"),
+                        ("read, constant", "a summary reading the 64 bytes, returning a constant"),
+                        ("read, constant, kept", "the same, its signature stored")):
         print(_line("      %s" % label, whole(found[name]), whole(bare)) + per_element(name))
     print("      the formatters" + per_element("loaded"))
+    for name in ("read, constant", "read, constant, kept"):
+        print(_line("    the formatters against the floor %r (issue 21.8, goal <= 1.08), whole "
+                    "process" % name, whole(found["loaded"]), whole(found[name])))
+
+    if shutil.which(lldb_harness.LLDB_VSCODE) and options.lldb == lldb_harness.LLDB:
+        dap_bench(program, options.repeat, scratch)
+    else:
+        print("  lldb-dap: %s not found, or another LLDB: not measured" % lldb_harness.LLDB_VSCODE)
 
     found = compare(options.lldb, program, "plain_array", {
         "without": [], "loaded": [lldb_harness.IMPORT]}, options.repeat)

@@ -390,10 +390,14 @@ def summary_and_children(matrix_type, data, settings=SETTINGS, with_children=Tru
 def _plain_summary(matrix_type, data, settings):
     """The summary of a 4x4 whose reading is plain (matrix_decompose.plain_affine), else
     None: decided from the bytes at once, with what is known of the type decided once."""
-    try:
-        unpacker = _plain_unpackers[matrix_type]
-    except KeyError:
-        unpacker = _plain_unpackers[matrix_type] = _plain_unpacker(matrix_type)
+    # keyed by the object (the adapters keep one per type): hashing a MatrixType's ten fields
+    # costs more than the rest of the look-up
+    known = _plain_unpackers.get(id(matrix_type))
+    if known is None or known[0] is not matrix_type:
+        if len(_plain_unpackers) >= _PLAIN_UNPACKERS_KEPT:
+            _plain_unpackers.clear()
+        known = _plain_unpackers[id(matrix_type)] = (matrix_type, _plain_unpacker(matrix_type))
+    unpacker = known[1]
     if unpacker is None or len(data) < unpacker[2]:
         return None
     layout, offset, _, picks, dtype, depth = unpacker
@@ -403,7 +407,7 @@ def _plain_summary(matrix_type, data, settings):
     if settings.depth != "auto":
         depth = settings.depth
     return plain_summary(entries, dtype, settings.order, settings.angles, depth,
-                         settings.precision, ascii_output(settings))
+                         settings.precision, settings.ascii or not _degree_encodable)
 
 
 def _plain_unpacker(matrix_type):
@@ -424,7 +428,8 @@ def _plain_unpacker(matrix_type):
     return layout, matrix_type.offset, end, picks, matrix_type.dtype, matrix_type.depth
 
 
-_plain_unpackers: dict = {}  # MatrixType -> _plain_unpacker(it)
+_plain_unpackers: dict = {}  # id(MatrixType) -> (the MatrixType, _plain_unpacker(it))
+_PLAIN_UNPACKERS_KEPT = 1024
 
 
 QUANTITIES = ("finite", "translation", "rotation", "scale", "determinant")

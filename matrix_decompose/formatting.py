@@ -190,6 +190,10 @@ _INFINITY = math.inf
 
 _ROTATION_SCALE = "R[%s]=(%.*g%s, %.*g%s, %.*g%s) S=(%.*g, %.*g, %.*g)"
 _TRANSLATION_ROTATION_SCALE = "T=(%.*g, %.*g, %.*g) " + _ROTATION_SCALE
+# the same with no turn, each angle 0 as _known_numbers writes one within its zero (3 numbers
+# fewer to format: translation-only and scale-only matrices are common), with and without T
+_NO_TURN_LINES = tuple(line.replace("%.*g%s", "0%s") for line in (_TRANSLATION_ROTATION_SCALE,
+                                                                 _ROTATION_SCALE))
 
 
 def summary(result, precision=6, ascii=False):
@@ -248,7 +252,14 @@ def parts_line(translation, rotation, scale, order, gimbal_lock, precision, digi
     # every element of a 10 000-matrix vector; 0.0 also turns -0.0 into 0
     zero_translation, zero_scale, zero_angle = _display_tolerances(translation, precision)
     roundoff = precision.roundoff
-    numbers = _angle_numbers(rotation, order, gimbal_lock, roundoff, digits, zero_angle, degree)
+    rx, ry, rz = rotation
+    if -zero_angle <= rx <= zero_angle and -zero_angle <= ry <= zero_angle and \
+            -zero_angle <= rz <= zero_angle:  # no turn: each angle reads 0
+        line, numbers = _NO_TURN_LINES[translation is None], (degree, degree, degree)
+    else:
+        line = _ROTATION_SCALE if translation is None else _TRANSLATION_ROTATION_SCALE
+        numbers = _angle_numbers(rotation, order, gimbal_lock, roundoff, digits, zero_angle,
+                                 degree)
     sx, sy, sz = scale
     if NOISE * roundoff * _POWERS_OF_TEN[digits] < 1.0:  # all digits known
         numbers += (digits, 0.0 if -zero_scale <= sx <= zero_scale else sx,
@@ -259,9 +270,9 @@ def parts_line(translation, rotation, scale, order, gimbal_lock, precision, digi
         numbers += _known_numbers(scale, (noise * abs(sx), noise * abs(sy), noise * abs(sz)),
                                   digits)
     if translation is None:
-        return _ROTATION_SCALE % ((order,) + numbers)
+        return line % ((order,) + numbers)
     tx, ty, tz = translation  # read as stored: every digit is the data's
-    return _TRANSLATION_ROTATION_SCALE % ((
+    return line % ((
         digits, 0.0 if -zero_translation <= tx <= zero_translation else tx,
         digits, 0.0 if -zero_translation <= ty <= zero_translation else ty,
         digits, 0.0 if -zero_translation <= tz <= zero_translation else tz,
@@ -291,13 +302,10 @@ def _known_numbers(values, uncertainties, digits, zero_below=0.0, unit=None):
 
 
 def _angle_numbers(rotation, order, gimbal_lock, roundoff, digits, zero_angle, degree):
-    """``_known_numbers`` of a reading's Euler triple ``rotation``; at once when each angle
-    reads as 0 or is large enough to keep all ``digits`` (most readings: this runs for every
-    element of a vector)."""
+    """``_known_numbers`` of a reading's Euler triple ``rotation``; at once when each angle is
+    large enough to keep all ``digits`` (most readings: this runs for every element of a
+    vector)."""
     rx, ry, rz = rotation
-    if -zero_angle <= rx <= zero_angle and -zero_angle <= ry <= zero_angle and \
-            -zero_angle <= rz <= zero_angle:  # no turn: what _known_numbers writes for each
-        return 1, 0.0, degree, 1, 0.0, degree, 1, 0.0, degree
     middle = NOISE * roundoff * _DEGREES_PER_RADIAN
     limit = middle * _POWERS_OF_TEN[digits]
     if limit > zero_angle and (ry >= limit or ry <= -limit) and rx >= -179.0 and rz >= -179.0:

@@ -130,3 +130,24 @@ def fixture_line(source, marker):
             if marker in line:
                 return number
     raise AssertionError("%s has no %r" % (source, marker))
+
+
+def dap_locals(client, program, init_commands):
+    """Drive lldb-vscode (``client``, a dap_client.DapClient) as VS Code does until the
+    program stops in stop_here(); return {name: variable} of its caller's locals."""
+    client.request("initialize", {"clientID": "vscode", "adapterID": "lldb-dap",
+                                  "linesStartAt1": True, "columnsStartAt1": True,
+                                  "pathFormat": "path"})
+    launch = client.send("launch", {"program": program, "cwd": ROOT,
+                                    "initCommands": list(init_commands)})
+    client.event("initialized")
+    client.request("setFunctionBreakpoints", {"breakpoints": [{"name": "stop_here"}]})
+    client.request("configurationDone")
+    client.response(launch)
+    client.event("stopped", timeout=120)
+    thread = client.request("threads")["threads"][0]["id"]
+    frame = client.request("stackTrace", {"threadId": thread})["stackFrames"][1]["id"]
+    scopes = client.request("scopes", {"frameId": frame})["scopes"]
+    local = next(scope for scope in scopes if scope["name"].lower().startswith("local"))
+    return {variable["name"]: variable for variable in client.request("variables", {
+        "variablesReference": local["variablesReference"]})["variables"]}

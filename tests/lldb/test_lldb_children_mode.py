@@ -89,22 +89,7 @@ def _dap_world(program, init_commands):
     client = dap_client.DapClient([lldb_harness.LLDB_VSCODE], cwd=lldb_harness.ROOT,
                                   env=lldb_harness.environment())
     try:
-        client.request("initialize", {"clientID": "vscode", "adapterID": "lldb-dap",
-                                      "linesStartAt1": True, "columnsStartAt1": True,
-                                      "pathFormat": "path"})
-        launch = client.send("launch", {"program": program, "cwd": lldb_harness.ROOT,
-                                        "initCommands": [lldb_harness.IMPORT] + init_commands})
-        client.event("initialized")
-        client.request("setFunctionBreakpoints", {"breakpoints": [{"name": "stop_here"}]})
-        client.request("configurationDone")
-        client.response(launch)
-        client.event("stopped", timeout=120)
-        thread = client.request("threads")["threads"][0]["id"]
-        frame = client.request("stackTrace", {"threadId": thread})["stackFrames"][1]["id"]
-        scopes = client.request("scopes", {"frameId": frame})["scopes"]
-        local = next(scope for scope in scopes if scope["name"].lower().startswith("local"))
-        variables = {variable["name"]: variable for variable in client.request("variables", {
-            "variablesReference": local["variablesReference"]})["variables"]}
+        variables = lldb_harness.dap_locals(client, program, [lldb_harness.IMPORT] + init_commands)
         world = variables["world"]
         children = client.request("variables", {
             "variablesReference": world["variablesReference"]})["variables"]
