@@ -11,8 +11,8 @@
    collection in gdb.pretty_printers vs without it (goal: <= 1.02), timed
    inside one GDB, 15 rounds alternating, in each of N GDB processes; and our
    lookup's cost against libstdc++'s own printers' on the same values (each
-   alone, less the time with neither; issue 17.8: 0.43-0.47 before structural
-   recognition).
+   alone, less the time with neither; issue 21.8's goal <= 0.5: 0.43-0.47
+   before structural recognition, issue 17.8).
 
 For scale, (1) is also measured with the floor of issue 21.8: a minimal
 printer whose lookup answers glm::mat4 by its name and whose to_string reads

@@ -3,8 +3,9 @@ a traceback too; off (the default), only the one-line marker."""
 
 from lldb_harness import NO_TRACEBACK, USER_TYPE, run, value_line
 
-# a bug planted in the core: every decomposition fails
-PLANT_BUG = "script import debugger_common.readout as a; a.decompose_data = lambda *x: 1 / 0"
+# a bug planted in the core: every decomposition fails (and the shortcut for plain matrices)
+PLANT_BUG = ("script import debugger_common.readout as a; "
+             "a.decompose_data = a._plain_summary = lambda *x: 1 / 0")
 
 
 def test_debug_shows_what_the_marker_hides(matrices):
