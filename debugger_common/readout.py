@@ -437,8 +437,8 @@ def _plain_unpacker(matrix_type):
     read as a summary line at once, else None (every other type: see summary_and_children)."""
     if matrix_type.kind != catalog.MATRIX or matrix_type.shape != (4, 4) or \
             matrix_type.layout not in (COLUMN_MAJOR, ROW_MAJOR) or matrix_type.rule is not None \
-            or matrix_type.members is not None:
-        return None
+            or matrix_type.members is not None or matrix_type.declared is not None:
+        return None  # a declared type's line says its layout came from the catalog
     try:
         layout, end, picks = _unpacker(matrix_type)
     except ValueError:

@@ -18,12 +18,15 @@ from __future__ import annotations
 
 import math
 from math import hypot
-from typing import Optional, Sequence
 
 from .decomposition import (_HUGE, _NEAR_MINUS_PI, PRECISIONS, _gram_schmidt,
                             is_float32_exact)
 from .euler import READERS_BY_CHOICE
 from .formatting import degree_sign, parts_line, summary_digits
+
+TYPE_CHECKING = False  # typing for the type checker only: the debuggers never import it for us
+if TYPE_CHECKING:
+    from typing import Optional, Sequence
 
 _FLOAT32 = PRECISIONS["float32"]
 _FLOAT64 = PRECISIONS["float64"]

@@ -26,6 +26,7 @@ ANNOTATED_MODULES = [
     "matrix_decompose/kinds.py",
     "matrix_decompose/layout.py",
     "matrix_decompose/options.py",
+    "matrix_decompose/plain_affine.py",
     "matrix_decompose/planar.py",
     "matrix_decompose/projection.py",
     "matrix_decompose/quaternion.py",
