@@ -17,6 +17,8 @@ non-finite ones get a short message.  With ``ascii`` the degree sign is
 written ``deg``.
 """
 
+from __future__ import annotations
+
 import math
 from math import hypot
 
@@ -24,8 +26,14 @@ from . import kinds as _kinds
 from .euler import other_angles
 from .projection import DEPTH_RANGES
 
+TYPE_CHECKING = False  # typing for the type checker only: the debuggers never import it for us
+if TYPE_CHECKING:
+    # a reading (Decomposition, QuaternionReading, RotatorReading, PlanarDecomposition) is Any:
+    # each module's class names the methods these functions stand for
+    from typing import Any, Dict, Iterable, List, Optional, Sequence, Tuple, Union
 
-def number(value, digits=6, zero_below=0.0):
+
+def number(value: float, digits: int = 6, zero_below: float = 0.0) -> str:
     """``value`` with up to ``digits`` significant digits; 0 for -0 and |value| <= zero_below.
 
     >>> number(1 / 3), number(-0.0), number(1e-20, zero_below=1e-12), number(float("inf"))
@@ -36,7 +44,8 @@ def number(value, digits=6, zero_below=0.0):
     return "%.*g" % (digits, value)  # also "nan", "inf", "-inf"
 
 
-def triple(values, digits=6, zero_below=0.0, unit=""):
+def triple(values: Sequence[float], digits: int = 6, zero_below: float = 0.0,
+           unit: str = "") -> str:
     """``(a, b, c)`` with every number formatted by ``number`` and followed by ``unit``.
 
     >>> triple((1.0, 2.5, -0.0), unit="deg")
@@ -66,7 +75,7 @@ def triple(values, digits=6, zero_below=0.0, unit=""):
 NOISE = 4.0
 
 
-def known_digits(value, uncertainty, digits):
+def known_digits(value: float, uncertainty: float, digits: int) -> int:
     """The significant digits of ``value`` whose places are at least ``uncertainty`` (at
     most ``digits``, at least 1); 0 when |value| <= uncertainty (it reads as 0).
 
@@ -84,7 +93,7 @@ def known_digits(value, uncertainty, digits):
     return digits if found >= digits else (found if found > 1 else 1)
 
 
-def known(value, uncertainty, digits=6, zero_below=0.0):
+def known(value: float, uncertainty: float, digits: int = 6, zero_below: float = 0.0) -> str:
     """``value`` with the digits ``known_digits`` keeps; 0 within ``zero_below`` or its
     uncertainty.
 
@@ -97,13 +106,15 @@ def known(value, uncertainty, digits=6, zero_below=0.0):
     return "%.*g" % (kept, value)
 
 
-def known_triple(values, uncertainties, digits=6, zero_below=0.0, unit=""):
+def known_triple(values: Sequence[float], uncertainties: Sequence[float], digits: int = 6,
+                 zero_below: float = 0.0, unit: str = "") -> str:
     """``(a, b, c)`` with every number formatted by ``known`` and followed by ``unit``."""
     return "(" + ", ".join(known(value, uncertainty, digits, zero_below) + unit
                            for value, uncertainty in zip(values, uncertainties)) + ")"
 
 
-def rounded_to_known(values, uncertainties, digits):
+def rounded_to_known(values: Sequence[float], uncertainties: Sequence[float],
+                     digits: int) -> Tuple[float, ...]:
     """``values`` as numbers rounded to the digits they carry (for the parts a debugger
     shows itself): 0.0 where they read as 0."""
     found = []
@@ -113,7 +124,7 @@ def rounded_to_known(values, uncertainties, digits):
     return tuple(found)
 
 
-def angle_uncertainties(result):
+def angle_uncertainties(result: Any) -> Tuple[float, float, float]:
     """(first, middle, third) angle uncertainties in degrees of a reading's Euler triple."""
     return _angle_uncertainties(result.rotation, result.order, result.gimbal_lock,
                                 result.precision.roundoff)
@@ -139,14 +150,14 @@ def _outer_over_middle(middle, order):
     return 1.0 / abs(spread) if spread else _INFINITY
 
 
-def part_uncertainties(result):
+def part_uncertainties(result: Any) -> Tuple[Tuple[float, ...], ...]:
     """(translation, scale, shear, quaternion) uncertainties of an affine reading's parts:
     a tuple of three, three, three and four numbers."""
     noise = NOISE * result.precision.roundoff
     return ((0.0,) * 3, tuple(noise * abs(s) for s in result.scale), (noise,) * 3, (noise,) * 4)
 
 
-def axis_angle_uncertainties(result, angle):
+def axis_angle_uncertainties(result: Any, angle: float) -> Tuple[float, float]:
     """(uncertainty of each axis component, of the angle in degrees) for an angle in
     degrees."""
     noise = NOISE * result.precision.roundoff
@@ -154,20 +165,20 @@ def axis_angle_uncertainties(result, angle):
     return noise / half if half > 0.0 else _INFINITY, 2.0 * noise * _DEGREES_PER_RADIAN
 
 
-def degree_sign(ascii):
+def degree_sign(ascii: bool) -> str:
     return "deg" if ascii else "\N{DEGREE SIGN}"
 
 
-def encodes_degree_sign(encoding):
+def encodes_degree_sign(encoding: Optional[str]) -> bool:
     """Whether text in ``encoding`` can carry the degree sign (False for an unknown one)."""
     try:
-        degree_sign(False).encode(encoding)
+        degree_sign(False).encode(encoding)  # type: ignore[arg-type]  # None: TypeError, False
         return True
     except (LookupError, UnicodeError, TypeError, ValueError):
         return False
 
 
-def display_tolerances(result):
+def display_tolerances(result: Any) -> Tuple[float, float, float]:
     """(translation, scale, angle in degrees) thresholds below which a part prints as 0.
 
     A translation component is 0 within 2 units of rounding of the translation's length;
@@ -196,7 +207,7 @@ _NO_TURN_LINES = tuple(line.replace("%.*g%s", "0%s") for line in (_TRANSLATION_R
                                                                  _ROTATION_SCALE))
 
 
-def summary(result, precision=6, ascii=False):
+def summary(result: Any, precision: int = 6, ascii: bool = False) -> str:
     """The one-line summary of a Decomposition.
 
     >>> from matrix_decompose.decomposition import compose, decompose
@@ -208,7 +219,8 @@ def summary(result, precision=6, ascii=False):
     digits = summary_digits(result.precision, precision)
     degree = degree_sign(ascii)
     if result.kind == _kinds.NON_FINITE:
-        index, row, column, value = _kinds.first_bad_element(result)
+        # a non-finite reading always has its first bad element
+        index, row, column, value = _kinds.first_bad_element(result)  # type: ignore[misc]
         return "non-finite: %s at [%d] (row %d, column %d)" % (value, index, row, column)
     if result.kind == _kinds.PROJECTIVE:
         return _projective_summary(result, digits, degree)
@@ -232,14 +244,16 @@ def summary(result, precision=6, ascii=False):
     return text
 
 
-def summary_digits(precision, asked):
+def summary_digits(precision: Any, asked: int) -> int:
     """The digits a summary prints: ``asked`` (the precision setting), at most the
     Precision ``precision`` carries."""
     digits = precision.digits
     return int(asked) if asked < digits else digits
 
 
-def parts_line(translation, rotation, scale, order, gimbal_lock, precision, digits, degree):
+def parts_line(translation: Optional[Sequence[float]], rotation: Sequence[float],
+               scale: Sequence[float], order: str, gimbal_lock: bool, precision: Any,
+               digits: int, degree: str) -> str:
     """The summary's ``T=(…) R[order]=(…) S=(…)`` of an affine reading's parts, its flags
     aside (``translation`` None: a 3x3, no T), numbers of Precision ``precision``.
 
@@ -255,7 +269,7 @@ def parts_line(translation, rotation, scale, order, gimbal_lock, precision, digi
     rx, ry, rz = rotation
     if -zero_angle <= rx <= zero_angle and -zero_angle <= ry <= zero_angle and \
             -zero_angle <= rz <= zero_angle:  # no turn: each angle reads 0
-        line, numbers = _NO_TURN_LINES[translation is None], (degree, degree, degree)
+        line, numbers = _NO_TURN_LINES[translation is None], (degree, degree, degree)  # type: Tuple[str, Tuple[Any, ...]]
     else:
         line = _ROTATION_SCALE if translation is None else _TRANSLATION_ROTATION_SCALE
         numbers = _angle_numbers(rotation, order, gimbal_lock, roundoff, digits, zero_angle,
@@ -340,7 +354,7 @@ def _sheared(shear, floor):
     return shear is not None and any(not -floor <= factor <= floor for factor in shear)
 
 
-def flags(result, digits=6, shear_floor=0.0):
+def flags(result: Any, digits: int = 6, shear_floor: float = 0.0) -> List[str]:
     """The short flags that apply, in summary order; a shear only with a factor above
     ``shear_floor`` (the summary's: Precision.summary_shear; the report's: 0)."""
     found = []
@@ -358,7 +372,7 @@ def flags(result, digits=6, shear_floor=0.0):
     return found
 
 
-def distinct(value, digits, other):
+def distinct(value: float, digits: int, other: float) -> str:
     """``value`` with ``digits``, or with as many more as it takes not to read as ``other``.
 
     >>> distinct(1.5, 6, 1.0), distinct(1.0000001, 6, 1.0)
@@ -404,7 +418,7 @@ def _into_range(angle, digits):
     return 180.0 if "%.*g" % (digits, angle) == "-180" else angle
 
 
-def plain(value, digits):
+def plain(value: float, digits: int) -> str:
     """``value`` rounded to ``digits`` significant digits, written without an exponent below
     1e16 (``20000``, not ``2e+04``).
 
@@ -491,7 +505,7 @@ def _perspective_parameters(params, digits, degree):
     return window
 
 
-def json_number(value):
+def json_number(value: Optional[float]) -> Union[float, str, None]:
     """``value`` as JSON can carry it: a float, or "nan", "inf", "-inf"; None stays None.
 
     >>> json_number(1.5), json_number(float("nan")), json_number(-float("inf")), json_number(None)
@@ -506,7 +520,7 @@ def json_number(value):
     return value
 
 
-def as_dict(result):
+def as_dict(result: Any) -> Dict[str, Any]:
     """A JSON-ready dict of a Decomposition (non-finite numbers as strings)."""
     def numbers(values):
         return None if values is None else [json_number(v) for v in values]
@@ -543,7 +557,7 @@ def as_dict(result):
     }
 
 
-def report(result, precision=6, ascii=False):
+def report(result: Any, precision: int = 6, ascii: bool = False) -> str:
     """The full multi-line report of the ``matrix`` command in either debugger."""
     digits = min(int(precision), result.precision.digits)
     degree = degree_sign(ascii)
@@ -629,7 +643,7 @@ def _projection_lines(result, params, digits, degree):
 
 # -- quaternions, TRS structs, rotators and 2D transforms (quaternion.py, planar.py) --
 
-def children(result):
+def children(result: Any) -> List[Tuple[str, Any]]:
     """[(name, numbers)] shown when a matrix is expanded: its parts, then the rows of M.
 
     ``rotation`` is in degrees in the result's order, ``quaternion`` is
@@ -660,7 +674,7 @@ def children(result):
     return found
 
 
-def cleaned(values, zero_below, noise):
+def cleaned(values: Iterable[float], zero_below: float, noise: float) -> Tuple[float, ...]:
     """``values`` with those within ``zero_below`` of 0 made 0.0, and each within ``noise``
     (relative) of a shorter decimal made that decimal.
 
@@ -689,7 +703,8 @@ def _quaternion_rotation(result, digits, degree):
     return "R[%s]=%s" % (result.order, _rotation(result, digits, zero_angle, degree))
 
 
-def parts_tolerances(result, translation, scale):
+def parts_tolerances(result: Any, translation: Sequence[float],
+                     scale: Optional[Sequence[float]]) -> Tuple[float, float]:
     """(translation, scale) thresholds below which a TRS or 2D part prints as 0."""
     tolerance = result.precision.tolerance
     scale_reference = max(abs(value) for value in scale) if scale else 0.0
@@ -697,12 +712,12 @@ def parts_tolerances(result, translation, scale):
     return tolerance * translation_reference, tolerance * scale_reference
 
 
-def with_flags(text, found):
+def with_flags(text: str, found: Sequence[str]) -> str:
     """``text`` and then the flags ``found``, space-separated."""
     return text + (" " + " ".join(found) if found else "")
 
 
-def quaternion_summary(result, precision=6, ascii=False):
+def quaternion_summary(result: Any, precision: int = 6, ascii: bool = False) -> str:
     """``R[xyz]=(10°, 20°, 30°)`` (``T=(…) R[…]=(…) S=(…)`` for a TRS struct), then flags."""
     digits = min(int(precision), result.precision.digits)
     if result.kind == "non-finite":
@@ -716,7 +731,7 @@ def quaternion_summary(result, precision=6, ascii=False):
     return with_flags(text, quaternion_flags(result, digits))
 
 
-def quaternion_flags(result, digits=6):
+def quaternion_flags(result: Any, digits: int = 6) -> List[str]:
     found = []
     if result.mirrored:
         found.append("mirrored")
@@ -727,7 +742,7 @@ def quaternion_flags(result, digits=6):
     return found
 
 
-def quaternion_report(result, precision=6, ascii=False):
+def quaternion_report(result: Any, precision: int = 6, ascii: bool = False) -> str:
     """The ``matrix`` command's report of a quaternion or TRS struct."""
     digits = min(int(precision), result.precision.digits)
     degree = degree_sign(ascii)
@@ -756,7 +771,7 @@ def quaternion_report(result, precision=6, ascii=False):
     return "\n".join(lines)
 
 
-def quaternion_children(result):
+def quaternion_children(result: Any) -> List[Tuple[str, Any]]:
     """A quaternion's or TRS struct's parts: translation, rotation, quaternion, axis, angle,
     scale, norm -- those it has."""
     found = []
@@ -778,16 +793,16 @@ def quaternion_children(result):
     return found
 
 
-def rotator_children(result):
+def rotator_children(result: Any) -> List[Tuple[str, Any]]:
     return [("rotation", result.values)]
 
 
-def rotator_report(result, precision=6, ascii=False):
+def rotator_report(result: Any, precision: int = 6, ascii: bool = False) -> str:
     return "rotator (%s)\n  summary:     %s" % (result.dtype,
                                                  rotator_summary(result, precision, ascii))
 
 
-def rotator_summary(result, precision=6, ascii=False):
+def rotator_summary(result: Any, precision: int = 6, ascii: bool = False) -> str:
     """Euler angles stored in degrees, in the library's own order: ``R[pitch,yaw,roll]=(…)``."""
     digits = min(int(precision), 6 if result.dtype == "float32" else 17)
     if not all(value - value == 0.0 for value in result.values):
@@ -797,7 +812,7 @@ def rotator_summary(result, precision=6, ascii=False):
                                                          degree_sign(ascii)))
 
 
-def planar_summary(result, precision=6, ascii=False):
+def planar_summary(result: Any, precision: int = 6, ascii: bool = False) -> str:
     """``T=(x, y) R=θ° S=(sx, sy)`` then ``mirrored``, ``shear=h``, ``degenerate``."""
     digits = min(int(precision), result.precision.digits)
     if result.kind == "non-finite":
@@ -822,7 +837,7 @@ def _planar_noise(result, angle):
     return noise * _DEGREES_PER_RADIAN if angle else noise
 
 
-def planar_children(result):
+def planar_children(result: Any) -> List[Tuple[str, Any]]:
     """A 2D transform's parts (translation, rotation, scale, shear), then its rows."""
     found = []
     if result.is_affine:
@@ -831,7 +846,7 @@ def planar_children(result):
     return found + [("row%d" % index, row) for index, row in enumerate(result.matrix)]
 
 
-def planar_flags(result, digits=6, shear_floor=0.0):
+def planar_flags(result: Any, digits: int = 6, shear_floor: float = 0.0) -> List[str]:
     """A 2D transform's flags; a shear only above ``shear_floor`` (see ``flags``)."""
     found = []
     if result.mirrored:
@@ -843,7 +858,7 @@ def planar_flags(result, digits=6, shear_floor=0.0):
     return found
 
 
-def planar_report(result, precision=6, ascii=False):
+def planar_report(result: Any, precision: int = 6, ascii: bool = False) -> str:
     """The ``matrix`` command's report of a 2D transform."""
     digits = min(int(precision), result.precision.digits)
     lines = ["2D transform (%s)" % result.dtype, "  M (rows, acting on column vectors):"]

@@ -23,6 +23,7 @@ ANNOTATED_MODULES = [
     "matrix_decompose/diff.py",
     "matrix_decompose/document.py",
     "matrix_decompose/euler.py",
+    "matrix_decompose/formatting.py",
     "matrix_decompose/kinds.py",
     "matrix_decompose/layout.py",
     "matrix_decompose/options.py",
@@ -48,7 +49,6 @@ ANNOTATED_MODULES = [
 ]
 # the modules of both packages not checked yet: each moves to the list above once annotated
 NOT_YET_ANNOTATED = [
-    "matrix_decompose/formatting.py",
     "debugger_common/readout.py",
 ]
 
