@@ -7,6 +7,8 @@ summary, the children, the ``matrix`` command's report, the error markers
 functions return a one-line ``<matrix: ...>`` marker instead.
 """
 
+from __future__ import annotations
+
 import re
 import struct
 import sys
@@ -27,6 +29,15 @@ from .catalog import array_layout, assumed_layout
 from .catalog.model import strided
 from .settings import SETTINGS
 
+TYPE_CHECKING = False  # typing for the type checker only: the debuggers never import it for us
+if TYPE_CHECKING:
+    from typing import Any, Callable, Dict, Iterable, List, Optional, Sequence, Tuple, Union
+
+    from .catalog import MatrixType
+    from .settings import Settings
+
+    Data = Union[bytes, bytearray, memoryview]  # a value's bytes, as the adapters read them
+
 
 # Whether the debugger's output can carry the degree sign; the adapters say
 # so (GDB's host charset, LLDB's locale).  Where it cannot, summaries write
@@ -34,7 +45,7 @@ from .settings import SETTINGS
 _degree_encodable = True
 
 
-def set_output_encoding(*encodings):
+def set_output_encoding(*encodings: Optional[str]) -> bool:
     """Tell the core the output's charsets; return whether all can encode the degree sign."""
     encodable = bool(encodings) and all(encodes_degree_sign(encoding) for encoding in encodings)
     global _degree_encodable
@@ -42,22 +53,22 @@ def set_output_encoding(*encodings):
     return encodable
 
 
-def ascii_output(settings=SETTINGS):
+def ascii_output(settings: Settings = SETTINGS) -> bool:
     """True when summaries must write "deg": `ascii on`, or an output that cannot encode it."""
     return settings.ascii or not _degree_encodable
 
 
-def marker(message):
+def marker(message: str) -> str:
     """The one-line marker shown in place of a summary."""
     return "<matrix: %s>" % message
 
 
-def error_text(error):
+def error_text(error: BaseException) -> str:
     """What an exception says, or its class's name when it says nothing."""
     return str(error) or type(error).__name__
 
 
-def debug_trail(error, settings=SETTINGS):
+def debug_trail(error: BaseException, settings: Settings = SETTINGS) -> None:
     """With the ``debug`` setting on, write ``error``'s traceback to stderr: an exception
     caught at a debugger boundary is silence for users, a trail for us."""
     if settings.debug:
@@ -68,7 +79,7 @@ def debug_trail(error, settings=SETTINGS):
             pass
 
 
-def error_marker(error, settings=SETTINGS):
+def error_marker(error: BaseException, settings: Settings = SETTINGS) -> str:
     """The marker for an exception caught at a debugger boundary (its trail under ``debug``)."""
     debug_trail(error, settings)
     return marker(error_text(error))
@@ -80,11 +91,11 @@ class Unreadable(Exception):
     Raised by both adapters' readers (GDB's ``matrix_bytes``, LLDB's ``read_matrix``).
     """
 
-    def __init__(self, message):
+    def __init__(self, message: str) -> None:
         super().__init__(marker(message))
 
 
-def unreadable(byte_count, address):
+def unreadable(byte_count: int, address: Optional[int]) -> Unreadable:
     """The Unreadable for ``byte_count`` bytes at ``address`` that memory would not give."""
     return Unreadable("cannot read %d bytes at %s" % (byte_count, _hex(address)))
 
@@ -101,10 +112,10 @@ class RuntimeBytes(bytes):
     its data pointer points; ``matrix_type`` is theirs, None when the value's shape or type
     is no transform's (the debugger's own display is kept)."""
 
-    matrix_type = None
+    matrix_type = None  # type: Optional[MatrixType]
 
 
-def runtime_bytes(raw, matrix_type):
+def runtime_bytes(raw: bytes, matrix_type: Optional[MatrixType]) -> RuntimeBytes:
     """RuntimeBytes of ``raw`` for ``matrix_type`` (see runtime_type)."""
     found = RuntimeBytes(raw)
     found.matrix_type = matrix_type
@@ -115,7 +126,8 @@ RUNTIME_SHAPES = ((4, 4), (3, 4), (3, 3))
 _CV_DEPTHS = {5: "float", 6: "double"}  # CV_32F, CV_64F (flags & CV_MAT_DEPTH_MASK)
 
 
-def runtime_type(matrix_type, header):
+def runtime_type(matrix_type: MatrixType, header: Dict[str, int]
+                 ) -> Tuple[Optional[MatrixType], Optional[int]]:
     """(the MatrixType of a DYNAMIC value's numbers, their address) from ``header`` (role ->
     the number the adapter read off the value, see catalog.model), or (None, None) when
     its shape (4x4, 3x4 or 3x3), scalar (cv::Mat: float or double, one channel) or
@@ -160,7 +172,7 @@ def _at_run_time(matrix_type, data):
     return matrix_type, data
 
 
-def unpack(matrix_type, data):
+def unpack(matrix_type: MatrixType, data: Data) -> Tuple[float, ...]:
     """The numbers of ``matrix_type`` in ``data`` (bytes from the start of the value).
 
     Scattered elements (strides, members) come from one unpack of the whole
@@ -198,7 +210,7 @@ def _unpacker(matrix_type):
 _unpackers: dict = {}  # MatrixType -> (struct.Struct, bytes needed, indices picked or None)
 
 
-def bytes_needed(matrix_type):
+def bytes_needed(matrix_type: MatrixType) -> int:
     """``matrix_type.bytes_needed``, worked out once per type: adapters ask it for every value."""
     try:
         return _bytes_needed[matrix_type]
@@ -210,7 +222,7 @@ def bytes_needed(matrix_type):
 _bytes_needed: dict = {}  # MatrixType -> bytes_needed
 
 
-def size_problem(size, matrix_type):
+def size_problem(size: int, matrix_type: MatrixType) -> Optional[str]:
     """"68 bytes where 128 are needed" if ``size`` bytes can't hold ``matrix_type``; else None."""
     needed = matrix_type.bytes_needed
     return "%d bytes where %d are needed" % (size, needed) if size < needed else None
@@ -242,7 +254,7 @@ ASSUMED_REPORT = ("  assumed:     %s (the other layout fits too and reads differ
                   "the arrays setting picks one)")
 
 
-def is_transform(matrix_type, data, settings=SETTINGS):
+def is_transform(matrix_type: MatrixType, data: Data, settings: Settings = SETTINGS) -> bool:
     """False for a plain array, or a type recognised by its structure, whose numbers form no
     transform (it keeps the debugger's output)."""
     if matrix_type.kind == catalog.DYNAMIC:
@@ -253,8 +265,9 @@ def is_transform(matrix_type, data, settings=SETTINGS):
     return _layout(matrix_type, values, settings) is not None
 
 
-def decompose_data(matrix_type, data, settings=SETTINGS, order=None, layout=None, depth=None,
-                   angles=None):
+def decompose_data(matrix_type: MatrixType, data: Data, settings: Settings = SETTINGS,
+                   order: Optional[str] = None, layout: Optional[str] = None,
+                   depth: Optional[str] = None, angles: Optional[str] = None) -> Any:
     """The reading of the transform in ``data``, or None for an array that is no transform.
 
     A Decomposition for matrices; a QuaternionReading, PlanarDecomposition or
@@ -313,7 +326,7 @@ _CLANG = re.compile(r"\bclang version\b")
 _GCC = re.compile(r"^GNU (?:C|C\+\+|Fortran|Objective)")
 
 
-def compiler(producers):
+def compiler(producers: Iterable[Optional[str]]) -> Optional[str]:
     """"clang", "g++" or None (neither, or both) from DW_AT_producer texts."""
     found = set()
     for producer in producers:
@@ -324,22 +337,23 @@ def compiler(producers):
     return found.pop() if len(found) == 1 else None
 
 
-def incomplete_message(producers=()):
+def incomplete_message(producers: Iterable[Optional[str]] = ()) -> str:
     """The incomplete-type marker text with the hint for the compiler that wrote the debug
     info: clang leaves out the bodies of classes whose key function is elsewhere
     (-fno-standalone-debug); g++ writes every definition it compiles but those of classes
     whose vtable is elsewhere (without -femit-class-debug-always), so there the type has a
     vtable in a library, or is only declared."""
     return {"clang": INCOMPLETE_MESSAGE, "g++": INCOMPLETE_DECLARED}.get(
-        compiler(producers), INCOMPLETE_UNKNOWN)
+        compiler(producers) or "", INCOMPLETE_UNKNOWN)
 
 
-def no_member(type_name, path):
+def no_member(type_name: Optional[str], path: str) -> str:
     """"Hold1 has no member nope": a registration names a member its type lacks."""
     return "%s has no member %s" % (type_name, path)
 
 
-def kind_problem(matrix_type, type_name="the type", incomplete=None):
+def kind_problem(matrix_type: MatrixType, type_name: str = "the type",
+                 incomplete: Optional[str] = None) -> Optional[str]:
     """Why a value of ``matrix_type`` has no numbers to read at all, or None: its body is
     missing from the debug info (``incomplete``: that message, the compiler's hint, else
     clang's), or it lacks a member its registration names (``unresolved``).  The adapters
@@ -351,7 +365,8 @@ def kind_problem(matrix_type, type_name="the type", incomplete=None):
     return None
 
 
-def check_declared(matrix_type, loaded, incomplete):
+def check_declared(matrix_type: MatrixType, loaded: Callable[[], Iterable[Optional[str]]],
+                   incomplete: Callable[[], str]) -> None:
     """For a type the debug info has by name only (``matrix_type.declared``): Unreadable with
     the incomplete-type marker ``incomplete()`` unless the process's loaded files
     ``loaded()`` hold the library that fixes its layout (catalog.Declared.trusted) -- a
@@ -360,25 +375,27 @@ def check_declared(matrix_type, loaded, incomplete):
         raise Unreadable(incomplete())
 
 
-def declared_needed(matrix_type, size):
+def declared_needed(matrix_type: MatrixType, size: int) -> int:
     """The bytes to read of a value of ``matrix_type`` whose type is ``size`` bytes: the
     catalog's for a type the debug info has by name only (size 0), else at most ``size``."""
     needed = bytes_needed(matrix_type)
     return needed if matrix_type.declared is not None else min(needed, max(size, 0))
 
 
-def summary_or_marker(matrix_type, data, settings=SETTINGS):
+def summary_or_marker(matrix_type: MatrixType, data: Data, settings: Settings = SETTINGS) -> Optional[str]:
     """The summary line for ``data``; None for an array that is no transform; never raises."""
     return summary_and_children(matrix_type, data, settings, with_children=False)[0]
 
 
-def children(result):
+def children(result: Any) -> List[Tuple[str, Any]]:
     """[(name, numbers)] shown when a value is expanded: the reading's own (see each kind's
     ``children``)."""
     return result.children()
 
 
-def summary_and_children(matrix_type, data, settings=SETTINGS, with_children=True):
+def summary_and_children(matrix_type: MatrixType, data: Data, settings: Settings = SETTINGS,
+                         with_children: bool = True
+                         ) -> Tuple[Optional[str], List[Tuple[str, Any]]]:
     """(summary, children(result)) from one decomposition, for views that expand a value.
 
     (None, []) for an array that is no transform; (marker, []) when the
@@ -456,7 +473,8 @@ _PLAIN_UNPACKERS_KEPT = 1024
 QUANTITIES = ("finite", "translation", "rotation", "scale", "determinant")
 
 
-def quantity(matrix_type, data, name, index=0, settings=SETTINGS):
+def quantity(matrix_type: MatrixType, data: Data, name: str, index: int = 0,
+             settings: Settings = SETTINGS) -> float:
     """One number of the matrix in ``data``, for breakpoint conditions and watches.
 
     ``finite``: 1.0 when every number is finite, else 0.0 (also for data
@@ -495,7 +513,7 @@ PART_NAMES = frozenset(("translation", "rotation", "scale", "quaternion", "axis"
                         "norm", "shear"))
 
 
-def child_text(name, numbers, settings=SETTINGS):
+def child_text(name: str, numbers: Any, settings: Settings = SETTINGS) -> str:
     """A child's value as text, for views that show text only: "(1, 2, 3)"."""
     unit = degree_sign(ascii_output(settings)) if name in ("rotation", "angle") else ""
     return triple(numbers, settings.precision, 0.0, unit)
@@ -511,8 +529,9 @@ def _command_reading(matrix_type, data, settings, order, layout, depth, angles):
     return result, _assumption(matrix_type, result, settings) if asked is None else None
 
 
-def report_or_marker(matrix_type, data, settings=SETTINGS, order=None, layout=None, depth=None,
-                     angles=None):
+def report_or_marker(matrix_type: MatrixType, data: Data, settings: Settings = SETTINGS,
+                     order: Optional[str] = None, layout: Optional[str] = None,
+                     depth: Optional[str] = None, angles: Optional[str] = None) -> str:
     """The ``matrix`` command's full report; a marker line when it cannot be made."""
     try:
         matrix_type, data = _at_run_time(matrix_type, data)
@@ -528,14 +547,14 @@ def report_or_marker(matrix_type, data, settings=SETTINGS, order=None, layout=No
         return error_marker(error)
 
 
-def diff_reading(matrix_type, data, settings=SETTINGS):
+def diff_reading(matrix_type: MatrixType, data: Data, settings: Settings = SETTINGS) -> Any:
     """(the reading, ``matrix_type``) of one value for ``matrix diff`` (a plain array
     column-major where no layout fits)."""
     return decompose_data(matrix_type, data, settings, layout=(
         None if matrix_type.layout is not None else "column-major")), matrix_type
 
 
-def diff_text(readings, names, settings=SETTINGS):
+def diff_text(readings: Sequence[Any], names: Sequence[str], settings: Settings = SETTINGS) -> str:
     """``matrix diff``'s report of the two ``diff_reading``s, saying which value was read by
     the catalog's layout (its type by name only in the debug info)."""
     (first, _), (second, _) = readings
@@ -570,7 +589,7 @@ def _type_part(matrix_type, type_name, result=None, assumed=None):
             "layout_assumed": assumed is not None}
 
 
-def marker_kind(text):
+def marker_kind(text: str) -> str:
     """The document's marker kind for a marker's or error's ``text``."""
     for words, kind in (("optimized out", "optimized-out"), ("cannot read", "unreadable"),
                         ("incomplete type", "incomplete"), ("non-finite", "non-finite")):
@@ -579,7 +598,9 @@ def marker_kind(text):
     return "error"
 
 
-def marker_document(expression, text, kind=None, matrix_type=None, type_name=None):
+def marker_document(expression: str, text: str, kind: Optional[str] = None,
+                    matrix_type: Optional[MatrixType] = None,
+                    type_name: Optional[str] = None) -> Dict[str, Any]:
     """The document where there is no reading: ``text`` (a marker, or the reason) says why;
     ``kind`` (else read off the text: ``marker_kind``) is the schema's marker kind."""
     found = dict.fromkeys(document.PART_KEYS)
@@ -589,8 +610,10 @@ def marker_document(expression, text, kind=None, matrix_type=None, type_name=Non
     return found
 
 
-def document_or_marker(matrix_type, data, expression, type_name, settings=SETTINGS, order=None,
-                       layout=None, depth=None, angles=None):
+def document_or_marker(matrix_type: MatrixType, data: Data, expression: str,
+                       type_name: Optional[str], settings: Settings = SETTINGS, order: Optional[str] = None,
+                       layout: Optional[str] = None, depth: Optional[str] = None,
+                       angles: Optional[str] = None) -> Dict[str, Any]:
     """``matrix EXPR --json``'s document (a dict) of the reading the report comes from; a
     marker document when there is none.  Never raises."""
     try:
@@ -612,7 +635,8 @@ def document_or_marker(matrix_type, data, expression, type_name, settings=SETTIN
                                type_name=type_name)
 
 
-def value_document(expression, type_name, matrix_type, read, settings=SETTINGS, **options):
+def value_document(expression: str, type_name: Optional[str], matrix_type: Optional[MatrixType],
+                   read: Callable[[], Data], settings: Settings = SETTINGS, **options: Any) -> Dict[str, Any]:
     """The document of a value the adapter evaluated: ``matrix_type`` None (no matrix type) or
     ``read()`` raising Unreadable give a marker document.  Never raises."""
     if matrix_type is None:

@@ -33,6 +33,7 @@ ANNOTATED_MODULES = [
     "matrix_decompose/quaternion.py",
     "matrix_decompose/readings.py",
     "debugger_common/__init__.py",
+    "debugger_common/readout.py",
     "debugger_common/commands.py",
     "debugger_common/registrations.py",
     "debugger_common/scan.py",
@@ -49,7 +50,6 @@ ANNOTATED_MODULES = [
 ]
 # the modules of both packages not checked yet: each moves to the list above once annotated
 NOT_YET_ANNOTATED = [
-    "debugger_common/readout.py",
 ]
 
 
