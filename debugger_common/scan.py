@@ -320,6 +320,23 @@ class Pace:
             self.packets = min(READ_PACKETS, self.packets * 2)
 
 
+class _Progress:
+    """Calls ``progress(done, total)`` once the scan has run PROGRESS_AFTER seconds, then at
+    most once every PROGRESS_AFTER seconds, never after the last element."""
+
+    def __init__(self, progress: Optional[Callable[[int, int], object]],
+                 clock: Callable[[], float]) -> None:
+        self.progress, self.clock = progress, clock
+        self.started = self.last = clock()
+
+    def after(self, done: int, total: int) -> None:
+        now = self.clock()
+        if self.progress is not None and now - self.started > PROGRESS_AFTER and \
+                now - self.last > PROGRESS_AFTER and done < total:
+            self.last = now
+            self.progress(done, total)
+
+
 def scan(matrix_type: MatrixType, read: Read, address: int, count: int, stride: int,
          settings: Settings, limit: int = 5, listed: Optional[str] = None,
          layout: Optional[str] = None, use_numpy: bool = True,
@@ -346,8 +363,7 @@ def scan(matrix_type: MatrixType, read: Read, address: int, count: int, stride: 
     result = _new_scan(matrix_type, count, limit, listed, settings, numpy, reason,
                        on_chunk is not None, sample_step(count, sample))
     span = matrix_type.bytes_needed
-    pace = Pace(span, stride)
-    started = last_report = clock()
+    pace, progressed = Pace(span, stride), _Progress(progress, clock)
     state = {"layout": layout if matrix_type.layout is None else matrix_type.layout
              }  # type: Dict[str, Optional[str]]
     index, saved = 0, result.checkpoint()
@@ -374,11 +390,7 @@ def scan(matrix_type: MatrixType, read: Read, address: int, count: int, stride: 
             index += n
             result.done = index
             _hand_over(result, on_chunk)
-            now = clock()
-            if progress is not None and now - started > PROGRESS_AFTER and \
-                    now - last_report > PROGRESS_AFTER and index < count:
-                last_report = now
-                progress(index, count)
+            progressed.after(index, count)
     except KeyboardInterrupt:
         result.restore(saved)
         result.interrupted = True
