@@ -326,7 +326,7 @@ TRANSLATION_PARTS = frozenset(("origin", "translation", "trans", "position", "po
 SCALE_PARTS = frozenset(("scale", "scaling", "s"))
 SINE_PARTS, COSINE_PARTS = frozenset(("s", "sin", "sine")), frozenset(("c", "cos", "cosine"))
 _VECTORS = re.compile(r"^(rows|columns|cols)\[([0-2])\]")  # a basis as 2 or 3 vectors
-_COMPOSITE = "composite,"  # how a composite's rule begins
+_COMPOSITE = "composite, members "  # how a composite's rule begins (forms_transform reads it)
 # how far a candidate's rotation may be from unit length and still read as one: a library's
 # own rounding stays far below, uninitialised memory rarely comes this close
 UNIT_SLACK = 0.01
@@ -458,7 +458,7 @@ def _assembled(parts, scalar) -> Optional[MatrixType]:
     if roles in ({"basis", "translation"}, {"quaternion", "translation"},
                  {"quaternion", "translation", "scale"}):
         rotation = parts.get("basis") or parts["quaternion"]
-        rule = "composite, members %s (%s) + %s (translation)" % (
+        rule = _COMPOSITE + "%s (%s) + %s (translation)" % (
             rotation[0], rotation[2], parts["translation"][0])
         if "scale" in parts:
             rule += " + %s (scale)" % parts["scale"][0]
@@ -475,7 +475,7 @@ def _assembled(parts, scalar) -> Optional[MatrixType]:
         basis, origin = parts["basis2d"], parts["translation2d"]
         return MatrixType(STRUCTURE_FAMILY, scalar, None, COLUMN_MAJOR,
                           min(basis[1] + origin[1]), PLANAR, basis[1] + origin[1],
-                          rule="composite, members %s (%s) + %s (translation)" % (
+                          rule=_COMPOSITE + "%s (%s) + %s (translation)" % (
                               basis[0], basis[2], origin[0]))
     if roles in ({"sine", "cosine", "translation2d"}, {"rotation2d", "translation2d"}):
         if "rotation2d" in parts:
@@ -484,7 +484,7 @@ def _assembled(parts, scalar) -> Optional[MatrixType]:
             angle = parts["sine"][1] + parts["cosine"][1]
             how = "%s, %s" % (parts["sine"][0], parts["cosine"][0])
         elements = parts["translation2d"][1] + angle
-        rule = "composite, members %s (sine, cosine) + %s (translation)" % (
+        rule = _COMPOSITE + "%s (sine, cosine) + %s (translation)" % (
             how, parts["translation2d"][0])
         return MatrixType(STRUCTURE_FAMILY, scalar, None, COLUMN_MAJOR, min(elements), PLANAR,
                           elements, rule=rule)
